@@ -1,0 +1,157 @@
+"""Command line: ``iwb demo`` (SUMO-free closed-loop grid), ``iwb soundness`` (Information
+escape counts), ``iwb cost`` (predictor cost per step)."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from iwb.core.controller import IWBController
+from iwb.core.params import ConfigError, IWBConfig, load_profile
+from iwb.core.pointmass import demo_grid
+from iwb.core.state import EgoState
+from iwb.soundness import run as run_soundness
+
+
+def _demo(args: argparse.Namespace) -> int:
+    profile = load_profile(args.profile)
+    config = IWBConfig(information_mode=args.information)
+    rows = demo_grid(profile, config)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(
+            [
+                "v_car_kmh",
+                "v_ped_mps",
+                "controller",
+                "braked",
+                "t_brake_s",
+                "speed_at_brake_kmh",
+                "min_distance_m",
+                "collision",
+                "impact_speed_kmh",
+            ]
+        )
+        for v_kmh, v_ped, iwb_res, none_res in rows:
+            for name, r in (("iwb", iwb_res), ("none", none_res)):
+                braked = math.isfinite(r.t_brake_s)
+                w.writerow(
+                    [
+                        f"{v_kmh:g}",
+                        f"{v_ped:g}",
+                        name,
+                        int(braked),
+                        f"{r.t_brake_s:.2f}" if braked else "",
+                        f"{r.v_brake_mps * 3.6:.2f}" if braked else "",
+                        f"{r.min_distance_m:.4f}",
+                        int(r.collision),
+                        f"{r.impact_speed_mps * 3.6:.2f}",
+                    ]
+                )
+    print(f"point-mass closed loop, profile {profile.name}, Information {config.information_mode}")
+    print(
+        f"{'car km/h':>8} {'ped m/s':>7} | {'IWB: brake s':>12} {'min dist m':>10} "
+        f"{'coll':>4} | {'none: coll':>10} {'impact km/h':>11}"
+    )
+    for v_kmh, v_ped, a, b in rows:
+        print(
+            f"{v_kmh:8.0f} {v_ped:7.1f} | {a.t_brake_s:12.2f} {a.min_distance_m:10.3f} "
+            f"{int(a.collision):4d} | {int(b.collision):10d} {b.impact_speed_mps * 3.6:11.1f}"
+        )
+    n_iwb = sum(a.collision for *_, a, _ in rows)
+    n_none = sum(b.collision for *_, b in rows)
+    print(f"{len(rows)} cases: collisions with IWB {n_iwb}, without {n_none}; wrote {out}")
+    return 0
+
+
+def _soundness(args: argparse.Namespace) -> int:
+    profile = load_profile(args.profile)
+    config = IWBConfig()
+    failed = False
+    for mode in args.modes.split(","):
+        t0 = time.perf_counter()
+        n = args.pairs if mode == "sound" else args.thesis_pairs or args.pairs
+        rep = run_soundness(n, args.seed, mode, profile, config)
+        dt = time.perf_counter() - t0
+        print(
+            f"{mode:>6}: {rep.pairs} colliding pairs, escapes (Information OFF) {rep.escapes}, "
+            f"k*-slice escapes {rep.slice_escapes}  [{dt:.1f} s]"
+        )
+        for ex in rep.examples[:3]:
+            print("        e.g. " + ", ".join(f"{k}={v:.3g}" for k, v in ex.items()))
+        failed |= mode == "sound" and rep.escapes > 0
+    return 1 if failed else 0
+
+
+def _cost(args: argparse.Namespace) -> int:
+    """Median and p95 wall time of one controller step for 1 and 100 pedestrians."""
+    profile = load_profile(args.profile)
+    ctrl = IWBController(profile, IWBConfig())
+    rng = np.random.default_rng(0)
+    v = 50 / 3.6
+    for n in (1, 100):
+        # One pedestrian on a collision course 30 m ahead; the rest spread over 200 m x 200 m.
+        peds = np.column_stack(
+            [
+                rng.uniform(-100, 100, n),
+                rng.uniform(-100, 100, n),
+                rng.uniform(-np.pi, np.pi, n),
+                rng.uniform(0, 2, n),
+            ]
+        )
+        peds[0] = [30.0, -3.0, np.pi / 2, 1.4]
+        ego = EgoState(0.0, 0.0, 0.0, v)
+        for _ in range(50):
+            ctrl.step(ego, peds)
+        times = []
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            dec = ctrl.step(ego, peds)
+            times.append(time.perf_counter() - t0)
+            ctrl.reset()
+        us = np.array(times) * 1e6
+        print(
+            f"{n:4d} pedestrians: median {np.median(us):8.1f} us, p95 "
+            f"{np.percentile(us, 95):8.1f} us per step (info on: {int(dec.info.sum())}, "
+            f"warning {dec.warning})"
+        )
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="iwb", description=__doc__)
+    parser.add_argument(
+        "--profile", default="carmaker_demo", help="vehicle profile: built-in name or TOML path"
+    )
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("demo", help="SUMO-free closed-loop grid: car 10..60 km/h x ped 0.5..4 m/s")
+    p.add_argument("--information", choices=["sound", "thesis"], default="sound")
+    p.add_argument("--out", default="results/pointmass/scenario1_pointmass.csv")
+    p.set_defaults(func=_demo)
+    p = sub.add_parser("soundness", help="count Information escapes on sampled colliding pairs")
+    p.add_argument("--pairs", type=int, default=100_000)
+    p.add_argument("--thesis-pairs", type=int, default=0, help="default: same as --pairs")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--modes", default="sound,thesis")
+    p.set_defaults(func=_soundness)
+    p = sub.add_parser("cost", help="controller cost per step, 1 and 100 pedestrians")
+    p.add_argument("--repeat", type=int, default=2000)
+    p.set_defaults(func=_cost)
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except ConfigError as exc:
+        print(f"iwb: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,261 @@
+"""Parameters of the IWB model (IWB_SPEC section 2) as frozen dataclasses loaded from TOML.
+
+A :class:`VehicleProfile` holds what belongs to one car (geometry, bounds, the braking fits of
+thesis sections 3.1.4-3.1.5, gamma_s, margins, and the brake model that SUMO lacks). An
+:class:`IWBConfig` holds the predictor's own settings (sample time, pedestrian model, rates).
+Loading rejects unknown keys and wrong types, naming the offending key and file.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+import types
+import typing
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Literal, TypeVar
+
+InformationMode = Literal["sound", "thesis"]
+
+
+class ConfigError(ValueError):
+    """A parameter file or mapping is malformed; the message names the key and the file."""
+
+
+@dataclass(frozen=True, slots=True)
+class Geometry:
+    """Car footprint and bicycle-model lengths, metres, measured from the centre of mass."""
+
+    front_m: float = 1.858
+    rear_m: float = 2.17
+    half_width_m: float = 0.75
+    wheelbase_m: float = 2.57
+    com_to_rear_axle_m: float = 1.3
+
+
+@dataclass(frozen=True, slots=True)
+class Limits:
+    """Extreme controls of the car used by the Information module (thesis 3.2.1)."""
+
+    ax_max_mps2: float = 3.0
+    ax_min_mps2: float = -10.0
+    ay_max_mps2: float = 9.0
+    delta_max_deg: float = 37.3
+    r_min_m: float = 3.616
+
+
+@dataclass(frozen=True, slots=True)
+class BrakingFit:
+    """Braking fits of thesis 3.1.4-3.1.5 and the factor of safety of thesis 4.1.
+
+    ``cubic`` are (c3, c2, c1, c0) of a_b(v) = c3 v^3 + c2 v^2 + c1 v + c0 [m/s^2], v in m/s,
+    valid (and clamped) on [fit_v_min_kmh, fit_v_max_kmh]. ``curve_slope`` are (q2, q1, q0) of
+    the slope of gamma_c in delta: gamma_c = (q2 v^2 + q1 v + q0) delta + 1 (delta in rad).
+    """
+
+    cubic: tuple[float, float, float, float] = (-0.0021, 0.0775, -0.9484, -5.9141)
+    fit_v_min_kmh: float = 10.0
+    fit_v_max_kmh: float = 60.0
+    curve_slope: tuple[float, float, float] = (0.0464, -0.2237, 0.6122)
+    gamma_s: float = 1.1
+
+
+@dataclass(frozen=True, slots=True)
+class BrakeModel:
+    """The ego's brake actuator (SUMO has none): jerk-limited ramp to a peak deceleration,
+    limited by a friction circle a_long <= sqrt(peak^2 - ay^2) (IWB_SPEC section 9)."""
+
+    jerk_mps3: float = 150.0
+    peak_decel_mps2: float = 10.2
+
+
+@dataclass(frozen=True, slots=True)
+class VehicleProfile:
+    """One car: geometry, bounds, braking fits, margins, brake model (IWB_SPEC sections 2-3)."""
+
+    name: str = "carmaker_demo"
+    description: str = ""
+    geometry: Geometry = field(default_factory=Geometry)
+    limits: Limits = field(default_factory=Limits)
+    braking: BrakingFit = field(default_factory=BrakingFit)
+    brake_model: BrakeModel = field(default_factory=BrakeModel)
+    m_curve_m: float = 0.2
+    t_warn_s: float = 2.0
+
+    def __post_init__(self) -> None:
+        _check_profile(self)
+
+
+@dataclass(frozen=True, slots=True)
+class IWBConfig:
+    """Settings of the predictor itself (IWB_SPEC sections 2, 4-8).
+
+    - ``ts_s``: loop and prediction-grid sample time.
+    - ``r_p_m``, ``vp_max_mps``: pedestrian disc radius and top speed (Information).
+    - ``reaction_steps``: t_d = reaction_steps * ts in the Braking prediction (section 8).
+    - ``ay_straight_mps2``: |ay| below this counts as driving straight (R infinite).
+    - ``information_mode``: ``"sound"`` (default) or ``"thesis"`` (thesis 3.2.1 construction).
+    - ``information_period_steps``: Information runs every n steps (thesis used 10).
+    - ``sound_directions``: number of support directions of the sound region polygon.
+    - ``sound_speed_bin_mps``: width of the speed bins the sound region is cached on.
+    - ``standstill_mps``: speed below which the car counts as stopped (releases the latch).
+    """
+
+    ts_s: float = 0.01
+    r_p_m: float = 0.5
+    vp_max_mps: float = 4.0
+    reaction_steps: int = 2
+    ay_straight_mps2: float = 0.05
+    information_mode: InformationMode = "sound"
+    information_period_steps: int = 1
+    sound_directions: int = 32
+    sound_speed_bin_mps: float = 0.25
+    standstill_mps: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not (self.ts_s > 0 and math.isfinite(self.ts_s)):
+            raise ConfigError(f"ts_s must be a positive number, got {self.ts_s!r}")
+        for name in ("r_p_m", "vp_max_mps", "ay_straight_mps2", "standstill_mps"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ConfigError(f"{name} must be a finite number >= 0, got {value!r}")
+        if self.reaction_steps < 0:
+            raise ConfigError(f"reaction_steps must be >= 0, got {self.reaction_steps}")
+        if self.information_mode not in ("sound", "thesis"):
+            raise ConfigError(
+                f"information_mode must be 'sound' or 'thesis', got {self.information_mode!r}"
+            )
+        if self.information_period_steps < 1:
+            raise ConfigError("information_period_steps must be >= 1")
+        if self.sound_directions < 8:
+            raise ConfigError("sound_directions must be >= 8")
+        if self.sound_speed_bin_mps <= 0:
+            raise ConfigError("sound_speed_bin_mps must be > 0")
+
+
+def _check_profile(p: VehicleProfile) -> None:
+    g, lim, b = p.geometry, p.limits, p.braking
+    for name, value in (
+        ("geometry.front_m", g.front_m),
+        ("geometry.rear_m", g.rear_m),
+        ("geometry.half_width_m", g.half_width_m),
+        ("geometry.wheelbase_m", g.wheelbase_m),
+        ("limits.ay_max_mps2", lim.ay_max_mps2),
+        ("limits.r_min_m", lim.r_min_m),
+        ("braking.gamma_s", b.gamma_s),
+        ("brake_model.jerk_mps3", p.brake_model.jerk_mps3),
+        ("brake_model.peak_decel_mps2", p.brake_model.peak_decel_mps2),
+    ):
+        if not (math.isfinite(value) and value > 0):
+            raise ConfigError(f"{name} must be a positive number, got {value!r}")
+    if not lim.ax_min_mps2 < 0 < lim.ax_max_mps2:
+        raise ConfigError("limits need ax_min_mps2 < 0 < ax_max_mps2")
+    if not 0 <= g.com_to_rear_axle_m < lim.r_min_m:
+        raise ConfigError("geometry.com_to_rear_axle_m must lie in [0, limits.r_min_m)")
+    if not 0 < b.fit_v_min_kmh < b.fit_v_max_kmh:
+        raise ConfigError("braking needs 0 < fit_v_min_kmh < fit_v_max_kmh")
+    for name, value in (("m_curve_m", p.m_curve_m), ("t_warn_s", p.t_warn_s)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ConfigError(f"{name} must be a finite number >= 0, got {value!r}")
+
+
+T = TypeVar("T")
+
+
+def from_mapping(cls: type[T], data: dict[str, Any], where: str = "") -> T:
+    """Build dataclass ``cls`` from a nested mapping, rejecting unknown keys and wrong types.
+
+    ``where`` names the source (file) for error messages; keys are reported as dotted paths.
+    """
+    return _build(cls, data, prefix="", where=where)
+
+
+def _build(cls: type[T], data: Any, prefix: str, where: str) -> T:
+    src = f" in {where}" if where else ""
+    if not isinstance(data, dict):
+        name = prefix.rstrip(".") or "root"
+        raise ConfigError(f"key '{name}' must be a table{src}, got {type(data).__name__}")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        raise ConfigError(f"unknown key '{prefix}{unknown[0]}'{src}")
+    kwargs: dict[str, Any] = {}
+    for name, value in data.items():
+        key = f"{prefix}{name}"
+        kwargs[name] = _coerce(hints[name], value, key, where)
+    try:
+        return cls(**kwargs)
+    except ConfigError as exc:
+        raise ConfigError(f"{exc}{src}") from None
+
+
+def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
+    src = f" in {where}" if where else ""
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        return _build(tp, value, prefix=f"{key}.", where=where)  # type: ignore[arg-type]
+    if origin is Literal:
+        if value not in typing.get_args(tp):
+            allowed = ", ".join(repr(a) for a in typing.get_args(tp))
+            raise ConfigError(f"key '{key}' must be one of {allowed}{src}, got {value!r}")
+        return value
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if not isinstance(value, list | tuple) or len(value) != len(args):
+            raise ConfigError(f"key '{key}' must be a list of {len(args)} numbers{src}")
+        return tuple(
+            _coerce(a, v, f"{key}[{i}]", where)
+            for i, (a, v) in enumerate(zip(args, value, strict=True))
+        )
+    if origin in (types.UnionType, typing.Union):
+        raise TypeError(f"unsupported union type for {key}")
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ConfigError(f"key '{key}' must be a number{src}, got {value!r}")
+        if not math.isfinite(value):
+            raise ConfigError(f"key '{key}' must be finite{src}, got {value!r}")
+        return float(value)
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"key '{key}' must be an integer{src}, got {value!r}")
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise ConfigError(f"key '{key}' must be a string{src}, got {value!r}")
+        return value
+    raise TypeError(f"unsupported field type {tp!r} for {key}")
+
+
+def _read_toml(path: Path) -> dict[str, Any]:
+    try:
+        with path.open("rb") as fh:
+            return tomllib.load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"file not found: {path}") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{path}: malformed TOML: {exc}") from None
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path}: {exc.strerror}") from None
+
+
+BUILTIN_PROFILES = ("carmaker_demo",)
+
+
+def load_profile(name_or_path: str | Path = "carmaker_demo") -> VehicleProfile:
+    """Load a vehicle profile: a built-in name (``carmaker_demo``) or a path to a TOML file."""
+    if isinstance(name_or_path, str) and name_or_path in BUILTIN_PROFILES:
+        ref = resources.files("iwb") / "profiles" / f"{name_or_path}.toml"
+        with resources.as_file(ref) as path:
+            return from_mapping(VehicleProfile, _read_toml(path), where=str(path))
+    path = Path(name_or_path)
+    return from_mapping(VehicleProfile, _read_toml(path), where=str(path))
+
+
+def load_config(path: str | Path) -> IWBConfig:
+    """Load an :class:`IWBConfig` from a TOML file (unknown keys are errors)."""
+    p = Path(path)
+    return from_mapping(IWBConfig, _read_toml(p), where=str(p))

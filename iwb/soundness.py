@@ -1,0 +1,243 @@
+"""Soundness check of the Information region (IWB_SPEC section 6).
+
+Samples admissible car trajectories (piecewise-constant controls, bang-bang or random:
+ax in [ax_min, ax_max], no reversing, curvature a fraction in [-1, 1] of
+min(1/R_min, ay_max / v^2)) and, for each, a pedestrian path that *touches* the car's
+footprint at a random grid time k* <= t_f, walked backwards at a speed <= vp_max in random
+directions. Every such pair collides, so Information must be ON for the pedestrian's start
+position: an OFF is an *escape*. Pure numpy; no SUMO.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+
+from iwb.core.derived import derive
+from iwb.core.geometry import distcarped
+from iwb.core.information import SoundInformation, ThesisInformation
+from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.state import FloatArray
+
+
+@dataclass(frozen=True, slots=True)
+class Pairs:
+    """A batch of colliding trajectory pairs: start speed v0 [m/s], foresight t_f [s],
+    contact grid time k* [s], the car's CoM pose at k* (x, y, psi), the pedestrian's centre at
+    k* and at time 0, all in the car's start frame (CoM at the origin, heading +x)."""
+
+    v0: FloatArray
+    t_f: FloatArray
+    k_star: FloatArray
+    car_pose: FloatArray  # (n, 3)
+    ped_star: FloatArray  # (n, 2)
+    ped_start: FloatArray  # (n, 2)
+
+
+@dataclass(slots=True)
+class Report:
+    """Escapes of one construction over ``pairs`` colliding pairs: ``escapes`` = Information OFF
+    (the claim of IWB_SPEC section 6); ``slice_escapes`` = the region of the contact time k*
+    alone misses the pedestrian (a stronger, per-time claim that the sound construction also
+    makes, and a more sensitive test: its slack is centimetres, not metres)."""
+
+    mode: str
+    pairs: int = 0
+    escapes: int = 0
+    slice_escapes: int = 0
+    examples: list[dict[str, float]] = field(default_factory=list)
+
+
+def sample_pairs(
+    rng: np.random.Generator,
+    n: int,
+    profile: VehicleProfile,
+    config: IWBConfig,
+    v_grid_mps: float | None = None,
+    substeps: int = 5,
+) -> Pairs:
+    """Sample ``n`` colliding pairs (see module doc). ``v_grid_mps`` rounds v0 to a grid."""
+    lim = profile.limits
+    ts = config.ts_s
+    v0 = rng.uniform(0.0, 60.0 / 3.6, n)
+    v0[rng.random(n) < 0.05] = 0.0
+    if v_grid_mps:
+        v0 = np.round(v0 / v_grid_mps) * v_grid_mps
+    ay0 = np.where(rng.random(n) < 0.5, 0.0, rng.uniform(-lim.ay_max_mps2, lim.ay_max_mps2, n))
+    t_f = np.array(
+        [derive(profile, config, float(v), float(a)).t_f_s for v, a in zip(v0, ay0, strict=True)]
+    )
+    n_k = np.floor(t_f / ts + 1e-9).astype(np.int64) + 1
+    i_star = (rng.random(n) * n_k).astype(np.int64)
+    # Piecewise-constant controls on up to 5 segments, switching at random times.
+    n_seg = 5
+    switch = np.sort(rng.uniform(0.0, 1.0, (n, n_seg - 1)) * t_f[:, None], axis=1)
+    bang = rng.random((n, n_seg)) < 0.6
+    ax_choice = rng.choice([lim.ax_min_mps2, 0.0, lim.ax_max_mps2], (n, n_seg))
+    ax_seg = np.where(bang, ax_choice, rng.uniform(lim.ax_min_mps2, lim.ax_max_mps2, (n, n_seg)))
+    kap_seg = np.where(
+        bang, rng.choice([-1.0, 0.0, 1.0], (n, n_seg)), rng.uniform(-1, 1, (n, n_seg))
+    )
+    x = np.zeros(n)
+    y = np.zeros(n)
+    psi = np.zeros(n)
+    v = v0.copy()
+    pose = np.zeros((n, 3))
+    dt = ts / substeps
+    rows = np.arange(n)
+    for i in range(int(n_k.max())):
+        done = i_star == i
+        pose[done] = np.column_stack([x[done], y[done], psi[done]])
+        if i == int(i_star.max()):
+            break
+        for j in range(substeps):
+            t = i * ts + j * dt
+            seg = (switch <= t).sum(axis=1)
+            a = ax_seg[rows, seg]
+            kap_max = np.minimum(1.0 / lim.r_min_m, lim.ay_max_mps2 / np.maximum(v * v, 1e-12))
+            kap = kap_seg[rows, seg] * kap_max
+            t_move = np.where(a < 0, np.minimum(dt, v / np.maximum(-a, 1e-12)), dt)
+            ds = v * t_move + 0.5 * a * t_move * t_move
+            v = np.maximum(v + a * dt, 0.0)
+            mid = psi + 0.5 * kap * ds
+            x += ds * np.cos(mid)
+            y += ds * np.sin(mid)
+            psi += kap * ds
+    # A touching pedestrian centre at k*: a random boundary point pushed out by u * r_p.
+    g = profile.geometry
+    side = rng.integers(0, 4, n)
+    u = rng.random(n)
+    length = g.front_m + g.rear_m
+    bx = np.select(
+        [side == 0, side == 1, side == 2],
+        [np.full(n, g.front_m), np.full(n, -g.rear_m), -g.rear_m + u * length],
+        -g.rear_m + u * length,
+    )
+    by = np.select(
+        [side == 0, side == 1, side == 2],
+        [(2 * u - 1) * g.half_width_m, (2 * u - 1) * g.half_width_m, np.full(n, g.half_width_m)],
+        np.full(n, -g.half_width_m),
+    )
+    out = rng.uniform(-math.pi, math.pi, n)  # push direction (corner regions included)
+    push = np.where(rng.random(n) < 0.5, 1.0, rng.random(n)) * config.r_p_m  # half exactly touch
+    lx = bx + push * np.cos(out)
+    ly = by + push * np.sin(out)
+    c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+    ped_star = np.column_stack([pose[:, 0] + lx * c - ly * s, pose[:, 1] + lx * s + ly * c])
+    keep = (
+        distcarped(
+            pose[:, 0], pose[:, 1], pose[:, 2], ped_star[:, 0], ped_star[:, 1], g, config.r_p_m
+        )
+        <= 0.0
+    )
+    k_star = i_star * ts
+    # Walk backwards: straight at top speed (60 %) or two legs at random speeds.
+    # (``back`` is subtracted: a walk direction d means the start lies at -d from the contact.)
+    straight = rng.random(n) < 0.6
+    d1 = rng.uniform(-math.pi, math.pi, n)
+    # Adversarial third: walk in from straight outside (start = contact + outward * reach).
+    outward = rng.random(n) < 0.35
+    d1 = np.where(outward, np.arctan2(-ped_star[:, 1], -ped_star[:, 0]), d1)
+    d2 = rng.uniform(-math.pi, math.pi, n)
+    sp1 = np.where(straight, config.vp_max_mps, rng.random(n) * config.vp_max_mps)
+    sp2 = rng.random(n) * config.vp_max_mps
+    split = np.where(straight, 1.0, rng.random(n))
+    t1, t2 = k_star * split, k_star * (1.0 - split)
+    back = np.column_stack(
+        [
+            sp1 * t1 * np.cos(d1) + sp2 * t2 * np.cos(d2),
+            sp1 * t1 * np.sin(d1) + sp2 * t2 * np.sin(d2),
+        ]
+    )
+    ped_start = ped_star - back
+    return Pairs(v0[keep], t_f[keep], k_star[keep], pose[keep], ped_star[keep], ped_start[keep])
+
+
+def count_escapes(
+    pairs: Pairs, info: SoundInformation | ThesisInformation, report: Report
+) -> Report:
+    """Evaluate Information for each pair's pedestrian start; count the OFFs (escapes) and the
+    misses of the k* slice (slice escapes)."""
+    ts = info.config.ts_s
+    for i in range(pairs.v0.shape[0]):
+        v0, t_f = float(pairs.v0[i]), float(pairs.t_f[i])
+        q = pairs.ped_start[i : i + 1]
+        res = info.evaluate(0.0, 0.0, 0.0, v0, q, t_f)
+        report.pairs += 1
+        if not slice_contains(info, v0, q[0], round(float(pairs.k_star[i]) / ts)):
+            report.slice_escapes += 1
+        if not bool(res.on[0]):
+            report.escapes += 1
+            if len(report.examples) < 5:
+                report.examples.append(
+                    {
+                        "v0_mps": v0,
+                        "t_f_s": t_f,
+                        "k_star_s": float(pairs.k_star[i]),
+                        "car_x_m": float(pairs.car_pose[i, 0]),
+                        "car_y_m": float(pairs.car_pose[i, 1]),
+                        "car_psi_rad": float(pairs.car_pose[i, 2]),
+                        "ped_x0_m": float(q[0, 0]),
+                        "ped_y0_m": float(q[0, 1]),
+                    }
+                )
+    return report
+
+
+def slice_contains(
+    info: SoundInformation | ThesisInformation, v0_mps: float, q: FloatArray, i_k: int
+) -> bool:
+    """Whether the region of grid time i_k alone (car region and pedestrian disc of that time)
+    overlaps for a pedestrian starting at ``q`` (start frame)."""
+    cfg = info.config
+    if isinstance(info, SoundInformation):
+        reg = info.region(v0_mps, i_k + 1)
+        return bool((info.dirs @ q - reg.bound[i_k]).max() <= 0.0)
+    poly = info.polygons(v0_mps, i_k + 1)[i_k]
+    rad = cfg.vp_max_mps * i_k * cfg.ts_s + cfg.r_p_m
+    return bool(shapely.dwithin(poly, shapely.Point(q[0], q[1]), rad))
+
+
+def run(
+    n_pairs: int,
+    seed: int,
+    mode: str,
+    profile: VehicleProfile,
+    config: IWBConfig,
+    chunk: int = 5000,
+) -> Report:
+    """Sample ``n_pairs`` colliding pairs (seeded) and count escapes of ``mode``
+    ('sound' or 'thesis'). Thesis polygons are cached per speed, so v0 is put on a 0.1 m/s grid
+    there, and its pedestrian is the exact disc (a little larger than the thesis's 20-gon, so
+    escapes counted are the car region's own)."""
+    rng = np.random.default_rng(seed)
+    info: SoundInformation | ThesisInformation
+    if mode == "sound":
+        info, grid = SoundInformation(profile, config), None
+    elif mode == "thesis":
+        info, grid = ThesisInformation(profile, config, exact_disc=True), 0.1
+    else:
+        raise ValueError(f"unknown Information mode {mode!r}")
+    report = Report(mode)
+    while report.pairs < n_pairs:
+        m = min(chunk, n_pairs - report.pairs)
+        pairs = sample_pairs(rng, m + m // 20 + 10, profile, config, v_grid_mps=grid)
+        take = min(m, pairs.v0.shape[0])
+        sub = Pairs(
+            *(
+                a[:take]
+                for a in (
+                    pairs.v0,
+                    pairs.t_f,
+                    pairs.k_star,
+                    pairs.car_pose,
+                    pairs.ped_star,
+                    pairs.ped_start,
+                )
+            )
+        )
+        count_escapes(sub, info, report)
+    return report

@@ -1,0 +1,144 @@
+"""The stateful controller: gating, latch, decisions for kerb / clear / colliding pedestrians,
+and the SUMO-free closed loop (issue: foundation)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from iwb import EgoState, IWBConfig, IWBController, load_profile, pedestrians_array
+from iwb.core.pointmass import Crossing, run_crossing
+from iwb.core.state import StateError
+
+PROFILE = load_profile()
+CONFIG = IWBConfig()
+KMH = 1 / 3.6
+
+
+@pytest.mark.parametrize("v_kmh", [10, 20, 30, 40, 50, 60])
+@pytest.mark.parametrize("v_ped", [0.5, 1.0, 2.0, 3.0, 4.0])
+def test_closed_loop_avoids_and_none_collides(v_kmh: float, v_ped: float) -> None:
+    case = Crossing(v_kmh * KMH, v_ped, ttc_s=4.0)
+    with_iwb = run_crossing(case, PROFILE, CONFIG, with_iwb=True)
+    without = run_crossing(case, PROFILE, CONFIG, with_iwb=False)
+    assert without.collision
+    assert without.impact_speed_mps == pytest.approx(v_kmh * KMH)
+    assert not with_iwb.collision
+    assert with_iwb.min_distance_m > 0.0
+    assert math.isfinite(with_iwb.t_brake_s)
+
+
+@pytest.mark.parametrize("offset", [-0.6, 0.6])
+def test_closed_loop_off_centre_impacts(offset: float) -> None:
+    case = Crossing(40 * KMH, 1.5, impact_offset_m=offset)
+    assert run_crossing(case, PROFILE, CONFIG, with_iwb=False).collision
+    assert not run_crossing(case, PROFILE, CONFIG, with_iwb=True).collision
+
+
+def _drive(peds_fn: object, v: float = 50 * KMH, seconds: float = 5.0) -> list[bool]:
+    """Drive straight at constant speed (no brake applied) and collect warning|braking."""
+    ctrl = IWBController(PROFILE, CONFIG)
+    flags = []
+    for n in range(int(seconds / CONFIG.ts_s)):
+        t = n * CONFIG.ts_s
+        ego = EgoState(v * t, 0.0, 0.0, v, 0.0, 0.0)
+        dec = ctrl.step(ego, peds_fn(t))  # type: ignore[operator]
+        flags.append(dec.warning or dec.braking)
+    return flags
+
+
+def test_pedestrian_on_kerb_never_warns() -> None:
+    """Standing, then walking along the kerb 3.5 m from the lane centre, near the car's path."""
+
+    def kerb(t: float) -> np.ndarray:
+        return pedestrians_array([30.0, 45.0], [3.5, -3.5], [0.0, math.pi], [0.0, 1.5])
+
+    assert not any(_drive(kerb))
+
+
+def test_pedestrian_crossing_well_ahead_never_warns() -> None:
+    """Crosses 2 m/s over a point the car reaches 5 s later: already gone (t_f ~ 3.6 s)."""
+
+    def crossing(t: float) -> np.ndarray:
+        return pedestrians_array(69.4, -1.0 + 2.0 * t, math.pi / 2, 2.0)
+
+    assert not any(_drive(crossing, seconds=4.0))
+
+
+def test_gating_and_latch() -> None:
+    ctrl = IWBController(PROFILE, CONFIG)
+    v = 40 * KMH
+    ped = pedestrians_array(6.0, 0.0, math.pi / 2, 0.0)  # front gap 4.1 m < stopping ~7 m
+    dec = ctrl.step(EgoState(0.0, 0.0, 0.0, v), ped)
+    assert dec.information and dec.warning and dec.braking and dec.brake_onset
+    assert dec.trigger == 0 and dec.trigger_id == 0
+    assert dec.brake_min_distance_m < 0.0
+    # Latched although the pedestrian vanishes, until the car stands still.
+    dec = ctrl.step(EgoState(5.0, 0.0, 0.0, 2.0, -9.0), np.empty((0, 4)))
+    assert dec.braking and not dec.brake_onset and not dec.warning
+    dec = ctrl.step(EgoState(6.0, 0.0, 0.0, 0.0, 0.0), np.empty((0, 4)))
+    assert not dec.braking
+
+
+def test_warning_without_braking_far_away() -> None:
+    """A standing pedestrian 3 s ahead at 50 km/h: Warning on, braking not yet needed."""
+    v = 50 * KMH
+    ctrl = IWBController(PROFILE, CONFIG)
+    dec = ctrl.step(EgoState(0.0, 0.0, 0.0, v), pedestrians_array(3 * v, 0.2, 0.0, 0.0))
+    assert dec.information and dec.warning and not dec.braking
+    assert 0.0 < dec.t_min_s <= dec.t_f_s
+    assert dec.min_distance_m < 0.0 < dec.brake_min_distance_m
+
+
+def test_many_pedestrians_any_one_triggers() -> None:
+    v = 40 * KMH
+    rng = np.random.default_rng(0)
+    far = np.column_stack(
+        [
+            rng.uniform(-200, 200, 99),
+            rng.uniform(100, 300, 99),
+            rng.uniform(-3, 3, 99),
+            rng.uniform(0, 2, 99),
+        ]
+    )
+    close = np.array([[6.0, 0.0, 0.0, 0.0]])
+    peds = np.vstack([far[:50], close, far[50:]])
+    dec = IWBController(PROFILE, CONFIG).step(EgoState(0, 0, 0, v), peds)
+    assert dec.braking and dec.trigger == 50
+    assert dec.info.shape == (100,) and dec.info[50]
+    assert dec.info.sum() < 10  # the far ones are culled
+
+
+def test_information_period_holds_results() -> None:
+    cfg = IWBConfig(information_period_steps=10)
+    ctrl = IWBController(PROFILE, cfg)
+    v = 30 * KMH
+    near = pedestrians_array(15.0, 0.0, 0.0, 0.0)
+    far = pedestrians_array(500.0, 0.0, 0.0, 0.0)
+    assert ctrl.step(EgoState(0, 0, 0, v), far, ["a"]).info[0] == np.False_
+    # Same id, now near: the held OFF result stands until the next Information step...
+    assert not ctrl.step(EgoState(0, 0, 0, v), near, ["a"]).information
+    # ...while a new id is evaluated at once.
+    assert ctrl.step(EgoState(0, 0, 0, v), near, ["b"]).information
+
+
+def test_thesis_mode_runs_closed_loop() -> None:
+    cfg = IWBConfig(information_mode="thesis")
+    res = run_crossing(Crossing(30 * KMH, 1.0), PROFILE, cfg, with_iwb=True)
+    assert not res.collision
+
+
+def test_bad_states_are_rejected() -> None:
+    ctrl = IWBController(PROFILE, CONFIG)
+    with pytest.raises(StateError, match="not finite"):
+        EgoState(0.0, float("nan"), 0.0, 1.0)
+    with pytest.raises(StateError, match="no reversing"):
+        EgoState(0.0, 0.0, 0.0, -1.0)
+    with pytest.raises(StateError, match="pedestrian 1"):
+        ctrl.step(EgoState(0, 0, 0, 1.0), [[1, 1, 0, 1], [2, float("inf"), 0, 1]])
+    with pytest.raises(StateError, match=r"shape \(N, 4\)"):
+        ctrl.step(EgoState(0, 0, 0, 1.0), [[1, 1, 0]])
+    with pytest.raises(ValueError, match="ids"):
+        ctrl.step(EgoState(0, 0, 0, 1.0), [[1, 1, 0, 1]], ["a", "b"])
