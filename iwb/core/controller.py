@@ -12,6 +12,7 @@ import numpy.typing as npt
 
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
+from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_braking, predict_warning
 from iwb.core.params import IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import EgoState, FloatArray, check_pedestrians
@@ -79,7 +80,7 @@ class IWBController:
 
     def _grid(self, t_f_s: float) -> FloatArray:
         ts = self.config.ts_s
-        n = math.floor(t_f_s / ts + 1e-9) + 1
+        n = grid_points(t_f_s, ts)
         if self._k.shape[0] < n:
             self._k = np.arange(int(n * 1.5) + 1) * ts
         return self._k[:n]
@@ -102,8 +103,9 @@ class IWBController:
         if period > 1:
             if fresh:
                 self._held_info = {}
+            evaluated = set(todo.tolist())
             for i, pid in enumerate(ids):
-                if i in set(todo.tolist()):
+                if i in evaluated:
                     self._held_info[pid] = (bool(on[i]), float(t_on[i]))
                 else:
                     on[i], t_on[i] = self._held_info[pid]

@@ -33,6 +33,7 @@ import numpy as np
 import numpy.typing as npt
 import shapely
 
+from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.state import FloatArray
 
@@ -149,7 +150,7 @@ class SoundInformation:
     ) -> InfoResult:
         """Information for pedestrians at world positions ``peds_xy`` (N, 2) over k <= t_f."""
         n = peds_xy.shape[0]
-        n_k = math.floor(t_f_s / self.config.ts_s + 1e-9) + 1
+        n_k = grid_points(t_f_s, self.config.ts_s)
         reg = self.region(v_mps, n_k)
         c, s = math.cos(psi), math.sin(psi)
         rel_x = peds_xy[:, 0] - x
@@ -167,11 +168,6 @@ class SoundInformation:
             first = np.argmax(hit, axis=1)
             t_on[near[any_hit]] = first[any_hit] * self.config.ts_s
         return InfoResult(on, t_on)
-
-    def reach_radius_m(self, v_mps: float, t_f_s: float) -> float:
-        """A disc radius around the CoM outside which no pedestrian can be ON (for culling)."""
-        n_k = math.floor(t_f_s / self.config.ts_s + 1e-9) + 1
-        return float(self.region(v_mps, n_k).union.max())
 
 
 class ThesisInformation:
@@ -278,7 +274,7 @@ class ThesisInformation:
     ) -> InfoResult:
         """Thesis Information for pedestrians at ``peds_xy`` (N, 2) over k <= t_f."""
         cfg = self.config
-        n_k = math.floor(t_f_s / cfg.ts_s + 1e-9) + 1
+        n_k = grid_points(t_f_s, cfg.ts_s)
         polys = self.polygons(v_mps, n_k)
         c, s = math.cos(psi), math.sin(psi)
         rel = peds_xy - np.array([x, y])

@@ -13,6 +13,11 @@ import numpy.typing as npt
 from iwb.core.state import FloatArray
 
 
+def grid_points(t_f_s: float, ts_s: float) -> int:
+    """Number of prediction grid points k = 0, ts, ..., <= t_f (IWB_SPEC section 4)."""
+    return math.floor(t_f_s / ts_s + 1e-9) + 1
+
+
 def arc_length(v_mps: float, a_mps2: float, k_s: npt.ArrayLike) -> tuple[FloatArray, float]:
     """Stop-aware arc length s(k) = v k + a k^2 / 2 frozen at t_stop = -v / a when a < 0.
 
