@@ -97,6 +97,7 @@ def _cost(args: argparse.Namespace) -> int:
     ctrl = IWBController(profile, IWBConfig())
     rng = np.random.default_rng(0)
     v = 50 / 3.6
+    cases = []
     for n in (1, 100):
         # One pedestrian on a collision course 30 m ahead; the rest spread over 200 m x 200 m.
         peds = np.column_stack(
@@ -108,7 +109,10 @@ def _cost(args: argparse.Namespace) -> int:
             ]
         )
         peds[0] = [30.0, -3.0, np.pi / 2, 1.4]
-        ego = EgoState(0.0, 0.0, 0.0, v)
+        cases.append((f"{n:4d} pedestrians", peds))
+    cases.append(("   1 far away (culled)", np.array([[300.0, 200.0, 0.0, 1.4]])))
+    ego = EgoState(0.0, 0.0, 0.0, v)
+    for label, peds in cases:
         for _ in range(50):
             ctrl.step(ego, peds)
         times = []
@@ -119,7 +123,7 @@ def _cost(args: argparse.Namespace) -> int:
             ctrl.reset()
         us = np.array(times) * 1e6
         print(
-            f"{n:4d} pedestrians: median {np.median(us):8.1f} us, p95 "
+            f"{label}: median {np.median(us):8.1f} us, p95 "
             f"{np.percentile(us, 95):8.1f} us per step (info on: {int(dec.info.sum())}, "
             f"warning {dec.warning})"
         )
