@@ -38,6 +38,14 @@ from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.state import FloatArray
 
 
+def to_ego_frame(x: float, y: float, psi: float, points_xy: FloatArray) -> FloatArray:
+    """World points (N, 2) [m] relative to the CoM (x, y), rotated so the heading psi is +x."""
+    c, s = math.cos(psi), math.sin(psi)
+    rel_x = points_xy[:, 0] - x
+    rel_y = points_xy[:, 1] - y
+    return np.column_stack([rel_x * c + rel_y * s, rel_y * c - rel_x * s])
+
+
 @dataclass(frozen=True, slots=True)
 class InfoResult:
     """Per-pedestrian Information result: ``on`` (N,) bool and the first grid time where the
@@ -152,10 +160,7 @@ class SoundInformation:
         n = peds_xy.shape[0]
         n_k = grid_points(t_f_s, self.config.ts_s)
         reg = self.region(v_mps, n_k)
-        c, s = math.cos(psi), math.sin(psi)
-        rel_x = peds_xy[:, 0] - x
-        rel_y = peds_xy[:, 1] - y
-        q = np.column_stack([rel_x * c + rel_y * s, rel_y * c - rel_x * s])
+        q = to_ego_frame(x, y, psi, peds_xy)
         proj = q @ self.dirs.T  # (N, M)
         on = np.zeros(n, dtype=np.bool_)
         t_on = np.full(n, math.inf)
@@ -276,9 +281,7 @@ class ThesisInformation:
         cfg = self.config
         n_k = grid_points(t_f_s, cfg.ts_s)
         polys = self.polygons(v_mps, n_k)
-        c, s = math.cos(psi), math.sin(psi)
-        rel = peds_xy - np.array([x, y])
-        q = np.column_stack([rel[:, 0] * c + rel[:, 1] * s, rel[:, 1] * c - rel[:, 0] * s])
+        q = to_ego_frame(x, y, psi, peds_xy)
         rad = cfg.vp_max_mps * np.arange(n_k) * cfg.ts_s + cfg.r_p_m  # (K,)
         if self.exact_disc:
             hit = shapely.dwithin(polys[None, :], shapely.points(q)[:, None], rad[None, :])
