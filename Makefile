@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment clean
+.PHONY: all test lint typecheck unit soundness demo experiment nets curve clean
 
 all: test
 
@@ -23,8 +23,16 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(VENV)/bin/mypy iwb
 
-## unit: the pytest suite (without the 1e5 soundness run)
-unit: $(STAMP)
+## nets: build sumo_nets/*.net.xml with netconvert (only those whose sources changed)
+nets: $(STAMP)
+	$(PY) -m iwb.cli nets build
+
+## curve: generate and build a curve of any radius, e.g. make curve R=12.5
+curve: $(STAMP)
+	$(PY) -m iwb.cli nets curve --radius $(R)
+
+## unit: the pytest suite (without the 1e5 soundness run), SUMO tests included
+unit: $(STAMP) nets
 	$(PY) -m pytest
 
 ## test: lint + typecheck + pytest (what CI runs)

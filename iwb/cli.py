@@ -130,6 +130,24 @@ def _cost(args: argparse.Namespace) -> int:
     return 0
 
 
+def _nets(args: argparse.Namespace) -> int:
+    from iwb.sumo import nets
+
+    if args.action == "curve":
+        if args.radius is None:
+            raise nets.NetError("iwb nets curve needs --radius R (metres)")
+        path = nets.generate_curve(args.radius)
+        print(f"wrote {nets.curve_name(args.radius)} sources and built {path}")
+    elif args.action == "regenerate":
+        nets.generate_defaults()
+        print(f"rewrote and built {', '.join(nets.DEFAULT_NETS)}")
+    else:
+        names = args.names or list(nets.DEFAULT_NETS)
+        built = nets.build_all(names)
+        print(f"built {', '.join(built)}" if built else f"nets up to date: {', '.join(names)}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="iwb", description=__doc__)
     parser.add_argument(
@@ -149,10 +167,18 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("cost", help="controller cost per step, 1 and 100 pedestrians")
     p.add_argument("--repeat", type=int, default=2000)
     p.set_defaults(func=_cost)
+    p = sub.add_parser("nets", help="build SUMO nets (only stale ones) or generate a curve")
+    p.add_argument("action", choices=["build", "curve", "regenerate"], nargs="?", default="build")
+    p.add_argument("names", nargs="*", help="nets to build (default: all shipped nets)")
+    p.add_argument("--radius", type=float, help="curve radius [m] for 'iwb nets curve'")
+    p.set_defaults(func=_nets)
     args = parser.parse_args(argv)
+    from iwb.sumo.backend import SumoError
+    from iwb.sumo.nets import NetError
+
     try:
         return int(args.func(args))
-    except ConfigError as exc:
+    except (ConfigError, NetError, SumoError) as exc:
         print(f"iwb: error: {exc}", file=sys.stderr)
         return 2
 

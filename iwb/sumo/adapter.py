@@ -1,0 +1,273 @@
+"""SUMO conventions converted once (issue 3; SUMO_NOTES "Vehicle state", "Pedestrians").
+
+- Positions: SUMO gives a vehicle's FRONT-bumper centre; the predictor wants the CoM, which
+  lies ``front_m`` behind it along the body axis.
+- Angles: SUMO's are navigational degrees (clockwise from north, 90 = east) of the rear-to-front
+  chord; the predictor's yaw is mathematical radians (counter-clockwise from east).
+- Lateral acceleration: ``ay = v * yaw_rate`` with a wrap-safe yaw difference between steps
+  (SUMO's getLateralSpeed is 0 outside lane changes).
+- Pedestrian speed and direction come from the motion between steps (``person.getSpeed`` is wrong
+  after moveToXY); a pedestrian seen for the first time takes SUMO's own speed and angle.
+
+The classes here take the ``api`` module (libsumo or traci) as an argument; none imports it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Hashable, Mapping, Sequence
+from dataclasses import dataclass
+from types import ModuleType
+
+import numpy as np
+
+from iwb.core.brake import BrakeActuator
+from iwb.core.params import BrakeModel, ConfigError
+from iwb.core.state import EgoState, FloatArray
+
+VAR_POSITION = 0x42
+"""TraCI variable id of a position (traci.constants.VAR_POSITION)."""
+CMD_GET_PERSON_VARIABLE = 0xAE
+"""TraCI command id for person variables (traci.constants.CMD_GET_PERSON_VARIABLE)."""
+
+
+def wrap_angle(a_rad: float) -> float:
+    """Angle wrapped to [-pi, pi)."""
+    return (a_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def yaw_from_sumo(angle_deg: float) -> float:
+    """SUMO navigational angle [deg, clockwise from north] -> yaw [rad, CCW from east]."""
+    return wrap_angle(math.radians(90.0 - angle_deg))
+
+
+def sumo_from_yaw(yaw_rad: float) -> float:
+    """Yaw [rad, CCW from east] -> SUMO navigational angle [deg, 0..360)."""
+    return (90.0 - math.degrees(yaw_rad)) % 360.0
+
+
+def com_from_front(x_m: float, y_m: float, yaw_rad: float, front_m: float) -> tuple[float, float]:
+    """CoM position from the front-bumper centre: ``front_m`` back along the body axis."""
+    return x_m - front_m * math.cos(yaw_rad), y_m - front_m * math.sin(yaw_rad)
+
+
+class EgoSensor:
+    """Reads the ego's state in the predictor's frame (IWB_SPEC section 1) every step."""
+
+    def __init__(self, ego_id: str, front_m: float) -> None:
+        self.ego_id = ego_id
+        self.front_m = front_m
+        self._last: tuple[float, float] | None = None  # (time s, yaw rad)
+        self.front_xy: tuple[float, float] = (math.nan, math.nan)
+
+    def read(self, api: ModuleType, t_s: float) -> EgoState:
+        veh = api.vehicle
+        fx, fy = veh.getPosition(self.ego_id)
+        yaw = yaw_from_sumo(veh.getAngle(self.ego_id))
+        v = float(veh.getSpeed(self.ego_id))
+        ax = float(veh.getAcceleration(self.ego_id))
+        yaw_rate = 0.0
+        if self._last is not None and t_s > self._last[0]:
+            yaw_rate = wrap_angle(yaw - self._last[1]) / (t_s - self._last[0])
+        self._last = (t_s, yaw)
+        self.front_xy = (float(fx), float(fy))
+        x, y = com_from_front(float(fx), float(fy), yaw, self.front_m)
+        return EgoState(x=x, y=y, psi=yaw, v=v, ax=ax, ay=v * yaw_rate)
+
+
+class PedestrianTracker:
+    """Pedestrian states [x m, y m, phi rad, vp m/s] from positions seen at successive steps.
+
+    ``update(t, positions, first_sight)`` takes this step's positions by id and returns the ids
+    and the (N, 4) state array. Velocity is the backward difference over the time since the
+    pedestrian was last seen; a standing pedestrian keeps its last direction. ``first_sight``
+    gives (phi, vp) for pedestrians not seen before (SUMO's own values or a script's)."""
+
+    def __init__(self) -> None:
+        self._seen: dict[Hashable, tuple[float, float, float, float]] = {}  # t, x, y, phi
+
+    def knows(self, pid: Hashable) -> bool:
+        return pid in self._seen
+
+    def update(
+        self,
+        t_s: float,
+        positions: Mapping[str, tuple[float, float]],
+        first_sight: Mapping[str, tuple[float, float]],
+    ) -> tuple[list[str], FloatArray]:
+        ids = sorted(positions)
+        out = np.empty((len(ids), 4))
+        seen = self._seen
+        for i, pid in enumerate(ids):
+            x, y = positions[pid]
+            prev = seen.get(pid)
+            if prev is None or t_s <= prev[0]:
+                phi, vp = first_sight.get(pid, (0.0, 0.0))
+            else:
+                dt = t_s - prev[0]
+                dx, dy = x - prev[1], y - prev[2]
+                dist = math.hypot(dx, dy)
+                vp = dist / dt
+                phi = math.atan2(dy, dx) if dist > 1e-9 else prev[3]
+            seen[pid] = (t_s, x, y, phi)
+            out[i] = (x, y, phi, vp)
+        for gone in [p for p in seen if p not in positions]:
+            del seen[gone]
+        return ids, out
+
+
+class EgoDriver:
+    """The ego's longitudinal control (issue 3 "Ego control").
+
+    A distracted driver holds ``cruise_mps`` and ignores pedestrians (speedMode 0: SUMO's own
+    safety checks off; the speed is set every step). When the automatic brake is engaged the
+    brake actuator (jerk-limited ramp + friction circle, parameters from the vehicle profile)
+    sets the deceleration; once stopped the ego is held at standstill."""
+
+    def __init__(self, ego_id: str, model: BrakeModel, ts_s: float, cruise_mps: float | None):
+        if cruise_mps is not None and not (math.isfinite(cruise_mps) and cruise_mps >= 0.0):
+            raise ConfigError(f"cruise speed must be a finite speed >= 0 m/s, got {cruise_mps!r}")
+        self.ego_id = ego_id
+        self.ts_s = ts_s
+        self.cruise_mps = cruise_mps
+        self.actuator = BrakeActuator(model, ts_s)
+        self.stopped = False
+        self.decel_cmd_mps2 = 0.0
+
+    def take_over(self, api: ModuleType, v_mps: float) -> None:
+        """Switch SUMO's driver off for the ego (speed and lane-change modes 0)."""
+        api.vehicle.setSpeedMode(self.ego_id, 0)
+        api.vehicle.setLaneChangeMode(self.ego_id, 0)
+        if self.cruise_mps is None:
+            self.cruise_mps = v_mps
+
+    def command(self, api: ModuleType, braking: bool, v_mps: float, ay_mps2: float) -> float:
+        """Set the speed SUMO applies during the next step; returns the commanded deceleration
+        [m/s^2, >= 0] for that step."""
+        if self.stopped:
+            decel, v_next = 0.0, 0.0
+        elif braking or self.actuator.decel_mps2 > 0.0:
+            decel = self.actuator.step(True, ay_mps2)
+            v_next = max(v_mps - decel * self.ts_s, 0.0)
+            decel = (v_mps - v_next) / self.ts_s
+            self.stopped = v_next <= 0.0
+        else:
+            assert self.cruise_mps is not None
+            v_next, decel = self.cruise_mps, 0.0
+        api.vehicle.setSpeed(self.ego_id, v_next)
+        self.decel_cmd_mps2 = decel
+        return decel
+
+
+@dataclass(frozen=True, slots=True)
+class Leg:
+    """From ``t_start_s`` on, walk at ``speed_mps`` in direction ``heading_rad`` (CCW from +x)."""
+
+    t_start_s: float
+    speed_mps: float
+    heading_rad: float
+
+
+@dataclass(frozen=True, slots=True)
+class PedestrianScript:
+    """A scripted pedestrian: stands at (x0_m, y0_m) until the first leg starts, then follows
+    piecewise-constant speed and direction (legs sorted by start time). ``radius_m`` is the
+    disc used for contact (None: the controller's r_p)."""
+
+    pid: str
+    x0_m: float
+    y0_m: float
+    legs: tuple[Leg, ...]
+    radius_m: float | None = None
+
+    def __post_init__(self) -> None:
+        vals = [self.x0_m, self.y0_m]
+        for leg in self.legs:
+            vals += [leg.t_start_s, leg.speed_mps, leg.heading_rad]
+        if not all(math.isfinite(v) for v in vals):
+            raise ConfigError(f"pedestrian '{self.pid}': non-finite start or leg value")
+        if not self.legs:
+            raise ConfigError(f"pedestrian '{self.pid}': needs at least one leg")
+        starts = [leg.t_start_s for leg in self.legs]
+        if starts != sorted(starts):
+            raise ConfigError(f"pedestrian '{self.pid}': legs must be sorted by t_start_s")
+        if any(leg.speed_mps < 0 for leg in self.legs):
+            raise ConfigError(f"pedestrian '{self.pid}': negative leg speed")
+
+    def state(self, t_s: float) -> tuple[float, float, float, float]:
+        """(x m, y m, heading rad, speed m/s) at time t_s, exactly (piecewise linear)."""
+        x, y = self.x0_m, self.y0_m
+        heading, speed = self.legs[0].heading_rad, 0.0
+        for i, leg in enumerate(self.legs):
+            if t_s <= leg.t_start_s:
+                break
+            end = self.legs[i + 1].t_start_s if i + 1 < len(self.legs) else math.inf
+            dt = min(t_s, end) - leg.t_start_s
+            x += leg.speed_mps * dt * math.cos(leg.heading_rad)
+            y += leg.speed_mps * dt * math.sin(leg.heading_rad)
+            heading, speed = leg.heading_rad, leg.speed_mps
+        return x, y, heading, speed
+
+
+class ScriptedPedestrians:
+    """Adds scripted pedestrians to SUMO and places them exactly with moveToXY(keepRoute=2)
+    each step (SUMO_NOTES). Each gets a long, very slow walking stage on its nearest footway so
+    that SUMO never ends it. Known SUMO limit: on a *walking area* (the sidewalk corner of a
+    crossing) SUMO 1.28 does not put the person where moveToXY says (metres off); placement
+    errors are measured every step in ``max_error_m``."""
+
+    PERSON_TYPE = "iwb_scripted"
+
+    def __init__(self, scripts: Sequence[PedestrianScript]) -> None:
+        ids = [s.pid for s in scripts]
+        if len(set(ids)) != len(ids):
+            raise ConfigError(f"duplicate scripted pedestrian ids: {ids}")
+        self.scripts = {s.pid: s for s in scripts}
+        self.max_error_m: dict[str, float] = {s.pid: 0.0 for s in scripts}
+        self.gone: set[str] = set()
+
+    def add_to(self, api: ModuleType, t_next_s: float) -> None:
+        """Create the persons, placed where they must be after the coming step (which ends at
+        ``t_next_s``); call before that step."""
+        if not self.scripts:
+            return
+        if self.PERSON_TYPE not in api.vehicletype.getIDList():
+            api.vehicletype.copy("DEFAULT_PEDTYPE", self.PERSON_TYPE)
+        for pid, script in self.scripts.items():
+            x, y, heading, _ = script.state(t_next_s)
+            edge, pos = self._footway(api, x, y)
+            api.person.add(pid, edge, pos, depart=-3, typeID=self.PERSON_TYPE)
+            length = api.lane.getLength(f"{edge}_0")
+            api.person.appendWalkingStage(pid, [edge], length if pos < length / 2 else 0.0, -1, 1e-4)
+            api.person.moveToXY(pid, "", x, y, sumo_from_yaw(heading), 2)
+
+    @staticmethod
+    def _footway(api: ModuleType, x: float, y: float) -> tuple[str, float]:
+        edge, pos, _ = api.simulation.convertRoad(x, y, False, "pedestrian")
+        if not edge.startswith(":"):
+            return str(edge), float(pos)
+        for cand in api.edge.getIDList():
+            if not cand.startswith(":") and "pedestrian" in api.lane.getAllowed(f"{cand}_0"):
+                return str(cand), 0.0
+        raise ConfigError("the net has no footway for scripted pedestrians")
+
+    def check_and_place(self, api: ModuleType, t_s: float, t_next_s: float) -> None:
+        """Measure where SUMO put each pedestrian at ``t_s``, then place it for ``t_next_s``."""
+        present = set(api.person.getIDList())
+        for pid, script in self.scripts.items():
+            if pid in self.gone:
+                continue
+            if pid not in present:
+                self.gone.add(pid)
+                continue
+            px, py = api.person.getPosition(pid)
+            x, y, _, _ = script.state(t_s)
+            err = math.hypot(px - x, py - y)
+            if err > self.max_error_m[pid]:
+                self.max_error_m[pid] = err
+            x, y, heading, _ = script.state(t_next_s)
+            api.person.moveToXY(pid, "", x, y, sumo_from_yaw(heading), 2)
+
+    def first_sight(self, t_s: float) -> dict[str, tuple[float, float]]:
+        """(phi, vp) of each script at t_s, for the tracker's first sight."""
+        return {p: (s.state(t_s)[2], s.state(t_s)[3]) for p, s in self.scripts.items()}

@@ -1,0 +1,372 @@
+"""SUMO networks as plain-XML sources and their netconvert build (issue 3; SUMO_NOTES "Networks").
+
+Every net NAME lives in ``sumo_nets/`` as ``NAME.nod.xml``, ``NAME.edg.xml``, ``NAME.con.xml``
+and ``NAME.netccfg`` (the netconvert options); :func:`build` turns them into ``NAME.net.xml``
+only when a source is newer. The sources are written by the generators below (checked in, so
+users can read and edit them); curves of any radius come from :func:`write_curve`.
+
+Conventions: x east, y north [m]; one car lane of ``LANE_WIDTH_M`` each way plus sidewalks of
+``SIDEWALK_WIDTH_M``; sidewalks are lane index 0, so car lanes start at index 1.
+This module runs netconvert and reads nets with sumolib; it never imports libsumo/traci.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+LANE_WIDTH_M = 3.2
+SIDEWALK_WIDTH_M = 2.0
+CROSSING_WIDTH_M = 4.0
+ARC_STEP_DEG = 0.5
+"""Shape-point spacing on arcs (SUMO_NOTES: 0.5 deg + precision 5 keeps lanes within ~1 cm)."""
+CURVE_CROSSING_DEG = 240.0
+"""Arc angle from the curve's start to the crossing node, in the ego's direction [deg]."""
+CURVE_END_DEG = 300.0
+NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
+DEFAULT_NETS = ("straight", "curve_r5", "curve_r10", "curve_r15", "curve_r20", "intersection")
+SOURCE_SUFFIXES = (".nod.xml", ".edg.xml", ".con.xml", ".netccfg")
+
+
+class NetError(RuntimeError):
+    """A network could not be generated or built (message names the net and the cause)."""
+
+
+def sumo_home() -> str:
+    """SUMO_HOME of the pip-installed ``eclipse-sumo`` (or the environment's, if set)."""
+    env = os.environ.get("SUMO_HOME")
+    if env:
+        return env
+    try:
+        import sumo  # the eclipse-sumo wheel
+    except ImportError as exc:  # pragma: no cover - depends on the installation
+        raise NetError(
+            "SUMO is not installed: pip install eclipse-sumo (or set SUMO_HOME)"
+        ) from exc
+    return str(sumo.SUMO_HOME)
+
+
+def sumo_binary(name: str) -> str:
+    """Path of a SUMO executable (``netconvert``, ``sumo``, ``sumo-gui``)."""
+    path = Path(sumo_home()) / "bin" / name
+    if path.exists():
+        return str(path)
+    found = shutil.which(name)
+    if found is None:
+        raise NetError(f"SUMO executable '{name}' not found (looked in {path.parent} and PATH)")
+    return found
+
+
+# ----------------------------------------------------------------------------- XML writing
+
+
+def _write_xml(path: Path, root: ET.Element) -> None:
+    ET.indent(root)
+    text = ET.tostring(root, encoding="unicode")
+    path.write_text('<?xml version="1.0" encoding="UTF-8"?>\n' + text + "\n")
+
+
+def _fmt(value: float) -> str:
+    return f"{value:.5f}".rstrip("0").rstrip(".")
+
+
+def _shape(points: Iterable[tuple[float, float]]) -> str:
+    return " ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in points)
+
+
+def _netccfg(path: Path, name: str, extra: Sequence[tuple[str, str]] = ()) -> None:
+    root = ET.Element("configuration")
+    inp = ET.SubElement(root, "input")
+    for key, suffix in (("node-files", ".nod.xml"), ("edge-files", ".edg.xml")):
+        ET.SubElement(inp, key, value=name + suffix)
+    ET.SubElement(inp, "connection-files", value=name + ".con.xml")
+    out = ET.SubElement(root, "output")
+    ET.SubElement(out, "output-file", value=name + ".net.xml")
+    proc = ET.SubElement(root, "processing")
+    ET.SubElement(proc, "offset.disable-normalization", value="true")
+    ET.SubElement(proc, "no-turnarounds", value="true")
+    for key, value in extra:
+        ET.SubElement(proc, key, value=value)
+    ET.SubElement(ET.SubElement(root, "report"), "no-warnings", value="true")
+    # --precision lives in the "output" section of netconvert's options.
+    ET.SubElement(out, "precision", value="5")
+    _write_xml(path, root)
+
+
+def _node(root: ET.Element, node_id: str, x: float, y: float, kind: str = "priority") -> None:
+    ET.SubElement(root, "node", id=node_id, x=_fmt(x), y=_fmt(y), type=kind)
+
+
+def _edge(
+    root: ET.Element,
+    edge_id: str,
+    src: str,
+    dst: str,
+    lanes: int = 1,
+    shape: Sequence[tuple[float, float]] | None = None,
+    length_m: float | None = None,
+    speed_mps: float = 16.67,
+) -> None:
+    attrs = {
+        "id": edge_id,
+        "from": src,
+        "to": dst,
+        "numLanes": str(lanes),
+        "speed": _fmt(speed_mps),
+        "width": _fmt(LANE_WIDTH_M),
+        "sidewalkWidth": _fmt(SIDEWALK_WIDTH_M),
+    }
+    if shape is not None:
+        attrs["shape"] = _shape(shape)
+    if length_m is not None:
+        attrs["length"] = _fmt(length_m)
+    ET.SubElement(root, "edge", attrs)
+
+
+# ----------------------------------------------------------------------------- generators
+
+
+def write_straight(directory: Path = NETS_DIR, name: str = "straight") -> Path:
+    """Thesis scenario 1 road: a straight two-way urban road along the x axis, one car lane each
+    way plus sidewalks, split at node M = (0, 0) for a zebra crossing (pedestrian priority).
+    Eastbound (ego) edges W->M->E; the eastbound car lane centre is y = -LANE_WIDTH_M / 2."""
+    directory.mkdir(parents=True, exist_ok=True)
+    nodes = ET.Element("nodes")
+    _node(nodes, "W", -300.0, 0.0)
+    _node(nodes, "M", 0.0, 0.0)
+    _node(nodes, "E", 200.0, 0.0)
+    _write_xml(directory / f"{name}.nod.xml", nodes)
+    edges = ET.Element("edges")
+    _edge(edges, "WM", "W", "M")
+    _edge(edges, "MW", "M", "W")
+    _edge(edges, "ME", "M", "E")
+    _edge(edges, "EM", "E", "M")
+    _write_xml(directory / f"{name}.edg.xml", edges)
+    cons = ET.Element("connections")
+    ET.SubElement(
+        cons, "crossing", node="M", edges="ME EM", priority="true", width=_fmt(CROSSING_WIDTH_M)
+    )
+    _write_xml(directory / f"{name}.con.xml", cons)
+    _netccfg(directory / f"{name}.netccfg", name)
+    return directory / f"{name}.netccfg"
+
+
+def curve_name(radius_m: float) -> str:
+    """Net name of the curve of radius ``radius_m`` (``curve_r5``, ``curve_r12.5``)."""
+    return f"curve_r{_fmt(radius_m)}"
+
+
+def curve_point(radius_m: float, theta_rad: float, r_m: float) -> tuple[float, float]:
+    """Point at arc angle theta on the circle of radius r_m about the curve's centre
+    (0, -radius_m). theta = 0 is the origin, where the ego lane heads east; the ego turns right
+    (clockwise), so its heading at theta is -theta."""
+    return r_m * math.sin(theta_rad), -radius_m + r_m * math.cos(theta_rad)
+
+
+def _arc(radius_m: float, r_m: float, deg0: float, deg1: float) -> list[tuple[float, float]]:
+    n = max(1, round(abs(deg1 - deg0) / ARC_STEP_DEG))
+    return [
+        curve_point(radius_m, math.radians(deg0 + (deg1 - deg0) * i / n), r_m) for i in range(n + 1)
+    ]
+
+
+def write_curve(
+    radius_m: float,
+    directory: Path = NETS_DIR,
+    lane_lengths_m: dict[str, float] | None = None,
+    internal_arc_deg: tuple[float, float] | None = None,
+) -> Path:
+    """Thesis scenario 2 road: a two-way right-hand curve whose ego (clockwise) car-lane centre
+    is exactly on ``radius_m`` about (0, -radius_m). Edge A->X spans 0..240 deg of arc, the
+    crossing node X sits at 240 deg, X->B continues to 300 deg (no straight parts, so the ego
+    departs onto steady cornering). ``lane_lengths_m`` sets ``length=`` on the curved edges
+    (SUMO_NOTES: all lanes get the edge's average length; the fix is the ego lane's own), and
+    ``internal_arc_deg`` the arc angles spanned by the ego's internal lane through X, which then
+    gets an exact arc instead of netconvert's Bezier (10 cm off the circle at R = 10 m)."""
+    if not (math.isfinite(radius_m) and radius_m >= 4.0):
+        raise NetError(f"curve radius must be a number >= 4 m, got {radius_m!r}")
+    name = curve_name(radius_m)
+    directory.mkdir(parents=True, exist_ok=True)
+    # Lanes lie right of the edge line: for the clockwise edge that is inwards, so the edge line
+    # runs at radius + LANE_WIDTH/2 and its car lane (index 1, sidewalk 0 inside) centres on R.
+    r_ref = radius_m + LANE_WIDTH_M / 2.0
+    nodes = ET.Element("nodes")
+    for node_id, deg in (("A", 0.0), ("X", CURVE_CROSSING_DEG), ("B", CURVE_END_DEG)):
+        x, y = curve_point(radius_m, math.radians(deg), r_ref)
+        _node(nodes, node_id, x, y)
+    _write_xml(directory / f"{name}.nod.xml", nodes)
+    lengths = lane_lengths_m or {}
+    edges = ET.Element("edges")
+    ax = _arc(radius_m, r_ref, 0.0, CURVE_CROSSING_DEG)
+    xb = _arc(radius_m, r_ref, CURVE_CROSSING_DEG, CURVE_END_DEG)
+    v = _curve_speed_limit(radius_m)
+    _edge(edges, "AX", "A", "X", shape=ax, length_m=lengths.get("AX"), speed_mps=v)
+    _edge(edges, "XA", "X", "A", shape=ax[::-1], length_m=lengths.get("AX"), speed_mps=v)
+    _edge(edges, "XB", "X", "B", shape=xb, length_m=lengths.get("XB"), speed_mps=v)
+    _edge(edges, "BX", "B", "X", shape=xb[::-1], length_m=lengths.get("XB"), speed_mps=v)
+    _write_xml(directory / f"{name}.edg.xml", edges)
+    # Explicit radial crossing shape (netconvert's own is skewed by ~5 deg, and by 15 deg at 5 m).
+    theta_c = math.radians(CURVE_CROSSING_DEG)
+    crossing = [curve_point(radius_m, theta_c, r_ref + s * LANE_WIDTH_M) for s in (-1.0, 1.0)]
+    cons = ET.Element("connections")
+    ET.SubElement(
+        cons,
+        "crossing",
+        node="X",
+        edges="XB BX",
+        priority="true",
+        width=_fmt(CROSSING_WIDTH_M),
+        shape=_shape(crossing),
+    )
+    if internal_arc_deg is not None:
+        ET.SubElement(
+            cons,
+            "connection",
+            {"from": "AX", "to": "XB"},
+            fromLane="1",
+            toLane="1",
+            shape=_shape(_arc(radius_m, radius_m, *internal_arc_deg)),
+        )
+    _write_xml(directory / f"{name}.con.xml", cons)
+    _netccfg(directory / f"{name}.netccfg", name)
+    return directory / f"{name}.netccfg"
+
+
+def _curve_speed_limit(radius_m: float) -> float:
+    """Posted limit [m/s]: lateral acceleration 9 m/s^2 (the profile's ay_max); the distracted
+    ego ignores it (speedMode 0) but SUMO's own drivers respect it."""
+    return round(math.sqrt(9.0 * radius_m), 2)
+
+
+def write_intersection(directory: Path = NETS_DIR, name: str = "intersection") -> Path:
+    """A 4-arm signalised urban intersection at C = (0, 0) with 150 m arms N/E/S/W. Each arm has
+    two car lanes per direction (index 1: straight + right, index 2: a left-turn lane), sidewalks
+    on every edge and a crossing on every arm (guessed by netconvert), walking areas included."""
+    directory.mkdir(parents=True, exist_ok=True)
+    arms = {"N": (0.0, 150.0), "E": (150.0, 0.0), "S": (0.0, -150.0), "W": (-150.0, 0.0)}
+    nodes = ET.Element("nodes")
+    _node(nodes, "C", 0.0, 0.0, kind="traffic_light")
+    for arm, (x, y) in arms.items():
+        _node(nodes, arm, x, y)
+    _write_xml(directory / f"{name}.nod.xml", nodes)
+    edges = ET.Element("edges")
+    for arm in arms:
+        _edge(edges, f"{arm}C", arm, "C", lanes=2, speed_mps=13.89)
+        _edge(edges, f"C{arm}", "C", arm, lanes=2, speed_mps=13.89)
+    _write_xml(directory / f"{name}.edg.xml", edges)
+    # Turning relations, counter-clockwise order N, W, S, E seen from above: from arm a the
+    # car's right is the next arm clockwise.
+    order = ["N", "E", "S", "W"]  # clockwise
+    cons = ET.Element("connections")
+    for i, arm in enumerate(order):
+        straight = order[(i + 2) % 4]
+        left = order[(i + 1) % 4]  # coming from N (heading south), east is on the car's left
+        right = order[(i + 3) % 4]
+        src = f"{arm}C"
+        for dst, lane in ((straight, "1"), (right, "1"), (left, "2")):
+            ET.SubElement(
+                cons, "connection", {"from": src, "to": f"C{dst}"}, fromLane=lane, toLane=lane
+            )
+    _write_xml(directory / f"{name}.con.xml", cons)
+    _netccfg(directory / f"{name}.netccfg", name, extra=[("crossings.guess", "true")])
+    return directory / f"{name}.netccfg"
+
+
+# ----------------------------------------------------------------------------- building
+
+
+def sources(name: str, directory: Path = NETS_DIR) -> list[Path]:
+    """The source files of net ``name`` (those that exist)."""
+    return [directory / (name + s) for s in SOURCE_SUFFIXES if (directory / (name + s)).exists()]
+
+
+def net_path(name: str, directory: Path = NETS_DIR) -> Path:
+    return directory / f"{name}.net.xml"
+
+
+def is_stale(name: str, directory: Path = NETS_DIR) -> bool:
+    """True when ``NAME.net.xml`` is missing or older than one of its sources."""
+    out = net_path(name, directory)
+    srcs = sources(name, directory)
+    if not srcs:
+        raise NetError(f"net '{name}': no sources in {directory} (expected {name}.netccfg)")
+    if not out.exists():
+        return True
+    built = out.stat().st_mtime_ns
+    return any(s.stat().st_mtime_ns > built for s in srcs)
+
+
+def build(name: str, directory: Path = NETS_DIR, force: bool = False) -> bool:
+    """Run netconvert on ``NAME.netccfg`` when the net is stale. Returns True if it was built."""
+    if not force and not is_stale(name, directory):
+        return False
+    cfg = directory / f"{name}.netccfg"
+    if not cfg.exists():
+        raise NetError(f"net '{name}': missing {cfg}")
+    proc = subprocess.run(
+        [sumo_binary("netconvert"), "-c", cfg.name],
+        cwd=directory,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if proc.returncode != 0:
+        lines = [ln for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
+        first = next((ln for ln in lines if ln.startswith("Error")), lines[0] if lines else "")
+        raise NetError(f"netconvert failed for net '{name}': {first}")
+    return True
+
+
+def lane_shape_length_m(net_file: Path, lane_id: str) -> float:
+    """Geometric length of a lane's polyline [m] (not SUMO's ``length`` attribute)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
+    shape = net.getLane(lane_id).getShape()
+    return float(sum(math.dist(a, b) for a, b in zip(shape[:-1], shape[1:], strict=True)))
+
+
+def _arc_angle_deg(net_file: Path, lane_id: str, index: int, radius_m: float) -> float:
+    """Arc angle [deg, 0..360) of a lane's shape point on the curve about (0, -radius_m)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    x, y = net.getLane(lane_id).getShape()[index]
+    return math.degrees(math.atan2(x, y + radius_m)) % 360.0
+
+
+def generate_curve(radius_m: float, directory: Path = NETS_DIR) -> Path:
+    """Write and build the curve of ``radius_m`` with the lane-length fix: build once, measure
+    the ego car lanes' polylines, write them as the curved edges' ``length=``, rebuild."""
+    name = curve_name(radius_m)
+    write_curve(radius_m, directory)
+    build(name, directory, force=True)
+    net_file = net_path(name, directory)
+    lengths = {e: lane_shape_length_m(net_file, f"{e}_1") for e in ("AX", "XB")}
+    internal = (
+        _arc_angle_deg(net_file, "AX_1", -1, radius_m),
+        _arc_angle_deg(net_file, "XB_1", 0, radius_m),
+    )
+    write_curve(radius_m, directory, lane_lengths_m=lengths, internal_arc_deg=internal)
+    build(name, directory, force=True)
+    return net_path(name, directory)
+
+
+def generate_defaults(directory: Path = NETS_DIR) -> None:
+    """(Re)write the sources of every default net and build them."""
+    write_straight(directory)
+    write_intersection(directory)
+    for name in ("straight", "intersection"):
+        build(name, directory, force=True)
+    for radius in (5.0, 10.0, 15.0, 20.0):
+        generate_curve(radius, directory)
+
+
+def build_all(names: Sequence[str] = DEFAULT_NETS, directory: Path = NETS_DIR) -> list[str]:
+    """Build every stale net among ``names``; returns the names that were rebuilt."""
+    return [n for n in names if build(n, directory)]
