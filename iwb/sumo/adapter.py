@@ -238,7 +238,9 @@ class ScriptedPedestrians:
             edge, pos = self._footway(api, x, y)
             api.person.add(pid, edge, pos, depart=-3, typeID=self.PERSON_TYPE)
             length = api.lane.getLength(f"{edge}_0")
-            api.person.appendWalkingStage(pid, [edge], length if pos < length / 2 else 0.0, -1, 1e-4)
+            api.person.appendWalkingStage(
+                pid, [edge], length if pos < length / 2 else 0.0, -1, 1e-4
+            )
             api.person.moveToXY(pid, "", x, y, sumo_from_yaw(heading), 2)
 
     @staticmethod

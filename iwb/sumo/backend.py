@@ -14,9 +14,12 @@ SUMO failure modes handled here, each turned into a one-line :class:`SumoError`:
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
+import subprocess
 import tempfile
+import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -138,6 +141,21 @@ class SumoRun:
         return cmd
 
 
+def _replay_error(cmd: Sequence[str]) -> str:
+    """libsumo only prints start-up errors to stderr (its --error-log stays empty): re-run the
+    same command with the ``sumo`` binary, which fails the same way, and return its first
+    ``Error:`` line."""
+    argv = [sumo_binary("sumo"), *cmd[1:], "--end", "0"]
+    try:
+        proc = subprocess.run(argv, capture_output=True, text=True, timeout=60, check=False)
+    except (OSError, subprocess.TimeoutExpired):
+        return ""
+    for line in (proc.stderr + proc.stdout).splitlines():
+        if line.startswith("Error"):
+            return line.strip()
+    return ""
+
+
 class Simulation:
     """A running SUMO simulation (context manager). ``api`` is the libsumo or traci module."""
 
@@ -153,13 +171,18 @@ class Simulation:
             )
         self._tmp = tempfile.TemporaryDirectory(prefix="iwb-sumo-")
         self.error_log = Path(self._tmp.name) / "errors.txt"
+        cmd = run.command(self.error_log)
         try:
-            self.api.start(run.command(self.error_log))
+            self.api.start(cmd)
         except self.errors as exc:
-            msg = self.sumo_error_line() or str(exc)
+            msg = self.sumo_error_line() or _replay_error(cmd) or str(exc)
             self._tmp.cleanup()
+            # libsumo stays "loaded" after a failed start; close whatever half-started.
+            with contextlib.suppress(Exception):
+                self.api.close()
             raise SumoError(f"SUMO failed to start: {msg}") from exc
         self.closed = False
+        self._listeners: list[int] = []
 
     def sumo_error_line(self) -> str:
         """SUMO's first ``Error:`` line of this run, or ''."""
@@ -169,6 +192,13 @@ class Simulation:
             if line.startswith("Error"):
                 return line.strip()
         return ""
+
+    def add_step_listener(self, listener: Any) -> int:
+        """Register a StepListener; it is removed again when the simulation closes (libsumo
+        and traci keep listeners in a module-global manager across start/close)."""
+        listener_id = int(self.api.addStepListener(listener))
+        self._listeners.append(listener_id)
+        return listener_id
 
     def step(self) -> None:
         try:
@@ -183,6 +213,10 @@ class Simulation:
     def close(self) -> None:
         if not self.closed:
             self.closed = True
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # listeners that finished are already gone
+                for listener_id in self._listeners:
+                    self.api.removeStepListener(listener_id)
             try:
                 self.api.close()
             except self.errors:

@@ -12,6 +12,7 @@ This module runs netconvert and reads nets with sumolib; it never imports libsum
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import shutil
@@ -328,7 +329,7 @@ def lane_shape_length_m(net_file: Path, lane_id: str) -> float:
 
     net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
     shape = net.getLane(lane_id).getShape()
-    return float(sum(math.dist(a, b) for a, b in zip(shape[:-1], shape[1:], strict=True)))
+    return float(sum(math.dist(a, b) for a, b in itertools.pairwise(shape)))
 
 
 def _arc_angle_deg(net_file: Path, lane_id: str, index: int, radius_m: float) -> float:

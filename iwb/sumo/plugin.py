@@ -43,8 +43,9 @@ from iwb.sumo.adapter import (
     PedestrianScript,
     PedestrianTracker,
     ScriptedPedestrians,
+    yaw_from_sumo,
 )
-from iwb.sumo.backend import SumoError, traci_exceptions
+from iwb.sumo.backend import Simulation, SumoError, traci_exceptions
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -177,7 +178,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         api: ModuleType,
         ego_id: str,
         *,
-        controller: Decides | None | str = "iwb",
+        controller: Decides | str | None = "iwb",
         profile: VehicleProfile | None = None,
         config: IWBConfig | None = None,
         cruise_mps: float | None = None,
@@ -276,10 +277,10 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         for pid in positions:
             if pid not in first and not self.tracker.knows(pid):
                 first[pid] = (
-                    math.radians(90.0 - api.person.getAngle(pid)),
+                    yaw_from_sumo(float(api.person.getAngle(pid))),
                     float(api.person.getSpeed(pid)),
                 )
-        ids, peds = self.tracker.update(t, positions, first)  # type: ignore[arg-type]
+        ids, peds = self.tracker.update(t, positions, first)
         self.scripted.check_and_place(api, t, t + self.ts_s)
         # Contact (our own) and SUMO's collision records.
         r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
@@ -385,10 +386,16 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         self.outcome.end_reason = reason
 
 
-def attach(api: ModuleType, ego_id: str, **kwargs: Any) -> IWBPlugin:
-    """Create an :class:`IWBPlugin`, register it with ``api.addStepListener`` and create its
-    scripted pedestrians. Returns the plug-in (its ``log`` and ``outcome`` fill as SUMO steps)."""
+def attach(sim: Simulation | ModuleType, ego_id: str, **kwargs: Any) -> IWBPlugin:
+    """Create an :class:`IWBPlugin` for ``ego_id``, create its scripted pedestrians and register
+    it as a StepListener of ``sim`` (an :class:`iwb.sumo.backend.Simulation`, which removes it
+    again on close, or the libsumo/traci module itself). Returns the plug-in; its ``log`` and
+    ``outcome`` fill as SUMO steps."""
+    api = sim.api if isinstance(sim, Simulation) else sim
     plugin = IWBPlugin(api, ego_id, **kwargs)
     plugin.begin()
-    api.addStepListener(plugin)
+    if isinstance(sim, Simulation):
+        sim.add_step_listener(plugin)
+    else:
+        api.addStepListener(plugin)
     return plugin

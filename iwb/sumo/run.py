@@ -141,7 +141,7 @@ def run_closed_loop(
                 wait_s=0.0,
             )
             plugin.begin()
-            sim.api.addStepListener(plugin)
+            sim.add_step_listener(plugin)
             steps = 0
             while not plugin.finished:
                 if sim.time_s >= t_end_s - 1e-9:
