@@ -24,7 +24,8 @@ from iwb.sumo.adapter import (
     yaw_from_sumo,
 )
 from iwb.sumo.backend import Simulation, SumoError, SumoRun
-from iwb.sumo.plugin import STEP_COLUMNS, attach
+from iwb.sumo.demand import write_intersection_walkers
+from iwb.sumo.plugin import COLOURS, STEP_COLUMNS, attach
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
 
 STRAIGHT = nets.net_path("straight")
@@ -398,3 +399,46 @@ def test_core_never_imports_sumo() -> None:
             for name in names:
                 assert name.split(".")[0] not in {"libsumo", "traci", "sumolib", "sumo"}, src
                 assert not name.startswith("iwb.sumo"), src
+
+
+def test_ego_turns_through_busy_intersection_with_sumo_walkers(tmp_path: Path) -> None:
+    """Ordinary SUMO walkers (12 flows over every arm pair) plus an ego turning left from the
+    left-turn lane; the plug-in observes them all in range, colours the ego and ends cleanly."""
+    walkers = write_intersection_walkers(tmp_path / "walkers.rou.xml", period_s=2.0, end_s=30)
+    with Simulation(SumoRun(net=nets.net_path("intersection"), routes=[walkers])) as sim:
+        api = sim.api
+        while sim.time_s < 10.0:
+            sim.step()
+        api.route.add("ego_route", ["WC", "CN"])
+        api.vehicle.add("ego", "ego_route", departPos="120", departSpeed="8", departLane="2")
+        plugin = attach(sim, "ego", controller="iwb", log_pedestrians=False)
+        colours = set()
+        while not plugin.finished and sim.time_s < 25.0:
+            sim.step()
+            if "ego" in api.vehicle.getIDList():
+                colours.add(tuple(api.vehicle.getColor("ego")))
+    n_peds = plugin.log.column("n_peds")
+    assert n_peds.max() >= 50
+    assert plugin.outcome.end_reason in {"ego stopped", "ego left the simulation"}
+    assert not plugin.outcome.collision
+    psi = plugin.log.column("psi_rad")
+    if plugin.outcome.end_reason == "ego left the simulation":
+        assert psi[-1] == pytest.approx(math.pi / 2, abs=0.05)  # turned left, heading north
+    else:
+        assert plugin.outcome.trigger_id is not None
+        assert COLOURS["braking"] in colours or COLOURS["stopped"] in colours
+    assert COLOURS["information"] in colours or COLOURS["warning"] in colours
+
+
+def test_none_controller_turns_left_through_the_intersection(tmp_path: Path) -> None:
+    res = run_closed_loop(
+        nets.net_path("intersection"),
+        EgoSpec(("WC", "CN"), 100.0, 8.0, lane=2),
+        controller="none",
+        t_end_s=40.0,
+    )
+    psi = _col(res, "psi_rad")
+    assert psi[0] == pytest.approx(0.0, abs=1e-6)
+    assert psi[-1] == pytest.approx(math.pi / 2, abs=1e-3)
+    assert res.outcome.end_reason == "ego left the simulation"
+    assert np.abs(_col(res, "ay_mps2")).max() > 2.0  # it really cornered
