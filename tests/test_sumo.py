@@ -442,3 +442,32 @@ def test_none_controller_turns_left_through_the_intersection(tmp_path: Path) -> 
     assert psi[-1] == pytest.approx(math.pi / 2, abs=1e-3)
     assert res.outcome.end_reason == "ego left the simulation"
     assert np.abs(_col(res, "ay_mps2")).max() > 2.0  # it really cornered
+
+
+def test_readme_snippet_with_traci_module(tmp_path: Path) -> None:
+    """The README's attach lines, verbatim apart from sumo instead of sumo-gui."""
+    import traci
+
+    from iwb.sumo.backend import load_api
+
+    load_api("traci")  # sets SUMO_HOME
+    # Walkers on the far (north) sidewalk; SUMO walkers on the ego's own sidewalk drift
+    # sideways between stripes and can make IWB brake (a phantom-braking case, issue 6).
+    north = USER_ROUTES.replace('from="ME" to="WM"', 'from="EM" to="MW"')
+    routes = _write(tmp_path / "user.rou.xml", north)
+    cfg = _write(
+        tmp_path / "my.sumocfg",
+        f"""<configuration><input>
+  <net-file value="{STRAIGHT}"/><route-files value="{routes.name}"/>
+</input></configuration>""",
+    )
+    traci.start([nets.sumo_binary("sumo"), "-c", str(cfg), "--step-length", "0.01"])
+    try:
+        plugin = attach(traci, "ego")
+        while traci.simulation.getMinExpectedNumber() > 0 and not plugin.finished:
+            traci.simulationStep()
+    finally:
+        traci.close()
+    steps, _ = plugin.log.write_csv(tmp_path / "out")
+    assert plugin.outcome.end_reason == "ego left the simulation"
+    assert len(steps.read_text().splitlines()) == len(plugin.log.steps) + 1 > 100
