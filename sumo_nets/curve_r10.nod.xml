@@ -2,5 +2,4 @@
 <nodes>
   <node id="A" x="0" y="1.6" type="priority" />
   <node id="X" x="-10.04589" y="-15.8" type="priority" />
-  <node id="B" x="-10.04589" y="-4.2" type="priority" />
 </nodes>

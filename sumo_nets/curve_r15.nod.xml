@@ -2,5 +2,4 @@
 <nodes>
   <node id="A" x="0" y="1.6" type="priority" />
   <node id="X" x="-14.37602" y="-23.3" type="priority" />
-  <node id="B" x="-14.37602" y="-6.7" type="priority" />
 </nodes>

@@ -2,5 +2,4 @@
 <nodes>
   <node id="A" x="0" y="1.6" type="priority" />
   <node id="X" x="-18.70615" y="-30.8" type="priority" />
-  <node id="B" x="-18.70615" y="-9.2" type="priority" />
 </nodes>

@@ -2,5 +2,4 @@
 <nodes>
   <node id="A" x="0" y="1.6" type="priority" />
   <node id="X" x="-5.71577" y="-8.3" type="priority" />
-  <node id="B" x="-5.71577" y="-1.7" type="priority" />
 </nodes>

@@ -11,6 +11,7 @@ import pytest
 import sumolib
 
 from iwb.sumo import nets
+from iwb.sumo.route import RoutePath
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -35,11 +36,14 @@ def _polyline_length(shape: list[tuple[float, float]]) -> float:
     return sum(math.dist(a, b) for a, b in itertools.pairwise(shape))
 
 
-EGO_CURVE_LANES = ("AX_1", ":X_0_0", "XB_1")
-
-
-def _check_curve(net: sumolib.net.Net, radius: float) -> None:
-    for lane_id in EGO_CURVE_LANES:
+def _check_curve(net: sumolib.net.Net, radius: float, net_file: Path) -> None:
+    path = RoutePath(net_file, ["C1", "C2", "C1"])
+    lane_ids = [p.lane_id for p in path._pieces]
+    assert lane_ids[:2] == ["C1_1", ":X_0_0"] and lane_ids[2] == "C2_1"
+    # One lap of the ring is the full circle (lengths are geometric, so about 2 pi R).
+    lap = path._pieces[4].s0_m
+    assert lap == pytest.approx(2 * math.pi * radius, rel=2e-3)  # R=5: +4.8 cm at the nodes
+    for lane_id in lane_ids[:4]:
         lane = net.getLane(lane_id)
         shape = lane.getShape()
         err = max(abs(math.hypot(x, y + radius) - radius) for x, y in _dense(shape))
@@ -63,7 +67,8 @@ def _check_curve(net: sumolib.net.Net, radius: float) -> None:
 
 @pytest.mark.parametrize("radius", [5.0, 10.0, 15.0, 20.0])
 def test_curve_nets_ego_lane_on_radius_and_crossing_placed(radius: float) -> None:
-    _check_curve(_read(nets.curve_name(radius)), radius)
+    name = nets.curve_name(radius)
+    _check_curve(_read(name), radius, nets.net_path(name))
 
 
 def test_straight_net_lanes_and_crossing() -> None:
@@ -96,7 +101,7 @@ def test_intersection_has_crossings_turn_lanes_and_sidewalks() -> None:
 def test_custom_radius_curve_and_staleness(tmp_path: Path) -> None:
     path = nets.generate_curve(12.5, tmp_path)
     assert path.name == "curve_r12.5.net.xml"
-    _check_curve(_read("curve_r12.5", tmp_path), 12.5)
+    _check_curve(_read("curve_r12.5", tmp_path), 12.5, path)
     assert not nets.is_stale("curve_r12.5", tmp_path)
     assert nets.build("curve_r12.5", tmp_path) is False
     src = tmp_path / "curve_r12.5.edg.xml"

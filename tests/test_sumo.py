@@ -32,6 +32,7 @@ STRAIGHT = nets.net_path("straight")
 PROFILE = load_profile()
 FRONT = PROFILE.geometry.front_m
 LENGTH = PROFILE.geometry.front_m + PROFILE.geometry.rear_m
+RING = ("C1", "C2") * 4
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -100,11 +101,10 @@ def test_lateral_acceleration_and_com_on_curves(radius: float) -> None:
     """Steady cornering: ay = v * yaw rate within 5 % of v^2 / R (issue 3: within 5 %), yaw
     clockwise; the CoM lies on the rear-to-front chord, FRONT behind the front bumper."""
     v = math.sqrt(4.0 * radius)  # 4 m/s^2 nominal
-    arc = math.radians(nets.CURVE_CROSSING_DEG) * radius
-    t_end = (arc - 1.2 * LENGTH) / v
+    t_end = 1.2 * 2 * math.pi * radius / v  # more than a lap of the ring, junctions included
     res = run_closed_loop(
         nets.net_path(nets.curve_name(radius)),
-        EgoSpec(("AX", "XB"), LENGTH + 0.5, v),
+        EgoSpec(RING, LENGTH + 0.5, v),
         controller="none",
         t_end_s=t_end,
     )
@@ -163,7 +163,7 @@ def test_friction_circle_limits_braking_in_a_curve() -> None:
     v = math.sqrt(7.0 * radius)
     res = run_closed_loop(
         nets.net_path(nets.curve_name(radius)),
-        EgoSpec(("AX", "XB"), LENGTH + 0.5, v),
+        EgoSpec(RING, LENGTH + 0.5, v),
         controller=BrakeAt(30),
         t_end_s=4.0,
     )

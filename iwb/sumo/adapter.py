@@ -52,12 +52,18 @@ def com_from_front(x_m: float, y_m: float, yaw_rad: float, front_m: float) -> tu
 
 
 class EgoSensor:
-    """Reads the ego's state in the predictor's frame (IWB_SPEC section 1) every step."""
+    """Reads the ego's state in the predictor's frame (IWB_SPEC section 1) every step.
+
+    ``ay`` is the median of the last three ``v * yaw rate`` samples: SUMO's angle (the chord
+    between the bumpers' lane positions) jumps for one step when a bumper crosses a lane
+    boundary (up to 40 % of v^2/R at R = 5 m); the median removes such single-step spikes and
+    delays a genuine change by one step (0.01 s)."""
 
     def __init__(self, ego_id: str, front_m: float) -> None:
         self.ego_id = ego_id
         self.front_m = front_m
         self._last: tuple[float, float] | None = None  # (time s, yaw rad)
+        self._ay_raw: list[float] = []
         self.front_xy: tuple[float, float] = (math.nan, math.nan)
 
     def read(self, api: ModuleType, t_s: float) -> EgoState:
@@ -72,7 +78,12 @@ class EgoSensor:
         self._last = (t_s, yaw)
         self.front_xy = (float(fx), float(fy))
         x, y = com_from_front(float(fx), float(fy), yaw, self.front_m)
-        return EgoState(x=x, y=y, psi=yaw, v=v, ax=ax, ay=v * yaw_rate)
+        raw = self._ay_raw
+        raw.append(v * yaw_rate)
+        if len(raw) > 3:
+            del raw[0]
+        ay = sorted(raw)[1] if len(raw) == 3 else raw[-1]
+        return EgoState(x=x, y=y, psi=yaw, v=v, ax=ax, ay=ay)
 
 
 class PedestrianTracker:

@@ -28,7 +28,6 @@ ARC_STEP_DEG = 0.5
 """Shape-point spacing on arcs (SUMO_NOTES: 0.5 deg + precision 5 keeps lanes within ~1 cm)."""
 CURVE_CROSSING_DEG = 240.0
 """Arc angle from the curve's start to the crossing node, in the ego's direction [deg]."""
-CURVE_END_DEG = 300.0
 NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
 DEFAULT_NETS = ("straight", "curve_r5", "curve_r10", "curve_r15", "curve_r20", "intersection")
 SOURCE_SUFFIXES = (".nod.xml", ".edg.xml", ".con.xml", ".netccfg")
@@ -180,15 +179,17 @@ def write_curve(
     radius_m: float,
     directory: Path = NETS_DIR,
     lane_lengths_m: dict[str, float] | None = None,
-    internal_arc_deg: tuple[float, float] | None = None,
+    internal_arc_deg: dict[str, tuple[float, float]] | None = None,
 ) -> Path:
-    """Thesis scenario 2 road: a two-way right-hand curve whose ego (clockwise) car-lane centre
-    is exactly on ``radius_m`` about (0, -radius_m). Edge A->X spans 0..240 deg of arc, the
-    crossing node X sits at 240 deg, X->B continues to 300 deg (no straight parts, so the ego
-    departs onto steady cornering). ``lane_lengths_m`` sets ``length=`` on the curved edges
-    (SUMO_NOTES: all lanes get the edge's average length; the fix is the ego lane's own), and
-    ``internal_arc_deg`` the arc angles spanned by the ego's internal lane through X, which then
-    gets an exact arc instead of netconvert's Bezier (10 cm off the circle at R = 10 m)."""
+    """Thesis scenario 2 road: a two-way right-hand *ring* whose ego (clockwise) car-lane centre
+    is exactly on ``radius_m`` about (0, -radius_m), so the ego can corner steadily for as long
+    as a test needs (route ``C1 C2 C1 C2 ...``). Edge C1 runs A (0 deg of arc, the origin,
+    heading east) -> X (240 deg), C2 runs X -> A (360 deg); ``-C1``/``-C2`` are the opposite
+    direction. A zebra crossing sits on node X (radial, across C2/-C2).
+    ``lane_lengths_m`` sets ``length=`` on the edges (SUMO_NOTES: all lanes get the edge's
+    average length; the fix is the ego lane's own) and ``internal_arc_deg`` (per node) the arc
+    angles spanned by the ego's internal lane there, which then gets an exact arc instead of
+    netconvert's Bezier (10 cm off the circle at R = 10 m)."""
     if not (math.isfinite(radius_m) and radius_m >= 4.0):
         raise NetError(f"curve radius must be a number >= 4 m, got {radius_m!r}")
     name = curve_name(radius_m)
@@ -197,19 +198,19 @@ def write_curve(
     # runs at radius + LANE_WIDTH/2 and its car lane (index 1, sidewalk 0 inside) centres on R.
     r_ref = radius_m + LANE_WIDTH_M / 2.0
     nodes = ET.Element("nodes")
-    for node_id, deg in (("A", 0.0), ("X", CURVE_CROSSING_DEG), ("B", CURVE_END_DEG)):
+    for node_id, deg in (("A", 0.0), ("X", CURVE_CROSSING_DEG)):
         x, y = curve_point(radius_m, math.radians(deg), r_ref)
         _node(nodes, node_id, x, y)
     _write_xml(directory / f"{name}.nod.xml", nodes)
     lengths = lane_lengths_m or {}
     edges = ET.Element("edges")
-    ax = _arc(radius_m, r_ref, 0.0, CURVE_CROSSING_DEG)
-    xb = _arc(radius_m, r_ref, CURVE_CROSSING_DEG, CURVE_END_DEG)
+    c1 = _arc(radius_m, r_ref, 0.0, CURVE_CROSSING_DEG)
+    c2 = _arc(radius_m, r_ref, CURVE_CROSSING_DEG, 360.0)
     v = _curve_speed_limit(radius_m)
-    _edge(edges, "AX", "A", "X", shape=ax, length_m=lengths.get("AX"), speed_mps=v)
-    _edge(edges, "XA", "X", "A", shape=ax[::-1], length_m=lengths.get("AX"), speed_mps=v)
-    _edge(edges, "XB", "X", "B", shape=xb, length_m=lengths.get("XB"), speed_mps=v)
-    _edge(edges, "BX", "B", "X", shape=xb[::-1], length_m=lengths.get("XB"), speed_mps=v)
+    _edge(edges, "C1", "A", "X", shape=c1, length_m=lengths.get("C1"), speed_mps=v)
+    _edge(edges, "-C1", "X", "A", shape=c1[::-1], length_m=lengths.get("C1"), speed_mps=v)
+    _edge(edges, "C2", "X", "A", shape=c2, length_m=lengths.get("C2"), speed_mps=v)
+    _edge(edges, "-C2", "A", "X", shape=c2[::-1], length_m=lengths.get("C2"), speed_mps=v)
     _write_xml(directory / f"{name}.edg.xml", edges)
     # Explicit radial crossing shape (netconvert's own is skewed by ~5 deg, and by 15 deg at 5 m).
     theta_c = math.radians(CURVE_CROSSING_DEG)
@@ -219,20 +220,16 @@ def write_curve(
         cons,
         "crossing",
         node="X",
-        edges="XB BX",
+        edges="C2 -C2",
         priority="true",
         width=_fmt(CROSSING_WIDTH_M),
         shape=_shape(crossing),
     )
-    if internal_arc_deg is not None:
-        ET.SubElement(
-            cons,
-            "connection",
-            {"from": "AX", "to": "XB"},
-            fromLane="1",
-            toLane="1",
-            shape=_shape(_arc(radius_m, radius_m, *internal_arc_deg)),
-        )
+    for node, (src, dst) in (("X", ("C1", "C2")), ("A", ("C2", "C1"))):
+        attrs = {"from": src, "to": dst, "fromLane": "1", "toLane": "1"}
+        if internal_arc_deg is not None and node in internal_arc_deg:
+            attrs["shape"] = _shape(_arc(radius_m, radius_m, *internal_arc_deg[node]))
+        ET.SubElement(cons, "connection", attrs)
     _write_xml(directory / f"{name}.con.xml", cons)
     _netccfg(directory / f"{name}.netccfg", name)
     return directory / f"{name}.netccfg"
@@ -348,11 +345,14 @@ def generate_curve(radius_m: float, directory: Path = NETS_DIR) -> Path:
     write_curve(radius_m, directory)
     build(name, directory, force=True)
     net_file = net_path(name, directory)
-    lengths = {e: lane_shape_length_m(net_file, f"{e}_1") for e in ("AX", "XB")}
-    internal = (
-        _arc_angle_deg(net_file, "AX_1", -1, radius_m),
-        _arc_angle_deg(net_file, "XB_1", 0, radius_m),
-    )
+    lengths = {e: lane_shape_length_m(net_file, f"{e}_1") for e in ("C1", "C2")}
+    internal = {}
+    for node, (src, dst) in (("X", ("C1", "C2")), ("A", ("C2", "C1"))):
+        a = _arc_angle_deg(net_file, f"{src}_1", -1, radius_m)
+        b = _arc_angle_deg(net_file, f"{dst}_1", 0, radius_m)
+        if node == "A":  # wraps through 360 deg
+            a, b = (a - 360.0 if a > 180.0 else a), (b if b < 180.0 else b - 360.0)
+        internal[node] = (a, b)
     write_curve(radius_m, directory, lane_lengths_m=lengths, internal_arc_deg=internal)
     build(name, directory, force=True)
     return net_path(name, directory)
