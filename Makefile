@@ -1,10 +1,11 @@
 # IWB: make targets. Every target sets itself up (venv + install) on a fresh machine.
 PYTHON ?= python3
+WORKERS ?= 2
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment nets curve clean
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate nets curve clean
 
 all: test
 
@@ -42,8 +43,16 @@ test: lint typecheck unit
 soundness: $(STAMP)
 	$(PY) -m iwb.cli soundness --pairs 100000 --seed 1
 
-## demo / experiment: the main job (until the SUMO experiments land: the SUMO-free grid)
-demo experiment: $(STAMP)
+## experiment: the main job, thesis chapter 4 in SUMO -> results/*.csv, *.png, SUMMARY.md
+experiment: $(STAMP) nets
+	$(PY) -m iwb.cli experiment --workers $(WORKERS)
+
+## calibrate: thesis 3.1.4-3.1.5 + 4.1 in SUMO -> results/calibration/, iwb/profiles/sumo_ego.toml
+calibrate: $(STAMP) nets
+	$(PY) -m iwb.cli calibrate
+
+## demo: the SUMO-free point-mass closed loop (results/pointmass/)
+demo: $(STAMP)
 	$(PY) -m iwb.cli demo
 
 clean:

@@ -148,6 +148,52 @@ def _nets(args: argparse.Namespace) -> int:
     return 0
 
 
+def _batch(args: argparse.Namespace) -> int:
+    from iwb.batch import run_batch, specs_for
+    from iwb.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}.csv"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    rep = run_batch(
+        specs_for(scenario),
+        out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        progress=not args.quiet,
+    )
+    print(
+        f"{scenario.name}: {rep.total} runs, {rep.skipped} already done, {rep.done} run now, "
+        f"{rep.failed} failed; wrote {rep.table}"
+    )
+    return 1 if rep.failed else 0
+
+
+def _experiment(args: argparse.Namespace) -> int:
+    from iwb.experiments.validation import RESULTS_DIR, run_validation
+
+    out = Path(args.out) if args.out else RESULTS_DIR
+    only = tuple(args.only.split(",")) if args.only else ()
+    reports = run_validation(
+        out, workers=args.workers, scheduler=args.scheduler, only=only, progress=not args.quiet
+    )
+    for name, rep in reports.items():
+        print(
+            f"{name}: {rep.total} runs ({rep.skipped} resumed), {rep.failed} failed -> {rep.table}"
+        )
+    print((out / "SUMMARY.md").read_text())
+    return 1 if any(r.failed for r in reports.values()) else 0
+
+
+def _calibrate(args: argparse.Namespace) -> int:
+    from iwb.experiments.calibration import run_calibration
+
+    out = Path(args.out)
+    text = run_calibration(out, write_profile=not args.no_profile)
+    print(text)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="iwb", description=__doc__)
     parser.add_argument(
@@ -172,6 +218,24 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("names", nargs="*", help="nets to build (default: all shipped nets)")
     p.add_argument("--radius", type=float, help="curve radius [m] for 'iwb nets curve'")
     p.set_defaults(func=_nets)
+    p = sub.add_parser("batch", help="run every case of a scenario TOML (resumable)")
+    p.add_argument("scenario", help="scenario name in scenarios/ or a path to a TOML file")
+    p.add_argument("--out", help="table path (default results/NAME.csv)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_batch)
+    p = sub.add_parser("experiment", help="thesis chapter 4 in SUMO: tables, plots, summary")
+    p.add_argument("--out", help="results folder (default results/)")
+    p.add_argument("--only", help="comma-separated scenario names")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_experiment)
+    p = sub.add_parser("calibrate", help="thesis 3.1.4-3.1.5 and 4.1 in SUMO -> sumo_ego profile")
+    p.add_argument("--out", default="results/calibration")
+    p.add_argument("--no-profile", action="store_true", help="do not rewrite sumo_ego.toml")
+    p.set_defaults(func=_calibrate)
     args = parser.parse_args(argv)
     from iwb.sumo.backend import SumoError
     from iwb.sumo.nets import NetError

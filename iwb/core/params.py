@@ -230,7 +230,7 @@ def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
     raise TypeError(f"unsupported field type {tp!r} for {key}")
 
 
-def _read_toml(path: Path) -> dict[str, Any]:
+def read_toml(path: Path) -> dict[str, Any]:
     try:
         with path.open("rb") as fh:
             return tomllib.load(fh)
@@ -242,7 +242,8 @@ def _read_toml(path: Path) -> dict[str, Any]:
         raise ConfigError(f"cannot read {path}: {exc.strerror}") from None
 
 
-BUILTIN_PROFILES = ("carmaker_demo",)
+BUILTIN_PROFILES = ("carmaker_demo", "sumo_ego")
+"""Shipped profiles: the thesis's CarMaker car, and the SUMO ego calibrated by `make calibrate`."""
 
 
 def load_profile(name_or_path: str | Path = "carmaker_demo") -> VehicleProfile:
@@ -250,12 +251,12 @@ def load_profile(name_or_path: str | Path = "carmaker_demo") -> VehicleProfile:
     if isinstance(name_or_path, str) and name_or_path in BUILTIN_PROFILES:
         ref = resources.files("iwb") / "profiles" / f"{name_or_path}.toml"
         with resources.as_file(ref) as path:
-            return from_mapping(VehicleProfile, _read_toml(path), where=str(path))
+            return from_mapping(VehicleProfile, read_toml(path), where=str(path))
     path = Path(name_or_path)
-    return from_mapping(VehicleProfile, _read_toml(path), where=str(path))
+    return from_mapping(VehicleProfile, read_toml(path), where=str(path))
 
 
 def load_config(path: str | Path) -> IWBConfig:
     """Load an :class:`IWBConfig` from a TOML file (unknown keys are errors)."""
     p = Path(path)
-    return from_mapping(IWBConfig, _read_toml(p), where=str(p))
+    return from_mapping(IWBConfig, read_toml(p), where=str(p))

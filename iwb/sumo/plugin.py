@@ -147,6 +147,8 @@ class Outcome:
     t_warning_s: float = math.inf
     t_brake_s: float = math.inf
     speed_at_brake_mps: float = math.nan
+    a_exp_at_brake_mps2: float = math.nan
+    """The controller's expected deceleration a_exp (< 0) at the braking instant."""
     trigger_id: str | None = None
     t_contact_s: float = math.inf
     impact_speed_mps: float = 0.0
@@ -310,6 +312,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
                 out.t_warning_s = t
             if dec.brake_onset and not math.isfinite(out.t_brake_s):
                 out.t_brake_s, out.speed_at_brake_mps = t, ego.v
+                out.a_exp_at_brake_mps2 = float(getattr(dec, "a_exp_mps2", math.nan))
                 out.trigger_id = None if dec.trigger_id is None else str(dec.trigger_id)
         if math.isfinite(out.t_brake_s):
             out.min_distance_braking_m = min(out.min_distance_braking_m, d_min)

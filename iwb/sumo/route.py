@@ -77,6 +77,11 @@ class RoutePath:
         self._starts = [p.s0_m for p in pieces]
         self.length_m = s
 
+    def lap_start_m(self, lap: int, edges_per_lap: int) -> float:
+        """Route distance where repetition ``lap`` (0-based) of a repeated route begins."""
+        index = lap * edges_per_lap
+        return next(p.s0_m for p in self._pieces if p.edge_index == index)
+
     def locate(self, s_m: float) -> tuple[int, float]:
         """(route index of the normal edge, position on it [m]) for route distance ``s_m``.
         Distances inside a junction are moved to the start of the next edge."""

@@ -56,7 +56,7 @@ def write_ego_routes(path: Path, ego: EgoSpec, profile: VehicleProfile) -> Path:
         width=repr(2.0 * g.half_width_m),
         minGap="0",
         accel=repr(profile.limits.ax_max_mps2),
-        decel=repr(-profile.limits.ax_min_mps2),
+        decel=repr(profile.brake_model.peak_decel_mps2),
         emergencyDecel=repr(profile.brake_model.peak_decel_mps2),
         maxSpeed="70",
         speedFactor="1",
@@ -111,9 +111,11 @@ def run_closed_loop(
     extra_options: Sequence[str] = (),
     log_pedestrians: bool = True,
     seed: int = 1,
+    end_after_contact_s: float | None = 1.0,
 ) -> RunResult:
-    """Run one scenario to its end (see the module docstring). Raises SumoError with a one-line
-    message on bad input or a SUMO failure; SUMO is always closed afterwards."""
+    """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
+    run also ends that long after the first contact. Raises SumoError with a one-line message
+    on bad input or a SUMO failure; SUMO is always closed afterwards."""
     profile = profile if profile is not None else load_profile()
     config = config if config is not None else IWBConfig()
     with tempfile.TemporaryDirectory(prefix="iwb-run-") as tmp:
@@ -146,6 +148,13 @@ def run_closed_loop(
             while not plugin.finished:
                 if sim.time_s >= t_end_s - 1e-9:
                     plugin.outcome.end_reason = plugin.outcome.end_reason or "end time"
+                    break
+                t_contact = plugin.outcome.t_contact_s
+                if (
+                    end_after_contact_s is not None
+                    and sim.time_s >= t_contact + end_after_contact_s
+                ):
+                    plugin.outcome.end_reason = "after contact"
                     break
                 sim.step()
                 steps += 1

@@ -1,0 +1,137 @@
+"""Plots of the results tables (they read only the CSVs). Matplotlib, Agg backend, PNG."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import pandas as pd
+from matplotlib.figure import Figure
+
+from iwb.experiments.runs import THESIS_BRAKING_M
+
+
+def _save(fig: Figure, path: Path) -> None:
+    fig.tight_layout()
+    # No timestamps in the file: same data, same bytes.
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+
+
+def scenario1_plot(table: Path, out: Path) -> None:
+    """Like thesis Fig. 4.3: IWB's minimum distance during braking vs car speed, one series
+    per pedestrian speed, near and far side; the thesis's 10 %-of-d_b bound."""
+    df = pd.read_csv(table)
+    df = df[(df["controller"] == "iwb") & (df["status"] == "ok")]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    speeds = sorted(df["ped_speed_mps"].unique())
+    cmap = plt.get_cmap("viridis")
+    for (vp, side), g in df.groupby(["ped_speed_mps", "ped_side"]):
+        ax.plot(
+            g["car_speed_kmh"],
+            g["min_distance_m"],
+            marker="o" if side == "right" else "s",
+            linestyle="-" if side == "right" else ":",
+            color=cmap(speeds.index(vp) / max(len(speeds) - 1, 1)),
+            label=f"{vp:g} m/s, {'near' if side == 'right' else 'far'}",
+            markersize=4,
+        )
+    vs = sorted(THESIS_BRAKING_M)
+    ax.plot(vs, [0.1 * THESIS_BRAKING_M[v] for v in vs], "k--", label="thesis bound 0.1 d_b")
+    ax.axhline(0.0, color="red", linewidth=0.8)
+    ax.set_xlabel("car speed [km/h]")
+    ax.set_ylabel("minimum distance during braking [m]")
+    ax.set_title("Scenario 1 (SUMO): pedestrian crossing a straight road")
+    ax.legend(fontsize=6, ncol=3)
+    ax.grid(alpha=0.3)
+    _save(fig, out)
+
+
+def scenario2_plot(table: Path, out: Path) -> None:
+    """Like thesis Fig. 4.5: minimum distance vs radius, one series per car speed."""
+    df = pd.read_csv(table)
+    df = df[(df["controller"] == "iwb") & (df["status"] == "ok")]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    speeds = sorted(df["car_speed_kmh"].unique())
+    cmap = plt.get_cmap("plasma")
+    for (v, side), g in df.groupby(["car_speed_kmh", "ped_side"]):
+        ax.plot(
+            g["radius_m"],
+            g["min_distance_m"],
+            marker="o" if side == "right" else "s",
+            linestyle="-" if side == "right" else ":",
+            color=cmap(0.85 * speeds.index(v) / max(len(speeds) - 1, 1)),
+            label=f"{v:g} km/h, {'inside' if side == 'right' else 'outside'}",
+            markersize=4,
+        )
+    ax.axhline(0.0, color="red", linewidth=0.8)
+    ax.set_xlabel("curve radius [m]")
+    ax.set_ylabel("minimum distance during braking [m]")
+    ax.set_title("Scenario 2 (SUMO): pedestrian 1 m/s crossing a curve")
+    ax.legend(fontsize=6, ncol=2)
+    ax.grid(alpha=0.3)
+    _save(fig, out)
+
+
+def sudden_plot(table: Path, out: Path) -> None:
+    """Impact speed without a system vs with IWB, per case; unavoidable cases marked."""
+    df = pd.read_csv(table)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for unav, g in df.groupby("unavoidable"):
+        ax.scatter(
+            g["impact_speed_kmh_none"],
+            g["impact_speed_kmh_iwb"],
+            marker="x" if unav else "o",
+            label="physically unavoidable" if unav else "avoidable",
+            alpha=0.7,
+        )
+    top = max(float(df["impact_speed_kmh_none"].max()), 1.0)
+    ax.plot([0, top], [0, top], "k:", linewidth=0.8)
+    ax.set_xlabel("impact speed without a system [km/h]")
+    ax.set_ylabel("impact speed with IWB [km/h]")
+    ax.set_title("Sudden changes of pedestrian speed/direction")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    _save(fig, out)
+
+
+def validation_plots(out_dir: Path) -> None:
+    pairs = (
+        ("scenario1_min_distance.csv", "scenario1_min_distance.png", scenario1_plot),
+        ("scenario2_min_distance.csv", "scenario2_min_distance.png", scenario2_plot),
+        ("sudden_changes_comparison.csv", "sudden_changes.png", sudden_plot),
+    )
+    for table, png, fn in pairs:
+        if (out_dir / table).exists():
+            fn(out_dir / table, out_dir / png)
+
+
+def calibration_plot(out_dir: Path) -> None:
+    """Left: braking deceleration vs speed, SUMO vs thesis Table 3.1 and the cubic fit. Right:
+    gamma_c vs steering angle per speed with the per-speed lines."""
+    straight = pd.read_csv(out_dir / "braking_straight.csv")
+    curves = pd.read_csv(out_dir / "braking_curve.csv")
+    slopes = pd.read_csv(out_dir / "curve_slopes.csv")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(straight["speed_kmh"], straight["decel_mps2"], "o-", label="SUMO ego")
+    a.plot(straight["speed_kmh"], straight["thesis_decel_mps2"], "s--", label="thesis Table 3.1")
+    a.plot(straight["speed_kmh"], straight["fit_decel_mps2"], ":", label="cubic fit")
+    a.set_xlabel("speed [km/h]")
+    a.set_ylabel("|a_b| = v^2 / (2 d_b) [m/s^2]")
+    a.set_title("Straight braking")
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    for v, g in curves.groupby("speed_kmh"):
+        line = b.plot(g["delta_rad"], g["gamma_c"], "o", label=f"{v:g} km/h")[0]
+        slope = float(slopes.loc[slopes["speed_kmh"] == v, "slope_per_rad"].iloc[0])
+        xs = [0.0, float(g["delta_rad"].max())]
+        b.plot(xs, [1.0 + slope * x for x in xs], "-", color=line.get_color(), linewidth=0.8)
+    b.set_xlabel("steering angle delta(R) [rad]")
+    b.set_ylabel("gamma_c = d_b,curve / d_b,straight")
+    b.set_title("Curve braking")
+    b.legend(fontsize=8)
+    b.grid(alpha=0.3)
+    _save(fig, out_dir / "calibration.png")
