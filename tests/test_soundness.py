@@ -38,7 +38,7 @@ def test_sampled_pairs_really_touch_and_are_admissible() -> None:
 
 def test_shrunken_region_is_caught() -> None:
     """The check has power: the region shrunk by 10 cm lets sampled contacts escape."""
-    info = SoundInformation(PROFILE, CONFIG)
+    info = SoundInformation(PROFILE, CONFIG, shared=False)
     original = info._build
 
     def shrunk(v_a: float, v_b: float, n_k: int) -> _SoundRegion:

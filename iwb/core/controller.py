@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core import kernels
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
@@ -70,6 +71,8 @@ class IWBController:
         else:
             self.info_module = ThesisInformation(self.profile, self.config)
         self._k: FloatArray = np.zeros(0)
+        self._poses: FloatArray = np.zeros((0, 6))
+        self._fast = self.config.kernel_enabled
         self.reset()
 
     def reset(self) -> None:
@@ -86,9 +89,12 @@ class IWBController:
         return self._k[:n]
 
     def _information(
-        self, ego: EgoState, d: Derived, peds: FloatArray, ids: Sequence[Hashable]
+        self, ego: EgoState, d: Derived, peds: FloatArray, ped_ids: Sequence[Hashable] | None
     ) -> InfoResult:
         period = self.config.information_period_steps
+        if period == 1:
+            return self.info_module.evaluate(ego.x, ego.y, ego.psi, ego.v, peds, d.t_f_s)
+        ids: Sequence[Hashable] = list(range(peds.shape[0])) if ped_ids is None else ped_ids
         fresh = self.steps % period == 0
         todo = np.arange(peds.shape[0])
         if not fresh:
@@ -111,6 +117,45 @@ class IWBController:
                     on[i], t_on[i] = self._held_info[pid]
         return InfoResult(on, t_on)
 
+    def _warn_brake_kernel(
+        self,
+        ego: EgoState,
+        d: Derived,
+        peds: FloatArray,
+        cand: npt.NDArray[np.int64],
+        warn_on: BoolArray,
+        brake_on: BoolArray,
+    ) -> tuple[float, float, float, int | None]:
+        """Warning then Braking with the compiled kernel (same results as the numpy path)."""
+        cfg, g = self.config, self.profile.geometry
+        n_k = grid_points(d.t_f_s, cfg.ts_s)
+        if self._poses.shape[0] < n_k:
+            self._poses = np.empty((int(n_k * 1.5) + 1, 6))
+        min_d, t_min, brake_min, trig = kernels.warn_brake(
+            ego.x,
+            ego.y,
+            ego.psi,
+            ego.v,
+            ego.ax,
+            d.a_exp_mps2,
+            cfg.reaction_steps * cfg.ts_s,
+            d.radius_m,
+            d.sigma,
+            cfg.ts_s,
+            n_k,
+            peds,
+            cand,
+            g.front_m,
+            g.rear_m,
+            g.half_width_m,
+            cfg.r_p_m,
+            d.margin_m,
+            self._poses,
+            warn_on,
+            brake_on,
+        )
+        return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
+
     def step(
         self,
         ego: EgoState,
@@ -120,9 +165,8 @@ class IWBController:
         """One IWB step (IWB_SPEC sections 6-8). Raises StateError on non-finite input."""
         arr = check_pedestrians(peds)
         n = arr.shape[0]
-        ids: Sequence[Hashable] = list(range(n)) if ped_ids is None else ped_ids
-        if len(ids) != n:
-            raise ValueError(f"{len(ids)} pedestrian ids for {n} pedestrian states")
+        if ped_ids is not None and len(ped_ids) != n:
+            raise ValueError(f"{len(ped_ids)} pedestrian ids for {n} pedestrian states")
         cfg, prof = self.config, self.profile
         d = derive(prof, cfg, ego.v, ego.ay)
         if self.latched and ego.v <= cfg.standstill_mps:
@@ -133,9 +177,13 @@ class IWBController:
         min_d = t_min = brake_min = math.inf
         trigger: int | None = None
         if n:
-            info_on = self._information(ego, d, arr, ids).on
+            info_on = self._information(ego, d, arr, ped_ids).on
         cand = np.flatnonzero(info_on)
-        if cand.size:
+        if cand.size and self._fast:
+            min_d, t_min, brake_min, trigger = self._warn_brake_kernel(
+                ego, d, arr, cand, warn_on, brake_on
+            )
+        elif cand.size:
             k = self._grid(d.t_f_s)
             warn = check(
                 predict_warning(ego, d, k), arr[cand], prof.geometry, cfg.r_p_m, d.margin_m
@@ -164,7 +212,9 @@ class IWBController:
             braking=self.latched,
             brake_onset=onset,
             trigger=trigger if onset else None,
-            trigger_id=ids[trigger] if onset and trigger is not None else None,
+            trigger_id=(trigger if ped_ids is None else ped_ids[trigger])
+            if onset and trigger is not None
+            else None,
             t_f_s=d.t_f_s,
             a_exp_mps2=d.a_exp_mps2,
             min_distance_m=min_d,

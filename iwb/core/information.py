@@ -33,6 +33,7 @@ import numpy as np
 import numpy.typing as npt
 import shapely
 
+from iwb.core import kernels
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.state import FloatArray
@@ -65,11 +66,19 @@ class _SoundRegion:
     union: FloatArray  # (M,)
 
 
+_SHARED: dict[tuple[object, ...], _SoundRegion] = {}
+"""Process-wide cache of built regions (pure function of its key; bounded)."""
+_SHARED_MAX = 1024
+
+
 class SoundInformation:
     """Sound Information region (IWB_SPEC section 6 decision), cached per speed bin."""
 
-    def __init__(self, profile: VehicleProfile, config: IWBConfig, ds_m: float = 0.02) -> None:
+    def __init__(
+        self, profile: VehicleProfile, config: IWBConfig, ds_m: float = 0.02, shared: bool = True
+    ) -> None:
         self.profile = profile
+        self.shared = shared
         self.config = config
         self.ds_m = ds_m
         m = config.sound_directions
@@ -87,6 +96,7 @@ class SoundInformation:
         self._corner_norm = np.hypot(corners[:, 0], corners[:, 1])  # (4,)
         self._corner_angle = np.arctan2(corners[:, 1], corners[:, 0])  # (4,)
         self._cache: dict[int, _SoundRegion] = {}
+        self.use_kernel = config.kernel_enabled
 
     # -- construction -----------------------------------------------------------------------
     def heading_bound(self, v_a_mps: float, sigma_m: FloatArray) -> FloatArray:
@@ -143,12 +153,22 @@ class SoundInformation:
         return _SoundRegion(n_k=n_k, bound=bound, union=bound.max(axis=0))
 
     def region(self, v_mps: float, n_k: int) -> _SoundRegion:
-        """The cached region of the speed bin holding ``v_mps``, at least ``n_k`` grid points."""
+        """The cached region of the speed bin holding ``v_mps``, at least ``n_k`` grid points.
+        Regions depend only on (profile, config, bin), so they are shared by every
+        SoundInformation of the process (``_SHARED``): a batch worker builds each bin once,
+        not once per run (building one costs milliseconds; a braking run crosses ~50 bins)."""
         width = self.config.sound_speed_bin_mps
         b = int(v_mps // width)
         reg = self._cache.get(b)
         if reg is None or reg.n_k < n_k:
-            reg = self._build(b * width, (b + 1) * width, int(n_k * 1.25) + 1)
+            key = (self.profile, self.config, self.ds_m, b)
+            reg = _SHARED.get(key) if self.shared else None
+            if reg is None or reg.n_k < n_k:
+                reg = self._build(b * width, (b + 1) * width, int(n_k * 1.25) + 1)
+                if self.shared:
+                    if len(_SHARED) >= _SHARED_MAX:
+                        _SHARED.pop(next(iter(_SHARED)))
+                    _SHARED[key] = reg
             self._cache[b] = reg
         return reg
 
@@ -160,8 +180,16 @@ class SoundInformation:
         n = peds_xy.shape[0]
         n_k = grid_points(t_f_s, self.config.ts_s)
         reg = self.region(v_mps, n_k)
+        if self.use_kernel:
+            on = np.empty(n, dtype=np.bool_)
+            t_on = np.empty(n)
+            c, s = math.cos(psi), math.sin(psi)
+            args = (reg.union, reg.bound, n_k, self.config.ts_s, on, t_on)
+            kernels.info_first_hit(x, y, c, s, peds_xy, self.dirs, *args)
+            return InfoResult(on, t_on)
         q = to_ego_frame(x, y, psi, peds_xy)
-        proj = q @ self.dirs.T  # (N, M)
+        # Elementwise, not q @ dirs.T: BLAS may fuse multiply-adds, the kernel does not.
+        proj = q[:, 0:1] * self.dirs[:, 0] + q[:, 1:2] * self.dirs[:, 1]  # (N, M)
         on = np.zeros(n, dtype=np.bool_)
         t_on = np.full(n, math.inf)
         near = np.flatnonzero((proj <= reg.union[None, :]).all(axis=1))  # broad phase

@@ -102,6 +102,8 @@ class IWBConfig:
     - ``sound_directions``: number of support directions of the sound region polygon.
     - ``sound_speed_bin_mps``: width of the speed bins the sound region is cached on.
     - ``standstill_mps``: speed below which the car counts as stopped (releases the latch).
+    - ``kernel``: ``auto`` (compiled kernels when numba is installed), ``numba`` or ``numpy``
+      (the vectorised reference path); both give the same decisions (issue 5).
     """
 
     ts_s: float = 0.01
@@ -114,6 +116,16 @@ class IWBConfig:
     sound_directions: int = 32
     sound_speed_bin_mps: float = 0.25
     standstill_mps: float = 0.01
+    kernel: Literal["auto", "numba", "numpy"] = "auto"
+
+    @property
+    def kernel_enabled(self) -> bool:
+        """Whether the compiled kernels run (``kernel`` numba, or auto with numba installed)."""
+        if self.kernel == "numpy":
+            return False
+        from iwb.core.kernels import HAVE_NUMBA
+
+        return HAVE_NUMBA
 
     def __post_init__(self) -> None:
         if not (self.ts_s > 0 and math.isfinite(self.ts_s)):
@@ -128,6 +140,13 @@ class IWBConfig:
             raise ConfigError(
                 f"information_mode must be 'sound' or 'thesis', got {self.information_mode!r}"
             )
+        if self.kernel not in ("auto", "numba", "numpy"):
+            raise ConfigError(f"kernel must be 'auto', 'numba' or 'numpy', got {self.kernel!r}")
+        if self.kernel == "numba":
+            from iwb.core.kernels import HAVE_NUMBA
+
+            if not HAVE_NUMBA:
+                raise ConfigError("kernel = 'numba' but numba is not installed")
         if self.information_period_steps < 1:
             raise ConfigError("information_period_steps must be >= 1")
         if self.sound_directions < 8:

@@ -10,6 +10,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core import kernels
+
 FloatArray = npt.NDArray[np.floating[Any]]
 
 #: Column order of a pedestrian state array of shape (N, 4).
@@ -56,6 +58,8 @@ def check_pedestrians(peds: npt.ArrayLike) -> FloatArray:
         return np.empty((0, 4), dtype=np.float64)
     if arr.ndim != 2 or arr.shape[1] != 4:
         raise StateError(f"pedestrian states must have shape (N, 4), got {arr.shape}")
+    if kernels.HAVE_NUMBA and kernels.first_bad_pedestrian(arr) < 0:
+        return arr  # the common case, in one compiled pass
     if not np.isfinite(arr).all():
         bad = int(np.flatnonzero(~np.isfinite(arr).all(axis=1))[0])
         raise StateError(f"pedestrian {bad} has a non-finite state: {arr[bad].tolist()}")

@@ -112,10 +112,12 @@ def run_closed_loop(
     log_pedestrians: bool = True,
     seed: int = 1,
     end_after_contact_s: float | None = 1.0,
+    fixed_duration: bool = False,
 ) -> RunResult:
     """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
     run also ends that long after the first contact. Raises SumoError with a one-line message
-    on bad input or a SUMO failure; SUMO is always closed afterwards."""
+    on bad input or a SUMO failure; SUMO is always closed afterwards. ``fixed_duration``: run
+    to ``t_end_s`` whatever happens (for timing comparisons)."""
     profile = profile if profile is not None else load_profile()
     config = config if config is not None else IWBConfig()
     with tempfile.TemporaryDirectory(prefix="iwb-run-") as tmp:
@@ -141,7 +143,10 @@ def run_closed_loop(
                 log_pedestrians=log_pedestrians,
                 colour=False,
                 wait_s=0.0,
+                hold_s=math.inf if fixed_duration else 0.5,
             )
+            if fixed_duration:
+                end_after_contact_s = None
             plugin.begin()
             sim.add_step_listener(plugin)
             steps = 0

@@ -1,0 +1,222 @@
+"""``make bench``: performance figures, measured side by side in one invocation (issue 5).
+
+1. Predictor per step (all three modules, ts = 0.01 s) for 1, 10 and 100 pedestrians in
+   realistic positions (one on a collision course, the rest near the road or far away), with
+   the compiled kernels and with the pure-numpy path: median and p95 microseconds.
+2. Closed loop: one scenario-1 run (50 km/h, pedestrian 1.5 m/s) for a fixed 6 s, IWB attached
+   vs detached (the plug-in still reads every state), median wall time and their ratio.
+3. Batch throughput: the scenario-1 grid with 1 and 2 workers, runs per second, speed-up.
+4. Peak memory (max RSS) of a batch worker.
+5. Busy intersection: the 4-arm net with >= 100 SUMO walkers and the ego turning left through
+   them, IWB on at 0.01 s: real-time factor (and without IWB).
+Writes ``results/bench/bench.csv`` (metric, value, unit). Not a test: figures vary by machine.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import math
+import resource
+import statistics
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from iwb.batch import RunSpec, execute, run_batch, specs_for
+from iwb.core.controller import IWBController
+from iwb.core.params import IWBConfig, load_profile
+from iwb.core.state import EgoState
+from iwb.scenario import load_scenario
+from iwb.sumo import nets
+from iwb.sumo.backend import Simulation, SumoRun
+from iwb.sumo.demand import write_intersection_walkers
+from iwb.sumo.plugin import attach
+from iwb.sumo.run import run_closed_loop
+
+Row = tuple[str, float, str]
+
+
+def realistic_pedestrians(n: int, rng: np.random.Generator) -> np.ndarray:
+    """(n, 4) pedestrians for an ego at the origin heading +x at 50 km/h: one on a collision
+    course 30 m ahead, a third walking on the sidewalks beside the road within 60 m, the rest
+    scattered over 400 m x 400 m (mostly far)."""
+    peds = np.empty((n, 4))
+    peds[0] = [30.0, -3.0, math.pi / 2, 1.4]
+    n_side = (n - 1) // 3
+    for i in range(1, n):
+        if i <= n_side:
+            side = rng.choice([-1.0, 1.0])
+            peds[i] = [
+                rng.uniform(-20, 60),
+                side * rng.uniform(3.5, 6.0),
+                rng.choice([0.0, math.pi]),
+                rng.uniform(0.8, 1.6),
+            ]
+        else:
+            peds[i] = [
+                rng.uniform(-200, 200),
+                rng.uniform(-200, 200),
+                rng.uniform(-math.pi, math.pi),
+                rng.uniform(0.0, 2.0),
+            ]
+    return peds
+
+
+def _time_us(fn: Callable[[], Any], repeat: int) -> tuple[float, float]:
+    for _ in range(min(200, repeat)):
+        fn()
+    ts = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    us = np.array(ts) * 1e6
+    return float(np.median(us)), float(np.percentile(us, 95))
+
+
+def predictor(repeat: int = 3000) -> list[Row]:
+    profile = load_profile("sumo_ego")
+    ego = EgoState(0.0, 0.0, 0.0, 50 / 3.6)
+    rows: list[Row] = []
+    for kernel in ("numba", "numpy"):
+        ctrl = IWBController(profile, IWBConfig(kernel=kernel))
+        for n in (1, 10, 100):
+            peds = realistic_pedestrians(n, np.random.default_rng(n))
+
+            def step(peds: np.ndarray = peds, ctrl: IWBController = ctrl) -> None:
+                ctrl.step(ego, peds)
+                ctrl.reset()
+
+            med, p95 = _time_us(step, repeat if kernel == "numba" else repeat // 5)
+            dec = ctrl.step(ego, peds)
+            ctrl.reset()
+            label = f"predictor_{kernel}_{n}ped"
+            rows += [(f"{label}_median", med, "us/step"), (f"{label}_p95", p95, "us/step")]
+            rows.append((f"{label}_information_on", float(dec.info.sum()), "pedestrians"))
+    return rows
+
+
+def closed_loop(repeat: int = 5) -> list[Row]:
+    sc = load_scenario("scenario1")
+    case = dataclasses.replace(sc.defaults, car_speed_kmh=50.0, ped_speed_mps=1.5)
+    net, ego, peds = sc.build(case)
+    profile = load_profile(sc.profile)
+    walls: dict[str, list[float]] = {"iwb": [], "none": []}
+    for _ in range(repeat):
+        for ctrl in ("iwb", "none"):  # interleaved, so drifts hit both
+            t0 = time.perf_counter()
+            run_closed_loop(
+                net,
+                ego,
+                peds,
+                controller=ctrl,
+                profile=profile,
+                t_end_s=6.0,
+                log_pedestrians=False,
+                fixed_duration=True,
+            )
+            walls[ctrl].append(time.perf_counter() - t0)
+    on, off = statistics.median(walls["iwb"]), statistics.median(walls["none"])
+    return [
+        ("closed_loop_iwb_wall", on, "s per 6 s run"),
+        ("closed_loop_detached_wall", off, "s per 6 s run"),
+        ("closed_loop_ratio", on / off, "iwb / detached"),
+        ("closed_loop_iwb_real_time_factor", 6.0 / on, "x real time"),
+    ]
+
+
+def _measured(spec: RunSpec) -> dict[str, Any]:
+    row = execute(spec)
+    row["maxrss_kb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return row
+
+
+def batch() -> list[Row]:
+    specs = specs_for(load_scenario("scenario1"))
+    rows: list[Row] = []
+    rates = {}
+    rss = 0
+    for workers in (1, 2):
+        with tempfile.TemporaryDirectory() as tmp:
+            table = Path(tmp) / "s1.csv"
+            t0 = time.perf_counter()
+            rep = run_batch(specs, table, workers=workers, progress=False, runner=_measured)
+            wall = time.perf_counter() - t0
+            import json
+
+            journal = Path(tmp) / "s1.journal.jsonl"
+            for line in journal.read_text().splitlines():
+                rss = max(rss, int(json.loads(line).get("maxrss_kb", 0)))
+        rates[workers] = rep.total / wall
+        rows += [
+            (f"batch_scenario1_{workers}w_wall", wall, f"s for {rep.total} runs"),
+            (f"batch_scenario1_{workers}w_rate", rates[workers], "runs/s"),
+        ]
+    rows.append(("batch_speedup_2w", rates[2] / rates[1], "x"))
+    rows.append(("batch_worker_peak_rss", rss / 1024.0, "MiB"))
+    return rows
+
+
+def busy_intersection(period_s: float = 2.0, t_s: float = 20.0) -> list[Row]:
+    rows: list[Row] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=period_s)
+        for ctrl in ("iwb", "none"):
+            with Simulation(SumoRun(net=nets.net_path("intersection"), routes=[walkers])) as sim:
+                api = sim.api
+                while sim.time_s < 20.0:  # let the walkers spread over the sidewalks
+                    sim.step()
+                api.route.add("ego_route", ["WC", "CN"])
+                api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+                plugin = attach(sim, "ego", controller=ctrl, log_pedestrians=False, hold_s=math.inf)
+                n_walkers = len(api.person.getIDList())
+                t0 = time.perf_counter()
+                steps = 0
+                while sim.time_s < 20.0 + t_s and not plugin.finished:
+                    sim.step()
+                    steps += 1
+                wall = time.perf_counter() - t0
+                in_range = plugin.log.column("n_peds")
+                rows += [
+                    (f"intersection_{ctrl}_real_time_factor", steps * 0.01 / wall, "x real time"),
+                    (f"intersection_{ctrl}_walkers", float(n_walkers), "walkers in the net"),
+                    (
+                        f"intersection_{ctrl}_in_range_median",
+                        float(np.median(in_range)),
+                        "walkers within 150 m",
+                    ),
+                ]
+    return rows
+
+
+def main(out: Path = Path("results/bench/bench.csv")) -> int:
+    nets.build_all()
+    rows: list[Row] = []
+    for name, fn in (
+        ("predictor", predictor),
+        ("closed loop", closed_loop),
+        ("batch", batch),
+        ("busy intersection", busy_intersection),
+    ):
+        t0 = time.perf_counter()
+        part = fn()
+        print(f"-- {name} ({time.perf_counter() - t0:.0f} s)")
+        for metric, value, unit in part:
+            print(f"{metric:42s} {value:12.2f}  {unit}")
+        rows += part
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(["metric", "value", "unit"])
+        w.writerows([(m, f"{v:.4g}", u) for m, v, u in rows])
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

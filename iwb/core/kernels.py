@@ -1,0 +1,319 @@
+"""Compiled kernels for the per-step hot path (issue 5), with the same arithmetic as the numpy
+path in ``information.py``, ``kinematics.py``, ``geometry.py`` and ``modules.py``.
+
+Each kernel does one module's whole work for all pedestrians in one call, with early exits
+that numpy cannot express: the Information kernel stops at the first grid time whose polygon
+holds the pedestrian; the Warning/Braking kernel builds the car's poses once and checks only
+the Information candidates. The operations are the numpy path's, in the same order and without
+fast-math, so the decisions are identical (tests compare both paths on random and closed-loop
+states). Compiled with numba when it is installed (``cache=True``: once per machine); without
+numba the same functions run as plain Python (slow, but correct).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.floating[Any]]
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+try:
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - numba is a dependency; this keeps iwb importable
+    HAVE_NUMBA = False
+
+
+def _jit(fn: F) -> F:
+    if HAVE_NUMBA:
+        return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
+    return fn  # pragma: no cover
+
+
+@_jit
+def info_first_hit(
+    x: float,
+    y: float,
+    c: float,
+    s: float,
+    peds: FloatArray,
+    dirs: FloatArray,
+    union: FloatArray,
+    bound: FloatArray,
+    n_k: int,
+    ts: float,
+    out_on: Any,
+    out_t: Any,
+) -> None:
+    """Sound Information for pedestrians ``peds`` (N, >= 2) [x, y, ...] around the car at
+    (x, y) with heading cos/sin (c, s): ``out_on[i]`` is whether some grid time k < n_k has
+    proj_j <= bound[k, j] for every direction j, ``out_t[i]`` the first such time k ts [s]
+    (inf if none). Broad phase first: proj <= union. As information.to_ego_frame +
+    evaluate."""
+    m = dirs.shape[0]
+    proj = np.empty(m)
+    for i in range(peds.shape[0]):
+        out_on[i] = False
+        out_t[i] = math.inf
+        rel_x = peds[i, 0] - x
+        rel_y = peds[i, 1] - y
+        qx = rel_x * c + rel_y * s
+        qy = rel_y * c - rel_x * s
+        inside = True
+        for j in range(m):
+            p = qx * dirs[j, 0] + qy * dirs[j, 1]
+            proj[j] = p
+            if not p <= union[j]:
+                inside = False
+                break
+        if not inside:
+            continue
+        for k in range(n_k):
+            ok = True
+            for j in range(m):
+                if proj[j] - bound[k, j] > 0.0:
+                    ok = False
+                    break
+            if ok:
+                out_on[i] = True
+                out_t[i] = k * ts
+                break
+
+
+@_jit
+def _arc(v: float, a: float, k: float) -> float:
+    t_stop = -v / a if a < 0 else math.inf
+    kk = min(k, t_stop)
+    return v * kk + 0.5 * a * kk * kk
+
+
+@_jit
+def predict_poses(
+    x: float,
+    y: float,
+    psi: float,
+    v: float,
+    ax: float,
+    braking: bool,
+    a_brake: float,
+    t_d: float,
+    radius: float,
+    sigma: float,
+    ts: float,
+    n_k: int,
+    out: Any,
+) -> int:
+    """Car CoM poses on the grid k_i = i ts (i < n_k) into ``out`` (n_k, 6) =
+    [k, x, y, psi, cos psi, sin psi]
+    (Warning: keep v, ax; Braking: keep ax for t_d, then a_brake until the stop) and return how
+    many are checked: up to and including the first grid time at or after the stop, and before
+    the first pose that turns back (theta > pi). As kinematics.arc_length(_braking),
+    poses_on_arc and modules._checked_length."""
+    if not braking:
+        t_stop = -v / ax if ax < 0 else math.inf
+    else:
+        t_stop_d = -v / ax if ax < 0 else math.inf
+        kd = min(t_d, t_stop_d)
+        s_d = v * kd + 0.5 * ax * kd * kd
+        v_d = v + ax * t_d
+        if t_stop_d <= t_d:
+            t_stop = t_stop_d
+        else:
+            t_stop = t_d + (-v_d / a_brake if a_brake < 0 else math.inf)
+    c = math.cos(psi)
+    sn = math.sin(psi)
+    n = n_k
+    if math.isfinite(t_stop):
+        thr = t_stop - 1e-12
+        first = n_k
+        for i in range(n_k):
+            if i * ts >= thr:
+                first = i
+                break
+        n = min(n_k, first + 1)
+    for i in range(n):
+        k = i * ts
+        if not braking:
+            kk = min(k, t_stop)
+            s = v * kk + 0.5 * ax * kk * kk
+        else:
+            t_stop_d = -v / ax if ax < 0 else math.inf
+            if t_stop_d <= t_d:
+                kk = min(k, t_stop_d)
+                s = v * kk + 0.5 * ax * kk * kk
+            elif k <= t_d:
+                kk = min(min(k, t_d), t_stop_d)
+                s = v * kk + 0.5 * ax * kk * kk
+            else:
+                kd = min(t_d, t_stop_d)
+                s_d = v * kd + 0.5 * ax * kd * kd
+                v_d = v + ax * t_d
+                s = s_d + _arc(v_d, a_brake, max(k - t_d, 0.0))
+        out[i, 0] = k
+        if math.isinf(radius):
+            out[i, 1] = x + s * c
+            out[i, 2] = y + s * sn
+            out[i, 3] = psi
+            out[i, 4] = c
+            out[i, 5] = sn
+        else:
+            theta = s / radius
+            if not theta <= math.pi:
+                return i
+            fwd = radius * math.sin(theta)
+            half = math.sin(0.5 * theta)
+            lat = sigma * radius * 2.0 * (half * half)
+            out[i, 1] = x + fwd * c - lat * sn
+            out[i, 2] = y + fwd * sn + lat * c
+            out[i, 3] = psi + sigma * theta
+            out[i, 4] = math.cos(out[i, 3])
+            out[i, 5] = math.sin(out[i, 3])
+    return n
+
+
+@_jit
+def check_candidates(
+    poses: FloatArray,
+    n: int,
+    peds: FloatArray,
+    cand: Any,
+    front: float,
+    rear: float,
+    half_w: float,
+    r_p: float,
+    margin: float,
+    out_hit: Any,
+    out_t_hit: Any,
+    out_min: Any,
+    out_t_min: Any,
+) -> None:
+    """For pedestrians ``peds[cand]`` walking straight at constant speed: whether distcarped
+    drops below ``margin`` at a checked grid time, the first such time, and the minimum
+    distance with its time (as modules.check and geometry.distcarped)."""
+    half_len = 0.5 * (front + rear)
+    centre = 0.5 * (front - rear)
+    for ci in range(cand.shape[0]):
+        p = cand[ci]
+        vx = peds[p, 3] * math.cos(peds[p, 2])
+        vy = peds[p, 3] * math.sin(peds[p, 2])
+        best = math.inf
+        t_best = 0.0
+        t_hit = math.inf
+        hit = False
+        for i in range(n):
+            k = poses[i, 0]
+            px = peds[p, 0] + vx * k
+            py = peds[p, 1] + vy * k
+            c = poses[i, 4]
+            s = poses[i, 5]
+            dx = px - poses[i, 1]
+            dy = py - poses[i, 2]
+            ex = abs(dx * c + dy * s - centre) - half_len
+            ey = abs(dy * c - dx * s) - half_w
+            outside = math.hypot(max(ex, 0.0), max(ey, 0.0))
+            inside = min(max(ex, ey), 0.0)
+            d = outside + inside - r_p
+            if d < best:
+                best = d
+                t_best = k
+            if not hit and d < margin:
+                hit = True
+                t_hit = k
+        out_hit[ci] = hit
+        out_t_hit[ci] = t_hit
+        out_min[ci] = best
+        out_t_min[ci] = t_best
+
+
+@_jit
+def warn_brake(
+    x: float,
+    y: float,
+    psi: float,
+    v: float,
+    ax: float,
+    a_exp: float,
+    t_d: float,
+    radius: float,
+    sigma: float,
+    ts: float,
+    n_k: int,
+    peds: FloatArray,
+    cand: Any,
+    front: float,
+    rear: float,
+    half_w: float,
+    r_p: float,
+    margin: float,
+    poses: Any,
+    warn_on: Any,
+    brake_on: Any,
+) -> tuple[float, float, float, int]:
+    """Warning on the Information candidates ``cand``, then Braking on those that warn
+    (IWBController.step's module sequence). Sets ``warn_on``/``brake_on`` and returns the
+    smallest Warning distance with its time, the smallest Braking distance (inf if none was
+    checked) and the triggering pedestrian's index (-1 if none)."""
+    c = cand.shape[0]
+    hit = np.empty(c, dtype=np.bool_)
+    t_hit = np.empty(c)
+    dmin = np.empty(c)
+    tmin = np.empty(c)
+    n = predict_poses(x, y, psi, v, ax, False, a_exp, 0.0, radius, sigma, ts, n_k, poses)
+    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
+    j = 0
+    for i in range(1, c):
+        if dmin[i] < dmin[j]:
+            j = i
+    min_d = dmin[j]
+    t_min = tmin[j]
+    n_warn = 0
+    for i in range(c):
+        warn_on[cand[i]] = hit[i]
+        if hit[i]:
+            n_warn += 1
+    if n_warn == 0:
+        return min_d, t_min, math.inf, -1
+    cand2 = np.empty(n_warn, dtype=np.int64)
+    w = 0
+    for i in range(c):
+        if hit[i]:
+            cand2[w] = cand[i]
+            w += 1
+    hit2 = np.empty(n_warn, dtype=np.bool_)
+    t_hit2 = np.empty(n_warn)
+    dmin2 = np.empty(n_warn)
+    tmin2 = np.empty(n_warn)
+    n = predict_poses(x, y, psi, v, ax, True, a_exp, t_d, radius, sigma, ts, n_k, poses)
+    check_candidates(
+        poses, n, peds, cand2, front, rear, half_w, r_p, margin, hit2, t_hit2, dmin2, tmin2
+    )
+    brake_min = math.inf
+    trigger = -1
+    best = math.inf
+    for i in range(n_warn):
+        brake_on[cand2[i]] = hit2[i]
+        if dmin2[i] < brake_min:
+            brake_min = dmin2[i]
+        if hit2[i] and dmin2[i] < best:
+            best = dmin2[i]
+            trigger = cand2[i]
+    return min_d, t_min, brake_min, trigger
+
+
+@_jit
+def first_bad_pedestrian(peds: FloatArray) -> int:
+    """Index of the first row with a non-finite value or a negative speed (column 3), or -1."""
+    for i in range(peds.shape[0]):
+        for j in range(peds.shape[1]):
+            if not math.isfinite(peds[i, j]):
+                return i
+        if peds[i, 3] < 0:
+            return i
+    return -1
