@@ -24,6 +24,7 @@ import numpy as np
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import BrakeModel, ConfigError
 from iwb.core.state import EgoState, FloatArray
+from iwb.sumo.backend import traci_exceptions
 
 VAR_POSITION = 0x42
 """TraCI variable id of a position (traci.constants.VAR_POSITION)."""
@@ -266,14 +267,15 @@ class ScriptedPedestrians:
 
     def check_and_place(self, api: ModuleType, t_s: float, t_next_s: float) -> None:
         """Measure where SUMO put each pedestrian at ``t_s``, then place it for ``t_next_s``."""
-        present = set(api.person.getIDList())
+        errors = traci_exceptions(api)
         for pid, script in self.scripts.items():
             if pid in self.gone:
                 continue
-            if pid not in present:
-                self.gone.add(pid)
+            try:  # cheaper than person.getIDList (0.7 ms with 150 walkers)
+                px, py = api.person.getPosition(pid)
+            except errors:
+                self.gone.add(pid)  # removed or arrived
                 continue
-            px, py = api.person.getPosition(pid)
             x, y, _, _ = script.state(t_s)
             err = math.hypot(px - x, py - y)
             if err > self.max_error_m[pid]:
