@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate bench nets curve clean
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench nets curve clean
 
 all: test
 
@@ -50,6 +50,10 @@ experiment: $(STAMP) nets
 ## calibrate: thesis 3.1.4-3.1.5 + 4.1 in SUMO -> results/calibration/, iwb/profiles/sumo_ego.toml
 calibrate: $(STAMP) nets
 	$(PY) -m iwb.cli calibrate
+
+## ncap: Euro NCAP pedestrian suite + near misses, IWB vs baselines -> results/ncap/
+ncap: $(STAMP) nets
+	$(PY) -m iwb.cli ncap --workers $(WORKERS)
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)
 bench: $(STAMP) nets

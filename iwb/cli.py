@@ -185,6 +185,18 @@ def _experiment(args: argparse.Namespace) -> int:
     return 1 if any(r.failed for r in reports.values()) else 0
 
 
+def _ncap(args: argparse.Namespace) -> int:
+    from iwb.experiments.ncap import run_ncap
+    from iwb.experiments.validation import RESULTS_DIR
+
+    out = Path(args.out) if args.out else RESULTS_DIR / "ncap"
+    reports = run_ncap(out, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
+    failed = sum(r.failed for r in reports.values())
+    print((out / "SUMMARY.md").read_text())
+    print(f"{sum(r.total for r in reports.values())} runs, {failed} failed -> {out}")
+    return 1 if failed else 0
+
+
 def _calibrate(args: argparse.Namespace) -> int:
     from iwb.experiments.calibration import run_calibration
 
@@ -232,6 +244,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_experiment)
+    p = sub.add_parser("ncap", help="Euro NCAP pedestrian suite + near misses, all controllers")
+    p.add_argument("--out", help="results folder (default results/ncap)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_ncap)
     p = sub.add_parser("calibrate", help="thesis 3.1.4-3.1.5 and 4.1 in SUMO -> sumo_ego profile")
     p.add_argument("--out", default="results/calibration")
     p.add_argument("--no-profile", action="store_true", help="do not rewrite sumo_ego.toml")

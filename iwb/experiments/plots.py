@@ -135,3 +135,34 @@ def calibration_plot(out_dir: Path) -> None:
     b.legend(fontsize=8)
     b.grid(alpha=0.3)
     _save(fig, out_dir / "calibration.png")
+
+
+def ncap_plot(summary_csv: Path, out: Path) -> None:
+    """Left: avoided % per Euro NCAP scenario and controller; right: near-miss activations."""
+    df = pd.read_csv(summary_csv)
+    near = df["near_miss_valid"].notna() & (df["near_miss_valid"].astype(str) != "")
+    tests, misses = df[~near], df[near]
+    ctrls = list(dict.fromkeys(df["controller"]))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw={"width_ratios": [3, 1]})
+    scen = list(dict.fromkeys(tests["scenario"]))
+    width = 0.8 / max(len(ctrls), 1)
+    for i, c in enumerate(ctrls):
+        g = tests[tests["controller"] == c].set_index("scenario")
+        a.bar(
+            [j + i * width for j in range(len(scen))],
+            [float(g.loc[s, "avoided_pct"]) if s in g.index else 0.0 for s in scen],
+            width,
+            label=c,
+        )
+    a.set_xticks([j + 0.4 - width / 2 for j in range(len(scen))], scen, rotation=20)
+    a.set_ylabel("tests avoided [%]")
+    a.set_title("Euro NCAP pedestrian scenarios (SUMO)")
+    a.legend(fontsize=7, ncol=3)
+    a.grid(alpha=0.3, axis="y")
+    acts = misses.groupby("controller")["activations"].sum()
+    b.bar(range(len(ctrls)), [float(acts.get(c, 0)) for c in ctrls], color="tab:red")
+    b.set_xticks(range(len(ctrls)), ctrls, rotation=30)
+    b.set_ylabel("brake activations")
+    b.set_title("Near misses (phantom braking)")
+    b.grid(alpha=0.3, axis="y")
+    _save(fig, out)

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.baselines import RSSController, TTCController
 from iwb.core.controller import IWBController
 from iwb.core.params import VehicleProfile, load_profile
 from iwb.core.state import EgoState
@@ -26,6 +27,7 @@ RESULT_COLUMNS = (
     "contact",
     "collision",
     "impact_speed_kmh",
+    "min_speed_kmh",
     "t_information_s",
     "t_warning_s",
     "t_contact_s",
@@ -85,6 +87,10 @@ def make_controller(
     if name == "iwb_thesis":
         cfg = dataclasses.replace(scenario.config, information_mode="thesis")
         return IWBController(profile, cfg)
+    if name == "rss":
+        return RSSController(profile, scenario.config)
+    if name.startswith("ttc"):
+        return TTCController(profile, scenario.config, float(name[3:]))
     if name == "oracle":
         t = case.t_change_s if math.isfinite(case.t_change_s) else scenario.config.ts_s
         return BrakeFromTime(t, scenario.config.ts_s)
@@ -106,6 +112,7 @@ def run_case(scenario: Scenario, case: Case, controller: str, seed: int) -> dict
         t_end_s=scenario.t_end_s,
         log_pedestrians=False,
         seed=seed,
+        perception=scenario.perception_model(case),
     )
     return outcome_row(res)
 
@@ -126,6 +133,7 @@ def outcome_row(res: RunResult) -> dict[str, Any]:
         "contact": int(o.collision),
         "collision": int(o.collision and o.impact_speed_mps > STANDSTILL_MPS),
         "impact_speed_kmh": round(o.impact_speed_mps * 3.6, 3),
+        "min_speed_kmh": round(float(res.log.column("v_mps").min()) * 3.6, 3),
         "t_information_s": _t(o.t_information_s),
         "t_warning_s": _t(o.t_warning_s),
         "t_contact_s": _t(o.t_contact_s),

@@ -18,8 +18,10 @@ import math
 from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from types import ModuleType
+from typing import Protocol
 
 import numpy as np
+import numpy.typing as npt
 
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import BrakeModel, ConfigError
@@ -173,11 +175,13 @@ class EgoDriver:
 
 @dataclass(frozen=True, slots=True)
 class Leg:
-    """From ``t_start_s`` on, walk at ``speed_mps`` in direction ``heading_rad`` (CCW from +x)."""
+    """From ``t_start_s`` on, walk in direction ``heading_rad`` (CCW from +x) at ``speed_mps``,
+    changing speed at ``accel_mps2`` (never below 0) until the next leg."""
 
     t_start_s: float
     speed_mps: float
     heading_rad: float
+    accel_mps2: float = 0.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -195,7 +199,7 @@ class PedestrianScript:
     def __post_init__(self) -> None:
         vals = [self.x0_m, self.y0_m]
         for leg in self.legs:
-            vals += [leg.t_start_s, leg.speed_mps, leg.heading_rad]
+            vals += [leg.t_start_s, leg.speed_mps, leg.heading_rad, leg.accel_mps2]
         if not all(math.isfinite(v) for v in vals):
             raise ConfigError(f"pedestrian '{self.pid}': non-finite start or leg value")
         if not self.legs:
@@ -207,7 +211,8 @@ class PedestrianScript:
             raise ConfigError(f"pedestrian '{self.pid}': negative leg speed")
 
     def state(self, t_s: float) -> tuple[float, float, float, float]:
-        """(x m, y m, heading rad, speed m/s) at time t_s, exactly (piecewise linear)."""
+        """(x m, y m, heading rad, speed m/s) at time t_s, exactly (piecewise, constant
+        acceleration within a leg)."""
         x, y = self.x0_m, self.y0_m
         heading, speed = self.legs[0].heading_rad, 0.0
         for i, leg in enumerate(self.legs):
@@ -215,9 +220,12 @@ class PedestrianScript:
                 break
             end = self.legs[i + 1].t_start_s if i + 1 < len(self.legs) else math.inf
             dt = min(t_s, end) - leg.t_start_s
-            x += leg.speed_mps * dt * math.cos(leg.heading_rad)
-            y += leg.speed_mps * dt * math.sin(leg.heading_rad)
-            heading, speed = leg.heading_rad, leg.speed_mps
+            a, v0 = leg.accel_mps2, leg.speed_mps
+            dt_move = min(dt, v0 / -a) if a < 0 else dt  # decelerating: stops at v0 / |a|
+            dist = v0 * dt_move + 0.5 * a * dt_move * dt_move
+            x += dist * math.cos(leg.heading_rad)
+            y += dist * math.sin(leg.heading_rad)
+            heading, speed = leg.heading_rad, max(v0 + a * dt_move, 0.0)
         return x, y, heading, speed
 
 
@@ -286,3 +294,40 @@ class ScriptedPedestrians:
     def first_sight(self, t_s: float) -> dict[str, tuple[float, float]]:
         """(phi, vp) of each script at t_s, for the tracker's first sight."""
         return {p: (s.state(t_s)[2], s.state(t_s)[3]) for p, s in self.scripts.items()}
+
+
+class Perception(Protocol):
+    """Which pedestrians the controller sees (the plug-in's sensor model)."""
+
+    velocity_at_first_sight: bool
+
+    def visible(self, sensor_xy: tuple[float, float], peds_xy: FloatArray) -> npt.NDArray[np.bool_]:
+        """Bool (N,) for pedestrian centres ``peds_xy`` (N, 2) seen from ``sensor_xy``."""
+        ...
+
+
+class Occlusion:
+    """Onboard line of sight: a pedestrian is visible when the segment from the sensor (the
+    ego's front-bumper centre) to its centre crosses none of the ``obstacles`` (polygons given
+    by their corners in world metres, e.g. parked cars). A first sighting carries no velocity
+    (the tracker estimates it from the next step on)."""
+
+    velocity_at_first_sight = False
+
+    def __init__(self, obstacles: Sequence[Sequence[tuple[float, float]]]) -> None:
+        import shapely
+
+        self.obstacles = [[(float(x), float(y)) for x, y in o] for o in obstacles]
+        self._union = shapely.union_all([shapely.Polygon(o) for o in self.obstacles])
+        shapely.prepare(self._union)
+
+    def visible(self, sensor_xy: tuple[float, float], peds_xy: FloatArray) -> npt.NDArray[np.bool_]:
+        import shapely
+
+        if peds_xy.shape[0] == 0:
+            return np.zeros(0, dtype=np.bool_)
+        coords = np.empty((peds_xy.shape[0], 2, 2))
+        coords[:, 0, :] = sensor_xy
+        coords[:, 1, :] = peds_xy
+        lines = shapely.linestrings(coords)
+        return np.asarray(~shapely.intersects(lines, self._union), dtype=np.bool_)

@@ -29,7 +29,17 @@ ARC_STEP_DEG = 0.5
 CURVE_CROSSING_DEG = 240.0
 """Arc angle from the curve's start to the crossing node, in the ego's direction [deg]."""
 NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
-DEFAULT_NETS = ("straight", "curve_r5", "curve_r10", "curve_r15", "curve_r20", "intersection")
+DEFAULT_NETS = (
+    "straight",
+    "curve_r5",
+    "curve_r10",
+    "curve_r15",
+    "curve_r20",
+    "intersection",
+    "intersection_cpta_r9",
+    "intersection_cpta_r11.75",
+    "intersection_cpta_r14.75",
+)
 SOURCE_SUFFIXES = (".nod.xml", ".edg.xml", ".con.xml", ".netccfg")
 
 
@@ -241,14 +251,23 @@ def _curve_speed_limit(radius_m: float) -> float:
     return round(math.sqrt(9.0 * radius_m), 2)
 
 
-def write_intersection(directory: Path = NETS_DIR, name: str = "intersection") -> Path:
+def write_intersection(
+    directory: Path = NETS_DIR,
+    name: str = "intersection",
+    corner_radius_m: float | None = None,
+    turn_shapes: dict[tuple[str, str], list[tuple[float, float]]] | None = None,
+) -> Path:
     """A 4-arm signalised urban intersection at C = (0, 0) with 150 m arms N/E/S/W. Each arm has
     two car lanes per direction (index 1: straight + right, index 2: a left-turn lane), sidewalks
-    on every edge and a crossing on every arm (guessed by netconvert), walking areas included."""
+    on every edge and a crossing on every arm (guessed by netconvert), walking areas included.
+    ``corner_radius_m`` sets the node's corner radius (a bigger junction); ``turn_shapes``
+    gives exact internal-lane shapes for (from edge, to edge) turns (see :func:`turn_arc`)."""
     directory.mkdir(parents=True, exist_ok=True)
     arms = {"N": (0.0, 150.0), "E": (150.0, 0.0), "S": (0.0, -150.0), "W": (-150.0, 0.0)}
     nodes = ET.Element("nodes")
     _node(nodes, "C", 0.0, 0.0, kind="traffic_light")
+    if corner_radius_m is not None:
+        nodes[-1].set("radius", _fmt(corner_radius_m))
     for arm, (x, y) in arms.items():
         _node(nodes, arm, x, y)
     _write_xml(directory / f"{name}.nod.xml", nodes)
@@ -257,9 +276,8 @@ def write_intersection(directory: Path = NETS_DIR, name: str = "intersection") -
         _edge(edges, f"{arm}C", arm, "C", lanes=2, speed_mps=13.89)
         _edge(edges, f"C{arm}", "C", arm, lanes=2, speed_mps=13.89)
     _write_xml(directory / f"{name}.edg.xml", edges)
-    # Turning relations, counter-clockwise order N, W, S, E seen from above: from arm a the
-    # car's right is the next arm clockwise.
-    order = ["N", "E", "S", "W"]  # clockwise
+    order = ["N", "E", "S", "W"]  # clockwise seen from above
+    shapes = turn_shapes or {}
     cons = ET.Element("connections")
     for i, arm in enumerate(order):
         straight = order[(i + 2) % 4]
@@ -267,12 +285,66 @@ def write_intersection(directory: Path = NETS_DIR, name: str = "intersection") -
         right = order[(i + 3) % 4]
         src = f"{arm}C"
         for dst, lane in ((straight, "1"), (right, "1"), (left, "2")):
-            ET.SubElement(
-                cons, "connection", {"from": src, "to": f"C{dst}"}, fromLane=lane, toLane=lane
-            )
+            attrs = {"from": src, "to": f"C{dst}", "fromLane": lane, "toLane": lane}
+            if (src, f"C{dst}") in shapes:
+                attrs["shape"] = _shape(shapes[(src, f"C{dst}")])
+            ET.SubElement(cons, "connection", attrs)
     _write_xml(directory / f"{name}.con.xml", cons)
     _netccfg(directory / f"{name}.netccfg", name, extra=[("crossings.guess", "true")])
     return directory / f"{name}.netccfg"
+
+
+def turn_arc(
+    start: tuple[float, float], end: tuple[float, float], radius_m: float, left: bool
+) -> list[tuple[float, float]]:
+    """Internal-lane shape of a 90-degree turn from ``start`` (heading east) to ``end``
+    (heading north if ``left``, else south): straight, an exact arc of ``radius_m``, straight."""
+    cx = end[0] - radius_m
+    cy = start[1] + radius_m if left else start[1] - radius_m
+    if cx < start[0] - 1e-9 or (cy > end[1] + 1e-9 if left else cy < end[1] - 1e-9):
+        raise NetError(f"turn radius {radius_m} m does not fit the junction")
+    deg0 = -90.0 if left else 90.0
+    n = round(90.0 / ARC_STEP_DEG)
+    arc = [
+        (
+            cx + radius_m * math.cos(math.radians(deg0 * (1 - i / n))),
+            cy + radius_m * math.sin(math.radians(deg0 * (1 - i / n))),
+        )
+        for i in range(n + 1)
+    ]
+    return [start, *arc, end]
+
+
+CPTA_LEFT_RADII_M = (9.0, 11.75, 14.75)
+CPTA_RIGHT_RADIUS_M = 8.0
+CPTA_CORNER_RADIUS_M = 12.0
+
+
+def cpta_name(left_radius_m: float) -> str:
+    return f"intersection_cpta_r{_fmt(left_radius_m)}"
+
+
+def generate_cpta(left_radius_m: float, directory: Path = NETS_DIR) -> Path:
+    """The intersection with a 12 m corner radius and exact Euro NCAP CPTA turning paths: the
+    left turn W -> N (far side) on ``left_radius_m``, the right turn W -> S (near side) on 8 m.
+    Build, read the lane ends, write the arcs as connection shapes, rebuild."""
+    import sumolib
+
+    name = cpta_name(left_radius_m)
+    write_intersection(directory, name, corner_radius_m=CPTA_CORNER_RADIUS_M)
+    build(name, directory, force=True)
+    net = sumolib.net.readNet(str(net_path(name, directory)))
+    a_left = net.getEdge("WC").getLanes()[2].getShape()[-1]
+    b_left = net.getEdge("CN").getLanes()[2].getShape()[0]
+    a_right = net.getEdge("WC").getLanes()[1].getShape()[-1]
+    b_right = net.getEdge("CS").getLanes()[1].getShape()[0]
+    shapes = {
+        ("WC", "CN"): turn_arc(a_left, b_left, left_radius_m, left=True),
+        ("WC", "CS"): turn_arc(a_right, b_right, CPTA_RIGHT_RADIUS_M, left=False),
+    }
+    write_intersection(directory, name, CPTA_CORNER_RADIUS_M, turn_shapes=shapes)
+    build(name, directory, force=True)
+    return net_path(name, directory)
 
 
 # ----------------------------------------------------------------------------- building
@@ -366,6 +438,8 @@ def generate_defaults(directory: Path = NETS_DIR) -> None:
         build(name, directory, force=True)
     for radius in (5.0, 10.0, 15.0, 20.0):
         generate_curve(radius, directory)
+    for radius in CPTA_LEFT_RADII_M:
+        generate_cpta(radius, directory)
 
 
 def build_all(names: Sequence[str] = DEFAULT_NETS, directory: Path = NETS_DIR) -> list[str]:

@@ -42,6 +42,7 @@ from iwb.sumo.adapter import (
     EgoSensor,
     PedestrianScript,
     PedestrianTracker,
+    Perception,
     ScriptedPedestrians,
     yaw_from_sumo,
 )
@@ -173,7 +174,9 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
     distracted driver alone (the 'none' baseline), still logging contacts. ``cruise_mps``: the
     distracted driver's speed (None: the ego's speed when the plug-in takes over). The plug-in
     waits up to ``wait_s`` for the ego to appear, then raises SumoError; it finishes
-    (``finished``) when the ego leaves the simulation, or ``hold_s`` after it stopped."""
+    (``finished``) when the ego leaves the simulation, or ``hold_s`` after it stopped.
+    ``perception`` (e.g. :class:`iwb.sumo.adapter.Occlusion`) decides which pedestrians the
+    controller sees; default: all within ``sense_range_m`` (perfect information, V2X)."""
 
     def __init__(
         self,
@@ -190,6 +193,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         colour: bool = True,
         wait_s: float = 60.0,
         hold_s: float = 0.5,
+        perception: Perception | None = None,
     ) -> None:
         self.api = api
         self.ego_id = ego_id
@@ -215,6 +219,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         self.colour = colour
         self.wait_s = wait_s
         self.hold_s = hold_s
+        self.perception = perception
         self.log = RunLog()
         self.outcome = Outcome()
         self.finished = False
@@ -272,27 +277,44 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             self.driver.take_over(api, float(api.vehicle.getSpeed(self.ego_id)))
         ego = self.sensor.read(api, t)
         decel_cmd = self.driver.decel_cmd_mps2
-        # Pedestrians in range, velocity from motion.
+        # Pedestrians in range; scripted ones at their scripted (true) positions, since SUMO
+        # misplaces persons on walking areas. Velocity from motion.
         ctx = api.vehicle.getContextSubscriptionResults(self.ego_id) or {}
         positions = {str(p): tuple(v[VAR_POSITION])[:2] for p, v in ctx.items()}
-        first = self.scripted.first_sight(t)
         for pid in positions:
-            if pid not in first and not self.tracker.knows(pid):
+            script = self.scripted.scripts.get(pid)
+            if script is not None:
+                positions[pid] = script.state(t)[:2]
+        all_ids = sorted(positions)
+        all_xy = np.array([positions[p] for p in all_ids], dtype=np.float64).reshape(-1, 2)
+        seen = positions
+        if self.perception is not None:
+            vis = self.perception.visible(self.sensor.front_xy, all_xy)
+            seen = {p: positions[p] for p, v in zip(all_ids, vis, strict=True) if v}
+        first = self.scripted.first_sight(t)
+        for pid in seen:
+            if self.tracker.knows(pid):
+                continue
+            if self.perception is not None and not self.perception.velocity_at_first_sight:
+                first[pid] = (0.0, 0.0)  # an onboard sensor sees a position, not a velocity
+            elif pid not in first:
                 first[pid] = (
                     yaw_from_sumo(float(api.person.getAngle(pid))),
                     float(api.person.getSpeed(pid)),
                 )
-        ids, peds = self.tracker.update(t, positions, first)
+        ids, peds = self.tracker.update(t, seen, first)
         self.scripted.check_and_place(api, t, t + self.ts_s)
-        # Contact (our own) and SUMO's collision records.
-        r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
+        # Contact (our own, with every pedestrian in range, seen or not) and SUMO's records.
         g = self.profile.geometry
-        dist = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0) - r_p
-        d_min = float(dist.min()) if dist.size else math.inf
+        r_all = np.array([self._radii.get(p, cfg.r_p_m) for p in all_ids])
+        d_all = distcarped(ego.x, ego.y, ego.psi, all_xy[:, 0], all_xy[:, 1], g, 0.0) - r_all
+        d_min = float(d_all.min()) if d_all.size else math.inf
         contact = d_min <= 0.0
         if contact and not out.collision:
             out.t_contact_s, out.impact_speed_mps = t, ego.v
-            out.contact_ped = ids[int(np.argmin(dist))]
+            out.contact_ped = all_ids[int(np.argmin(d_all))]
+        r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
+        dist = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0) - r_p
         sumo_coll = False
         for c in api.simulation.getCollisions():
             if self.ego_id in (c.collider, c.victim):

@@ -82,9 +82,31 @@ class RoutePath:
         index = lap * edges_per_lap
         return next(p.s0_m for p in self._pieces if p.edge_index == index)
 
+    def project(self, x_m: float, y_m: float) -> float:
+        """Route distance [m] of the lane-centre point nearest to (x_m, y_m)."""
+        best, best_s = math.inf, 0.0
+        for piece in self._pieces:
+            geo = 0.0
+            scale_base = piece.length_m
+            segs = list(zip(piece.shape[:-1], piece.shape[1:], strict=True))
+            total = sum(math.dist(a, b) for a, b in segs)
+            scale = scale_base / total if total > 0 else 0.0
+            for a, b in segs:
+                seg = math.dist(a, b)
+                if seg == 0:
+                    continue
+                f = ((x_m - a[0]) * (b[0] - a[0]) + (y_m - a[1]) * (b[1] - a[1])) / (seg * seg)
+                f = min(max(f, 0.0), 1.0)
+                px, py = a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])
+                dist = math.hypot(x_m - px, y_m - py)
+                if dist < best:
+                    best, best_s = dist, piece.s0_m + (geo + f * seg) * scale
+                geo += seg
+        return best_s
+
     def locate(self, s_m: float) -> tuple[int, float]:
         """(route index of the normal edge, position on it [m]) for route distance ``s_m``.
-        Distances inside a junction are moved to the start of the next edge."""
+        A distance inside a junction is an error (SUMO cannot insert a vehicle there)."""
         if not 0.0 <= s_m <= self.length_m:
             raise ConfigError(
                 f"route position {s_m:.2f} m is outside the route (0..{self.length_m:.2f} m)"
@@ -92,8 +114,10 @@ class RoutePath:
         k = max(bisect.bisect_right(self._starts, s_m) - 1, 0)
         piece = self._pieces[k]
         if piece.edge_index is None:
-            nxt = next(p for p in self._pieces[k:] if p.edge_index is not None)
-            return int(nxt.edge_index), 0.0  # type: ignore[arg-type]
+            raise ConfigError(
+                f"route position {s_m:.2f} m is inside junction lane {piece.lane_id}; "
+                "a vehicle cannot depart there (start earlier: larger ttc_s)"
+            )
         return piece.edge_index, min(s_m - piece.s0_m, piece.length_m)
 
     def pose(self, s_m: float) -> tuple[float, float, float]:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from iwb.core.params import ConfigError, IWBConfig, VehicleProfile, load_profile
-from iwb.sumo.adapter import PedestrianScript
+from iwb.sumo.adapter import PedestrianScript, Perception
 from iwb.sumo.backend import BackendName, Simulation, SumoError, SumoRun
 from iwb.sumo.plugin import Decides, IWBPlugin, Outcome, RunLog
 
@@ -113,6 +113,7 @@ def run_closed_loop(
     seed: int = 1,
     end_after_contact_s: float | None = 1.0,
     fixed_duration: bool = False,
+    perception: Perception | None = None,
 ) -> RunResult:
     """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
     run also ends that long after the first contact. Raises SumoError with a one-line message
@@ -144,6 +145,7 @@ def run_closed_loop(
                 colour=False,
                 wait_s=0.0,
                 hold_s=math.inf if fixed_duration else 0.5,
+                perception=perception,
             )
             if fixed_duration:
                 end_after_contact_s = None

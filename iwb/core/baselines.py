@@ -1,0 +1,135 @@
+"""Simpler AEB logic to compare IWB against on the same cases (issue 6 "Baselines").
+
+Both brake fully (the plug-in's brake model) once triggered and hold it until standstill, like
+IWB; both see the same pedestrian states.
+
+- :class:`TTCController`: classic time-to-collision AEB. Car and pedestrians are extrapolated
+  at constant velocity (the car along its current arc at constant speed, ax = 0); the time of
+  the first predicted contact (distcarped < 0) is the TTC; brake when TTC < ``threshold_s``.
+- :class:`RSSController`: an Autoware-style stop rule. A pedestrian is an obstacle on the path
+  when it is ahead of the front bumper inside the car's corridor (|lateral| <= half width +
+  r_p); brake when the gap to the nearest such obstacle falls below
+  ``v t_response + v^2 / (2 |a_min|) + offset`` (Autoware defaults 1.0 s, 3 m/s^2, 2 m).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from iwb.core.derived import derive
+from iwb.core.kinematics import grid_points
+from iwb.core.modules import check, predict_warning
+from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.state import PED_X, PED_Y, EgoState, check_pedestrians
+
+BoolArray = npt.NDArray[np.bool_]
+
+
+@dataclass(frozen=True, slots=True)
+class BaselineDecision:
+    """The fields the plug-in reads (a subset of :class:`iwb.core.controller.Decision`)."""
+
+    information: bool
+    warning: bool
+    braking: bool
+    brake_onset: bool
+    trigger_id: Hashable | None
+    a_exp_mps2: float
+    info: BoolArray
+    warn: BoolArray
+    brake: BoolArray
+
+
+class _Latched:
+    def __init__(self, profile: VehicleProfile, config: IWBConfig) -> None:
+        self.profile, self.config = profile, config
+        self.reset()
+
+    def reset(self) -> None:
+        self.latched = False
+
+    def _decide(
+        self, ego: EgoState, trig: BoolArray, ids: Sequence[Hashable] | None
+    ) -> BaselineDecision:
+        if self.latched and ego.v <= self.config.standstill_mps:
+            self.latched = False
+        onset = bool(trig.any()) and not self.latched and ego.v > self.config.standstill_mps
+        trigger_id: Hashable | None = None
+        if onset:
+            self.latched = True
+            i = int(np.flatnonzero(trig)[0])
+            trigger_id = i if ids is None else ids[i]
+        return BaselineDecision(
+            information=bool(trig.any()),
+            warning=bool(trig.any()),
+            braking=self.latched,
+            brake_onset=onset,
+            trigger_id=trigger_id,
+            a_exp_mps2=-self.profile.brake_model.peak_decel_mps2,
+            info=trig,
+            warn=trig,
+            brake=trig,
+        )
+
+
+class TTCController(_Latched):
+    """Full braking when the time to the first predicted contact drops below ``threshold_s``."""
+
+    def __init__(
+        self, profile: VehicleProfile, config: IWBConfig, threshold_s: float = 1.5
+    ) -> None:
+        if not (math.isfinite(threshold_s) and threshold_s > 0):
+            raise ValueError(f"TTC threshold must be > 0 s, got {threshold_s!r}")
+        self.threshold_s = threshold_s
+        super().__init__(profile, config)
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> BaselineDecision:
+        arr = check_pedestrians(peds)
+        trig = np.zeros(arr.shape[0], dtype=np.bool_)
+        if arr.shape[0]:
+            cfg = self.config
+            d = derive(self.profile, cfg, ego.v, ego.ay)
+            k = np.arange(grid_points(self.threshold_s, cfg.ts_s)) * cfg.ts_s
+            steady = dataclasses.replace(ego, ax=0.0)
+            res = check(predict_warning(steady, d, k), arr, self.profile.geometry, cfg.r_p_m, 0.0)
+            trig = res.t_hit_s < self.threshold_s
+        return self._decide(ego, trig, ped_ids)
+
+
+class RSSController(_Latched):
+    """Autoware-style: brake when the gap to a pedestrian in the path is below the stopping
+    gap ``v t_response + v^2 / (2 a_min) + offset``."""
+
+    def __init__(
+        self,
+        profile: VehicleProfile,
+        config: IWBConfig,
+        t_response_s: float = 1.0,
+        a_min_mps2: float = 3.0,
+        offset_m: float = 2.0,
+    ) -> None:
+        self.t_response_s, self.a_min_mps2, self.offset_m = t_response_s, a_min_mps2, offset_m
+        super().__init__(profile, config)
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> BaselineDecision:
+        arr = check_pedestrians(peds)
+        g, r_p = self.profile.geometry, self.config.r_p_m
+        c, s = math.cos(ego.psi), math.sin(ego.psi)
+        dx, dy = arr[:, PED_X] - ego.x, arr[:, PED_Y] - ego.y
+        ahead = dx * c + dy * s - g.front_m
+        lateral = dy * c - dx * s
+        in_path = (ahead > -r_p) & (np.abs(lateral) <= g.half_width_m + r_p)
+        gap = ahead - r_p
+        need = ego.v * self.t_response_s + ego.v * ego.v / (2.0 * self.a_min_mps2) + self.offset_m
+        trig = np.asarray(in_path & (gap < need), dtype=np.bool_)
+        return self._decide(ego, trig, ped_ids)

@@ -1,0 +1,169 @@
+"""Euro NCAP pedestrian AEB suite and phantom-braking check (issue 6; `make ncap`).
+
+Scenarios (``scenarios/ncap/*.toml``, after the Euro NCAP 2026 "Crash Avoidance - Frontal
+Collisions" protocol v1.1): CPNA, CPFA, CPNCO (perfect information and onboard line of sight),
+CPLA, CPTA far and near side; near misses (kerb stop, crossing well ahead, just behind). Each
+runs IWB and the baselines (none, TTC at 1.0 / 1.5 / 2.0 s, Autoware-style RSS) on the same
+cases through the batch runner; tables go to ``results/ncap/``.
+
+Scoring, per test: the impact speed (0 = avoided) and the speed reduction (test speed minus
+impact speed); CPTA counts only full avoidance (reduction = test speed if avoided, else 0).
+Per scenario and controller: the fraction avoided and the mean speed reduction, and the mean
+of the minimum distance over the run (negative where the car hit). Near misses count brake
+activations and the speed lost to them, on the cases where the unassisted car passes at least
+0.5 m from the pedestrian (others are reported as invalid). Euro NCAP's colour bands are not
+public as text, so only raw figures are reported.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from iwb.batch import BatchReport, run_batch, specs_for
+from iwb.experiments.validation import RESULTS_DIR, code_version, sumo_version
+from iwb.scenario import SCENARIOS_DIR, load_scenario
+
+NCAP_DIR = SCENARIOS_DIR / "ncap"
+TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
+NEAR_MISSES = ("nearmiss_kerb", "nearmiss_ahead", "nearmiss_behind")
+FULL_AVOIDANCE_ONLY = ("cpta_far", "cpta_near")
+NEAR_MISS_CLEARANCE_M = 0.5
+CONTROLLER_ORDER = ("iwb", "none", "ttc1.0", "ttc1.5", "ttc2.0", "rss")
+
+
+def run_ncap(
+    out_dir: Path = RESULTS_DIR / "ncap",
+    *,
+    workers: int = 2,
+    scheduler: str | None = None,
+    progress: bool = True,
+    scenarios_dir: Path = NCAP_DIR,
+    names: tuple[str, ...] = TESTS + NEAR_MISSES,
+) -> dict[str, BatchReport]:
+    """Run the suite and write ``<name>.csv`` per scenario, ``summary.csv``, ``SUMMARY.md``
+    and ``ncap.png``."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    reports = {}
+    for name in names:
+        scenario = load_scenario(scenarios_dir / f"{name}.toml")
+        reports[name] = run_batch(
+            specs_for(scenario),
+            out_dir / f"{name}.csv",
+            workers=workers,
+            scheduler=scheduler,
+            progress=progress,
+        )
+    summary = summarise(out_dir, names)
+    summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))
+    from iwb.experiments import plots
+
+    plots.ncap_plot(out_dir / "summary.csv", out_dir / "ncap.png")
+    return reports
+
+
+def _order(df: pd.DataFrame) -> pd.DataFrame:
+    rank = {c: i for i, c in enumerate(CONTROLLER_ORDER)}
+    return df.sort_values(
+        ["scenario", "controller"], key=lambda s: s.map(rank) if s.name == "controller" else s
+    )
+
+
+def summarise(out_dir: Path, names: tuple[str, ...] = TESTS + NEAR_MISSES) -> pd.DataFrame:
+    """One row per (scenario, controller) from the per-scenario tables."""
+    rows = []
+    for name in names:
+        path = out_dir / f"{name}.csv"
+        if not path.exists():
+            continue
+        df = pd.read_csv(path)
+        ok = df[df["status"] == "ok"]
+        failed = int((df["status"] != "ok").sum())
+        if name in NEAR_MISSES:
+            none = ok[ok["controller"] == "none"].set_index("run_id")
+            case_key = ok["run_id"].str.rsplit("|", n=1).str[0]
+            none_key = none.index.str.rsplit("|", n=1).str[0]
+            clear = dict(
+                zip(none_key, none["min_distance_run_m"] >= NEAR_MISS_CLEARANCE_M, strict=True)
+            )
+            ok = ok.assign(valid=case_key.map(clear).fillna(False).astype(bool))
+        for ctrl, g in ok.groupby("controller"):
+            speed = g["car_speed_kmh"]
+            avoided = g["collision"] == 0
+            if name in FULL_AVOIDANCE_ONLY:
+                reduction = speed.where(avoided, 0.0)
+            else:
+                reduction = speed - g["impact_speed_kmh"]
+            row = {
+                "scenario": name,
+                "controller": ctrl,
+                "tests": len(g),
+                "failed_runs": failed,
+                "avoided_pct": round(100.0 * float(avoided.mean()), 1),
+                "mean_speed_reduction_kmh": round(float(reduction.mean()), 2),
+                "mean_min_distance_m": round(float(g["min_distance_run_m"].mean()), 3),
+                "near_miss_valid": "",
+                "activations": "",
+                "mean_speed_loss_kmh": "",
+            }
+            if name in NEAR_MISSES:
+                valid = g[g["valid"]]
+                act = valid[valid["braked"] == 1]
+                loss = act["car_speed_kmh"] - act["min_speed_kmh"]
+                row.update(
+                    near_miss_valid=len(valid),
+                    activations=len(act),
+                    mean_speed_loss_kmh=round(float(loss.mean()), 2) if len(act) else 0.0,
+                )
+            rows.append(row)
+    return _order(pd.DataFrame(rows)).reset_index(drop=True)
+
+
+def summary_markdown(summary: pd.DataFrame) -> str:
+    lines = [
+        "# Euro NCAP pedestrian AEB suite in SUMO",
+        "",
+        f"code {code_version()}, SUMO {sumo_version()}. Raw figures (the protocol's colour "
+        "bands are not public as text). Impact speed 0 = avoided; CPTA counts only full "
+        "avoidance.",
+        "",
+        "## Avoided % / mean speed reduction [km/h] / mean minimum distance [m]",
+        "",
+    ]
+    tests = summary[~summary["scenario"].isin(NEAR_MISSES)]
+    ctrls = [c for c in CONTROLLER_ORDER if c in set(summary["controller"])]
+    lines.append("| scenario | " + " | ".join(ctrls) + " |")
+    lines.append("|---" * (len(ctrls) + 1) + "|")
+    for scen, g in tests.groupby("scenario", sort=False):
+        by = g.set_index("controller")
+        cells = [
+            f"{by.loc[c, 'avoided_pct']:.0f} % / {by.loc[c, 'mean_speed_reduction_kmh']:.1f} / "
+            f"{by.loc[c, 'mean_min_distance_m']:.2f}"
+            if c in by.index
+            else ""
+            for c in ctrls
+        ]
+        n = int(g["tests"].iloc[0])
+        lines.append(f"| {scen} ({n}) | " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "## Phantom braking: activations / valid near misses (mean speed lost [km/h])",
+        "",
+        "| near miss | " + " | ".join(ctrls) + " |",
+        "|---" * (len(ctrls) + 1) + "|",
+    ]
+    near = summary[summary["scenario"].isin(NEAR_MISSES)]
+    for scen, g in near.groupby("scenario", sort=False):
+        by = g.set_index("controller")
+        cells = [
+            f"{by.loc[c, 'activations']} / {by.loc[c, 'near_miss_valid']} "
+            f"({float(by.loc[c, 'mean_speed_loss_kmh']):.1f})"
+            if c in by.index
+            else ""
+            for c in ctrls
+        ]
+        lines.append(f"| {scen} | " + " | ".join(cells) + " |")
+    lines.append("")
+    return "\n".join(lines)
