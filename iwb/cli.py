@@ -1,5 +1,7 @@
-"""Command line: ``iwb demo`` (SUMO-free closed-loop grid), ``iwb soundness`` (Information
-escape counts), ``iwb cost`` (predictor cost per step)."""
+"""Command line: ``iwb experiment`` (thesis chapter 4 in SUMO), ``iwb calibrate``, ``iwb ncap``
+(Euro NCAP suite), ``iwb batch`` (any scenario file), ``iwb nets`` (build / generate nets),
+``iwb demo`` (SUMO-free closed-loop grid), ``iwb soundness`` (Information escape counts),
+``iwb cost`` (predictor cost per step). Errors in input files exit 2 with one line."""
 
 from __future__ import annotations
 
@@ -206,6 +208,13 @@ def _calibrate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _runner_options(p: argparse.ArgumentParser) -> None:
+    """Options of every command that goes through the batch runner."""
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="iwb", description=__doc__)
     parser.add_argument(
@@ -233,22 +242,16 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("batch", help="run every case of a scenario TOML (resumable)")
     p.add_argument("scenario", help="scenario name in scenarios/ or a path to a TOML file")
     p.add_argument("--out", help="table path (default results/NAME.csv)")
-    p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _runner_options(p)
     p.set_defaults(func=_batch)
     p = sub.add_parser("experiment", help="thesis chapter 4 in SUMO: tables, plots, summary")
     p.add_argument("--out", help="results folder (default results/)")
     p.add_argument("--only", help="comma-separated scenario names")
-    p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _runner_options(p)
     p.set_defaults(func=_experiment)
     p = sub.add_parser("ncap", help="Euro NCAP pedestrian suite + near misses, all controllers")
     p.add_argument("--out", help="results folder (default results/ncap)")
-    p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--scheduler", help="Dask scheduler address (default: local processes)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _runner_options(p)
     p.set_defaults(func=_ncap)
     p = sub.add_parser("calibrate", help="thesis 3.1.4-3.1.5 and 4.1 in SUMO -> sumo_ego profile")
     p.add_argument("--out", default="results/calibration")
