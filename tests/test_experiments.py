@@ -335,3 +335,18 @@ def test_calibration_reproduces_the_shipped_profile(tmp_path: Path) -> None:
     assert load_profile("sumo_ego").braking.gamma_s == 1.1
     slopes = pd.read_csv(tmp_path / "curve_slopes.csv")
     assert len(slopes) == 4 and slopes["slope_per_rad"].is_monotonic_increasing
+
+
+def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
+    bad = _write(tmp_path / "bad.toml", TINY.replace('"straight"', "42"))
+    for argv in (["batch", str(tmp_path / "missing.toml")], ["batch", str(bad)]):
+        proc = subprocess.run(
+            [sys.executable, "-m", "iwb.cli", *argv],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            check=False,
+        )
+        assert proc.returncode == 2
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("iwb: error:"), proc.stderr

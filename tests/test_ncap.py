@@ -80,9 +80,9 @@ def test_child_hidden_by_parked_cars_until_it_clears_them() -> None:
     sc = load_scenario(NCAP_DIR / "cpnco_onboard.toml")
     case = dataclasses.replace(sc.defaults, car_speed_kmh=40.0, impact_pct=50.0)
     net, ego, peds = sc.build(case)
-    res = run_closed_loop(
-        net, ego, peds, controller="none", t_end_s=5.0, perception=sc.perception_model(case)
-    )
+    perception = sc.perception_model(case)
+    assert perception is not None and len(perception.obstacles) == 2
+    res = run_closed_loop(net, ego, peds, controller="none", t_end_s=5.0, perception=perception)
     t, seen = res.log.column("t_s"), res.log.column("n_peds")
     script = peds[0]
     # Lateral position of the child relative to the ego path (y = -1.6 on the straight road).

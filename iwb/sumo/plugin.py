@@ -235,11 +235,16 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         """Called by traci/libsumo when the listener is removed."""
 
     def begin(self) -> None:
-        """Create the scripted pedestrians at the current time (before the first step)."""
+        """Create the scripted pedestrians at the current time (before the first step), and
+        show occluders (parked cars of an onboard perception) as polygons in sumo-gui."""
         try:
             self.scripted.add_to(self.api, float(self.api.simulation.getTime()) + self.ts_s)
+            for i, poly in enumerate(getattr(self.perception, "obstacles", [])):
+                self.api.polygon.add(
+                    f"iwb_occluder_{i}", poly, (90, 90, 110, 255), fill=True, layer=1
+                )
         except self.errors as exc:
-            raise SumoError(f"cannot add scripted pedestrians: {exc}") from exc
+            raise SumoError(f"cannot add scripted pedestrians or occluders: {exc}") from exc
 
     def step(self, t: float = 0.0) -> bool:
         """One plug-in step after SUMO's step; returns False once finished (traci then removes
