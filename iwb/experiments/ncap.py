@@ -17,6 +17,7 @@ public as text, so only raw figures are reported.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -57,6 +58,14 @@ def run_ncap(
         )
     summary = summarise(out_dir, names)
     summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
+    manifest = {
+        "code_version": code_version(),
+        "sumo_version": sumo_version(),
+        "runs": sum(r.total for r in reports.values()),
+        "failed": sum(r.failed for r in reports.values()),
+        "scenarios": list(names),
+    }
+    (out_dir / "summary.manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
     (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))
     from iwb.experiments import plots
 
@@ -125,9 +134,8 @@ def summary_markdown(summary: pd.DataFrame) -> str:
     lines = [
         "# Euro NCAP pedestrian AEB suite in SUMO",
         "",
-        f"code {code_version()}, SUMO {sumo_version()}. Raw figures (the protocol's colour "
-        "bands are not public as text). Impact speed 0 = avoided; CPTA counts only full "
-        "avoidance.",
+        "Raw figures (the protocol's colour bands are not public as text). Impact speed 0 = "
+        "avoided; CPTA counts only full avoidance. Versions: `summary.manifest.json`.",
         "",
         "## Avoided % / mean speed reduction [km/h] / mean minimum distance [m]",
         "",
