@@ -33,6 +33,13 @@ from typing import Any
 from iwb.experiments.runs import RESULT_COLUMNS, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario, load_scenario
 
+DASK_CONNECT_TIMEOUT_S = 10
+
+
+class BatchError(RuntimeError):
+    """The batch cannot run at all (bad scheduler, missing Dask); one line."""
+
+
 KEY_COLUMNS = ("run_id", "scenario", "controller", *CASE_FIELDS, "seed", "status", "error")
 COLUMNS = (*KEY_COLUMNS, *RESULT_COLUMNS)
 
@@ -270,12 +277,18 @@ def _isolated(spec: RunSpec, runner: Callable[[RunSpec], dict[str, Any]]) -> dic
 def _dask(
     todo: Sequence[RunSpec], address: str, runner: Callable[[RunSpec], dict[str, Any]]
 ) -> Iterable[dict[str, Any]]:
-    from dask.distributed import Client, as_completed
-
-    with Client(address) as client:  # type: ignore[no-untyped-call]
-        threads = client.nthreads()
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError as exc:
+        raise BatchError("--scheduler needs Dask: pip install 'iwb[dask]'") from exc
+    try:
+        client = Client(address, timeout=DASK_CONNECT_TIMEOUT_S)  # type: ignore[no-untyped-call]
+    except (OSError, TimeoutError) as exc:
+        raise BatchError(f"cannot reach the Dask scheduler at {address}: {exc}") from exc
+    with client:
+        threads = client.nthreads()  # type: ignore[no-untyped-call]
         if any(n != 1 for n in threads.values()):
-            raise RuntimeError(
+            raise BatchError(
                 "every Dask worker must run one thread (libsumo: one simulation per process); "
                 "start workers with --nthreads 1"
             )

@@ -258,12 +258,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-profile", action="store_true", help="do not rewrite sumo_ego.toml")
     p.set_defaults(func=_calibrate)
     args = parser.parse_args(argv)
+    from iwb.batch import BatchError
     from iwb.sumo.backend import SumoError
     from iwb.sumo.nets import NetError
 
     try:
         return int(args.func(args))
-    except (ConfigError, NetError, SumoError) as exc:
+    except (ConfigError, NetError, SumoError, BatchError) as exc:
         print(f"iwb: error: {exc}", file=sys.stderr)
         return 2
 

@@ -350,3 +350,32 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
         assert proc.returncode == 2
         lines = proc.stderr.strip().splitlines()
         assert len(lines) == 1 and lines[0].startswith("iwb: error:"), proc.stderr
+
+
+def test_unreachable_dask_scheduler_is_a_clear_error(tmp_path: Path) -> None:
+    path = _write(tmp_path / "tiny.toml", TINY)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "iwb.cli",
+            "batch",
+            str(path),
+            "--out",
+            str(tmp_path / "t.csv"),
+            "--scheduler",
+            "tcp://127.0.0.1:9",
+            "--quiet",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+        timeout=120,
+    )
+    assert proc.returncode == 2
+    assert (
+        proc.stderr.strip()
+        .splitlines()[-1]
+        .startswith("iwb: error: cannot reach the Dask scheduler at tcp://127.0.0.1:9")
+    ), proc.stderr[-500:]
