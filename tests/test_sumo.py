@@ -386,6 +386,28 @@ def _ego_routes_for_test() -> Path:
     return path
 
 
+def _imports(src: Path) -> list[str]:
+    names: list[str] = []
+    for node in ast.walk(ast.parse(src.read_text())):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names.append(node.module)
+    return names
+
+
+def test_dependencies_point_one_way() -> None:
+    """core <- sumo adapter <- scenario/batch/experiments <- cli (ARCHITECTURE.md)."""
+    pkg = Path(__file__).resolve().parents[1] / "iwb"
+    upper = ("iwb.scenario", "iwb.batch", "iwb.experiments", "iwb.cli", "iwb.bench")
+    for src in (pkg / "sumo").glob("*.py"):
+        for name in _imports(src):
+            assert not name.startswith(upper), f"{src.name} imports {name}"
+    for src in (pkg / "core").glob("*.py"):
+        for name in _imports(src):
+            assert not name.startswith(("iwb.sumo", *upper)), f"{src.name} imports {name}"
+
+
 def test_core_never_imports_sumo() -> None:
     core = Path(__file__).resolve().parents[1] / "iwb" / "core"
     for src in core.glob("*.py"):
