@@ -30,7 +30,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from iwb.experiments.runs import RESULT_COLUMNS, run_case
+from iwb.experiments.runs import RESULT_COLUMNS, outcome_row, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario, load_scenario
 
 DASK_CONNECT_TIMEOUT_S = 10
@@ -101,7 +101,8 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     row = _base_row(spec)
     try:
         scenario = _scenario(spec.scenario_path)
-        row.update(run_case(scenario, Case(**dict(spec.case)), spec.controller, spec.seed))
+        res = run_case(scenario, Case(**dict(spec.case)), spec.controller, spec.seed)
+        row.update(outcome_row(res))
         row.update(status="ok", error="")
     except Exception as exc:  # every failure becomes a recorded row
         row.update(status="error", error=_one_line(exc))

@@ -1,5 +1,6 @@
 """Command line: ``iwb experiment`` (thesis chapter 4 in SUMO), ``iwb calibrate``, ``iwb ncap``
-(Euro NCAP suite), ``iwb batch`` (any scenario file), ``iwb nets`` (build / generate nets),
+(Euro NCAP suite), ``iwb batch`` (any scenario file), ``iwb run`` (one case, per-step log or
+sumo-gui), ``iwb nets`` (build / generate nets),
 ``iwb demo`` (SUMO-free closed-loop grid), ``iwb soundness`` (Information escape counts),
 ``iwb cost`` (predictor cost per step). Errors in input files exit 2 with one line."""
 
@@ -208,6 +209,39 @@ def _calibrate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run(args: argparse.Namespace) -> int:
+    from iwb.experiments.runs import outcome_row, run_case
+    from iwb.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    cases = scenario.cases()
+    if args.list:
+        for i, case in enumerate(cases):
+            print(f"{i:4d}  {scenario.case_id(case)}")
+        return 0
+    if not 0 <= args.case < len(cases):
+        raise ConfigError(f"--case must be 0..{len(cases) - 1} for {scenario.name}")
+    case = cases[args.case]
+    res = run_case(
+        scenario,
+        case,
+        args.controller,
+        scenario.seed,
+        log_pedestrians=True,
+        backend="traci" if args.gui else "libsumo",
+        gui=args.gui,
+    )
+    row = outcome_row(res)
+    print(f"{scenario.name} | {scenario.case_id(case)} | {args.controller}")
+    for key, value in row.items():
+        print(f"  {key:22s} {'' if value is None else value}")
+    print(f"  {'real_time_factor':22s} {res.real_time_factor:.1f}")
+    if args.log:
+        steps, peds = res.log.write_csv(args.log)
+        print(f"per-step log: {steps}, {peds}")
+    return 0
+
+
 def _runner_options(p: argparse.ArgumentParser) -> None:
     """Options of every command that goes through the batch runner."""
     p.add_argument("--workers", type=int, default=2)
@@ -244,6 +278,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", help="table path (default results/NAME.csv)")
     _runner_options(p)
     p.set_defaults(func=_batch)
+    p = sub.add_parser("run", help="one case of a scenario, with its per-step log (or sumo-gui)")
+    p.add_argument("scenario", help="scenario name in scenarios/ or a path to a TOML file")
+    p.add_argument("--case", type=int, default=0, help="case index (see --list)")
+    p.add_argument("--list", action="store_true", help="list the scenario's cases")
+    p.add_argument("--controller", default="iwb", help="iwb, none, oracle, rss, ttc1.5, ...")
+    p.add_argument("--log", help="folder for steps.csv and pedestrians.csv")
+    p.add_argument("--gui", action="store_true", help="show the run in sumo-gui (traci)")
+    p.set_defaults(func=_run)
     p = sub.add_parser("experiment", help="thesis chapter 4 in SUMO: tables, plots, summary")
     p.add_argument("--out", help="results folder (default results/)")
     p.add_argument("--only", help="comma-separated scenario names")

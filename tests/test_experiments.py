@@ -25,7 +25,7 @@ from iwb.batch import (
 )
 from iwb.core.params import ConfigError, load_profile
 from iwb.experiments import calibration
-from iwb.experiments.runs import run_case
+from iwb.experiments.runs import outcome_row, run_case
 from iwb.experiments.validation import run_validation
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.sumo import nets
@@ -121,7 +121,7 @@ def test_case_geometry_is_a_collision_course() -> None:
     """Without a system every case collides, at about ttc_s, at the cruise speed."""
     sc = load_scenario(_write_tmp_tiny())
     for case in sc.cases():
-        row = run_case(sc, case, "none", seed=1)
+        row = outcome_row(run_case(sc, case, "none", seed=1))
         assert row["collision"] == 1
         assert row["impact_speed_kmh"] == pytest.approx(case.car_speed_kmh)
         assert abs(row["t_contact_s"] - case.ttc_s) < 0.3
@@ -379,3 +379,30 @@ def test_unreachable_dask_scheduler_is_a_clear_error(tmp_path: Path) -> None:
         .splitlines()[-1]
         .startswith("iwb: error: cannot reach the Dask scheduler at tcp://127.0.0.1:9")
     ), proc.stderr[-500:]
+
+
+def test_cli_run_one_case_writes_its_per_step_log(tmp_path: Path) -> None:
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "iwb.cli",
+            "run",
+            "scenario1",
+            "--case",
+            "40",
+            "--log",
+            str(tmp_path / "log"),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "car_speed_kmh=30,ped_speed_mps=2.5,ped_side=right | iwb" in proc.stdout
+    steps = pd.read_csv(tmp_path / "log" / "steps.csv")
+    peds = pd.read_csv(tmp_path / "log" / "pedestrians.csv")
+    assert steps["braking"].any() and not steps["contact"].any()
+    assert (steps["decel_mps2"] - steps["decel_cmd_mps2"]).abs().max() < 1e-9
+    assert set(peds["ped_id"]) == {"ped"} and len(peds) == len(steps)

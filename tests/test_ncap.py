@@ -16,7 +16,7 @@ from iwb.core.baselines import RSSController, TTCController
 from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.state import EgoState
 from iwb.experiments.ncap import NCAP_DIR, run_ncap
-from iwb.experiments.runs import run_case
+from iwb.experiments.runs import outcome_row, run_case
 from iwb.scenario import load_scenario
 from iwb.sumo import nets
 from iwb.sumo.adapter import Leg, Occlusion, PedestrianScript
@@ -113,7 +113,7 @@ def test_pedestrian_acceleration_leg_and_kerb_stop() -> None:
     x_stop = script.state(5.0)[0]
     assert script.state(9.0)[0] == pytest.approx(x_stop)
     sc = load_scenario(NCAP_DIR / "nearmiss_kerb.toml")
-    row = run_case(sc, sc.cases()[0], "none", seed=1)
+    row = outcome_row(run_case(sc, sc.cases()[0], "none", seed=1))
     # Stops 2.0 m from the car's path: 2.0 - 0.75 (half width) - 0.5 (r_p) = 0.75 m clear.
     assert row["min_distance_run_m"] == pytest.approx(0.75, abs=1e-6)
     assert row["collision"] == 0

@@ -15,6 +15,7 @@ from iwb.core.controller import IWBController
 from iwb.core.params import VehicleProfile, load_profile
 from iwb.core.state import EgoState
 from iwb.scenario import Case, Scenario
+from iwb.sumo.backend import BackendName
 from iwb.sumo.plugin import Decides
 from iwb.sumo.run import RunResult, run_closed_loop
 
@@ -97,12 +98,21 @@ def make_controller(
     raise ValueError(f"unknown controller {name!r}")
 
 
-def run_case(scenario: Scenario, case: Case, controller: str, seed: int) -> dict[str, Any]:
-    """Run one case with one controller and return its outcome columns."""
+def run_case(
+    scenario: Scenario,
+    case: Case,
+    controller: str,
+    seed: int,
+    *,
+    log_pedestrians: bool = False,
+    backend: BackendName = "libsumo",
+    gui: bool = False,
+) -> RunResult:
+    """Run one case with one controller; ``outcome_row(result)`` gives its table columns."""
     profile = load_profile(scenario.profile)
     net, ego, peds = scenario.build(case)
     ctrl = make_controller(controller, case, scenario, profile)
-    res = run_closed_loop(
+    return run_closed_loop(
         net,
         ego,
         peds,
@@ -110,11 +120,12 @@ def run_case(scenario: Scenario, case: Case, controller: str, seed: int) -> dict
         profile=profile,
         config=scenario.config,
         t_end_s=scenario.t_end_s,
-        log_pedestrians=False,
+        log_pedestrians=log_pedestrians,
         seed=seed,
         perception=scenario.perception_model(case),
+        backend=backend,
+        gui=gui,
     )
-    return outcome_row(res)
 
 
 def _t(v: float) -> float | None:

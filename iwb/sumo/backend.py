@@ -138,6 +138,8 @@ class SumoRun:
             cmd += ["-a", ",".join(str(a) for a in self.additional)]
         cmd += ["--step-length", repr(self.step_length_s), "--seed", str(self.seed)]
         cmd += [*BASE_OPTIONS, "--error-log", str(error_log), *self.extra_options]
+        if self.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true", "--delay", "10"]
         return cmd
 
 

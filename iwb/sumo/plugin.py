@@ -363,7 +363,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
                 braking,
                 bool(dec.brake_onset) if dec is not None else False,
                 decel_cmd,
-                -ego.ax,
+                0.0 - ego.ax,  # no "-0.0" in the log
                 len(ids),
                 d_min,
                 contact,

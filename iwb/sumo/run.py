@@ -114,11 +114,13 @@ def run_closed_loop(
     end_after_contact_s: float | None = 1.0,
     fixed_duration: bool = False,
     perception: Perception | None = None,
+    gui: bool = False,
 ) -> RunResult:
     """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
     run also ends that long after the first contact. Raises SumoError with a one-line message
     on bad input or a SUMO failure; SUMO is always closed afterwards. ``fixed_duration``: run
-    to ``t_end_s`` whatever happens (for timing comparisons)."""
+    to ``t_end_s`` whatever happens (for timing comparisons). ``gui``: sumo-gui via traci (use
+    backend="traci"), the ego coloured by IWB state."""
     profile = profile if profile is not None else load_profile()
     config = config if config is not None else IWBConfig()
     with tempfile.TemporaryDirectory(prefix="iwb-run-") as tmp:
@@ -130,6 +132,7 @@ def run_closed_loop(
             step_length_s=config.ts_s,
             seed=seed,
             extra_options=tuple(extra_options),
+            gui=gui,
         )
         wall0 = time.perf_counter()
         with Simulation(run, backend) as sim:
@@ -142,7 +145,7 @@ def run_closed_loop(
                 cruise_mps=ego.speed_mps,
                 scripted=scripted,
                 log_pedestrians=log_pedestrians,
-                colour=False,
+                colour=gui,
                 wait_s=0.0,
                 hold_s=math.inf if fixed_duration else 0.5,
                 perception=perception,
