@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import json
 import math
 import resource
 import statistics
@@ -147,8 +148,6 @@ def batch() -> list[Row]:
             t0 = time.perf_counter()
             rep = run_batch(specs, table, workers=workers, progress=False, runner=_measured)
             wall = time.perf_counter() - t0
-            import json
-
             journal = Path(tmp) / "s1.journal.jsonl"
             for line in journal.read_text().splitlines():
                 rss = max(rss, int(json.loads(line).get("maxrss_kb", 0)))

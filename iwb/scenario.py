@@ -21,7 +21,6 @@ import dataclasses
 import itertools
 import math
 import re
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -402,8 +401,3 @@ def _is_num(v: Any) -> bool:
 
 def _prefix(exc: ConfigError, table: str) -> str:
     return str(exc).replace("key '", f"key '{table}.", 1)
-
-
-def scenario_summary(s: Scenario) -> Mapping[str, Any]:
-    """Small dict for manifests."""
-    return {"name": s.name, "source": str(s.source), "cases": len(s.cases())}

@@ -117,25 +117,14 @@ def test_scenario_missing_net_malformed_toml_and_short_route(tmp_path: Path) -> 
         short.build(short.cases()[1])
 
 
-def test_case_geometry_is_a_collision_course() -> None:
+def test_case_geometry_is_a_collision_course(tmp_path: Path) -> None:
     """Without a system every case collides, at about ttc_s, at the cruise speed."""
-    sc = load_scenario(_write_tmp_tiny())
+    sc = load_scenario(_write(tmp_path / "tiny.toml", TINY))
     for case in sc.cases():
         row = outcome_row(run_case(sc, case, "none", seed=1))
         assert row["collision"] == 1
         assert row["impact_speed_kmh"] == pytest.approx(case.car_speed_kmh)
         assert abs(row["t_contact_s"] - case.ttc_s) < 0.3
-
-
-_TMP: list[Path] = []
-
-
-def _write_tmp_tiny() -> Path:
-    import tempfile
-
-    d = Path(tempfile.mkdtemp(prefix="iwb-tiny-"))
-    _TMP.append(d)
-    return _write(d / "tiny.toml", TINY)
 
 
 # ----------------------------------------------------------------------------- batch runner

@@ -92,7 +92,7 @@ def test_child_hidden_by_parked_cars_until_it_clears_them() -> None:
     # Not seen while behind the parked cars' inner edge (2.2 m right of the path) ...
     assert (seen[lateral < -2.3] == 0).all()
     # ... and the contact check still sees the hidden child: the unassisted car hits it.
-    assert res.outcome.collision
+    assert res.outcome.contact
     v2x = run_closed_loop(net, ego, peds, controller="none", t_end_s=5.0)
     assert v2x.log.column("n_peds")[0] == 1
     assert first_seen > 1.0

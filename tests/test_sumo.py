@@ -7,14 +7,13 @@ import ast
 import itertools
 import math
 from pathlib import Path
-from types import SimpleNamespace
-from typing import Any
 
 import numpy as np
 import pytest
 
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import load_profile
+from iwb.experiments.runs import BrakeFromTime
 from iwb.sumo import nets
 from iwb.sumo.adapter import (
     Leg,
@@ -26,7 +25,7 @@ from iwb.sumo.adapter import (
 from iwb.sumo.backend import Simulation, SumoError, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import COLOURS, STEP_COLUMNS, attach
-from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
+from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop, write_ego_routes
 
 STRAIGHT = nets.net_path("straight")
 PROFILE = load_profile()
@@ -38,32 +37,6 @@ RING = ("C1", "C2") * 4
 @pytest.fixture(scope="module", autouse=True)
 def built() -> None:
     nets.build_all()
-
-
-class BrakeAt:
-    """A stand-in controller that commands the automatic brake from step ``k`` on."""
-
-    def __init__(self, k: int) -> None:
-        self.k, self.n = k, 0
-
-    def reset(self) -> None:
-        self.n = 0
-
-    def step(self, ego: Any, peds: Any, ped_ids: Any = None) -> SimpleNamespace:
-        self.n += 1
-        on = self.n >= self.k
-        n = len(peds)
-        z = np.zeros(n, dtype=bool)
-        return SimpleNamespace(
-            information=on,
-            warning=on,
-            braking=on,
-            brake_onset=self.n == self.k,
-            trigger_id=None,
-            info=z,
-            warn=z,
-            brake=z,
-        )
 
 
 def _col(res: RunResult, name: str) -> np.ndarray:
@@ -129,7 +102,7 @@ def test_lateral_acceleration_and_com_on_curves(radius: float) -> None:
 def test_brake_model_profile_is_exact_in_sumo() -> None:
     v0 = 50 / 3.6
     res = run_closed_loop(
-        STRAIGHT, EgoSpec(("WM", "ME"), 20.0, v0), controller=BrakeAt(50), t_end_s=5.0
+        STRAIGHT, EgoSpec(("WM", "ME"), 20.0, v0), controller=BrakeFromTime(0.5, 0.01), t_end_s=5.0
     )
     cmd, actual = _col(res, "decel_cmd_mps2"), _col(res, "decel_mps2")
     v, x = _col(res, "v_mps"), _col(res, "x_m")
@@ -164,7 +137,7 @@ def test_friction_circle_limits_braking_in_a_curve() -> None:
     res = run_closed_loop(
         nets.net_path(nets.curve_name(radius)),
         EgoSpec(RING, LENGTH + 0.5, v),
-        controller=BrakeAt(30),
+        controller=BrakeFromTime(0.3, 0.01),
         t_end_s=4.0,
     )
     cmd, ay = _col(res, "decel_cmd_mps2"), _col(res, "ay_mps2")
@@ -226,9 +199,9 @@ def test_distracted_driver_collides_and_iwb_stops_short_mid_block() -> None:
     ego, ped = _collision_course(50.0, 1.5, -40.0, -7.6)
     none = run_closed_loop(STRAIGHT, ego, [ped], controller="none", t_end_s=6.0)
     iwb = run_closed_loop(STRAIGHT, ego, [ped], controller="iwb", t_end_s=6.0)
-    assert none.outcome.collision and none.outcome.impact_speed_mps == pytest.approx(50 / 3.6)
+    assert none.outcome.contact and none.outcome.impact_speed_mps == pytest.approx(50 / 3.6)
     assert not math.isfinite(none.outcome.t_sumo_collision_s)  # SUMO sees nothing mid-block
-    assert not iwb.outcome.collision
+    assert not iwb.outcome.contact
     assert iwb.outcome.end_reason == "ego stopped"
     assert 0.0 < iwb.outcome.min_distance_braking_m < 2.0
     assert iwb.outcome.t_warning_s <= iwb.outcome.t_brake_s < none.outcome.t_contact_s
@@ -245,7 +218,7 @@ def test_contact_on_crossing_agrees_with_sumo_collision() -> None:
     SUMO's person half-width) must fire within a step or two of it, and IWB must avoid both."""
     ego, ped = _collision_course(30.0, 1.0, 0.0, -3.0, radius=0.239)
     none = run_closed_loop(STRAIGHT, ego, [ped], controller="none", t_end_s=4.0)
-    assert none.outcome.collision and math.isfinite(none.outcome.t_sumo_collision_s)
+    assert none.outcome.contact and math.isfinite(none.outcome.t_sumo_collision_s)
     lag = abs(none.outcome.t_sumo_collision_s - none.outcome.t_contact_s)
     print(f"contact {none.outcome.t_contact_s:.2f} s, SUMO {none.outcome.t_sumo_collision_s:.2f} s")
     assert lag <= 0.02 + 1e-9
@@ -260,7 +233,7 @@ def test_contact_on_crossing_agrees_with_sumo_collision() -> None:
     v = 30 / 3.6
     assert int(contact_steps.sum()) == pytest.approx((LENGTH + 2 * 0.239) / v / 0.01, abs=3)
     iwb = run_closed_loop(STRAIGHT, ego, [ped], controller="iwb", t_end_s=4.0)
-    assert not iwb.outcome.collision and not iwb.log.collisions
+    assert not iwb.outcome.contact and not iwb.log.collisions
 
 
 def test_traci_and_libsumo_give_identical_logs() -> None:
@@ -268,7 +241,7 @@ def test_traci_and_libsumo_give_identical_logs() -> None:
     a = run_closed_loop(STRAIGHT, ego, [ped], backend="libsumo", t_end_s=6.0)
     b = run_closed_loop(STRAIGHT, ego, [ped], backend="traci", t_end_s=6.0)
     assert a.log.steps == b.log.steps and a.log.pedestrians == b.log.pedestrians
-    assert not a.outcome.collision
+    assert not a.outcome.contact
 
 
 def _write(path: Path, text: str) -> Path:
@@ -307,7 +280,7 @@ def test_plugin_attaches_to_a_users_sumocfg_with_walkers(tmp_path: Path) -> None
         while not plugin.finished and sim.time_s < 25.0:
             sim.step()
         walkers_seen = {r[1] for r in plugin.log.pedestrians}
-    assert plugin.outcome.t_brake_s < math.inf and not plugin.outcome.collision
+    assert plugin.outcome.t_brake_s < math.inf and not plugin.outcome.contact
     assert "shortwalk" in walkers_seen  # arrived and vanished mid-run: no error
     assert any(str(w).startswith("walkers") for w in walkers_seen)
     # SUMO walkers (not moved by moveToXY): the motion estimate matches their real speed.
@@ -352,15 +325,14 @@ def test_missing_and_broken_inputs_are_one_line_errors(tmp_path: Path) -> None:
     assert len(ok.log.steps) == 20
 
 
-def test_vehicle_leaving_and_person_disappearing_end_cleanly() -> None:
+def test_vehicle_leaving_and_person_disappearing_end_cleanly(tmp_path: Path) -> None:
     # The ego drives off the end of its route: the run ends, no error.
     res = run_closed_loop(STRAIGHT, EgoSpec(("ME",), 180.0, 15.0), controller="iwb", t_end_s=10.0)
     assert res.outcome.end_reason == "ego left the simulation"
     # A scripted pedestrian removed from SUMO mid-run: tracked no more, the run goes on.
     ped = PedestrianScript("p0", -20.0, -8.0, (Leg(0.0, 1.0, math.pi / 2),))
-    with Simulation(
-        SumoRun(net=STRAIGHT, routes=[_ego_routes_for_test()], step_length_s=0.01)
-    ) as sim:
+    routes = write_ego_routes(tmp_path / "ego.rou.xml", EgoSpec(("WM", "ME"), 100.0, 5.0), PROFILE)
+    with Simulation(SumoRun(net=STRAIGHT, routes=[routes], step_length_s=0.01)) as sim:
         plugin = attach(sim, "ego", scripted=[ped])
         for k in range(200):
             if k == 100:
@@ -370,20 +342,6 @@ def test_vehicle_leaving_and_person_disappearing_end_cleanly() -> None:
         last = plugin.log.steps[-1]
         assert last[STEP_COLUMNS.index("n_peds")] == 0
         assert len(plugin.log.steps) == 200
-
-
-_TMP_ROUTES: list[Path] = []
-
-
-def _ego_routes_for_test() -> Path:
-    import tempfile
-
-    from iwb.sumo.run import write_ego_routes
-
-    d = Path(tempfile.mkdtemp(prefix="iwb-test-"))
-    path = write_ego_routes(d / "ego.rou.xml", EgoSpec(("WM", "ME"), 100.0, 5.0), PROFILE)
-    _TMP_ROUTES.append(path)
-    return path
 
 
 def _imports(src: Path) -> list[str]:
@@ -442,7 +400,7 @@ def test_ego_turns_through_busy_intersection_with_sumo_walkers(tmp_path: Path) -
     n_peds = plugin.log.column("n_peds")
     assert n_peds.max() >= 50
     assert plugin.outcome.end_reason in {"ego stopped", "ego left the simulation"}
-    assert not plugin.outcome.collision
+    assert not plugin.outcome.contact
     psi = plugin.log.column("psi_rad")
     if plugin.outcome.end_reason == "ego left the simulation":
         assert psi[-1] == pytest.approx(math.pi / 2, abs=0.05)  # turned left, heading north

@@ -116,17 +116,16 @@ def predict_poses(
     many are checked: up to and including the first grid time at or after the stop, and before
     the first pose that turns back (theta > pi). As kinematics.arc_length(_braking),
     poses_on_arc and modules._checked_length."""
-    if not braking:
-        t_stop = -v / ax if ax < 0 else math.inf
+    # Stop of the current-ax motion; with braking, the state at the end of the delay t_d.
+    t_stop_d = -v / ax if ax < 0 else math.inf
+    kd = min(t_d, t_stop_d)
+    s_d = v * kd + 0.5 * ax * kd * kd
+    v_d = v + ax * t_d
+    stopped_in_delay = t_stop_d <= t_d
+    if not braking or stopped_in_delay:
+        t_stop = t_stop_d
     else:
-        t_stop_d = -v / ax if ax < 0 else math.inf
-        kd = min(t_d, t_stop_d)
-        s_d = v * kd + 0.5 * ax * kd * kd
-        v_d = v + ax * t_d
-        if t_stop_d <= t_d:
-            t_stop = t_stop_d
-        else:
-            t_stop = t_d + (-v_d / a_brake if a_brake < 0 else math.inf)
+        t_stop = t_d + (-v_d / a_brake if a_brake < 0 else math.inf)
     c = math.cos(psi)
     sn = math.sin(psi)
     n = n_k
@@ -140,22 +139,14 @@ def predict_poses(
         n = min(n_k, first + 1)
     for i in range(n):
         k = i * ts
-        if not braking:
-            kk = min(k, t_stop)
+        if not braking or stopped_in_delay:
+            kk = min(k, t_stop_d)
+            s = v * kk + 0.5 * ax * kk * kk
+        elif k <= t_d:
+            kk = min(min(k, t_d), t_stop_d)
             s = v * kk + 0.5 * ax * kk * kk
         else:
-            t_stop_d = -v / ax if ax < 0 else math.inf
-            if t_stop_d <= t_d:
-                kk = min(k, t_stop_d)
-                s = v * kk + 0.5 * ax * kk * kk
-            elif k <= t_d:
-                kk = min(min(k, t_d), t_stop_d)
-                s = v * kk + 0.5 * ax * kk * kk
-            else:
-                kd = min(t_d, t_stop_d)
-                s_d = v * kd + 0.5 * ax * kd * kd
-                v_d = v + ax * t_d
-                s = s_d + _arc(v_d, a_brake, max(k - t_d, 0.0))
+            s = s_d + _arc(v_d, a_brake, max(k - t_d, 0.0))
         out[i, 0] = k
         if math.isinf(radius):
             out[i, 1] = x + s * c

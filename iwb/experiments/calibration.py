@@ -105,13 +105,8 @@ def straight_table(profile: VehicleProfile) -> pd.DataFrame:
 
 def curve_table(profile: VehicleProfile, straight: pd.DataFrame) -> pd.DataFrame:
     rows = []
-    d_straight: dict[int, float] = {}
-    for v_kmh in CURVE_SPEEDS_KMH:
-        match = straight[straight["speed_kmh"] == v_kmh]
-        if len(match):
-            d_straight[v_kmh] = float(match["braking_distance_m"].iloc[0])
-        else:
-            d_straight[v_kmh] = braking_distance(_straight_run(v_kmh, profile))[1]
+    # CURVE_SPEEDS_KMH is a subset of SPEEDS_KMH: the straight tests already measured them.
+    d_straight = dict(zip(straight["speed_kmh"], straight["braking_distance_m"], strict=True))
     ay_max = profile.limits.ay_max_mps2
     for radius in CURVE_RADII_M:
         for v_kmh in CURVE_SPEEDS_KMH:
@@ -196,7 +191,7 @@ def factor_of_safety_table(profile: VehicleProfile) -> pd.DataFrame:
                     "distance_m": round(d, 4),
                     "a_req_mps2": round(a_req, 4),
                     "ratio_acc_areq": round(o.a_exp_at_brake_mps2 / a_req, 5),
-                    "collision": int(o.collision),
+                    "collision": int(o.contact),
                     "min_distance_m": round(o.min_distance_braking_m, 4),
                 }
             )

@@ -123,8 +123,13 @@ def sudden_comparison(table: Path) -> pd.DataFrame:
     change) still collides; ``mitigation_kmh`` = impact speed none - IWB."""
     df = pd.read_csv(table)
     df = df[df["status"] == "ok"]
-    keys = ["car_speed_kmh", "ped_speed_mps", "change_ttc_s", "change_speed_mps"]
-    keys.append("change_angle_deg")
+    keys = [
+        "car_speed_kmh",
+        "ped_speed_mps",
+        "change_ttc_s",
+        "change_speed_mps",
+        "change_angle_deg",
+    ]
     wide = df.pivot_table(
         index=keys, columns="controller", values=["collision", "impact_speed_kmh"]
     )

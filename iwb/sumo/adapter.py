@@ -245,6 +245,7 @@ class ScriptedPedestrians:
         self.scripts = {s.pid: s for s in scripts}
         self.max_error_m: dict[str, float] = {s.pid: 0.0 for s in scripts}
         self.gone: set[str] = set()
+        self._errors: tuple[type[BaseException], ...] = ()
 
     def add_to(self, api: ModuleType, t_next_s: float) -> None:
         """Create the persons, placed where they must be after the coming step (which ends at
@@ -275,7 +276,8 @@ class ScriptedPedestrians:
 
     def check_and_place(self, api: ModuleType, t_s: float, t_next_s: float) -> None:
         """Measure where SUMO put each pedestrian at ``t_s``, then place it for ``t_next_s``."""
-        errors = traci_exceptions(api)
+        errors = self._errors or traci_exceptions(api)
+        self._errors = errors
         for pid, script in self.scripts.items():
             if pid in self.gone:
                 continue
@@ -290,10 +292,6 @@ class ScriptedPedestrians:
                 self.max_error_m[pid] = err
             x, y, heading, _ = script.state(t_next_s)
             api.person.moveToXY(pid, "", x, y, sumo_from_yaw(heading), 2)
-
-    def first_sight(self, t_s: float) -> dict[str, tuple[float, float]]:
-        """(phi, vp) of each script at t_s, for the tracker's first sight."""
-        return {p: (s.state(t_s)[2], s.state(t_s)[3]) for p, s in self.scripts.items()}
 
 
 class Perception(Protocol):

@@ -392,36 +392,32 @@ def build(name: str, directory: Path = NETS_DIR, force: bool = False) -> bool:
     return True
 
 
-def lane_shape_length_m(net_file: Path, lane_id: str) -> float:
-    """Geometric length of a lane's polyline [m] (not SUMO's ``length`` attribute)."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
-    shape = net.getLane(lane_id).getShape()
+def _polyline_length_m(shape: Sequence[tuple[float, float]]) -> float:
+    """Geometric length of a polyline [m] (not SUMO's ``length`` attribute)."""
     return float(sum(math.dist(a, b) for a, b in itertools.pairwise(shape)))
 
 
-def _arc_angle_deg(net_file: Path, lane_id: str, index: int, radius_m: float) -> float:
-    """Arc angle [deg, 0..360) of a lane's shape point on the curve about (0, -radius_m)."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_file), withInternal=True)
-    x, y = net.getLane(lane_id).getShape()[index]
+def _arc_angle_deg(point: tuple[float, float], radius_m: float) -> float:
+    """Arc angle [deg, 0..360) of a point on the curve about (0, -radius_m)."""
+    x, y = point
     return math.degrees(math.atan2(x, y + radius_m)) % 360.0
 
 
 def generate_curve(radius_m: float, directory: Path = NETS_DIR) -> Path:
     """Write and build the curve of ``radius_m`` with the lane-length fix: build once, measure
     the ego car lanes' polylines, write them as the curved edges' ``length=``, rebuild."""
+    import sumolib
+
     name = curve_name(radius_m)
     write_curve(radius_m, directory)
     build(name, directory, force=True)
-    net_file = net_path(name, directory)
-    lengths = {e: lane_shape_length_m(net_file, f"{e}_1") for e in ("C1", "C2")}
+    net = sumolib.net.readNet(str(net_path(name, directory)))
+    shapes = {e: net.getLane(f"{e}_1").getShape() for e in ("C1", "C2")}
+    lengths = {e: _polyline_length_m(shape) for e, shape in shapes.items()}
     internal = {}
     for node, (src, dst) in (("X", ("C1", "C2")), ("A", ("C2", "C1"))):
-        a = _arc_angle_deg(net_file, f"{src}_1", -1, radius_m)
-        b = _arc_angle_deg(net_file, f"{dst}_1", 0, radius_m)
+        a = _arc_angle_deg(shapes[src][-1], radius_m)
+        b = _arc_angle_deg(shapes[dst][0], radius_m)
         if node == "A":  # wraps through 360 deg
             a, b = (a - 360.0 if a > 180.0 else a), (b if b < 180.0 else b - 360.0)
         internal[node] = (a, b)

@@ -163,7 +163,8 @@ class Outcome:
     end_reason: str = ""
 
     @property
-    def collision(self) -> bool:
+    def contact(self) -> bool:
+        """Car rectangle and pedestrian disc touched (at any ego speed)."""
         return math.isfinite(self.t_contact_s)
 
 
@@ -296,13 +297,16 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         if self.perception is not None:
             vis = self.perception.visible(self.sensor.front_xy, all_xy)
             seen = {p: positions[p] for p, v in zip(all_ids, vis, strict=True) if v}
-        first = self.scripted.first_sight(t)
+        first: dict[str, tuple[float, float]] = {}
         for pid in seen:
             if self.tracker.knows(pid):
                 continue
+            script = self.scripted.scripts.get(pid)
             if self.perception is not None and not self.perception.velocity_at_first_sight:
                 first[pid] = (0.0, 0.0)  # an onboard sensor sees a position, not a velocity
-            elif pid not in first:
+            elif script is not None:
+                first[pid] = script.state(t)[2:]
+            else:
                 first[pid] = (
                     yaw_from_sumo(float(api.person.getAngle(pid))),
                     float(api.person.getSpeed(pid)),
@@ -315,11 +319,14 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         d_all = distcarped(ego.x, ego.y, ego.psi, all_xy[:, 0], all_xy[:, 1], g, 0.0) - r_all
         d_min = float(d_all.min()) if d_all.size else math.inf
         contact = d_min <= 0.0
-        if contact and not out.collision:
+        if contact and not out.contact:
             out.t_contact_s, out.impact_speed_mps = t, ego.v
             out.contact_ped = all_ids[int(np.argmin(d_all))]
-        r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
-        dist = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0) - r_p
+        if self.perception is None:
+            dist = d_all  # the tracker saw every pedestrian in range, in the same order
+        else:
+            r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
+            dist = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0) - r_p
         sumo_coll = False
         for c in api.simulation.getCollisions():
             if self.ego_id in (c.collider, c.victim):
