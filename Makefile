@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench nets curve clean
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench nets curve clean readme
 
 all: test
 
@@ -40,16 +40,18 @@ unit: $(STAMP) nets
 test: lint typecheck unit
 
 ## soundness: 1e5 trajectory pairs against the sound region, 1e5 against the thesis polygon
+## -> results/soundness/summary.csv
 soundness: $(STAMP)
-	$(PY) -m iwb.cli soundness --pairs 100000 --seed 1
+	$(PY) -m iwb.soundness --pairs 100000 --seed 1 --out results/soundness/summary.csv
 
 ## experiment: the main job, thesis chapter 4 in SUMO -> results/*.csv, *.png, SUMMARY.md
 experiment: $(STAMP) nets
 	$(PY) -m iwb.cli experiment --workers $(WORKERS)
 
-## calibrate: thesis 3.1.4-3.1.5 + 4.1 in SUMO -> results/calibration/, iwb/profiles/sumo_ego.toml
+## calibrate: thesis 3.1.4-3.1.5 + 4.1 in SUMO -> results/calibration/ (incl. the fitted
+## sumo_ego.toml); INSTALL=1 also installs it as the package's profile iwb/profiles/sumo_ego.toml
 calibrate: $(STAMP) nets
-	$(PY) -m iwb.cli calibrate
+	$(PY) -m iwb.cli calibrate $(if $(INSTALL),--install)
 
 ## ncap: Euro NCAP pedestrian suite + near misses, IWB vs baselines -> results/ncap/
 ncap: $(STAMP) nets
@@ -62,6 +64,10 @@ bench: $(STAMP) nets
 ## demo: the SUMO-free point-mass closed loop (results/pointmass/)
 demo: $(STAMP)
 	$(PY) -m iwb.cli demo
+
+## readme: rewrite README.md's generated result blocks from results/ (--check: only compare)
+readme: $(STAMP)
+	$(PY) -m iwb.experiments.readme
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache .hypothesis

@@ -3,15 +3,18 @@
 The pure predictor lives in :mod:`iwb.core` and never imports SUMO.
 """
 
-from iwb.core.controller import Decision, IWBController
+from iwb.core.controller import IWBController
+from iwb.core.decision import Controller, Decision, NullController
 from iwb.core.params import IWBConfig, VehicleProfile, load_config, load_profile
 from iwb.core.state import EgoState, pedestrians_array
 
 __all__ = [
+    "Controller",
     "Decision",
     "EgoState",
     "IWBConfig",
     "IWBController",
+    "NullController",
     "VehicleProfile",
     "load_config",
     "load_profile",

@@ -1,4 +1,4 @@
-"""Batch runner: many scenario runs, one libsumo per worker process (issue 4 "Batch runner").
+"""Batch runner: many scenario runs, one libsumo per worker process.
 
 - Deterministic: the run list, each run's SUMO seed and the final table's row order depend only
   on the scenario, never on the number of workers or the completion order.
@@ -30,7 +30,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from iwb.experiments.runs import RESULT_COLUMNS, outcome_row, run_case
+from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario, load_scenario
 
 DASK_CONNECT_TIMEOUT_S = 10
@@ -38,6 +38,20 @@ DASK_CONNECT_TIMEOUT_S = 10
 
 class BatchError(RuntimeError):
     """The batch cannot run at all (bad scheduler, missing Dask); one line."""
+
+
+RUN_ID_SEP = "|"
+
+
+def make_run_id(scenario: str, case_id: str, controller: str) -> str:
+    """A run's id: ``scenario|case id|controller`` (parsed back by :func:`split_run_id`)."""
+    return RUN_ID_SEP.join((scenario, case_id, controller))
+
+
+def split_run_id(run_id: str) -> tuple[str, str, str]:
+    """(scenario, case id, controller) of a run id (case ids may not hold the separator)."""
+    scenario, case_id, controller = run_id.split(RUN_ID_SEP)
+    return scenario, case_id, controller
 
 
 KEY_COLUMNS = ("run_id", "scenario", "controller", *CASE_FIELDS, "seed", "status", "error")
@@ -65,7 +79,7 @@ def specs_for(scenario: Scenario) -> list[RunSpec]:
         for ctrl in scenario.controllers:
             out.append(
                 RunSpec(
-                    run_id=f"{scenario.name}|{cid}|{ctrl}",
+                    run_id=make_run_id(scenario.name, cid, ctrl),
                     scenario=scenario.name,
                     scenario_path=str(scenario.source),
                     case=tuple(asdict(case).items()),
@@ -102,7 +116,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     try:
         scenario = _scenario(spec.scenario_path)
         res = run_case(scenario, Case(**dict(spec.case)), spec.controller, spec.seed)
-        row.update(outcome_row(res))
+        row.update(outcome_row(res, scenario.config.standstill_mps))
         row.update(status="ok", error="")
     except Exception as exc:  # every failure becomes a recorded row
         row.update(status="error", error=_one_line(exc))

@@ -1,4 +1,4 @@
-"""``make bench``: performance figures, measured side by side in one invocation (issue 5).
+"""``make bench``: performance figures, measured side by side in one invocation.
 
 1. Predictor per step (all three modules, ts = 0.01 s) for 1, 10 and 100 pedestrians in
    realistic positions (one on a collision course, the rest near the road or far away), with
@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from iwb.batch import RunSpec, execute, run_batch, specs_for
+from iwb.cases import build_case
 from iwb.core.controller import IWBController
 from iwb.core.params import IWBConfig, load_profile
 from iwb.core.state import EgoState
@@ -104,8 +105,8 @@ def predictor(repeat: int = 3000) -> list[Row]:
 
 def closed_loop(repeat: int = 5) -> list[Row]:
     sc = load_scenario("scenario1")
-    case = dataclasses.replace(sc.defaults, car_speed_kmh=50.0, ped_speed_mps=1.5)
-    net, ego, peds = sc.build(case)
+    case = dataclasses.replace(sc.case, car_speed_kmh=50.0, ped_speed_mps=1.5)
+    net, ego, peds = build_case(sc, case)
     profile = load_profile(sc.profile)
     walls: dict[str, list[float]] = {"iwb": [], "none": []}
     for _ in range(repeat):

@@ -204,13 +204,13 @@ def _calibrate(args: argparse.Namespace) -> int:
     from iwb.experiments.calibration import run_calibration
 
     out = Path(args.out)
-    text = run_calibration(out, write_profile=not args.no_profile)
+    text = run_calibration(out, install=args.install)
     print(text)
     return 0
 
 
 def _run(args: argparse.Namespace) -> int:
-    from iwb.experiments.runs import outcome_row, run_case
+    from iwb.cases import outcome_row, run_case
     from iwb.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
@@ -297,7 +297,11 @@ def main(argv: list[str] | None = None) -> int:
     p.set_defaults(func=_ncap)
     p = sub.add_parser("calibrate", help="thesis 3.1.4-3.1.5 and 4.1 in SUMO -> sumo_ego profile")
     p.add_argument("--out", default="results/calibration")
-    p.add_argument("--no-profile", action="store_true", help="do not rewrite sumo_ego.toml")
+    p.add_argument(
+        "--install",
+        action="store_true",
+        help="also install the fitted profile as the package's sumo_ego (iwb/profiles/)",
+    )
     p.set_defaults(func=_calibrate)
     args = parser.parse_args(argv)
     from iwb.batch import BatchError

@@ -1,10 +1,11 @@
-"""Scenarios as data: TOML files in ``scenarios/`` (issue 4; thesis chapter 4).
+"""Scenarios as data: TOML files in ``scenarios/`` (thesis chapter 4; no SUMO here).
 
 A scenario names a net, the ego's route, the vehicle profile, the controllers to compare and a
 crossing pedestrian put on a collision course; ``[case]`` gives the default of every case
 parameter and ``[grid]`` lists the values to sweep (the cases are their Cartesian product, in
-the order the keys are written). Loading validates everything and names the offending key and
-file. See ``scenarios/README.md`` for the keys.
+the order the keys are written). Loading goes through the same typed loader as profiles and
+configs (:func:`iwb.core.params.from_mapping`) and names the offending key and file. See
+``scenarios/README.md`` for the keys; :mod:`iwb.cases` turns a case into a SUMO run.
 
 Geometry of a case (both frames SI, x east, y north): the *conflict point* P is the ego lane
 centre at route distance ``conflict_s_m``, shifted ``impact_offset_m`` to the ego's left. The
@@ -20,23 +21,17 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-import re
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from iwb.core.params import ConfigError, IWBConfig, from_mapping, load_profile, read_toml
-from iwb.sumo.adapter import Leg, Occlusion, PedestrianScript
-from iwb.sumo.route import RoutePath
-from iwb.sumo.run import EgoSpec
+from iwb.core.params import ConfigError, IWBConfig, coerce, from_mapping, read_toml
+from iwb.core.registry import check_name
+from iwb.core.units import kmh_to_mps
+from iwb.paths import project_dir
 
-SCENARIOS_DIR = Path(__file__).resolve().parents[1] / "scenarios"
-CONTROLLERS = ("iwb", "none", "oracle", "iwb_thesis", "rss")
-"""``iwb``: ours; ``none``: the distracted driver alone; ``oracle``: full braking the instant
-the pedestrian changes (the best any system could do; decides "physically unavoidable");
-``iwb_thesis``: IWB with the thesis's Information polygons; ``rss``: the Autoware-style stop
-rule; ``ttc<T>`` (e.g. ``ttc1.5``): classic TTC AEB with threshold T seconds."""
-_TTC = re.compile(r"ttc(\d+(\.\d+)?)")
+SCENARIOS_DIR = project_dir("scenarios")
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,7 +93,7 @@ class Case:
 
     @property
     def car_speed_mps(self) -> float:
-        return self.car_speed_kmh / 3.6
+        return kmh_to_mps(self.car_speed_kmh)
 
     @property
     def t_change_s(self) -> float:
@@ -107,26 +102,57 @@ class Case:
 
 
 CASE_FIELDS = tuple(f.name for f in dataclasses.fields(Case))
+Grid = tuple[tuple[str, tuple[Any, ...]], ...]
+
+
+def id_value(v: Any) -> str:
+    """A case parameter as written in run ids and net names (``50``, ``12.5``, ``right``)."""
+    if isinstance(v, float):
+        return f"{v:g}"
+    return str(v)
+
+
+def _parse_grid(value: Any, key: str, where: str) -> Grid:
+    """``[grid]``: case keys -> non-empty lists, each element checked against Case's type."""
+    src = f" in {where}" if where else ""
+    if not isinstance(value, dict):
+        raise ConfigError(f"key '{key}' must be a table{src}")
+    hints = typing.get_type_hints(Case)
+    grid = []
+    for name, values in value.items():
+        if name not in CASE_FIELDS:
+            raise ConfigError(f"unknown key '{key}.{name}'{src}")
+        if not isinstance(values, list) or not values:
+            raise ConfigError(f"key '{key}.{name}' must be a non-empty list{src}")
+        checked = tuple(
+            coerce(hints[name], v, f"{key}.{name}[{i}]", where) for i, v in enumerate(values)
+        )
+        grid.append((name, checked))
+    return tuple(grid)
 
 
 @dataclass(frozen=True)
 class Scenario:
-    """A validated scenario file."""
+    """A validated scenario file (the TOML keys are the field names)."""
 
     name: str
-    description: str
     net: str
+    """A shipped net's name (``{radius_m}`` is filled per case) or a ``.net.xml`` path,
+    relative to the scenario file."""
     route: tuple[str, ...]
-    lane: int
-    laps: int
-    profile: str
-    controllers: tuple[str, ...]
-    t_end_s: float
-    seed: int
-    max_lateral_accel_mps2: float
-    defaults: Case
-    grid: tuple[tuple[str, tuple[Any, ...]], ...]
-    source: Path
+    description: str = ""
+    lane: int = 1
+    laps: int = 1
+    profile: str = "sumo_ego"
+    controllers: tuple[str, ...] = ("iwb", "none")
+    """Controller names of :mod:`iwb.core.registry`."""
+    t_end_s: float = 20.0
+    seed: int = 1
+    max_lateral_accel_mps2: float = math.inf
+    case: Case = field(default_factory=Case)
+    """The default case: every case parameter not swept in ``grid``."""
+    grid: Grid = field(default=(), metadata={"parse": _parse_grid})
+    """Swept case parameters in file order: (key, values)."""
     config: IWBConfig = field(default_factory=IWBConfig)
     conflict_xy: tuple[float, float] | None = None
     """World point whose nearest route point is the conflict point (overrides conflict_s_m)."""
@@ -136,6 +162,36 @@ class Scenario:
     perception: Literal["v2x", "onboard"] = "v2x"
     grid_zip: tuple[str, ...] = ()
     """Grid keys swept together (paired element by element) instead of crossed."""
+    source: Path = field(default=Path(), metadata={"from_file": False})
+    """The file it was loaded from."""
+
+    def __post_init__(self) -> None:
+        if not self.route:
+            raise ConfigError("key 'route' must be a non-empty list of edge ids")
+        for i, name in enumerate(self.controllers):
+            try:
+                check_name(name)
+            except ConfigError as exc:
+                raise ConfigError(f"key 'controllers[{i}]': {exc}") from None
+        for key, values in self.grid:
+            for i, v in enumerate(values):
+                try:
+                    dataclasses.replace(self.case, **{key: v})
+                except ConfigError as exc:
+                    raise ConfigError(str(exc).replace(f"'{key}'", f"'grid.{key}[{i}]'")) from None
+        keys = [k for k, _ in self.grid]
+        for key in self.grid_zip:
+            if key not in keys:
+                raise ConfigError(f"key 'grid_zip' names '{key}', which is not in [grid]")
+        if len({len(dict(self.grid)[k]) for k in self.grid_zip}) > 1:
+            raise ConfigError("keys in 'grid_zip' need lists of equal length")
+        if self.perception == "onboard" and not self.occluders:
+            raise ConfigError("perception 'onboard' needs key 'occluders'")
+        if self.laps < 1 or self.lane < 0 or self.t_end_s <= 0:
+            raise ConfigError("keys 'laps' >= 1, 'lane' >= 0 and 't_end_s' > 0 required")
+        swept = "radius_m" in keys
+        if "{radius_m}" in self.net and not swept and self.case.radius_m <= 0:
+            raise ConfigError(f"net '{self.net}' needs case.radius_m or grid.radius_m")
 
     def cases(self) -> list[Case]:
         """Every case of the grid (Cartesian product, keys in file order) that the lateral
@@ -155,7 +211,7 @@ class Scenario:
             values: dict[str, Any] = {}
             for part in combo:
                 values.update(part)
-            case = dataclasses.replace(self.defaults, **values)
+            case = dataclasses.replace(self.case, **values)
             if case.radius_m > 0 and case.car_speed_mps**2 / case.radius_m > (
                 self.max_lateral_accel_mps2 + 1e-9
             ):
@@ -165,129 +221,17 @@ class Scenario:
 
     def case_id(self, case: Case) -> str:
         """Stable id from the swept values, e.g. ``car_speed_kmh=50,ped_side=right``."""
-        return ",".join(f"{k}={_fmt(getattr(case, k))}" for k, _ in self.grid) or "default"
+        return ",".join(f"{k}={id_value(getattr(case, k))}" for k, _ in self.grid) or "default"
 
     def net_path(self, case: Case) -> Path:
-        name = self.net.replace("{radius_m}", _fmt(case.radius_m))
+        """The case's net file: ``sumo_nets/NAME.net.xml`` for a name, else the path."""
+        name = self.net.replace("{radius_m}", id_value(case.radius_m))
         path = Path(name)
         if path.suffix != ".xml":
-            from iwb.sumo.nets import NETS_DIR
-
-            path = NETS_DIR / f"{name}.net.xml"
+            path = project_dir("sumo_nets") / f"{name}.net.xml"
         elif not path.is_absolute():
             path = self.source.parent / path
         return path
-
-    def build(self, case: Case) -> tuple[Path, EgoSpec, list[PedestrianScript]]:
-        """Net file, ego and scripted pedestrian of ``case`` (the collision course)."""
-        net, path, s_conflict = self._conflict(case)
-        route = self.route * self.laps
-        v = case.car_speed_mps
-        ts = self.config.ts_s
-        g = load_profile(self.profile).geometry
-        x, y, psi = path.pose(s_conflict)
-        hx, hy = math.cos(psi), math.sin(psi)
-        nx, ny = -hy, hx  # the ego's left
-        offset = case.impact_offset_m + (case.impact_pct / 100.0 - 0.5) * 2.0 * g.half_width_m
-        px, py = x + offset * nx, y + offset * ny
-        vp = case.ped_speed_mps
-        if case.ped_walk == "along":
-            heading = psi
-        else:
-            heading = psi + (math.pi / 2 if case.ped_side == "right" else -math.pi / 2)
-        lateral = case.ped_lateral_start_m > 0 and case.ped_walk == "cross"
-        if lateral:
-            dist = case.ped_lateral_start_m + (offset if case.ped_side == "right" else -offset)
-        else:
-            dist = vp * case.ttc_s
-        d_acc = min(case.ped_accel_m, dist)
-        t_acc = 2.0 * d_acc / vp if vp > 0 and d_acc > 0 else 0.0
-        t_ped = t_acc + (dist - d_acc) / vp if vp > 0 else 0.0
-        t_car = max(case.ttc_s, t_ped) if lateral else case.ttc_s
-        t0 = t_car - t_ped + case.ped_delay_s
-        x0, y0 = px - dist * math.cos(heading), py - dist * math.sin(heading)
-        legs: list[Leg] = []
-        if t_acc > 0:
-            legs.append(Leg(t0, 0.0, heading, vp * vp / (2.0 * d_acc)))
-        legs.append(Leg(t0 + t_acc, vp, heading))
-        if case.ped_stop_lateral_m > 0 and case.ped_walk == "cross" and vp > 0:
-            stop_at = (
-                dist - case.ped_stop_lateral_m - (offset if case.ped_side == "right" else -offset)
-            )
-            if stop_at < d_acc:
-                raise ConfigError(f"{self.source}: ped_stop_lateral_m inside the acceleration")
-            legs.append(Leg(t0 + t_acc + (stop_at - d_acc) / vp, 0.0, heading))
-        if case.change_ttc_s > 0:
-            turned = heading + math.radians(case.change_angle_deg)
-            legs.append(Leg(t_car - case.change_ttc_s, case.change_speed_mps, turned))
-        legs.sort(key=lambda leg: leg.t_start_s)
-        # The ego is inserted at t = 0 and first moves in the step ending at 2 ts.
-        s0 = s_conflict - v * (t_car - ts)
-        if s0 < 0:
-            raise ConfigError(
-                f"{self.source}: case {self.case_id(case)}: the ego would start "
-                f"{-s0:.1f} m before its route begins (increase conflict_s_m or laps)"
-            )
-        edge_index, pos = path.locate(s0)
-        ego = EgoSpec(route[edge_index:], pos, v, self.lane)
-        return net, ego, [PedestrianScript("ped", x0, y0, tuple(legs))]
-
-    def _conflict(self, case: Case) -> tuple[Path, RoutePath, float]:
-        net = self.net_path(case)
-        if not net.exists():
-            raise ConfigError(f"{self.source}: net '{net}' not found (run `make nets`?)")
-        path = RoutePath(net, self.route * self.laps, self.lane)
-        s_conflict = case.conflict_s_m
-        if self.conflict_xy is not None:
-            s_conflict = path.project(*self.conflict_xy)
-        elif case.conflict_angle_deg > 0:
-            if case.radius_m <= 0:
-                raise ConfigError(f"{self.source}: conflict_angle_deg needs radius_m > 0")
-            start_of_last = path.lap_start_m(self.laps - 1, len(self.route))
-            s_conflict = start_of_last + math.radians(case.conflict_angle_deg) * case.radius_m
-        return net, path, s_conflict
-
-    def perception_model(self, case: Case) -> Occlusion | None:
-        """The controller's sensor model: None (perfect information) or the occluders' line of
-        sight (``perception = "onboard"``)."""
-        if self.perception == "v2x":
-            return None
-        _, path, s_conflict = self._conflict(case)
-        x, y, psi = path.pose(s_conflict)
-        hx, hy = math.cos(psi), math.sin(psi)
-        polys = []
-        for s0, l0, s1, l1 in self.occluders:
-            corners = [(s0, l0), (s1, l0), (s1, l1), (s0, l1)]
-            polys.append([(x + a * hx - b * hy, y + a * hy + b * hx) for a, b in corners])
-        return Occlusion(polys)
-
-
-def _fmt(v: Any) -> str:
-    if isinstance(v, float):
-        return f"{v:g}"
-    return str(v)
-
-
-_TOP_KEYS = {
-    "name": str,
-    "description": str,
-    "net": str,
-    "route": list,
-    "lane": int,
-    "laps": int,
-    "profile": str,
-    "controllers": list,
-    "t_end_s": float,
-    "seed": int,
-    "max_lateral_accel_mps2": float,
-    "case": dict,
-    "grid": dict,
-    "config": dict,
-    "conflict_xy": list,
-    "occluders": list,
-    "perception": str,
-    "grid_zip": list,
-}
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -295,109 +239,4 @@ def load_scenario(path: str | Path) -> Scenario:
     p = Path(path)
     if not p.suffix and not p.exists():
         p = SCENARIOS_DIR / f"{p}.toml"
-    data = read_toml(p)
-    where = f" in {p}"
-    for key, value in data.items():
-        want = _TOP_KEYS.get(key)
-        if want is None:
-            raise ConfigError(f"unknown key '{key}'{where}")
-        ok = isinstance(value, want) and not isinstance(value, bool)
-        if want is float:
-            ok = isinstance(value, int | float) and not isinstance(value, bool)
-            ok = ok and math.isfinite(value)
-        if not ok:
-            raise ConfigError(f"key '{key}' must be a {want.__name__}{where}, got {value!r}")
-    for key in ("name", "net", "route"):
-        if key not in data:
-            raise ConfigError(f"missing key '{key}'{where}")
-    route = tuple(data["route"])
-    if not route or not all(isinstance(e, str) for e in route):
-        raise ConfigError(f"key 'route' must be a non-empty list of edge ids{where}")
-    controllers = tuple(data.get("controllers", ["iwb", "none"]))
-    for c in controllers:
-        if c not in CONTROLLERS and not _TTC.fullmatch(str(c)):
-            raise ConfigError(
-                f"key 'controllers' has unknown controller {c!r}{where} "
-                f"(known: {', '.join(CONTROLLERS)}, ttc<seconds>)"
-            )
-    try:
-        defaults = from_mapping(Case, data.get("case", {}), where="")
-    except ConfigError as exc:
-        raise ConfigError(f"{_prefix(exc, 'case')}{where}") from None
-    grid: list[tuple[str, tuple[Any, ...]]] = []
-    for key, values in data.get("grid", {}).items():
-        if key not in CASE_FIELDS:
-            raise ConfigError(f"unknown key 'grid.{key}'{where}")
-        if not isinstance(values, list) or not values:
-            raise ConfigError(f"key 'grid.{key}' must be a non-empty list{where}")
-        checked = []
-        for i, v in enumerate(values):
-            try:
-                case = from_mapping(Case, {**data.get("case", {}), key: v}, where="")
-            except ConfigError as exc:
-                msg = str(exc).replace(f"'{key}'", f"'grid.{key}[{i}]'")
-                raise ConfigError(f"{msg}{where}") from None
-            checked.append(getattr(case, key))
-        grid.append((key, tuple(checked)))
-    try:
-        config = from_mapping(IWBConfig, data.get("config", {}), where="")
-    except ConfigError as exc:
-        raise ConfigError(f"{_prefix(exc, 'config')}{where}") from None
-    conflict_xy = data.get("conflict_xy")
-    if conflict_xy is not None:
-        if len(conflict_xy) != 2 or not all(_is_num(v) for v in conflict_xy):
-            raise ConfigError(f"key 'conflict_xy' must be [x, y] in metres{where}")
-        conflict_xy = (float(conflict_xy[0]), float(conflict_xy[1]))
-    occluders = []
-    for i, box in enumerate(data.get("occluders", [])):
-        if not isinstance(box, list) or len(box) != 4 or not all(_is_num(v) for v in box):
-            raise ConfigError(f"key 'occluders[{i}]' must be [s0, l0, s1, l1] in metres{where}")
-        occluders.append(tuple(float(v) for v in box))
-    grid_zip = tuple(data.get("grid_zip", []))
-    keys = [k for k, _ in grid]
-    for key in grid_zip:
-        if key not in keys:
-            raise ConfigError(f"key 'grid_zip' names '{key}', which is not in [grid]{where}")
-    lengths = {len(dict(grid)[k]) for k in grid_zip}
-    if len(lengths) > 1:
-        raise ConfigError(f"keys in 'grid_zip' need lists of equal length{where}")
-    perception = data.get("perception", "v2x")
-    if perception not in ("v2x", "onboard"):
-        raise ConfigError(f"key 'perception' must be 'v2x' or 'onboard'{where}, got {perception!r}")
-    if perception == "onboard" and not occluders:
-        raise ConfigError(f"perception 'onboard' needs key 'occluders'{where}")
-    scenario = Scenario(
-        name=data["name"],
-        description=data.get("description", ""),
-        net=data["net"],
-        route=route,
-        lane=data.get("lane", 1),
-        laps=data.get("laps", 1),
-        profile=data.get("profile", "sumo_ego"),
-        controllers=controllers,
-        t_end_s=float(data.get("t_end_s", 20.0)),
-        seed=data.get("seed", 1),
-        max_lateral_accel_mps2=float(data.get("max_lateral_accel_mps2", math.inf)),
-        defaults=defaults,
-        grid=tuple(grid),
-        source=p,
-        config=config,
-        conflict_xy=conflict_xy,
-        occluders=tuple(occluders),  # type: ignore[arg-type]
-        perception=perception,
-        grid_zip=grid_zip,
-    )
-    if scenario.laps < 1 or scenario.lane < 0 or scenario.t_end_s <= 0:
-        raise ConfigError(f"keys 'laps' >= 1, 'lane' >= 0 and 't_end_s' > 0 required{where}")
-    swept = any(k == "radius_m" for k, _ in grid)
-    if "{radius_m}" in scenario.net and not swept and defaults.radius_m <= 0:
-        raise ConfigError(f"net '{scenario.net}' needs case.radius_m or grid.radius_m{where}")
-    return scenario
-
-
-def _is_num(v: Any) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _prefix(exc: ConfigError, table: str) -> str:
-    return str(exc).replace("key '", f"key '{table}.", 1)
+    return from_mapping(Scenario, read_toml(p), where=str(p), fixed={"source": p})

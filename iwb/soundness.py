@@ -1,4 +1,4 @@
-"""Soundness check of the Information region (IWB_SPEC section 6).
+"""Soundness check of the Information region (docs/model.md section 6.6).
 
 Samples admissible car trajectories (piecewise-constant controls, bang-bang or random:
 ax in [ax_min, ax_max], no reversing, curvature a fraction in [-1, 1] of
@@ -10,8 +10,14 @@ position: an OFF is an *escape*. Pure numpy; no SUMO.
 
 from __future__ import annotations
 
+import argparse
+import csv
 import math
+import sys
+import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import shapely
@@ -19,7 +25,7 @@ import shapely
 from iwb.core.derived import derive
 from iwb.core.geometry import distcarped
 from iwb.core.information import SoundInformation, ThesisInformation
-from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.params import IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import FloatArray
 
 
@@ -40,7 +46,7 @@ class Pairs:
 @dataclass(slots=True)
 class Report:
     """Escapes of one construction over ``pairs`` colliding pairs: ``escapes`` = Information OFF
-    (the claim of IWB_SPEC section 6); ``slice_escapes`` = the region of the contact time k*
+    (the claim of docs/model.md section 6.1); ``slice_escapes`` = the region of the contact time k*
     alone misses the pedestrian (a stronger, per-time claim that the sound construction also
     makes, and a more sensitive test: its slack is centimetres, not metres)."""
 
@@ -241,3 +247,43 @@ def run(
         )
         count_escapes(sub, info, report)
     return report
+
+
+def write_reports(reports: Sequence[Report], path: Path, seed: int, profile: str) -> None:
+    """Write one CSV row per construction (``mode, pairs, escapes, slice_escapes, seed,
+    profile``; counts, no timings, so the same seed gives the same bytes)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(["mode", "pairs", "escapes", "slice_escapes", "seed", "profile"])
+        for rep in reports:
+            w.writerow([rep.mode, rep.pairs, rep.escapes, rep.slice_escapes, seed, profile])
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m iwb.soundness``: the counts of ``iwb soundness``, also written to ``--out``
+    (CSV, see :func:`write_reports`). Exit 1 if the sound region has an escape."""
+    ap = argparse.ArgumentParser(prog="python -m iwb.soundness", description=main.__doc__)
+    ap.add_argument("--pairs", type=int, default=100_000)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--modes", default="sound,thesis")
+    ap.add_argument("--profile", default="carmaker_demo")
+    ap.add_argument("--out", type=Path, default=Path("results/soundness/summary.csv"))
+    args = ap.parse_args(argv)
+    profile, config = load_profile(args.profile), IWBConfig()
+    reports = []
+    for mode in args.modes.split(","):
+        t0 = time.perf_counter()
+        rep = run(args.pairs, args.seed, mode, profile, config)
+        print(
+            f"{mode:>6}: {rep.pairs} colliding pairs, escapes (Information OFF) {rep.escapes}, "
+            f"k*-slice escapes {rep.slice_escapes}  [{time.perf_counter() - t0:.1f} s]"
+        )
+        reports.append(rep)
+    write_reports(reports, args.out, args.seed, args.profile)
+    print(f"wrote {args.out}", file=sys.stderr)
+    return 1 if any(r.mode == "sound" and r.escapes > 0 for r in reports) else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -4,11 +4,12 @@ and the SUMO-free closed loop (issue: foundation)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pytest
 
-from iwb import EgoState, IWBConfig, IWBController, load_profile, pedestrians_array
+from iwb import Decision, EgoState, IWBConfig, IWBController, load_profile, pedestrians_array
 from iwb.core.pointmass import Crossing, run_crossing
 from iwb.core.state import StateError
 
@@ -37,25 +38,58 @@ def test_closed_loop_off_centre_impacts(offset: float) -> None:
     assert not run_crossing(case, PROFILE, CONFIG, with_iwb=True).collision
 
 
-def _drive(peds_fn: object, v: float = 50 * KMH, seconds: float = 5.0) -> list[bool]:
-    """Drive straight at constant speed (no brake applied) and collect warning|braking."""
+def _decisions(peds_fn: Callable[[float], np.ndarray], v: float, seconds: float) -> list[Decision]:
+    """Drive straight along y = 0 at constant speed (no brake applied); every step's Decision."""
     ctrl = IWBController(PROFILE, CONFIG)
-    flags = []
+    out = []
     for n in range(int(seconds / CONFIG.ts_s)):
         t = n * CONFIG.ts_s
-        ego = EgoState(v * t, 0.0, 0.0, v, 0.0, 0.0)
-        dec = ctrl.step(ego, peds_fn(t))  # type: ignore[operator]
-        flags.append(dec.warning or dec.braking)
-    return flags
+        out.append(ctrl.step(EgoState(v * t, 0.0, 0.0, v, 0.0, 0.0), peds_fn(t)))
+    return out
 
 
-def test_pedestrian_on_kerb_never_warns() -> None:
-    """Standing, then walking along the kerb 3.5 m from the lane centre, near the car's path."""
+def _drive(
+    peds_fn: Callable[[float], np.ndarray], v: float = 50 * KMH, seconds: float = 5.0
+) -> list[bool]:
+    """Drive straight at constant speed (no brake applied) and collect warning|braking."""
+    return [d.warning or d.braking for d in _decisions(peds_fn, v, seconds)]
 
-    def kerb(t: float) -> np.ndarray:
-        return pedestrians_array([30.0, 45.0], [3.5, -3.5], [0.0, math.pi], [0.0, 1.5])
 
-    assert not any(_drive(kerb))
+KERB_Y = 3.5  # kerb line, 3.5 m from the lane centre (distcarped 2.25 m to a passing car)
+
+
+def _towards_kerb(stops: bool) -> Callable[[float], np.ndarray]:
+    """Pedestrian 0 walks at 1.5 m/s straight towards the road (heading -y) from 2.25 m behind
+    the kerb at x = 45 m, which the 50 km/h car reaches at 3.24 s; with ``stops`` it halts at
+    the kerb at t = 1.5 s (car still 24 m away) and stands there, otherwise it walks on across
+    the lane. Pedestrian 1 walks along the far kerb towards the car throughout."""
+
+    def peds(t: float) -> np.ndarray:
+        y, v = KERB_Y + 2.25 - 1.5 * t, 1.5
+        if stops and y <= KERB_Y:
+            y, v = KERB_Y, 0.0
+        x = [45.0, 60.0 - 1.5 * t]
+        return pedestrians_array(x, [y, -KERB_Y], [-math.pi / 2, math.pi], [v, 1.5])
+
+    return peds
+
+
+def test_pedestrian_stopping_at_kerb_never_brakes() -> None:
+    """Walking towards the road, the pedestrian is on a collision course under the constant-
+    velocity prediction, so Warning may come on; once it stands at the kerb nothing is predicted
+    to touch it, so IWB never brakes. The same approach without stopping makes it brake."""
+    stopper = _decisions(_towards_kerb(stops=True), 50 * KMH, 5.0)
+    walker = _decisions(_towards_kerb(stops=False), 50 * KMH, 5.0)
+    n_stop = round(1.5 / CONFIG.ts_s)  # first step standing at the kerb
+    assert all(d.info[0] for d in stopper[:n_stop])  # seen and considered while approaching
+    assert not any(d.braking or d.brake.any() for d in stopper)
+    assert not any(d.warning for d in stopper[n_stop:])  # standing at the kerb: no conflict
+    onset = [n for n, d in enumerate(walker) if d.brake_onset]
+    assert len(onset) == 1 and walker[onset[0]].trigger == 0
+    # It brakes only after the walker has passed the kerb (t = 1.5 s), not before.
+    assert onset[0] > n_stop
+    # Identical inputs until the stop: the outcomes differ only because one walker stopped.
+    assert [d.warning for d in stopper[:n_stop]] == [d.warning for d in walker[:n_stop]]
 
 
 def test_pedestrian_crossing_well_ahead_never_warns() -> None:

@@ -1,4 +1,4 @@
-"""Derived quantities (IWB_SPEC section 3): braking fit, steering angle, gamma_c, derive()."""
+"""Derived quantities (docs/model.md section 3): braking fit, steering angle, gamma_c, derive()."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ TABLE_3_1 = {10: 8.003, 20: 9.120, 30: 9.707, 40: 9.716, 50: 9.786, 60: 9.914}
 
 
 def _cubic(v: float) -> float:
-    """The spec's fit written out independently of the profile's stored coefficients."""
+    """The thesis's fit (thesis 3.1.4, Fig. 3.3) written out independently of the profile's stored coefficients."""
     return -0.0021 * v**3 + 0.0775 * v**2 - 0.9484 * v - 5.9141
 
 
@@ -28,7 +28,7 @@ def test_braking_decel_matches_spec_formula() -> None:
 
 
 def test_braking_decel_spec_check_values() -> None:
-    # IWB_SPEC section 3: a_b(10 km/h) = -8.00 and a_b(50 km/h) = -9.76 (two decimals).
+    # thesis Table 3.1 (docs/model.md section 3): a_b(10 km/h) = -8.00 and a_b(50 km/h) = -9.76 (two decimals).
     assert braking_decel(PROFILE, 10 * KMH) == pytest.approx(-8.00, abs=0.01)
     assert braking_decel(PROFILE, 50 * KMH) == pytest.approx(-9.76, abs=0.01)
 

@@ -23,9 +23,9 @@ from iwb.batch import (
     run_batch,
     specs_for,
 )
+from iwb.cases import build_case, outcome_row, run_case
 from iwb.core.params import ConfigError, load_profile
 from iwb.experiments import calibration
-from iwb.experiments.runs import outcome_row, run_case
 from iwb.experiments.validation import run_validation
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.sumo import nets
@@ -69,7 +69,7 @@ def test_shipped_scenarios_load_and_build() -> None:
         sc = load_scenario(path)
         cases = sc.cases()
         assert cases, path
-        net, ego, peds = sc.build(cases[0])
+        net, ego, peds = build_case(sc, cases[0])
         assert net.exists() and ego.speed_mps > 0 and len(peds) == 1
     s2 = load_scenario("scenario2")
     for case in s2.cases():  # the lateral-acceleration filter
@@ -86,7 +86,13 @@ CASE_BLOCK = "[case]\nconflict_s_m = 260.0\nttc_s = 4.0\nped_speed_mps = 1.5"
         (CASE_BLOCK, CASE_BLOCK + "\nwings = 2", r"unknown key 'case\.wings'"),
         ("[20, 50]", "[20, 500]", r"key 'grid\.car_speed_kmh\[1\]' must be in \(0, 130\]"),
         ('["right", "left"]', '["right", "up"]', r"key 'grid\.ped_side\[1\]' must be one of"),
-        ("t_end_s = 7.0", 't_end_s = "soon"', r"key 't_end_s' must be a float"),
+        ("t_end_s = 7.0", 't_end_s = "soon"', r"key 't_end_s' must be a number"),
+        ('["WM", "ME"]', '["WM", 3]', r"key 'route\[1\]' must be a string"),
+        ('["WM", "ME"]', "[]", r"key 'route' must be a non-empty list"),
+        ("t_end_s = 7.0", "t_end_s = 7.0\nconflict_xy = [1.0]", r"key 'conflict_xy' must be a list of 2"),
+        ("t_end_s = 7.0", "t_end_s = 7.0\noccluders = [[0, 1, 2]]", r"key 'occluders\[0\]' must be"),
+        ("t_end_s = 7.0", 't_end_s = 7.0\nperception = "onboard"', r"needs key 'occluders'"),
+        ("t_end_s = 7.0", 't_end_s = 7.0\nsource = "x.toml"', r"unknown key 'source'"),
         ('["iwb", "none"]', '["iwb", "magic"]', r"unknown controller 'magic'"),
         ("[grid]", "[grid]\nspeed = [1]", r"unknown key 'grid\.speed'"),
         ("ped_speed_mps = 1.5", "ped_speed_mps = -1.0", r"'case\.ped_speed_mps' must be in"),
@@ -107,14 +113,14 @@ def test_scenario_errors_name_key_and_file(
 def test_scenario_missing_net_malformed_toml_and_short_route(tmp_path: Path) -> None:
     sc = load_scenario(_write(tmp_path / "a.toml", TINY.replace('"straight"', '"nowhere"')))
     with pytest.raises(ConfigError, match=r"net '.*nowhere\.net\.xml' not found"):
-        sc.build(sc.cases()[0])
+        build_case(sc, sc.cases()[0])
     with pytest.raises(ConfigError, match="malformed TOML"):
         load_scenario(_write(tmp_path / "b.toml", "name = [unclosed"))
     with pytest.raises(ConfigError, match="file not found"):
         load_scenario(tmp_path / "missing.toml")
     short = load_scenario(_write(tmp_path / "c.toml", TINY.replace("260.0", "20.0")))
     with pytest.raises(ConfigError, match="before its route begins"):
-        short.build(short.cases()[1])
+        build_case(short, short.cases()[1])
 
 
 def test_case_geometry_is_a_collision_course(tmp_path: Path) -> None:
@@ -308,7 +314,7 @@ def test_validation_pipeline_on_small_grids(tmp_path: Path) -> None:
 
 
 def test_calibration_reproduces_the_shipped_profile(tmp_path: Path) -> None:
-    text = calibration.run_calibration(tmp_path, write_profile=False)
+    text = calibration.run_calibration(tmp_path)
     straight = pd.read_csv(tmp_path / "braking_straight.csv")
     # The brake model reproduces thesis Table 3.1 within about 5 % (10 km/h is the worst).
     assert (straight["rel_diff_distance"].abs() < 0.06).all()

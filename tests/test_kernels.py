@@ -3,18 +3,23 @@
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import math
+import sys
+from typing import Any
 
 import numpy as np
 import pytest
 
-from iwb.core import kernels
+from iwb.core import kernels, state
 from iwb.core.controller import IWBController
 from iwb.core.derived import derive
+from iwb.core.information import SoundInformation, ThesisInformation
+from iwb.core.kinematics import grid_points
 from iwb.core.modules import predict_braking, predict_warning
 from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.pointmass import demo_grid
-from iwb.core.state import EgoState
+from iwb.core.state import EgoState, StateError, check_pedestrians
 
 pytestmark = pytest.mark.skipif(not kernels.HAVE_NUMBA, reason="numba not installed")
 
@@ -84,7 +89,7 @@ def test_pose_kernel_matches_numpy_prediction() -> None:
     for _ in range(300):
         ego, _ = _random_case(rng)
         d = derive(PROFILE, SLOW, ego.v, ego.ay)
-        n_k = int(d.t_f_s / 0.01 + 1e-9) + 1
+        n_k = grid_points(d.t_f_s, 0.01)
         k = np.arange(n_k) * 0.01
         for braking in (False, True):
             pred = predict_braking(ego, d, k, 0.02) if braking else predict_warning(ego, d, k)
@@ -110,17 +115,42 @@ def test_pose_kernel_matches_numpy_prediction() -> None:
             assert np.allclose(poses[:n, 3], pred.psi, rtol=0, atol=1e-12)
 
 
-def test_information_period_and_thesis_mode_with_kernels() -> None:
+@pytest.mark.parametrize(
+    "change",
+    [
+        {"information_period_steps": 10},
+        {"information_mode": "thesis"},
+        {"information_mode": "thesis", "information_period_steps": 10},
+    ],
+    ids=["period10", "thesis", "thesis-period10"],
+)
+def test_information_period_and_thesis_mode_with_kernels(change: dict[str, Any]) -> None:
+    """Held Information results (period 10) and the thesis polygons feed the compiled
+    Warning/Braking kernel exactly as they feed the numpy modules."""
+    cfg = dataclasses.replace(FAST, **change)
+    fast = IWBController(PROFILE, cfg)
+    slow = IWBController(PROFILE, dataclasses.replace(cfg, kernel="numpy"))
+    thesis = cfg.information_mode == "thesis"
+    for ctrl in (fast, slow):
+        assert isinstance(ctrl.info_module, ThesisInformation if thesis else SoundInformation)
     rng = np.random.default_rng(9)
-    for cfg in (dataclasses.replace(FAST, information_period_steps=10),):
-        fast = IWBController(PROFILE, cfg)
-        slow = IWBController(PROFILE, dataclasses.replace(cfg, kernel="numpy"))
+    flags = np.zeros(3)
+    # With a period, run through fresh and held steps; else many states, few steps each (the
+    # thesis polygons cost ~15 ms a step).
+    n_cases, n_steps = (3, 30) if cfg.information_period_steps > 1 else (12, 2)
+    for _ in range(n_cases):
+        fast.reset()
+        slow.reset()
         ego, peds = _random_case(rng)
         ids = [f"p{i}" for i in range(len(peds))]
-        for step in range(30):
+        for step in range(n_steps):
             moved = peds.copy()
             moved[:, 0] += 0.01 * step
-            _same(fast.step(ego, moved, ids), slow.step(ego, moved, ids))
+            a, b = fast.step(ego, moved, ids), slow.step(ego, moved, ids)
+            _same(a, b)
+            flags += [a.information, a.warning, bool(a.brake.any())]
+    # Every module's output was compared, not only empty ones.
+    assert flags.min() > 0, flags
 
 
 def test_kernel_setting_is_validated() -> None:
@@ -145,3 +175,91 @@ def test_bench_predictor_section_runs() -> None:
             )
     peds = realistic_pedestrians(100, np.random.default_rng(0))
     assert peds.shape == (100, 4) and np.isfinite(peds).all()
+
+
+def test_pedestrian_columns_agree_with_state() -> None:
+    """The kernels index pedestrian rows with their own PED_* (state imports kernels)."""
+    assert (kernels.PED_X, kernels.PED_Y, kernels.PED_PHI, kernels.PED_V) == (
+        state.PED_X,
+        state.PED_Y,
+        state.PED_PHI,
+        state.PED_V,
+    )
+
+
+BAD_PEDESTRIANS = [
+    [[1.0, 1.0, 0.0, 1.0], [2.0, math.inf, 0.0, 1.0]],
+    [[math.nan, 1.0, 0.0, 1.0]],
+    [[1.0, 1.0, 0.0, -0.5], [1.0, 1.0, -math.inf, 1.0]],
+    [[1.0, 1.0, 0.0, 1.0], [1.0, 1.0, 0.0, -1e-9]],
+    [[1.0, 1.0, 0.0]],
+]
+
+
+def _errors() -> list[str]:
+    msgs = []
+    for bad in BAD_PEDESTRIANS:
+        with pytest.raises(StateError) as exc:
+            check_pedestrians(bad)
+        msgs.append(str(exc.value))
+    return msgs
+
+
+def _load_kernels_without_numba() -> Any:
+    """A fresh copy of iwb/core/kernels.py imported while ``import numba`` fails."""
+    spec = importlib.util.spec_from_file_location("_iwb_kernels_no_numba", kernels.__file__)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setitem(sys.modules, "numba", None)  # makes ``import numba`` raise ImportError
+        spec.loader.exec_module(module)
+    return module
+
+
+def test_without_numba_same_decisions_and_errors(monkeypatch: pytest.MonkeyPatch) -> None:
+    """numba is a hard dependency, but iwb keeps working without it (HAVE_NUMBA False): the
+    kernels module still imports (plain-Python functions, same results), ``kernel = "auto"``
+    falls back to the numpy path (no kernel is called), ``kernel = "numba"`` is refused, and
+    decisions and StateError messages are those of the compiled path."""
+    plain = _load_kernels_without_numba()
+    assert plain.HAVE_NUMBA is False
+    assert not hasattr(plain.warn_brake, "py_func")  # not a numba dispatcher
+    rng = np.random.default_rng(11)
+    cases = [_random_case(rng) for _ in range(150)]
+    compiled = IWBController(PROFILE, FAST)
+    decisions = []
+    for c in cases:
+        compiled.reset()
+        decisions.append(compiled.step(*c))
+    errors = _errors()
+    assert errors[0].startswith("pedestrian 1 has a non-finite state")
+    assert errors[2].startswith("pedestrian 1 has a non-finite state")  # before speeds
+    assert errors[3].startswith("pedestrian 1 has a negative speed")
+    assert "shape (N, 4)" in errors[4]
+    # The plain-Python kernels, driven by the controller, decide as the compiled ones.
+    with monkeypatch.context() as mp:
+        mp.setattr(kernels, "info_first_hit", plain.info_first_hit)
+        mp.setattr(kernels, "warn_brake", plain.warn_brake)
+        by_plain = IWBController(PROFILE, FAST)
+        for c, dec in zip(cases[:40], decisions, strict=False):
+            by_plain.reset()
+            _same(by_plain.step(*c), dec)
+
+    def no_kernel(*args: object) -> None:
+        raise AssertionError("a compiled kernel was called without numba")
+
+    monkeypatch.setattr(kernels, "HAVE_NUMBA", False)
+    for name in ("info_first_hit", "warn_brake", "first_bad_pedestrian"):
+        monkeypatch.setattr(kernels, name, no_kernel)
+    assert IWBConfig().kernel_enabled is False
+    with pytest.raises(ConfigError, match="numba is not installed"):
+        IWBConfig(kernel="numba")
+    fallback = IWBController(PROFILE, IWBConfig())
+    flags = np.zeros(3)
+    for c, dec in zip(cases, decisions, strict=True):
+        fallback.reset()
+        got = fallback.step(*c)
+        _same(got, dec)
+        flags += [got.information, got.warning, got.brake_onset]
+    assert flags.min() > 0, flags
+    assert _errors() == errors

@@ -12,14 +12,15 @@ import pandas as pd
 import pytest
 import sumolib
 
+from iwb.cases import build_case, outcome_row, perception_model, run_case
 from iwb.core.baselines import RSSController, TTCController
 from iwb.core.params import ConfigError, IWBConfig, load_profile
+from iwb.core.pedestrians import Leg, PedestrianScript
+from iwb.core.perception import Occlusion
 from iwb.core.state import EgoState
 from iwb.experiments.ncap import NCAP_DIR, run_ncap
-from iwb.experiments.runs import outcome_row, run_case
 from iwb.scenario import load_scenario
 from iwb.sumo import nets
-from iwb.sumo.adapter import Leg, Occlusion, PedestrianScript
 from iwb.sumo.route import RoutePath
 from iwb.sumo.run import run_closed_loop
 
@@ -78,9 +79,9 @@ def test_occlusion_line_of_sight() -> None:
 
 def test_child_hidden_by_parked_cars_until_it_clears_them() -> None:
     sc = load_scenario(NCAP_DIR / "cpnco_onboard.toml")
-    case = dataclasses.replace(sc.defaults, car_speed_kmh=40.0, impact_pct=50.0)
-    net, ego, peds = sc.build(case)
-    perception = sc.perception_model(case)
+    case = dataclasses.replace(sc.case, car_speed_kmh=40.0, impact_pct=50.0)
+    net, ego, peds = build_case(sc, case)
+    perception = perception_model(sc, case)
     assert perception is not None and len(perception.obstacles) == 2
     res = run_closed_loop(net, ego, peds, controller="none", t_end_s=5.0, perception=perception)
     t, seen = res.log.column("t_s"), res.log.column("n_peds")
@@ -151,7 +152,7 @@ def test_grid_zip_pairs_and_junction_start_error(tmp_path: Path) -> None:
     bad.write_text(text)
     short = load_scenario(bad)
     with pytest.raises(ConfigError, match="inside junction lane"):
-        short.build(short.cases()[0])
+        build_case(short, short.cases()[0])
     bad.write_text(text.replace('grid_zip = ["car_speed_kmh", "radius_m"]', 'grid_zip = ["v"]'))
     with pytest.raises(ConfigError, match="grid_zip"):
         load_scenario(bad)

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from pathlib import Path
 
 import pytest
 
+import iwb
 from iwb.core.params import (
+    BUILTIN_PROFILES,
     ConfigError,
     Geometry,
     IWBConfig,
@@ -40,8 +43,32 @@ def test_default_profile_has_thesis_numbers() -> None:
     assert dataclasses.replace(p, description="") == VehicleProfile()
 
 
-def test_builtin_name_explicit() -> None:
-    assert load_profile("carmaker_demo") == load_profile()
+PROFILES_DIR = Path(iwb.__file__).parent / "profiles"
+
+
+@pytest.mark.parametrize("name", BUILTIN_PROFILES)
+def test_builtin_name_explicit(name: str) -> None:
+    """A built-in name loads the shipped TOML file: the same profile as loading that file by
+    its path, with the file's own values (not the dataclass defaults)."""
+    path = PROFILES_DIR / f"{name}.toml"
+    by_name = load_profile(name)
+    assert by_name == load_profile(path) == load_profile(str(path))
+    raw = tomllib.loads(path.read_text())
+    assert by_name.name == raw["name"] == name
+    assert by_name.description == raw["description"] != VehicleProfile().description
+    assert by_name.braking.cubic == tuple(raw["braking"]["cubic"])
+    assert by_name.braking.curve_slope == tuple(raw["braking"]["curve_slope"])
+
+
+def test_builtin_profiles_differ() -> None:
+    """The default is carmaker_demo; sumo_ego is another profile (its own calibrated fit)."""
+    assert load_profile() == load_profile("carmaker_demo")
+    demo, sumo = load_profile("carmaker_demo"), load_profile("sumo_ego")
+    assert demo.braking.cubic == (-0.0021, 0.0775, -0.9484, -5.9141)
+    assert sumo.name == "sumo_ego"
+    assert sumo.braking.cubic == (-0.00108596, 0.0418859, -0.555702, -7.20637)
+    assert sumo != demo and sumo.braking != demo.braking
+    assert sumo.geometry == demo.geometry  # same car, calibrated differently
 
 
 def test_user_profile_file_loads(tmp_path: Path) -> None:

@@ -1,4 +1,4 @@
-"""Information soundness (IWB_SPEC section 6): no admissible colliding pair escapes the sound
+"""Information soundness (docs/model.md section 6): no admissible colliding pair escapes the sound
 region; the thesis construction does escape (flaws 1-2)."""
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ def test_shrunken_region_is_caught() -> None:
 
 
 def test_thesis_construction_escapes() -> None:
-    """IWB_SPEC flaws 1-2: constant-control arcs and ax_last = -v/k miss reachable footprints."""
+    """docs/model.md section 6.7, flaws 1-2: constant-control arcs and ax_last = -v/k miss reachable footprints."""
     report = run(1500, seed=5, mode="thesis", profile=PROFILE, config=CONFIG)
     assert report.escapes > 0
     assert report.slice_escapes >= report.escapes

@@ -7,24 +7,21 @@ import ast
 import itertools
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
+from iwb.core.baselines import BrakeFromTime
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import load_profile
-from iwb.experiments.runs import BrakeFromTime
+from iwb.core.pedestrians import Leg, PedestrianScript
+from iwb.core.record import PED_COLUMNS, STEP_COLUMNS
 from iwb.sumo import nets
-from iwb.sumo.adapter import (
-    Leg,
-    PedestrianScript,
-    com_from_front,
-    sumo_from_yaw,
-    yaw_from_sumo,
-)
+from iwb.sumo.adapter import com_from_front, sumo_from_yaw, yaw_from_sumo
 from iwb.sumo.backend import Simulation, SumoError, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
-from iwb.sumo.plugin import COLOURS, STEP_COLUMNS, attach
+from iwb.sumo.plugin import COLOURS, IWBPlugin, attach
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop, write_ego_routes
 
 STRAIGHT = nets.net_path("straight")
@@ -381,32 +378,75 @@ def test_core_never_imports_sumo() -> None:
                 assert not name.startswith("iwb.sumo"), src
 
 
-def test_ego_turns_through_busy_intersection_with_sumo_walkers(tmp_path: Path) -> None:
-    """Ordinary SUMO walkers (12 flows over every arm pair) plus an ego turning left from the
-    left-turn lane; the plug-in observes them all in range, colours the ego and ends cleanly."""
+# The W-arm zebra crossing (:C_c3 in intersection.net.xml) and the ego's left-turn lane WC_2
+# (centre y = -1.6 m, 3.2 m wide): a walker inside both is in the ego's path at the junction.
+W_CROSSING_X = (-10.4, -6.4)
+EGO_LANE_Y = (-3.2, 0.0)
+
+
+def _busy_intersection(tmp_path: Path, controller: str) -> tuple[IWBPlugin, set[tuple[int, ...]]]:
+    """Ordinary SUMO walkers (12 flows over every arm pair, SUMO seed 1) and, from t = 10 s, an
+    ego at 8 m/s in the left-turn lane of WC; stop at 25 s, when the plug-in finishes, or at
+    the first contact (the unassisted run needs nothing after it). Returns the plug-in and the
+    colours the ego was painted."""
     walkers = write_intersection_walkers(tmp_path / "walkers.rou.xml", period_s=2.0, end_s=30)
-    with Simulation(SumoRun(net=nets.net_path("intersection"), routes=[walkers])) as sim:
+    run = SumoRun(net=nets.net_path("intersection"), routes=[walkers], seed=1)
+    with Simulation(run) as sim:
         api = sim.api
         while sim.time_s < 10.0:
             sim.step()
         api.route.add("ego_route", ["WC", "CN"])
         api.vehicle.add("ego", "ego_route", departPos="120", departSpeed="8", departLane="2")
-        plugin = attach(sim, "ego", controller="iwb", log_pedestrians=False)
-        colours = set()
-        while not plugin.finished and sim.time_s < 25.0:
+        plugin = attach(sim, "ego", controller=controller)
+        colours: set[tuple[int, ...]] = set()
+        while not plugin.finished and not plugin.outcome.contact and sim.time_s < 25.0:
             sim.step()
             if "ego" in api.vehicle.getIDList():
                 colours.add(tuple(api.vehicle.getColor("ego")))
-    n_peds = plugin.log.column("n_peds")
-    assert n_peds.max() >= 50
-    assert plugin.outcome.end_reason in {"ego stopped", "ego left the simulation"}
-    assert not plugin.outcome.contact
-    psi = plugin.log.column("psi_rad")
-    if plugin.outcome.end_reason == "ego left the simulation":
-        assert psi[-1] == pytest.approx(math.pi / 2, abs=0.05)  # turned left, heading north
-    else:
-        assert plugin.outcome.trigger_id is not None
-        assert COLOURS["braking"] in colours or COLOURS["stopped"] in colours
+    return plugin, colours
+
+
+def _ped_row(plugin: IWBPlugin, pid: str | None, t: float) -> dict[str, Any]:
+    """The logged state of pedestrian ``pid`` at time ``t`` (PED_COLUMNS as keys)."""
+    rows = [r for r in plugin.log.pedestrians if r[1] == pid and r[0] == pytest.approx(t)]
+    assert len(rows) == 1, (pid, t)
+    return dict(zip(PED_COLUMNS, rows[0], strict=True))
+
+
+def test_ego_turns_through_busy_intersection_with_sumo_walkers(tmp_path: Path) -> None:
+    """Same SUMO seed with and without IWB. With seed 1 the walker walk_WN.1 (W arm -> N arm)
+    steps onto the W-arm crossing northwards just as the ego (a distracted driver holding 8 m/s,
+    SUMO's own yielding off) reaches it: unassisted, the ego hits that walker on the crossing,
+    in its own lane. IWB must brake for exactly that walker, while it is inside the conflict
+    zone and shortly (< 1 s) before the unassisted impact, and stop without contact; not
+    earlier for one of the ~80 other walkers around (a phantom brake), not later."""
+    none, _ = _busy_intersection(tmp_path, "none")
+    iwb, colours = _busy_intersection(tmp_path, "iwb")
+    hit = none.outcome
+    # Unassisted: contact at cruise speed with a walker on the W crossing, in the ego's lane.
+    assert hit.contact and hit.contact_ped is not None and hit.contact_ped.startswith("walk_")
+    assert hit.impact_speed_mps == pytest.approx(8.0, abs=0.1)
+    victim = _ped_row(none, hit.contact_ped, hit.t_contact_s)
+    assert W_CROSSING_X[0] <= victim["x_m"] <= W_CROSSING_X[1]
+    assert EGO_LANE_Y[0] - 0.5 <= victim["y_m"] <= EGO_LANE_Y[1] + 0.5
+    # With IWB: one brake onset, for the same walker, before the impact and not long before.
+    out = iwb.outcome
+    assert iwb.log.column("n_peds").max() >= 50  # a busy junction: many walkers in range
+    assert out.end_reason == "ego stopped"
+    assert not out.contact and iwb.log.column("min_distcarped_m").min() > 0.0
+    assert out.trigger_id == hit.contact_ped
+    assert 0.0 < hit.t_contact_s - out.t_brake_s < 1.0
+    assert iwb.log.column("brake_onset").sum() == 1
+    # Until the onset both egos drove the same (IWB only observes), so the comparison is fair.
+    n_on = int(np.flatnonzero(iwb.log.column("brake_onset"))[0])
+    assert np.array_equal(iwb.log.column("x_m")[:n_on], none.log.column("x_m")[:n_on])
+    # At the onset the trigger walker is inside the conflict zone and flagged by every module.
+    trig = _ped_row(iwb, out.trigger_id, out.t_brake_s)
+    assert trig["info"] and trig["warn"] and trig["brake"]
+    assert W_CROSSING_X[0] <= trig["x_m"] <= W_CROSSING_X[1]
+    assert EGO_LANE_Y[0] - 0.5 <= trig["y_m"] <= EGO_LANE_Y[1] + 0.5
+    assert abs(trig["phi_rad"]) == pytest.approx(math.pi / 2, abs=0.2)  # crossing the road
+    assert COLOURS["braking"] in colours and COLOURS["stopped"] in colours
     assert COLOURS["information"] in colours or COLOURS["warning"] in colours
 
 

@@ -1,7 +1,7 @@
-"""Simpler AEB logic to compare IWB against on the same cases (issue 6 "Baselines").
+"""Simpler AEB logic to compare IWB against on the same cases, and scripted braking.
 
-Both brake fully (the plug-in's brake model) once triggered and hold it until standstill, like
-IWB; both see the same pedestrian states.
+The two baselines brake fully (the plug-in's brake model) once triggered and hold it until
+standstill, like IWB; both see the same pedestrian states.
 
 - :class:`TTCController`: classic time-to-collision AEB. Car and pedestrians are extrapolated
   at constant velocity (the car along its current arc at constant speed, ax = 0); the time of
@@ -10,6 +10,8 @@ IWB; both see the same pedestrian states.
   when it is ahead of the front bumper inside the car's corridor (|lateral| <= half width +
   r_p); brake when the gap to the nearest such obstacle falls below
   ``v t_response + v^2 / (2 |a_min|) + offset`` (Autoware defaults 1.0 s, 3 m/s^2, 2 m).
+- :class:`BrakeFromTime`: full braking from a given simulation time on (the ``oracle`` of
+  the sudden-change experiments, and the calibration's braking tests).
 """
 
 from __future__ import annotations
@@ -17,33 +19,16 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Hashable, Sequence
-from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.decision import BoolArray, Decision
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
-from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.params import STEP_S, TIME_EPS_S, IWBConfig, VehicleProfile
 from iwb.core.state import PED_X, PED_Y, EgoState, check_pedestrians
-
-BoolArray = npt.NDArray[np.bool_]
-
-
-@dataclass(frozen=True, slots=True)
-class BaselineDecision:
-    """The fields the plug-in reads (a subset of :class:`iwb.core.controller.Decision`)."""
-
-    information: bool
-    warning: bool
-    braking: bool
-    brake_onset: bool
-    trigger_id: Hashable | None
-    a_exp_mps2: float
-    info: BoolArray
-    warn: BoolArray
-    brake: BoolArray
 
 
 class _Latched:
@@ -54,27 +39,22 @@ class _Latched:
     def reset(self) -> None:
         self.latched = False
 
-    def _decide(
-        self, ego: EgoState, trig: BoolArray, ids: Sequence[Hashable] | None
-    ) -> BaselineDecision:
+    def _decide(self, ego: EgoState, trig: BoolArray, ids: Sequence[Hashable] | None) -> Decision:
         if self.latched and ego.v <= self.config.standstill_mps:
             self.latched = False
         onset = bool(trig.any()) and not self.latched and ego.v > self.config.standstill_mps
-        trigger_id: Hashable | None = None
+        trigger: int | None = None
         if onset:
             self.latched = True
-            i = int(np.flatnonzero(trig)[0])
-            trigger_id = i if ids is None else ids[i]
-        return BaselineDecision(
-            information=bool(trig.any()),
-            warning=bool(trig.any()),
+            trigger = int(np.flatnonzero(trig)[0])
+        return Decision.flags(
+            trig.shape[0],
             braking=self.latched,
             brake_onset=onset,
-            trigger_id=trigger_id,
+            on=trig,
+            trigger=trigger,
+            trigger_id=None if trigger is None else (trigger if ids is None else ids[trigger]),
             a_exp_mps2=-self.profile.brake_model.peak_decel_mps2,
-            info=trig,
-            warn=trig,
-            brake=trig,
         )
 
 
@@ -91,7 +71,7 @@ class TTCController(_Latched):
 
     def step(
         self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> BaselineDecision:
+    ) -> Decision:
         arr = check_pedestrians(peds)
         trig = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
@@ -121,7 +101,7 @@ class RSSController(_Latched):
 
     def step(
         self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> BaselineDecision:
+    ) -> Decision:
         arr = check_pedestrians(peds)
         g, r_p = self.profile.geometry, self.config.r_p_m
         c, s = math.cos(ego.psi), math.sin(ego.psi)
@@ -133,3 +113,22 @@ class RSSController(_Latched):
         need = ego.v * self.t_response_s + ego.v * ego.v / (2.0 * self.a_min_mps2) + self.offset_m
         trig = np.asarray(in_path & (gap < need), dtype=np.bool_)
         return self._decide(ego, trig, ped_ids)
+
+
+class BrakeFromTime:
+    """Full automatic braking from simulation time ``t_s`` on (the 'oracle'); one step is
+    ``ts_s`` (the first call is the step ending at ``ts_s``)."""
+
+    def __init__(self, t_s: float, ts_s: float = STEP_S) -> None:
+        self.t_s, self.ts_s, self.n = t_s, ts_s, 0
+
+    def reset(self) -> None:
+        self.n = 0
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> Decision:
+        self.n += 1
+        on = self.n * self.ts_s >= self.t_s - TIME_EPS_S
+        onset = on and (self.n - 1) * self.ts_s < self.t_s - TIME_EPS_S
+        return Decision.flags(len(np.asarray(peds)), braking=on, brake_onset=onset, active=on)

@@ -1,4 +1,4 @@
-"""The ego's brake actuator (IWB_SPEC section 9): SUMO has no brake dynamics, so the plug-in
+"""The ego's brake actuator (docs/model.md section 9.1): SUMO has no brake dynamics, so the plug-in
 models them. A jerk-limited ramp to the peak deceleration, capped by a friction circle
 a_long <= sqrt(a_peak^2 - ay^2), held until standstill. Pure; shared by SUMO and the tests."""
 

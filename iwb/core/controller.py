@@ -1,55 +1,22 @@
 """The stateful IWB controller: Information -> Warning -> Braking every step, brake latched
-until standstill (IWB_SPEC sections 6-8; thesis 3.2-3.3)."""
+until standstill (docs/model.md sections 6-8; thesis 3.2-3.3)."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Hashable, Sequence
-from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 
 from iwb.core import kernels
+from iwb.core.decision import BoolArray, Decision
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_braking, predict_warning
 from iwb.core.params import IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import EgoState, FloatArray, check_pedestrians
-
-BoolArray = npt.NDArray[np.bool_]
-
-
-@dataclass(frozen=True, slots=True)
-class Decision:
-    """What the controller decided this step.
-
-    Flags: ``information``, ``warning`` (any pedestrian), ``braking`` (the automatic brake is
-    commanded; latched until standstill) and ``brake_onset`` (it was triggered this step).
-    ``trigger`` is the index (into this step's pedestrian array) of the pedestrian that
-    triggered braking this step and ``trigger_id`` its id; None otherwise.
-    ``t_f_s``, ``a_exp_mps2`` are this step's foresight time and expected deceleration.
-    ``min_distance_m``/``t_min_s``: smallest predicted distcarped (Warning prediction) over the
-    pedestrians whose Information is on, and when it occurs; inf when none is evaluated.
-    ``brake_min_distance_m``: the same under the Braking prediction.
-    Per-pedestrian flags ``info``, ``warn``, ``brake`` have shape (N,).
-    """
-
-    information: bool
-    warning: bool
-    braking: bool
-    brake_onset: bool
-    trigger: int | None
-    trigger_id: Hashable | None
-    t_f_s: float
-    a_exp_mps2: float
-    min_distance_m: float
-    t_min_s: float
-    brake_min_distance_m: float
-    info: BoolArray
-    warn: BoolArray
-    brake: BoolArray
 
 
 class IWBController:
@@ -106,15 +73,14 @@ class IWBController:
         if todo.size:
             res = self.info_module.evaluate(ego.x, ego.y, ego.psi, ego.v, peds[todo, :2], d.t_f_s)
             on[todo], t_on[todo] = res.on, res.t_on_s
-        if period > 1:
-            if fresh:
-                self._held_info = {}
-            evaluated = set(todo.tolist())
-            for i, pid in enumerate(ids):
-                if i in evaluated:
-                    self._held_info[pid] = (bool(on[i]), float(t_on[i]))
-                else:
-                    on[i], t_on[i] = self._held_info[pid]
+        if fresh:
+            self._held_info = {}
+        evaluated = set(todo.tolist())
+        for i, pid in enumerate(ids):
+            if i in evaluated:
+                self._held_info[pid] = (bool(on[i]), float(t_on[i]))
+            else:
+                on[i], t_on[i] = self._held_info[pid]
         return InfoResult(on, t_on)
 
     def _warn_brake_kernel(
@@ -162,7 +128,7 @@ class IWBController:
         peds: npt.ArrayLike,
         ped_ids: Sequence[Hashable] | None = None,
     ) -> Decision:
-        """One IWB step (IWB_SPEC sections 6-8). Raises StateError on non-finite input."""
+        """One IWB step (docs/model.md sections 6-8). Raises StateError on non-finite input."""
         arr = check_pedestrians(peds)
         n = arr.shape[0]
         if ped_ids is not None and len(ped_ids) != n:

@@ -1,4 +1,4 @@
-"""Quantities derived from the ego state every step (IWB_SPEC section 3; thesis 3.1.4-3.1.6)."""
+"""Quantities derived from the ego state every step (docs/model.md section 3; thesis 3.1.4-3.1.6)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ KMH = 1.0 / 3.6  #: one km/h in m/s
 
 def braking_decel(profile: VehicleProfile, v_mps: float) -> float:
     """Straight-road braking deceleration a_b(v) [m/s^2, negative]: the cubic fit of thesis
-    Table 3.1 with v clamped to the fit's range (IWB_SPEC section 3)."""
+    Table 3.1 with v clamped to the fit's range (docs/model.md section 3)."""
     b = profile.braking
     v = min(max(v_mps, b.fit_v_min_kmh * KMH), b.fit_v_max_kmh * KMH)
     c3, c2, c1, c0 = b.cubic
@@ -57,7 +57,7 @@ class Derived:
 
 def derive(profile: VehicleProfile, config: IWBConfig, v_mps: float, ay_mps2: float) -> Derived:
     """R, sigma, delta, the braking decelerations, t_b and t_f from v and ay
-    (IWB_SPEC section 3; thesis eqs. 3.1-3.8)."""
+    (docs/model.md section 3; thesis eqs. 3.1-3.8)."""
     if abs(ay_mps2) < config.ay_straight_mps2:
         radius, sigma = math.inf, 0.0
     else:

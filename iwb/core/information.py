@@ -34,6 +34,7 @@ import numpy.typing as npt
 import shapely
 
 from iwb.core import kernels
+from iwb.core.kernels import TURN_BACK_RAD
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.state import FloatArray
@@ -246,7 +247,7 @@ class ThesisInformation:
         keep = straight | (radius >= r_min)
         radius = np.where(keep, radius, r_min)  # dropped samples: any finite value
         theta = np.where(straight, 0.0, s / radius)
-        keep &= theta <= math.pi
+        keep &= theta <= TURN_BACK_RAD
         sig = np.sign(ay)
         px = np.where(straight, s, radius * np.sin(theta))
         py = np.where(straight, 0.0, sig * radius * (1.0 - np.cos(theta)))

@@ -8,6 +8,11 @@ the Information candidates. The operations are the numpy path's, in the same ord
 fast-math, so the decisions are identical (tests compare both paths on random and closed-loop
 states). Compiled with numba when it is installed (``cache=True``: once per machine); without
 numba the same functions run as plain Python (slow, but correct).
+
+The tolerances and constants both paths use are defined here, once, and the numpy modules
+import them: numba freezes module-level globals into the compiled code as constants, and its
+on-disk cache is keyed on this file, so a constant defined in another module could change
+without the cached kernels noticing.
 """
 
 from __future__ import annotations
@@ -20,6 +25,17 @@ import numpy as np
 import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.floating[Any]]
+
+# -- constants shared with the numpy path -------------------------------------------------------
+STOP_EPS_S = 1e-12
+"""Tolerance [s] on the predicted stop time: the first grid time k >= t_stop - STOP_EPS_S is
+the last one checked (modules._checked_length, predict_poses)."""
+TURN_BACK_RAD = math.pi
+"""Largest arc angle theta = s / R kept: poses beyond it would turn back and are discarded
+(kinematics.poses_on_arc, predict_poses; the thesis polygon's samples, information.py)."""
+PED_X, PED_Y, PED_PHI, PED_V = 0, 1, 2, 3
+"""Columns of a pedestrian state array (N, 4), as iwb.core.state's PED_* (state imports this
+module, so the kernels cannot import them from there; tests/test_kernels.py checks they agree)."""
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -62,8 +78,8 @@ def info_first_hit(
     for i in range(peds.shape[0]):
         out_on[i] = False
         out_t[i] = math.inf
-        rel_x = peds[i, 0] - x
-        rel_y = peds[i, 1] - y
+        rel_x = peds[i, PED_X] - x
+        rel_y = peds[i, PED_Y] - y
         qx = rel_x * c + rel_y * s
         qy = rel_y * c - rel_x * s
         inside = True
@@ -130,7 +146,7 @@ def predict_poses(
     sn = math.sin(psi)
     n = n_k
     if math.isfinite(t_stop):
-        thr = t_stop - 1e-12
+        thr = t_stop - STOP_EPS_S
         first = n_k
         for i in range(n_k):
             if i * ts >= thr:
@@ -156,7 +172,7 @@ def predict_poses(
             out[i, 5] = sn
         else:
             theta = s / radius
-            if not theta <= math.pi:
+            if not theta <= TURN_BACK_RAD:
                 return i
             fwd = radius * math.sin(theta)
             half = math.sin(0.5 * theta)
@@ -192,16 +208,16 @@ def check_candidates(
     centre = 0.5 * (front - rear)
     for ci in range(cand.shape[0]):
         p = cand[ci]
-        vx = peds[p, 3] * math.cos(peds[p, 2])
-        vy = peds[p, 3] * math.sin(peds[p, 2])
+        vx = peds[p, PED_V] * math.cos(peds[p, PED_PHI])
+        vy = peds[p, PED_V] * math.sin(peds[p, PED_PHI])
         best = math.inf
         t_best = 0.0
         t_hit = math.inf
         hit = False
         for i in range(n):
             k = poses[i, 0]
-            px = peds[p, 0] + vx * k
-            py = peds[p, 1] + vy * k
+            px = peds[p, PED_X] + vx * k
+            py = peds[p, PED_Y] + vy * k
             c = poses[i, 4]
             s = poses[i, 5]
             dx = px - poses[i, 1]
@@ -300,11 +316,12 @@ def warn_brake(
 
 @_jit
 def first_bad_pedestrian(peds: FloatArray) -> int:
-    """Index of the first row with a non-finite value or a negative speed (column 3), or -1."""
+    """Index of the first row with a non-finite value or a negative speed (column PED_V), or
+    -1 (as state.check_pedestrians)."""
     for i in range(peds.shape[0]):
         for j in range(peds.shape[1]):
             if not math.isfinite(peds[i, j]):
                 return i
-        if peds[i, 3] < 0:
+        if peds[i, PED_V] < 0:
             return i
     return -1

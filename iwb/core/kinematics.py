@@ -10,6 +10,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.kernels import TURN_BACK_RAD
 from iwb.core.state import FloatArray
 
 
@@ -60,8 +61,8 @@ def poses_on_arc(
     -1 right), or on a straight line when R is infinite (IWB_SPEC section 4, thesis 3.14-3.17
     in the world frame): p = p0 + R sin(theta) h + sigma R (1 - cos theta) n, theta = s / R.
 
-    Returns ``(x, y, psi, valid)``; ``valid`` is False where theta > pi (the car would turn
-    back; such poses are discarded, thesis 3.2.1)."""
+    Returns ``(x, y, psi, valid)``; ``valid`` is False where theta > TURN_BACK_RAD (= pi: the
+    car would turn back; such poses are discarded, thesis 3.2.1)."""
     s = np.asarray(s_m, dtype=np.float64)
     c, sn = math.cos(psi), math.sin(psi)
     if math.isinf(radius_m):
@@ -73,5 +74,5 @@ def poses_on_arc(
         x + fwd * c - lat * sn,
         y + fwd * sn + lat * c,
         psi + sigma * theta,
-        theta <= math.pi,
+        theta <= TURN_BACK_RAD,
     )

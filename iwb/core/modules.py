@@ -16,9 +16,10 @@ import numpy.typing as npt
 
 from iwb.core.derived import Derived
 from iwb.core.geometry import distcarped
+from iwb.core.kernels import PED_PHI, PED_V, PED_X, PED_Y, STOP_EPS_S
 from iwb.core.kinematics import arc_length, arc_length_braking, poses_on_arc
 from iwb.core.params import Geometry
-from iwb.core.state import PED_PHI, PED_V, PED_X, PED_Y, EgoState, FloatArray
+from iwb.core.state import EgoState, FloatArray
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,11 +47,11 @@ class CheckResult:
 
 
 def _checked_length(k: FloatArray, t_stop: float, valid: npt.NDArray[np.bool_]) -> int:
-    """Grid points checked: up to and including the first one at or after the stop, and
-    before the first pose that turns back (theta > pi)."""
+    """Grid points checked: up to and including the first one at or after the stop (within
+    STOP_EPS_S), and before the first pose that turns back (theta > TURN_BACK_RAD)."""
     n = k.shape[0]
     if math.isfinite(t_stop):
-        n = min(n, int(np.searchsorted(k, t_stop - 1e-12)) + 1)
+        n = min(n, int(np.searchsorted(k, t_stop - STOP_EPS_S)) + 1)
     bad = np.flatnonzero(~valid[:n])
     return int(bad[0]) if bad.size else n
 

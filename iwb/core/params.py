@@ -1,4 +1,4 @@
-"""Parameters of the IWB model (IWB_SPEC section 2) as frozen dataclasses loaded from TOML.
+"""Parameters of the IWB model (docs/model.md section 2) as frozen dataclasses loaded from TOML.
 
 A :class:`VehicleProfile` holds what belongs to one car (geometry, bounds, the braking fits of
 thesis sections 3.1.4-3.1.5, gamma_s, margins, and the brake model that SUMO lacks). An
@@ -19,6 +19,18 @@ from pathlib import Path
 from typing import Any, Literal, TypeVar
 
 InformationMode = Literal["sound", "thesis"]
+
+STEP_S = 0.01
+"""Loop and prediction-grid sample time [s] (thesis 3.3: the controller runs every 0.01 s); a
+SUMO simulation the plug-in is attached to must use it as its step length."""
+STANDSTILL_MPS = 0.01
+"""Ego speed [m/s] at or below which the car counts as stopped: the brake latch releases, and
+a contact counts as the pedestrian's doing (no collision)."""
+AY_MAX_MPS2 = 9.0
+"""The car's lateral-acceleration bound [m/s^2] (thesis 3.2.1); also the largest v^2/R the
+curve nets' speed limits allow."""
+TIME_EPS_S = 1e-9
+"""Tolerance [s] when comparing simulation times built from sums of steps."""
 
 
 class ConfigError(ValueError):
@@ -42,7 +54,7 @@ class Limits:
 
     ax_max_mps2: float = 3.0
     ax_min_mps2: float = -10.0
-    ay_max_mps2: float = 9.0
+    ay_max_mps2: float = AY_MAX_MPS2
     delta_max_deg: float = 37.3
     r_min_m: float = 3.616
 
@@ -66,7 +78,7 @@ class BrakingFit:
 @dataclass(frozen=True, slots=True)
 class BrakeModel:
     """The ego's brake actuator (SUMO has none): jerk-limited ramp to a peak deceleration,
-    limited by a friction circle a_long <= sqrt(peak^2 - ay^2) (IWB_SPEC section 9)."""
+    limited by a friction circle a_long <= sqrt(peak^2 - ay^2) (docs/model.md section 9.1)."""
 
     jerk_mps3: float = 150.0
     peak_decel_mps2: float = 10.2
@@ -74,7 +86,7 @@ class BrakeModel:
 
 @dataclass(frozen=True, slots=True)
 class VehicleProfile:
-    """One car: geometry, bounds, braking fits, margins, brake model (IWB_SPEC sections 2-3)."""
+    """One car: geometry, bounds, braking fits, margins, brake model (docs/model.md sections 2-3)."""
 
     name: str = "carmaker_demo"
     description: str = ""
@@ -91,7 +103,7 @@ class VehicleProfile:
 
 @dataclass(frozen=True, slots=True)
 class IWBConfig:
-    """Settings of the predictor itself (IWB_SPEC sections 2, 4-8).
+    """Settings of the predictor itself (docs/model.md sections 2, 4-8).
 
     - ``ts_s``: loop and prediction-grid sample time.
     - ``r_p_m``, ``vp_max_mps``: pedestrian disc radius and top speed (Information).
@@ -103,10 +115,10 @@ class IWBConfig:
     - ``sound_speed_bin_mps``: width of the speed bins the sound region is cached on.
     - ``standstill_mps``: speed below which the car counts as stopped (releases the latch).
     - ``kernel``: ``auto`` (compiled kernels when numba is installed), ``numba`` or ``numpy``
-      (the vectorised reference path); both give the same decisions (issue 5).
+      (the vectorised reference path); both give the same decisions.
     """
 
-    ts_s: float = 0.01
+    ts_s: float = STEP_S
     r_p_m: float = 0.5
     vp_max_mps: float = 4.0
     reaction_steps: int = 2
@@ -115,7 +127,7 @@ class IWBConfig:
     information_period_steps: int = 1
     sound_directions: int = 32
     sound_speed_bin_mps: float = 0.25
-    standstill_mps: float = 0.01
+    standstill_mps: float = STANDSTILL_MPS
     kernel: Literal["auto", "numba", "numpy"] = "auto"
 
     @property
@@ -184,35 +196,58 @@ def _check_profile(p: VehicleProfile) -> None:
 T = TypeVar("T")
 
 
-def from_mapping(cls: type[T], data: dict[str, Any], where: str = "") -> T:
+def from_mapping(
+    cls: type[T], data: dict[str, Any], where: str = "", fixed: dict[str, Any] | None = None
+) -> T:
     """Build dataclass ``cls`` from a nested mapping, rejecting unknown keys and wrong types.
 
     ``where`` names the source (file) for error messages; keys are reported as dotted paths.
+    Field types understood: float, int, str, Literal, nested dataclasses, fixed-length and
+    variadic tuples, ``X | None``. A field's ``metadata["parse"]`` (value, key, where) -> value
+    converts it instead; fields with ``metadata["from_file"] = False`` cannot be set from the
+    mapping and come from ``fixed``.
     """
-    return _build(cls, data, prefix="", where=where)
+    return _build(cls, data, prefix="", where=where, fixed=fixed or {})
 
 
-def _build(cls: type[T], data: Any, prefix: str, where: str) -> T:
+def _build(
+    cls: type[T], data: Any, prefix: str, where: str, fixed: dict[str, Any] | None = None
+) -> T:
     src = f" in {where}" if where else ""
     if not isinstance(data, dict):
         name = prefix.rstrip(".") or "root"
         raise ConfigError(f"key '{name}' must be a table{src}, got {type(data).__name__}")
     hints = typing.get_type_hints(cls)
-    fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    fields = {
+        f.name: f
+        for f in dataclasses.fields(cls)  # type: ignore[arg-type]
+        if f.metadata.get("from_file", True)
+    }
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(f"unknown key '{prefix}{unknown[0]}'{src}")
-    kwargs: dict[str, Any] = {}
+    for name, f in fields.items():
+        no_default = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+        if no_default and name not in data:
+            raise ConfigError(f"missing key '{prefix}{name}'{src}")
+    kwargs: dict[str, Any] = dict(fixed or {})
     for name, value in data.items():
         key = f"{prefix}{name}"
-        kwargs[name] = _coerce(hints[name], value, key, where)
+        parse = fields[name].metadata.get("parse")
+        kwargs[name] = (
+            parse(value, key, where) if parse else _coerce(hints[name], value, key, where)
+        )
     try:
         return cls(**kwargs)
     except ConfigError as exc:
-        raise ConfigError(f"{exc}{src}") from None
+        msg = str(exc)
+        if prefix and msg.startswith("key '"):
+            msg = msg.replace("key '", f"key '{prefix}", 1)
+        raise ConfigError(f"{msg}{src}") from None
 
 
 def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
+    """``value`` checked against (and converted to) type ``tp``; ConfigError naming ``key``."""
     src = f" in {where}" if where else ""
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
@@ -224,6 +259,10 @@ def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
         return value
     if origin is tuple:
         args = typing.get_args(tp)
+        if len(args) == 2 and args[1] is Ellipsis:
+            if not isinstance(value, list | tuple):
+                raise ConfigError(f"key '{key}' must be a list{src}, got {value!r}")
+            return tuple(_coerce(args[0], v, f"{key}[{i}]", where) for i, v in enumerate(value))
         if not isinstance(value, list | tuple) or len(value) != len(args):
             raise ConfigError(f"key '{key}' must be a list of {len(args)} numbers{src}")
         return tuple(
@@ -231,7 +270,10 @@ def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
             for i, (a, v) in enumerate(zip(args, value, strict=True))
         )
     if origin in (types.UnionType, typing.Union):
-        raise TypeError(f"unsupported union type for {key}")
+        options = [a for a in typing.get_args(tp) if a is not type(None)]
+        if len(options) != 1:
+            raise TypeError(f"unsupported union type for {key}")
+        return _coerce(options[0], value, key, where)  # TOML has no null: a value is given
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ConfigError(f"key '{key}' must be a number{src}, got {value!r}")
@@ -247,6 +289,11 @@ def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
             raise ConfigError(f"key '{key}' must be a string{src}, got {value!r}")
         return value
     raise TypeError(f"unsupported field type {tp!r} for {key}")
+
+
+def coerce(tp: Any, value: Any, key: str, where: str = "") -> Any:
+    """Public form of the loader's type check (used for values outside a dataclass field)."""
+    return _coerce(tp, value, key, where)
 
 
 def read_toml(path: Path) -> dict[str, Any]:

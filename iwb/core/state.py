@@ -1,4 +1,4 @@
-"""States in the predictor's frame (IWB_SPEC section 1): SI units, world frame x east, y north,
+"""States in the predictor's frame (docs/model.md section 1): SI units, world frame x east, y north,
 angles counter-clockwise from +x in radians, car state at its centre of mass."""
 
 from __future__ import annotations

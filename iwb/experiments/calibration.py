@@ -1,4 +1,4 @@
-"""The thesis's calibration redone in SUMO (issue 4 "Calibration"; thesis 3.1.4, 3.1.5, 4.1).
+"""The thesis's calibration redone in SUMO (docs/model.md section 9.2; thesis 3.1.4, 3.1.5, 4.1).
 
 SUMO has no brake dynamics, so the SUMO ego's brake is the profile's brake model (jerk-limited
 ramp to the peak deceleration, friction circle). These tests measure what that ego really does
@@ -19,18 +19,22 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from iwb.cases import build_case
+from iwb.core.baselines import BrakeFromTime
 from iwb.core.controller import IWBController
 from iwb.core.derived import steering_angle
 from iwb.core.params import VehicleProfile, load_profile
-from iwb.experiments.runs import THESIS_BRAKING_M, BrakeFromTime
+from iwb.core.pedestrians import PedestrianScript
+from iwb.experiments import THESIS_BRAKING_M
+from iwb.paths import project_root
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.sumo import nets
-from iwb.sumo.adapter import PedestrianScript
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
 
 SPEEDS_KMH = (10, 20, 30, 40, 50, 60)
@@ -42,8 +46,9 @@ THESIS_SLOPES = {10: 0.259, 30: 2.266, 50: 6.007, 60: 10.119}
 """Thesis Fig. 3.4: slope of gamma_c over delta [1/rad] per speed [km/h]."""
 BRAKE_AT_S = 0.5
 """Brake command time in the braking tests (after the ay filter has settled)."""
-PROFILE_PATH = Path(__file__).resolve().parents[1] / "profiles" / "sumo_ego.toml"
-CALIBRATION_NETS = Path(__file__).resolve().parents[2] / "build" / "nets"
+PROFILE_PATH = Path(str(resources.files("iwb"))) / "profiles" / "sumo_ego.toml"
+"""The shipped ``sumo_ego`` profile in the package source (rewritten only by ``--install``)."""
+CALIBRATION_NETS = project_root() / "build" / "nets"
 
 
 def braking_distance(res: RunResult) -> tuple[float, float]:
@@ -167,7 +172,7 @@ def factor_of_safety_table(profile: VehicleProfile) -> pd.DataFrame:
         road = "curve" if "{radius_m}" in scen.net else "straight"
         for case in scen.cases():
             radius, v_kmh = case.radius_m if road == "curve" else 0.0, case.car_speed_kmh
-            net, ego, peds = _curve_case(scen, case) if road == "curve" else scen.build(case)
+            net, ego, peds = _curve_case(scen, case) if road == "curve" else build_case(scen, case)
             res = run_closed_loop(
                 net,
                 ego,
@@ -203,7 +208,7 @@ def _curve_case(scen: Scenario, case: Case) -> tuple[Path, EgoSpec, list[Pedestr
     net = _curve_net(case.radius_m)
     if not scen.net_path(case).exists():
         scen = dataclasses.replace(scen, net=str(net))
-    return scen.build(case)
+    return build_case(scen, case)
 
 
 def profile_text(
@@ -251,7 +256,7 @@ peak_decel_mps2 = {bm.peak_decel_mps2!r}
 """
 
 
-def run_calibration(out_dir: Path, *, write_profile: bool = True) -> str:
+def run_calibration(out_dir: Path, *, install: bool = False) -> str:
     """Run all three calibration tests, write the tables, the plot, the profile and a summary;
     returns the summary (markdown)."""
     from iwb.experiments import plots
@@ -279,7 +284,7 @@ def run_calibration(out_dir: Path, *, write_profile: bool = True) -> str:
     plots.calibration_plot(out_dir)
     text = profile_text(base, cubic, quad, gamma_s)
     (out_dir / "sumo_ego.toml").write_text(text)  # what was fitted, kept beside the tables
-    if write_profile:
+    if install:
         PROFILE_PATH.write_text(text)
     summary = calibration_summary(straight, slopes, fos, gamma_s, worst, cubic, quad)
     (out_dir / "SUMMARY.md").write_text(summary)

@@ -1,4 +1,4 @@
-"""Euro NCAP pedestrian AEB suite and phantom-braking check (issue 6; `make ncap`).
+"""Euro NCAP pedestrian AEB suite and phantom-braking check (`make ncap`).
 
 Scenarios (``scenarios/ncap/*.toml``, after the Euro NCAP 2026 "Crash Avoidance - Frontal
 Collisions" protocol v1.1): CPNA, CPFA, CPNCO (perfect information and onboard line of sight),
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from iwb.batch import BatchReport, run_batch, specs_for
+from iwb.batch import BatchReport, run_batch, specs_for, split_run_id
 from iwb.experiments.validation import RESULTS_DIR, code_version, sumo_version
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 
@@ -80,6 +80,11 @@ def _order(df: pd.DataFrame) -> pd.DataFrame:
     )
 
 
+def _case_of(run_id: str) -> str:
+    """The case id of a run id (one table holds one scenario)."""
+    return split_run_id(run_id)[1]
+
+
 def summarise(out_dir: Path, names: tuple[str, ...] = TESTS + NEAR_MISSES) -> pd.DataFrame:
     """One row per (scenario, controller) from the per-scenario tables."""
     rows = []
@@ -92,8 +97,8 @@ def summarise(out_dir: Path, names: tuple[str, ...] = TESTS + NEAR_MISSES) -> pd
         failed = int((df["status"] != "ok").sum())
         if name in NEAR_MISSES:
             none = ok[ok["controller"] == "none"].set_index("run_id")
-            case_key = ok["run_id"].str.rsplit("|", n=1).str[0]
-            none_key = none.index.str.rsplit("|", n=1).str[0]
+            case_key = ok["run_id"].map(_case_of)
+            none_key = none.index.map(_case_of)
             clear = dict(
                 zip(none_key, none["min_distance_run_m"] >= NEAR_MISS_CLEARANCE_M, strict=True)
             )

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from matplotlib.figure import Figure
 
-from iwb.experiments.runs import THESIS_BRAKING_M
+from iwb.experiments import THESIS_BRAKING_M
 
 
 def _save(fig: Figure, path: Path) -> None:

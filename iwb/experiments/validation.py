@@ -1,4 +1,4 @@
-"""Validation experiments of thesis chapter 4 in SUMO (issue 4 "Validation").
+"""Validation experiments of thesis chapter 4 in SUMO.
 
 ``run_validation`` runs the three scenario files through the batch runner, writes the tables
 ``results/scenario1_min_distance.csv``, ``results/sudden_changes.csv`` (+ a per-case
@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from iwb.batch import BatchReport, run_batch, specs_for
-from iwb.experiments.runs import THESIS_BRAKING_M
+from iwb.experiments import THESIS_BRAKING_M
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 
 RESULTS_DIR = Path(__file__).resolve().parents[2] / "results"
@@ -147,7 +147,7 @@ def _collisions(df: pd.DataFrame, controller: str) -> tuple[int, int]:
     return int(sub["collision"].sum()), len(sub)
 
 
-def _fmt(x: float) -> str:
+def _two_decimals(x: float) -> str:
     return "" if not math.isfinite(x) else f"{x:.2f}"
 
 
@@ -175,7 +175,7 @@ def summary_markdown(out_dir: Path) -> str:
             d = g["min_distance_m"]
             bound = THESIS_BRAKING_M.get(round(float(v)), math.nan) * 0.1
             lines.append(
-                f"| {v:g} | {d.min():.3f} | {d.median():.3f} | {d.max():.3f} | {_fmt(bound)} |"
+                f"| {v:g} | {d.min():.3f} | {d.median():.3f} | {d.max():.3f} | {_two_decimals(bound)} |"
             )
         lines.append("")
     sc = out_dir / "sudden_changes_comparison.csv"

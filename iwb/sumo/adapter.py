@@ -1,4 +1,4 @@
-"""SUMO conventions converted once (issue 3; SUMO_NOTES "Vehicle state", "Pedestrians").
+"""SUMO conventions converted once (docs/sumo.md section 1).
 
 - Positions: SUMO gives a vehicle's FRONT-bumper centre; the predictor wants the CoM, which
   lies ``front_m`` behind it along the body axis.
@@ -15,17 +15,13 @@ The classes here take the ``api`` module (libsumo or traci) as an argument; none
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable, Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 from types import ModuleType
-from typing import Protocol
-
-import numpy as np
-import numpy.typing as npt
 
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import BrakeModel, ConfigError
-from iwb.core.state import EgoState, FloatArray
+from iwb.core.pedestrians import PedestrianScript
+from iwb.core.state import EgoState
 from iwb.sumo.backend import traci_exceptions
 
 VAR_POSITION = 0x42
@@ -55,7 +51,7 @@ def com_from_front(x_m: float, y_m: float, yaw_rad: float, front_m: float) -> tu
 
 
 class EgoSensor:
-    """Reads the ego's state in the predictor's frame (IWB_SPEC section 1) every step.
+    """Reads the ego's state in the predictor's frame (docs/model.md section 1) every step.
 
     ``ay`` is the median of the last three ``v * yaw rate`` samples: SUMO's angle (the chord
     between the bumpers' lane positions) jumps for one step when a bumper crosses a lane
@@ -89,49 +85,8 @@ class EgoSensor:
         return EgoState(x=x, y=y, psi=yaw, v=v, ax=ax, ay=ay)
 
 
-class PedestrianTracker:
-    """Pedestrian states [x m, y m, phi rad, vp m/s] from positions seen at successive steps.
-
-    ``update(t, positions, first_sight)`` takes this step's positions by id and returns the ids
-    and the (N, 4) state array. Velocity is the backward difference over the time since the
-    pedestrian was last seen; a standing pedestrian keeps its last direction. ``first_sight``
-    gives (phi, vp) for pedestrians not seen before (SUMO's own values or a script's)."""
-
-    def __init__(self) -> None:
-        self._seen: dict[Hashable, tuple[float, float, float, float]] = {}  # t, x, y, phi
-
-    def knows(self, pid: Hashable) -> bool:
-        return pid in self._seen
-
-    def update(
-        self,
-        t_s: float,
-        positions: Mapping[str, tuple[float, float]],
-        first_sight: Mapping[str, tuple[float, float]],
-    ) -> tuple[list[str], FloatArray]:
-        ids = sorted(positions)
-        out = np.empty((len(ids), 4))
-        seen = self._seen
-        for i, pid in enumerate(ids):
-            x, y = positions[pid]
-            prev = seen.get(pid)
-            if prev is None or t_s <= prev[0]:
-                phi, vp = first_sight.get(pid, (0.0, 0.0))
-            else:
-                dt = t_s - prev[0]
-                dx, dy = x - prev[1], y - prev[2]
-                dist = math.hypot(dx, dy)
-                vp = dist / dt
-                phi = math.atan2(dy, dx) if dist > 1e-9 else prev[3]
-            seen[pid] = (t_s, x, y, phi)
-            out[i] = (x, y, phi, vp)
-        for gone in [p for p in seen if p not in positions]:
-            del seen[gone]
-        return ids, out
-
-
 class EgoDriver:
-    """The ego's longitudinal control (issue 3 "Ego control").
+    """The ego's longitudinal control (docs/sumo.md section 1).
 
     A distracted driver holds ``cruise_mps`` and ignores pedestrians (speedMode 0: SUMO's own
     safety checks off; the speed is set every step). When the automatic brake is engaged the
@@ -173,68 +128,12 @@ class EgoDriver:
         return decel
 
 
-@dataclass(frozen=True, slots=True)
-class Leg:
-    """From ``t_start_s`` on, walk in direction ``heading_rad`` (CCW from +x) at ``speed_mps``,
-    changing speed at ``accel_mps2`` (never below 0) until the next leg."""
-
-    t_start_s: float
-    speed_mps: float
-    heading_rad: float
-    accel_mps2: float = 0.0
-
-
-@dataclass(frozen=True, slots=True)
-class PedestrianScript:
-    """A scripted pedestrian: stands at (x0_m, y0_m) until the first leg starts, then follows
-    piecewise-constant speed and direction (legs sorted by start time). ``radius_m`` is the
-    disc used for contact (None: the controller's r_p)."""
-
-    pid: str
-    x0_m: float
-    y0_m: float
-    legs: tuple[Leg, ...]
-    radius_m: float | None = None
-
-    def __post_init__(self) -> None:
-        vals = [self.x0_m, self.y0_m]
-        for leg in self.legs:
-            vals += [leg.t_start_s, leg.speed_mps, leg.heading_rad, leg.accel_mps2]
-        if not all(math.isfinite(v) for v in vals):
-            raise ConfigError(f"pedestrian '{self.pid}': non-finite start or leg value")
-        if not self.legs:
-            raise ConfigError(f"pedestrian '{self.pid}': needs at least one leg")
-        starts = [leg.t_start_s for leg in self.legs]
-        if starts != sorted(starts):
-            raise ConfigError(f"pedestrian '{self.pid}': legs must be sorted by t_start_s")
-        if any(leg.speed_mps < 0 for leg in self.legs):
-            raise ConfigError(f"pedestrian '{self.pid}': negative leg speed")
-
-    def state(self, t_s: float) -> tuple[float, float, float, float]:
-        """(x m, y m, heading rad, speed m/s) at time t_s, exactly (piecewise, constant
-        acceleration within a leg)."""
-        x, y = self.x0_m, self.y0_m
-        heading, speed = self.legs[0].heading_rad, 0.0
-        for i, leg in enumerate(self.legs):
-            if t_s <= leg.t_start_s:
-                break
-            end = self.legs[i + 1].t_start_s if i + 1 < len(self.legs) else math.inf
-            dt = min(t_s, end) - leg.t_start_s
-            a, v0 = leg.accel_mps2, leg.speed_mps
-            dt_move = min(dt, v0 / -a) if a < 0 else dt  # decelerating: stops at v0 / |a|
-            dist = v0 * dt_move + 0.5 * a * dt_move * dt_move
-            x += dist * math.cos(leg.heading_rad)
-            y += dist * math.sin(leg.heading_rad)
-            heading, speed = leg.heading_rad, max(v0 + a * dt_move, 0.0)
-        return x, y, heading, speed
-
-
 class ScriptedPedestrians:
     """Adds scripted pedestrians to SUMO and places them exactly with moveToXY(keepRoute=2)
-    each step (SUMO_NOTES). Each gets a long, very slow walking stage on its nearest footway so
-    that SUMO never ends it. Known SUMO limit: on a *walking area* (the sidewalk corner of a
-    crossing) SUMO 1.28 does not put the person where moveToXY says (metres off); placement
-    errors are measured every step in ``max_error_m``."""
+    each step (docs/sumo.md section 1). Each gets a long, very slow walking stage on its
+    nearest footway so that SUMO never ends it. Known SUMO limit: on a *walking area* (the
+    sidewalk corner of a crossing) SUMO 1.28 does not put the person where moveToXY says
+    (metres off); placement errors are measured every step in ``max_error_m``."""
 
     PERSON_TYPE = "iwb_scripted"
 
@@ -292,40 +191,3 @@ class ScriptedPedestrians:
                 self.max_error_m[pid] = err
             x, y, heading, _ = script.state(t_next_s)
             api.person.moveToXY(pid, "", x, y, sumo_from_yaw(heading), 2)
-
-
-class Perception(Protocol):
-    """Which pedestrians the controller sees (the plug-in's sensor model)."""
-
-    velocity_at_first_sight: bool
-
-    def visible(self, sensor_xy: tuple[float, float], peds_xy: FloatArray) -> npt.NDArray[np.bool_]:
-        """Bool (N,) for pedestrian centres ``peds_xy`` (N, 2) seen from ``sensor_xy``."""
-        ...
-
-
-class Occlusion:
-    """Onboard line of sight: a pedestrian is visible when the segment from the sensor (the
-    ego's front-bumper centre) to its centre crosses none of the ``obstacles`` (polygons given
-    by their corners in world metres, e.g. parked cars). A first sighting carries no velocity
-    (the tracker estimates it from the next step on)."""
-
-    velocity_at_first_sight = False
-
-    def __init__(self, obstacles: Sequence[Sequence[tuple[float, float]]]) -> None:
-        import shapely
-
-        self.obstacles = [[(float(x), float(y)) for x, y in o] for o in obstacles]
-        self._union = shapely.union_all([shapely.Polygon(o) for o in self.obstacles])
-        shapely.prepare(self._union)
-
-    def visible(self, sensor_xy: tuple[float, float], peds_xy: FloatArray) -> npt.NDArray[np.bool_]:
-        import shapely
-
-        if peds_xy.shape[0] == 0:
-            return np.zeros(0, dtype=np.bool_)
-        coords = np.empty((peds_xy.shape[0], 2, 2))
-        coords[:, 0, :] = sensor_xy
-        coords[:, 1, :] = peds_xy
-        lines = shapely.linestrings(coords)
-        return np.asarray(~shapely.intersects(lines, self._union), dtype=np.bool_)

@@ -1,4 +1,4 @@
-"""Starting and stopping SUMO through libsumo or traci (issue 3; SUMO_NOTES "libsumo").
+"""Starting and stopping SUMO through libsumo or traci (docs/sumo.md sections 4-5).
 
 Together with the rest of ``iwb.sumo`` this is the only code that touches libsumo/traci; the
 predictor in ``iwb.core`` never does. Both modules expose the same API (``vehicle``, ``person``,
@@ -17,6 +17,7 @@ from __future__ import annotations
 import contextlib
 import importlib
 import os
+import shutil
 import subprocess
 import tempfile
 import warnings
@@ -27,10 +28,9 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any, Literal
 
-from iwb.sumo.nets import sumo_binary, sumo_home
+from iwb.core.params import STEP_S
 
 BackendName = Literal["libsumo", "traci"]
-STEP_LENGTH_S = 0.01
 BASE_OPTIONS: tuple[str, ...] = (
     "--step-method.ballistic",
     "true",
@@ -45,13 +45,38 @@ BASE_OPTIONS: tuple[str, ...] = (
     "--pedestrian.striping.dawdling",
     "0",
 )
-"""Options every run gets (SUMO_NOTES): ballistic update (exact v^2/2a stopping), car-person
+"""Options every run gets (docs/sumo.md section 5): ballistic update (exact v^2/2a stopping), car-person
 collisions reported on crossings, never teleport, no per-step console log, exact walking
 speeds. The step length is added separately (default 0.01 s)."""
 
 
 class SumoError(RuntimeError):
     """SUMO could not run the scenario; the message is one line naming the problem."""
+
+
+def sumo_home() -> str:
+    """SUMO_HOME of the pip-installed ``eclipse-sumo`` (or the environment's, if set)."""
+    env = os.environ.get("SUMO_HOME")
+    if env:
+        return env
+    try:
+        import sumo  # the eclipse-sumo wheel
+    except ImportError as exc:  # pragma: no cover - depends on the installation
+        raise SumoError(
+            "SUMO is not installed: pip install eclipse-sumo (or set SUMO_HOME)"
+        ) from exc
+    return str(sumo.SUMO_HOME)
+
+
+def sumo_binary(name: str) -> str:
+    """Path of a SUMO executable (``netconvert``, ``sumo``, ``sumo-gui``)."""
+    path = Path(sumo_home()) / "bin" / name
+    if path.exists():
+        return str(path)
+    found = shutil.which(name)
+    if found is None:
+        raise SumoError(f"SUMO executable '{name}' not found (looked in {path.parent} and PATH)")
+    return found
 
 
 def load_api(backend: BackendName = "libsumo") -> ModuleType:
@@ -107,7 +132,7 @@ class SumoRun:
     routes: Sequence[Path] = ()
     additional: Sequence[Path] = ()
     sumocfg: Path | None = None
-    step_length_s: float = STEP_LENGTH_S
+    step_length_s: float = STEP_S
     seed: int = 1
     gui: bool = False
     extra_options: Sequence[str] = field(default_factory=tuple)

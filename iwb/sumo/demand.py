@@ -1,4 +1,4 @@
-"""Ordinary SUMO walkers for the 4-arm intersection (issue 3 "Pedestrians of two kinds").
+"""Ordinary SUMO walkers for the 4-arm intersection (docs/sumo.md section 2).
 
 SUMO's striping model walks them along sidewalks and over the crossings with the signals; they
 dodge each other and wait for cars, as at a real intersection. Unlike scripted pedestrians the

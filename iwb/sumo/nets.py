@@ -1,4 +1,4 @@
-"""SUMO networks as plain-XML sources and their netconvert build (issue 3; SUMO_NOTES "Networks").
+"""SUMO networks as plain-XML sources and their netconvert build (docs/sumo.md section 6).
 
 Every net NAME lives in ``sumo_nets/`` as ``NAME.nod.xml``, ``NAME.edg.xml``, ``NAME.con.xml``
 and ``NAME.netccfg`` (the netconvert options); :func:`build` turns them into ``NAME.net.xml``
@@ -14,21 +14,23 @@ from __future__ import annotations
 
 import itertools
 import math
-import os
-import shutil
 import subprocess
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from iwb.core.params import AY_MAX_MPS2
+from iwb.paths import project_dir
+from iwb.sumo.backend import sumo_binary
+
 LANE_WIDTH_M = 3.2
 SIDEWALK_WIDTH_M = 2.0
 CROSSING_WIDTH_M = 4.0
 ARC_STEP_DEG = 0.5
-"""Shape-point spacing on arcs (SUMO_NOTES: 0.5 deg + precision 5 keeps lanes within ~1 cm)."""
+"""Shape-point spacing on arcs (0.5 deg + precision 5 keeps lanes within ~1 cm; docs/sumo.md section 4)."""
 CURVE_CROSSING_DEG = 240.0
 """Arc angle from the curve's start to the crossing node, in the ego's direction [deg]."""
-NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
+NETS_DIR = project_dir("sumo_nets")
 DEFAULT_NETS = (
     "straight",
     "curve_r5",
@@ -47,31 +49,6 @@ class NetError(RuntimeError):
     """A network could not be generated or built (message names the net and the cause)."""
 
 
-def sumo_home() -> str:
-    """SUMO_HOME of the pip-installed ``eclipse-sumo`` (or the environment's, if set)."""
-    env = os.environ.get("SUMO_HOME")
-    if env:
-        return env
-    try:
-        import sumo  # the eclipse-sumo wheel
-    except ImportError as exc:  # pragma: no cover - depends on the installation
-        raise NetError(
-            "SUMO is not installed: pip install eclipse-sumo (or set SUMO_HOME)"
-        ) from exc
-    return str(sumo.SUMO_HOME)
-
-
-def sumo_binary(name: str) -> str:
-    """Path of a SUMO executable (``netconvert``, ``sumo``, ``sumo-gui``)."""
-    path = Path(sumo_home()) / "bin" / name
-    if path.exists():
-        return str(path)
-    found = shutil.which(name)
-    if found is None:
-        raise NetError(f"SUMO executable '{name}' not found (looked in {path.parent} and PATH)")
-    return found
-
-
 # ----------------------------------------------------------------------------- XML writing
 
 
@@ -81,12 +58,12 @@ def _write_xml(path: Path, root: ET.Element) -> None:
     path.write_text('<?xml version="1.0" encoding="UTF-8"?>\n' + text + "\n")
 
 
-def _fmt(value: float) -> str:
+def _xml_number(value: float) -> str:
     return f"{value:.5f}".rstrip("0").rstrip(".")
 
 
 def _shape(points: Iterable[tuple[float, float]]) -> str:
-    return " ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in points)
+    return " ".join(f"{_xml_number(x)},{_xml_number(y)}" for x, y in points)
 
 
 def _netccfg(path: Path, name: str, extra: Sequence[tuple[str, str]] = ()) -> None:
@@ -109,7 +86,7 @@ def _netccfg(path: Path, name: str, extra: Sequence[tuple[str, str]] = ()) -> No
 
 
 def _node(root: ET.Element, node_id: str, x: float, y: float, kind: str = "priority") -> None:
-    ET.SubElement(root, "node", id=node_id, x=_fmt(x), y=_fmt(y), type=kind)
+    ET.SubElement(root, "node", id=node_id, x=_xml_number(x), y=_xml_number(y), type=kind)
 
 
 def _edge(
@@ -127,14 +104,14 @@ def _edge(
         "from": src,
         "to": dst,
         "numLanes": str(lanes),
-        "speed": _fmt(speed_mps),
-        "width": _fmt(LANE_WIDTH_M),
-        "sidewalkWidth": _fmt(SIDEWALK_WIDTH_M),
+        "speed": _xml_number(speed_mps),
+        "width": _xml_number(LANE_WIDTH_M),
+        "sidewalkWidth": _xml_number(SIDEWALK_WIDTH_M),
     }
     if shape is not None:
         attrs["shape"] = _shape(shape)
     if length_m is not None:
-        attrs["length"] = _fmt(length_m)
+        attrs["length"] = _xml_number(length_m)
     ET.SubElement(root, "edge", attrs)
 
 
@@ -159,7 +136,7 @@ def write_straight(directory: Path = NETS_DIR, name: str = "straight") -> Path:
     _write_xml(directory / f"{name}.edg.xml", edges)
     cons = ET.Element("connections")
     ET.SubElement(
-        cons, "crossing", node="M", edges="ME EM", priority="true", width=_fmt(CROSSING_WIDTH_M)
+        cons, "crossing", node="M", edges="ME EM", priority="true", width=_xml_number(CROSSING_WIDTH_M)
     )
     _write_xml(directory / f"{name}.con.xml", cons)
     _netccfg(directory / f"{name}.netccfg", name)
@@ -168,7 +145,7 @@ def write_straight(directory: Path = NETS_DIR, name: str = "straight") -> Path:
 
 def curve_name(radius_m: float) -> str:
     """Net name of the curve of radius ``radius_m`` (``curve_r5``, ``curve_r12.5``)."""
-    return f"curve_r{_fmt(radius_m)}"
+    return f"curve_r{_xml_number(radius_m)}"
 
 
 def curve_point(radius_m: float, theta_rad: float, r_m: float) -> tuple[float, float]:
@@ -196,7 +173,7 @@ def write_curve(
     as a test needs (route ``C1 C2 C1 C2 ...``). Edge C1 runs A (0 deg of arc, the origin,
     heading east) -> X (240 deg), C2 runs X -> A (360 deg); ``-C1``/``-C2`` are the opposite
     direction. A zebra crossing sits on node X (radial, across C2/-C2).
-    ``lane_lengths_m`` sets ``length=`` on the edges (SUMO_NOTES: all lanes get the edge's
+    ``lane_lengths_m`` sets ``length=`` on the edges (docs/sumo.md section 4: all lanes get the edge's
     average length; the fix is the ego lane's own) and ``internal_arc_deg`` (per node) the arc
     angles spanned by the ego's internal lane there, which then gets an exact arc instead of
     netconvert's Bezier (10 cm off the circle at R = 10 m)."""
@@ -232,7 +209,7 @@ def write_curve(
         node="X",
         edges="C2 -C2",
         priority="true",
-        width=_fmt(CROSSING_WIDTH_M),
+        width=_xml_number(CROSSING_WIDTH_M),
         shape=_shape(crossing),
     )
     for node, (src, dst) in (("X", ("C1", "C2")), ("A", ("C2", "C1"))):
@@ -248,7 +225,7 @@ def write_curve(
 def _curve_speed_limit(radius_m: float) -> float:
     """Posted limit [m/s]: lateral acceleration 9 m/s^2 (the profile's ay_max); the distracted
     ego ignores it (speedMode 0) but SUMO's own drivers respect it."""
-    return round(math.sqrt(9.0 * radius_m), 2)
+    return round(math.sqrt(AY_MAX_MPS2 * radius_m), 2)
 
 
 def write_intersection(
@@ -267,7 +244,7 @@ def write_intersection(
     nodes = ET.Element("nodes")
     _node(nodes, "C", 0.0, 0.0, kind="traffic_light")
     if corner_radius_m is not None:
-        nodes[-1].set("radius", _fmt(corner_radius_m))
+        nodes[-1].set("radius", _xml_number(corner_radius_m))
     for arm, (x, y) in arms.items():
         _node(nodes, arm, x, y)
     _write_xml(directory / f"{name}.nod.xml", nodes)
@@ -321,7 +298,7 @@ CPTA_CORNER_RADIUS_M = 12.0
 
 
 def cpta_name(left_radius_m: float) -> str:
-    return f"intersection_cpta_r{_fmt(left_radius_m)}"
+    return f"intersection_cpta_r{_xml_number(left_radius_m)}"
 
 
 def generate_cpta(left_radius_m: float, directory: Path = NETS_DIR) -> Path:

@@ -1,48 +1,49 @@
-"""The plug-in face: IWB attached to any SUMO simulation as a StepListener (issue 3).
+"""The plug-in face: IWB attached to any SUMO simulation as a StepListener.
 
     import traci  # or: import libsumo as traci
-    from iwb.sumo.plugin import IWBPlugin
+    from iwb.sumo.plugin import attach
     traci.start(["sumo-gui", "-c", "my.sumocfg", "--step-length", "0.01"])
-    plugin = IWBPlugin(traci, "ego")
-    traci.addStepListener(plugin)
+    plugin = attach(traci, "ego")
     while traci.simulation.getMinExpectedNumber() > 0 and not plugin.finished:
         traci.simulationStep()
     traci.close()
     plugin.log.write_csv("out/")
 
-After every SUMO step the plug-in reads the ego (front bumper -> CoM, navigational angle -> yaw,
-ay = v * yaw rate) and the pedestrians within ``sense_range_m`` (a context subscription; speed
-and direction from their motion), runs the IWB controller (thesis 3.2-3.3), sets the ego's speed
-for the next step (distracted driver, or the brake model while braking, held at standstill),
-computes car-rectangle / pedestrian-disc contact itself (SUMO reports car-person collisions only
-on crossings), records SUMO's collisions of the ego, colours the ego by state and logs the step.
+After every SUMO step each equipped vehicle runs five stages (docs/sumo.md section 2):
+
+    observe  (SUMO truth: the vehicle at its CoM, persons in range)   -> Observation
+    perceive (what the system knows: perfect, line of sight)          -> Percept
+    decide   (the controller: IWB, a baseline, none)                   -> Decision
+    act      (driver and brake model set the speed for the next step)
+    record   (contact, outcome, per-step log)
+
+``observe`` and ``act`` talk to SUMO (this module); ``perceive``, ``decide`` and ``record`` are
+SUMO-free (:mod:`iwb.core.perception`, :mod:`iwb.core.decision`, :mod:`iwb.core.record`).
+Simulation-wide work (scripted pedestrians, SUMO's collision list) is done once per step for
+all equipped vehicles.
 """
 
 from __future__ import annotations
 
-import csv
 import math
-from collections.abc import Hashable, Sequence
-from dataclasses import dataclass, field
-from pathlib import Path
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from types import ModuleType
-from typing import Any, Protocol
 
 import numpy as np
-import numpy.typing as npt
 from traci.step import StepListener
 
-from iwb.core.geometry import distcarped
+from iwb.core.decision import Controller, Decision
 from iwb.core.params import IWBConfig, VehicleProfile, load_profile
-from iwb.core.state import EgoState, FloatArray
+from iwb.core.pedestrians import PedestrianScript
+from iwb.core.perception import Observation, Perceive, Percept, Perception
+from iwb.core.record import Collision, Outcome, Recorder, RunLog
+from iwb.core.registry import make_controller
 from iwb.sumo.adapter import (
     CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
     EgoDriver,
     EgoSensor,
-    PedestrianScript,
-    PedestrianTracker,
-    Perception,
     ScriptedPedestrians,
     yaw_from_sumo,
 )
@@ -56,139 +57,192 @@ COLOURS: dict[str, tuple[int, int, int, int]] = {
     "stopped": (120, 0, 160, 255),
 }
 """Ego colour in sumo-gui by state."""
+SENSE_RANGE_M = 150.0
+"""Default radius [m] of the persons each equipped vehicle observes."""
 
 
-class Decides(Protocol):
-    """What the plug-in needs from a controller (IWBController or a baseline)."""
+class Observe:
+    """The observe stage of one vehicle: its state (front bumper -> CoM, navigational angle ->
+    yaw, ay = v * yaw rate) and every person within ``sense_range_m`` (a context
+    subscription). Scripted pedestrians are reported at their scripted (true) positions, since
+    SUMO misplaces persons on walking areas (docs/sumo.md section 4)."""
 
-    def step(self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None) -> Any:
-        """Return an object with bool ``information``, ``warning``, ``braking``,
-        ``brake_onset`` and per-pedestrian bool arrays ``info``, ``warn``, ``brake``."""
+    def __init__(
+        self,
+        vehicle_id: str,
+        front_m: float,
+        sense_range_m: float,
+        scripted: ScriptedPedestrians,
+        r_p_m: float,
+    ) -> None:
+        self.vehicle_id = vehicle_id
+        self.sensor = EgoSensor(vehicle_id, front_m)
+        self.sense_range_m = sense_range_m
+        self.scripts = scripted.scripts
+        self.r_p_m = r_p_m
+        self.radii = {pid: s.radius_m for pid, s in self.scripts.items() if s.radius_m is not None}
 
-    def reset(self) -> None: ...
+    def subscribe(self, api: ModuleType) -> None:
+        api.vehicle.subscribeContext(
+            self.vehicle_id, CMD_GET_PERSON_VARIABLE, self.sense_range_m, [VAR_POSITION]
+        )
+
+    def __call__(self, api: ModuleType, t_s: float) -> Observation:
+        ego = self.sensor.read(api, t_s)
+        ctx = api.vehicle.getContextSubscriptionResults(self.vehicle_id) or {}
+        ids = sorted(str(p) for p in ctx)
+        xy = np.empty((len(ids), 2))
+        for i, pid in enumerate(ids):
+            script = self.scripts.get(pid)
+            xy[i] = script.state(t_s)[:2] if script is not None else ctx[pid][VAR_POSITION][:2]
+        radius = np.array([self.radii.get(p, self.r_p_m) for p in ids], dtype=np.float64)
+
+        def motion(pid: str) -> tuple[float, float]:
+            script = self.scripts.get(pid)
+            if script is not None:
+                return script.state(t_s)[2:]
+            return yaw_from_sumo(float(api.person.getAngle(pid))), float(api.person.getSpeed(pid))
+
+        return Observation(t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion)
 
 
-STEP_COLUMNS = (
-    "t_s",
-    "x_m",
-    "y_m",
-    "psi_rad",
-    "v_mps",
-    "ax_mps2",
-    "ay_mps2",
-    "information",
-    "warning",
-    "braking",
-    "brake_onset",
-    "decel_cmd_mps2",
-    "decel_mps2",
-    "n_peds",
-    "min_distcarped_m",
-    "contact",
-    "sumo_collision",
-)
-PED_COLUMNS = (
-    "t_s",
-    "ped_id",
-    "x_m",
-    "y_m",
-    "phi_rad",
-    "vp_mps",
-    "distcarped_m",
-    "info",
-    "warn",
-    "brake",
-)
+class Act:
+    """The act stage of one vehicle: the driver model sets the speed SUMO applies in the next
+    step (distracted driver, or the brake model while the automatic brake is engaged, held at
+    standstill); in sumo-gui the vehicle is coloured by state."""
 
+    def __init__(self, driver: EgoDriver, colour: bool) -> None:
+        self.driver = driver
+        self.colour = colour
+        self._state = ""
 
-def _cell(v: object) -> str:
-    if isinstance(v, bool):
-        return str(int(v))
-    if isinstance(v, float):
-        return repr(v) if math.isfinite(v) else ("inf" if v > 0 else "-inf" if v < 0 else "nan")
-    return str(v)
+    def __call__(self, api: ModuleType, dec: Decision, v_mps: float, ay_mps2: float) -> bool:
+        """Act on ``dec``; True when this command brings the vehicle to a stop."""
+        was_stopped = self.driver.stopped
+        self.driver.command(api, dec.braking, v_mps, ay_mps2)
+        if self.colour:
+            self._paint(api, dec)
+        return self.driver.stopped and not was_stopped
+
+    def _paint(self, api: ModuleType, dec: Decision) -> None:
+        if self.driver.stopped:
+            state = "stopped"
+        elif dec.braking:
+            state = "braking"
+        elif dec.warning:
+            state = "warning"
+        elif dec.information:
+            state = "information"
+        else:
+            state = "off"
+        if state != self._state:
+            self._state = state
+            api.vehicle.setColor(self.driver.ego_id, COLOURS[state])
 
 
 @dataclass
-class RunLog:
-    """Per-step log of a run. ``steps``: one row per step (STEP_COLUMNS; ``decel_cmd_mps2`` is
-    what was commanded for the step ending at ``t_s``, ``decel_mps2`` what SUMO did in it);
-    ``pedestrians``: one row per pedestrian in range per step (PED_COLUMNS)."""
+class Settings:
+    """How vehicles are equipped (one object shared by all vehicles of a plug-in)."""
 
-    steps: list[tuple[object, ...]] = field(default_factory=list)
-    pedestrians: list[tuple[object, ...]] = field(default_factory=list)
-    collisions: list[tuple[float, str, str, float]] = field(default_factory=list)
-    """SUMO collision records involving the ego: (t s, victim id, type, ego speed m/s)."""
-
-    def column(self, name: str) -> FloatArray:
-        i = STEP_COLUMNS.index(name)
-        return np.array([row[i] for row in self.steps], dtype=np.float64)
-
-    def write_csv(self, directory: str | Path) -> tuple[Path, Path]:
-        """Write ``steps.csv`` and ``pedestrians.csv`` into ``directory``."""
-        out = Path(directory)
-        out.mkdir(parents=True, exist_ok=True)
-        paths = (out / "steps.csv", out / "pedestrians.csv")
-        for path, cols, rows in (
-            (paths[0], STEP_COLUMNS, self.steps),
-            (paths[1], PED_COLUMNS, self.pedestrians),
-        ):
-            with path.open("w", newline="") as fh:
-                w = csv.writer(fh, lineterminator="\n")
-                w.writerow(cols)
-                w.writerows([_cell(v) for v in row] for row in rows)
-        return paths
+    profile: VehicleProfile
+    config: IWBConfig
+    sense_range_m: float = SENSE_RANGE_M
+    log_pedestrians: bool = True
+    colour: bool = True
+    wait_s: float = 60.0
+    """How long [s] a vehicle may take to appear before the plug-in raises SumoError."""
+    hold_s: float = 0.5
+    """How long [s] a stopped vehicle is held before its run ends."""
 
 
-@dataclass
-class Outcome:
-    """Run summary (times in simulation seconds, inf when it never happened)."""
+class EquippedVehicle:
+    """One vehicle with IWB: its five stages, its controller state and its outcome."""
 
-    t_information_s: float = math.inf
-    t_warning_s: float = math.inf
-    t_brake_s: float = math.inf
-    speed_at_brake_mps: float = math.nan
-    a_exp_at_brake_mps2: float = math.nan
-    """The controller's expected deceleration a_exp (< 0) at the braking instant."""
-    trigger_id: str | None = None
-    t_contact_s: float = math.inf
-    impact_speed_mps: float = 0.0
-    contact_ped: str | None = None
-    min_distance_m: float = math.inf
-    """Smallest distcarped to any pedestrian over the run."""
-    min_distance_braking_m: float = math.inf
-    """Smallest distcarped while the automatic brake was engaged (inf if it never was)."""
-    t_sumo_collision_s: float = math.inf
-    t_stop_s: float = math.inf
-    end_reason: str = ""
+    def __init__(
+        self,
+        vehicle_id: str,
+        settings: Settings,
+        controller: Controller,
+        scripted: ScriptedPedestrians,
+        cruise_mps: float | None = None,
+        perception: Perception | None = None,
+    ) -> None:
+        prof, cfg = settings.profile, settings.config
+        self.vehicle_id = vehicle_id
+        self.settings = settings
+        self.controller = controller
+        self.observe = Observe(
+            vehicle_id, prof.geometry.front_m, settings.sense_range_m, scripted, cfg.r_p_m
+        )
+        self.perceive = Perceive(perception)
+        self.act = Act(
+            EgoDriver(vehicle_id, prof.brake_model, cfg.ts_s, cruise_mps), settings.colour
+        )
+        self.recorder = Recorder(prof.geometry, settings.log_pedestrians)
+        self.finished = False
+        self.seen = False
 
     @property
-    def contact(self) -> bool:
-        """Car rectangle and pedestrian disc touched (at any ego speed)."""
-        return math.isfinite(self.t_contact_s)
+    def outcome(self) -> Outcome:
+        return self.recorder.outcome
+
+    @property
+    def log(self) -> RunLog:
+        return self.recorder.log
+
+    def finish(self, reason: str) -> None:
+        self.finished = True
+        self.outcome.end_reason = reason
+
+    def step(
+        self, api: ModuleType, t_s: float, present: bool, collisions: Sequence[Collision]
+    ) -> None:
+        """One step after SUMO's; ``present``: the vehicle is in the simulation."""
+        if not present:
+            if self.seen:
+                self.finish("ego left the simulation")
+            return
+        if not self.seen:
+            self.seen = True
+            self.observe.subscribe(api)
+            self.act.driver.take_over(api, float(api.vehicle.getSpeed(self.vehicle_id)))
+        obs = self.observe(api, t_s)
+        percept: Percept = self.perceive(obs)
+        dec = self.controller.step(obs.ego, percept.peds, percept.ped_ids)
+        decel_cmd = self.act.driver.decel_cmd_mps2  # commanded for the step just ended
+        stopped = self.act(api, dec, obs.ego.v, obs.ego.ay)
+        ts = self.settings.config.ts_s
+        self.recorder.record(
+            obs, percept, dec, decel_cmd, collisions, t_s + ts if stopped else None
+        )
+        t_stop = self.outcome.t_stop_s
+        if math.isfinite(t_stop) and t_s >= t_stop + self.settings.hold_s:
+            self.finish("ego stopped")
 
 
 class IWBPlugin(StepListener):  # type: ignore[misc]
-    """IWB as a SUMO StepListener for the vehicle ``ego_id`` (see the module docstring).
+    """IWB as a SUMO StepListener for one or more equipped vehicles (module docstring).
 
-    ``api`` is the libsumo or traci module the simulation runs in. ``controller=None`` runs the
-    distracted driver alone (the 'none' baseline), still logging contacts. ``cruise_mps``: the
-    distracted driver's speed (None: the ego's speed when the plug-in takes over). The plug-in
-    waits up to ``wait_s`` for the ego to appear, then raises SumoError; it finishes
-    (``finished``) when the ego leaves the simulation, or ``hold_s`` after it stopped.
-    ``perception`` (e.g. :class:`iwb.sumo.adapter.Occlusion`) decides which pedestrians the
-    controller sees; default: all within ``sense_range_m`` (perfect information, V2X)."""
+    ``api`` is the libsumo or traci module the simulation runs in. ``vehicle_id`` is equipped
+    at once (more with :meth:`equip`). ``controller``: a registry name (``iwb``, ``none``,
+    ``rss``, ``ttc1.5``, ...; :mod:`iwb.core.registry`) or a controller object.
+    ``cruise_mps``: the distracted driver's speed (None: the vehicle's speed when the plug-in
+    takes over). A vehicle that has not appeared ``wait_s`` after attaching raises SumoError;
+    a vehicle's run ends (``finished`` once all have ended) when it leaves the simulation, or
+    ``hold_s`` after it stopped. ``perception`` (e.g. :class:`iwb.core.perception.Occlusion`)
+    decides which pedestrians the controller sees; default: all within ``sense_range_m``.
+    ``scripted`` pedestrians are added and moved by the plug-in."""
 
     def __init__(
         self,
         api: ModuleType,
-        ego_id: str,
+        vehicle_id: str | None,
         *,
-        controller: Decides | str | None = "iwb",
+        controller: Controller | str = "iwb",
         profile: VehicleProfile | None = None,
         config: IWBConfig | None = None,
         cruise_mps: float | None = None,
-        sense_range_m: float = 150.0,
+        sense_range_m: float = SENSE_RANGE_M,
         scripted: Sequence[PedestrianScript] = (),
         log_pedestrians: bool = True,
         colour: bool = True,
@@ -197,50 +251,84 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         perception: Perception | None = None,
     ) -> None:
         self.api = api
-        self.ego_id = ego_id
-        self.profile = profile if profile is not None else load_profile()
-        self.config = config if config is not None else IWBConfig()
-        if controller == "iwb":
-            from iwb.core.controller import IWBController
-
-            self.controller: Decides | None = IWBController(self.profile, self.config)
-        elif controller is None or controller == "none":
-            self.controller = None
-        elif isinstance(controller, str):
-            raise SumoError(f"unknown controller '{controller}' (use 'iwb' or 'none')")
-        else:
-            self.controller = controller
-        self.ts_s = self.config.ts_s
-        self.sensor = EgoSensor(ego_id, self.profile.geometry.front_m)
-        self.driver = EgoDriver(ego_id, self.profile.brake_model, self.ts_s, cruise_mps)
-        self.tracker = PedestrianTracker()
+        self.settings = Settings(
+            profile=profile if profile is not None else load_profile(),
+            config=config if config is not None else IWBConfig(),
+            sense_range_m=sense_range_m,
+            log_pedestrians=log_pedestrians,
+            colour=colour,
+            wait_s=wait_s,
+            hold_s=hold_s,
+        )
+        self.ts_s = self.settings.config.ts_s
         self.scripted = ScriptedPedestrians(scripted)
-        self.sense_range_m = sense_range_m
-        self.log_pedestrians = log_pedestrians
-        self.colour = colour
-        self.wait_s = wait_s
-        self.hold_s = hold_s
         self.perception = perception
-        self.log = RunLog()
-        self.outcome = Outcome()
-        self.finished = False
+        self.vehicles: dict[str, EquippedVehicle] = {}
         self.errors = traci_exceptions(api)
         self._t_attach: float | None = None
-        self._ego_seen = False
-        self._state = ""
-        self._radii: dict[str, float] = {
-            s.pid: s.radius_m for s in scripted if s.radius_m is not None
-        }
+        if vehicle_id is not None:
+            self.equip(vehicle_id, controller=controller, cruise_mps=cruise_mps)
 
+    def equip(
+        self,
+        vehicle_id: str,
+        *,
+        controller: Controller | str = "iwb",
+        cruise_mps: float | None = None,
+        perception: Perception | None = None,
+    ) -> EquippedVehicle:
+        """Equip ``vehicle_id`` (present now or later) with its own controller and stages."""
+        if vehicle_id in self.vehicles:
+            raise SumoError(f"vehicle '{vehicle_id}' is already equipped")
+        s = self.settings
+        ctrl = (
+            make_controller(controller, s.profile, s.config)
+            if isinstance(controller, str)
+            else controller
+        )
+        vehicle = EquippedVehicle(
+            vehicle_id,
+            s,
+            ctrl,
+            self.scripted,
+            cruise_mps,
+            perception if perception is not None else self.perception,
+        )
+        self.vehicles[vehicle_id] = vehicle
+        return vehicle
+
+    # ------------------------------------------------------------ single-vehicle shortcuts
+    @property
+    def ego(self) -> EquippedVehicle:
+        """The equipped vehicle, when there is exactly one."""
+        if len(self.vehicles) != 1:
+            raise SumoError(f"the plug-in equips {len(self.vehicles)} vehicles, not one")
+        return next(iter(self.vehicles.values()))
+
+    @property
+    def log(self) -> RunLog:
+        return self.ego.log
+
+    @property
+    def outcome(self) -> Outcome:
+        return self.ego.outcome
+
+    @property
+    def finished(self) -> bool:
+        """All equipped vehicles have ended their runs."""
+        return all(v.finished for v in self.vehicles.values())
+
+    # ------------------------------------------------------------------ StepListener
     def cleanUp(self) -> None:  # noqa: N802 - traci's StepListener API
         """Called by traci/libsumo when the listener is removed."""
 
     def begin(self) -> None:
         """Create the scripted pedestrians at the current time (before the first step), and
-        show occluders (parked cars of an onboard perception) as polygons in sumo-gui."""
+        show occluders (obstacles of a line-of-sight perception) as polygons in sumo-gui."""
         try:
             self.scripted.add_to(self.api, float(self.api.simulation.getTime()) + self.ts_s)
-            for i, poly in enumerate(getattr(self.perception, "obstacles", [])):
+            obstacles = self.perception.obstacles if self.perception is not None else ()
+            for i, poly in enumerate(obstacles):
                 self.api.polygon.add(
                     f"iwb_occluder_{i}", poly, (90, 90, 110, 255), fill=True, layer=1
                 )
@@ -255,181 +343,83 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         try:
             self._step()
         except self.errors as exc:
-            raise SumoError(f"IWB plug-in, vehicle '{self.ego_id}': {exc}") from exc
+            raise SumoError(f"IWB plug-in: {exc}") from exc
         return not self.finished
 
-    # ------------------------------------------------------------------ the work
     def _step(self) -> None:
-        api, out, cfg = self.api, self.outcome, self.config
+        api = self.api
         t = float(api.simulation.getTime())
         if self._t_attach is None:
             self._t_attach = t - self.ts_s
-        if self.ego_id not in api.vehicle.getIDList():
-            if self._ego_seen:
-                self._finish("ego left the simulation")
-                return
-            if t - self._t_attach > self.wait_s:
-                raise SumoError(
-                    f"unknown ego vehicle '{self.ego_id}': not in the simulation after "
-                    f"{self.wait_s:g} s"
-                )
-            self.scripted.check_and_place(api, t, t + self.ts_s)
-            return
-        if not self._ego_seen:
-            self._ego_seen = True
-            api.vehicle.subscribeContext(
-                self.ego_id, CMD_GET_PERSON_VARIABLE, self.sense_range_m, [VAR_POSITION]
-            )
-            self.driver.take_over(api, float(api.vehicle.getSpeed(self.ego_id)))
-        ego = self.sensor.read(api, t)
-        decel_cmd = self.driver.decel_cmd_mps2
-        # Pedestrians in range; scripted ones at their scripted (true) positions, since SUMO
-        # misplaces persons on walking areas. Velocity from motion.
-        ctx = api.vehicle.getContextSubscriptionResults(self.ego_id) or {}
-        positions = {str(p): tuple(v[VAR_POSITION])[:2] for p, v in ctx.items()}
-        for pid in positions:
-            script = self.scripted.scripts.get(pid)
-            if script is not None:
-                positions[pid] = script.state(t)[:2]
-        all_ids = sorted(positions)
-        all_xy = np.array([positions[p] for p in all_ids], dtype=np.float64).reshape(-1, 2)
-        seen = positions
-        if self.perception is not None:
-            vis = self.perception.visible(self.sensor.front_xy, all_xy)
-            seen = {p: positions[p] for p, v in zip(all_ids, vis, strict=True) if v}
-        first: dict[str, tuple[float, float]] = {}
-        for pid in seen:
-            if self.tracker.knows(pid):
+        present = set(api.vehicle.getIDList())
+        collisions = self._collisions()
+        for vid, vehicle in self.vehicles.items():
+            if vehicle.finished:
                 continue
-            script = self.scripted.scripts.get(pid)
-            if self.perception is not None and not self.perception.velocity_at_first_sight:
-                first[pid] = (0.0, 0.0)  # an onboard sensor sees a position, not a velocity
-            elif script is not None:
-                first[pid] = script.state(t)[2:]
-            else:
-                first[pid] = (
-                    yaw_from_sumo(float(api.person.getAngle(pid))),
-                    float(api.person.getSpeed(pid)),
-                )
-        ids, peds = self.tracker.update(t, seen, first)
+            if vid not in present and not vehicle.seen:
+                self._check_waiting(vid, t)
+            try:
+                vehicle.step(api, t, vid in present, collisions.get(vid, ()))
+            except self.errors as exc:
+                raise SumoError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
         self.scripted.check_and_place(api, t, t + self.ts_s)
-        # Contact (our own, with every pedestrian in range, seen or not) and SUMO's records.
-        g = self.profile.geometry
-        r_all = np.array([self._radii.get(p, cfg.r_p_m) for p in all_ids])
-        d_all = distcarped(ego.x, ego.y, ego.psi, all_xy[:, 0], all_xy[:, 1], g, 0.0) - r_all
-        d_min = float(d_all.min()) if d_all.size else math.inf
-        contact = d_min <= 0.0
-        if contact and not out.contact:
-            out.t_contact_s, out.impact_speed_mps = t, ego.v
-            out.contact_ped = all_ids[int(np.argmin(d_all))]
-        if self.perception is None:
-            dist = d_all  # the tracker saw every pedestrian in range, in the same order
-        else:
-            r_p = np.array([self._radii.get(p, cfg.r_p_m) for p in ids])
-            dist = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0) - r_p
-        sumo_coll = False
-        for c in api.simulation.getCollisions():
-            if self.ego_id in (c.collider, c.victim):
-                other = c.victim if c.collider == self.ego_id else c.collider
-                self.log.collisions.append((t, str(other), str(c.type), float(c.colliderSpeed)))
-                sumo_coll = True
-        if sumo_coll and not math.isfinite(out.t_sumo_collision_s):
-            out.t_sumo_collision_s = t
-        out.min_distance_m = min(out.min_distance_m, d_min)
-        # Decide, then act for the next step.
-        dec = self.controller.step(ego, peds, ids) if self.controller is not None else None
-        braking = bool(dec.braking) if dec is not None else False
-        if dec is not None:
-            if dec.information and not math.isfinite(out.t_information_s):
-                out.t_information_s = t
-            if dec.warning and not math.isfinite(out.t_warning_s):
-                out.t_warning_s = t
-            if dec.brake_onset and not math.isfinite(out.t_brake_s):
-                out.t_brake_s, out.speed_at_brake_mps = t, ego.v
-                out.a_exp_at_brake_mps2 = float(getattr(dec, "a_exp_mps2", math.nan))
-                out.trigger_id = None if dec.trigger_id is None else str(dec.trigger_id)
-        if math.isfinite(out.t_brake_s):
-            out.min_distance_braking_m = min(out.min_distance_braking_m, d_min)
-        was_stopped = self.driver.stopped
-        self.driver.command(api, braking, ego.v, ego.ay)
-        if self.driver.stopped and not was_stopped:
-            out.t_stop_s = t + self.ts_s
-        if self.colour:
-            self._paint(dec)
-        self.log.steps.append(
-            (
-                t,
-                ego.x,
-                ego.y,
-                ego.psi,
-                ego.v,
-                ego.ax,
-                ego.ay,
-                bool(dec.information) if dec is not None else False,
-                bool(dec.warning) if dec is not None else False,
-                braking,
-                bool(dec.brake_onset) if dec is not None else False,
-                decel_cmd,
-                0.0 - ego.ax,  # no "-0.0" in the log
-                len(ids),
-                d_min,
-                contact,
-                sumo_coll,
+
+    def _check_waiting(self, vehicle_id: str, t_s: float) -> None:
+        assert self._t_attach is not None
+        wait_s = self.settings.wait_s
+        if t_s - self._t_attach > wait_s:
+            raise SumoError(
+                f"unknown ego vehicle '{vehicle_id}': not in the simulation after {wait_s:g} s"
             )
-        )
-        if self.log_pedestrians:
-            flags = (
-                (dec.info, dec.warn, dec.brake)
-                if dec is not None
-                else (np.zeros(len(ids), bool),) * 3
-            )
-            for i, pid in enumerate(ids):
-                self.log.pedestrians.append(
-                    (
-                        t,
-                        pid,
-                        float(peds[i, 0]),
-                        float(peds[i, 1]),
-                        float(peds[i, 2]),
-                        float(peds[i, 3]),
-                        float(dist[i]),
-                        bool(flags[0][i]),
-                        bool(flags[1][i]),
-                        bool(flags[2][i]),
+
+    def _collisions(self) -> Mapping[str, list[Collision]]:
+        """This step's SUMO collisions, by equipped vehicle."""
+        out: dict[str, list[Collision]] = {}
+        for c in self.api.simulation.getCollisions():
+            for vid, other in ((c.collider, c.victim), (c.victim, c.collider)):
+                if vid in self.vehicles:
+                    out.setdefault(vid, []).append(
+                        Collision(str(other), str(c.type), float(c.colliderSpeed))
                     )
-                )
-        if math.isfinite(out.t_stop_s) and t >= out.t_stop_s + self.hold_s:
-            self._finish("ego stopped")
-
-    def _paint(self, dec: Any) -> None:
-        if self.driver.stopped:
-            state = "stopped"
-        elif dec is None:
-            state = "off"
-        elif dec.braking:
-            state = "braking"
-        elif dec.warning:
-            state = "warning"
-        elif dec.information:
-            state = "information"
-        else:
-            state = "off"
-        if state != self._state:
-            self._state = state
-            self.api.vehicle.setColor(self.ego_id, COLOURS[state])
-
-    def _finish(self, reason: str) -> None:
-        self.finished = True
-        self.outcome.end_reason = reason
+        return out
 
 
-def attach(sim: Simulation | ModuleType, ego_id: str, **kwargs: Any) -> IWBPlugin:
-    """Create an :class:`IWBPlugin` for ``ego_id``, create its scripted pedestrians and register
-    it as a StepListener of ``sim`` (an :class:`iwb.sumo.backend.Simulation`, which removes it
-    again on close, or the libsumo/traci module itself). Returns the plug-in; its ``log`` and
-    ``outcome`` fill as SUMO steps."""
+def attach(
+    sim: Simulation | ModuleType,
+    vehicle_id: str,
+    *,
+    controller: Controller | str = "iwb",
+    profile: VehicleProfile | None = None,
+    config: IWBConfig | None = None,
+    cruise_mps: float | None = None,
+    sense_range_m: float = SENSE_RANGE_M,
+    scripted: Sequence[PedestrianScript] = (),
+    log_pedestrians: bool = True,
+    colour: bool = True,
+    wait_s: float = 60.0,
+    hold_s: float = 0.5,
+    perception: Perception | None = None,
+) -> IWBPlugin:
+    """Create an :class:`IWBPlugin` for ``vehicle_id``, create its scripted pedestrians and
+    register it as a StepListener of ``sim`` (an :class:`iwb.sumo.backend.Simulation`, which
+    removes it again on close, or the libsumo/traci module itself). Returns the plug-in; its
+    ``log`` and ``outcome`` fill as SUMO steps."""
     api = sim.api if isinstance(sim, Simulation) else sim
-    plugin = IWBPlugin(api, ego_id, **kwargs)
+    plugin = IWBPlugin(
+        api,
+        vehicle_id,
+        controller=controller,
+        profile=profile,
+        config=config,
+        cruise_mps=cruise_mps,
+        sense_range_m=sense_range_m,
+        scripted=scripted,
+        log_pedestrians=log_pedestrians,
+        colour=colour,
+        wait_s=wait_s,
+        hold_s=hold_s,
+        perception=perception,
+    )
     plugin.begin()
     if isinstance(sim, Simulation):
         sim.add_step_listener(plugin)

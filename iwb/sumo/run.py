@@ -1,4 +1,4 @@
-"""One closed-loop SUMO run: net + generated ego route + scripted pedestrians + plug-in (issue 3).
+"""One closed-loop SUMO run: net + generated ego route + scripted pedestrians + plug-in.
 
 ``run_closed_loop`` starts SUMO (libsumo by default), attaches :class:`IWBPlugin`, steps until
 the plug-in finishes (ego stopped and held, or left) or ``t_end_s``, closes SUMO and returns the
@@ -15,10 +15,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from iwb.core.params import ConfigError, IWBConfig, VehicleProfile, load_profile
-from iwb.sumo.adapter import PedestrianScript, Perception
+from iwb.core.decision import Controller
+from iwb.core.params import TIME_EPS_S, ConfigError, IWBConfig, VehicleProfile, load_profile
+from iwb.core.pedestrians import PedestrianScript
+from iwb.core.perception import Perception
+from iwb.core.record import Outcome, RunLog
 from iwb.sumo.backend import BackendName, Simulation, SumoError, SumoRun
-from iwb.sumo.plugin import Decides, IWBPlugin, Outcome, RunLog
+from iwb.sumo.plugin import IWBPlugin
 
 EGO_ID = "ego"
 EGO_TYPE = "iwb_ego"
@@ -101,7 +104,7 @@ def run_closed_loop(
     ego: EgoSpec,
     scripted: Sequence[PedestrianScript] = (),
     *,
-    controller: Decides | str | None = "iwb",
+    controller: Controller | str = "iwb",
     profile: VehicleProfile | None = None,
     config: IWBConfig | None = None,
     t_end_s: float = 30.0,
@@ -156,7 +159,7 @@ def run_closed_loop(
             sim.add_step_listener(plugin)
             steps = 0
             while not plugin.finished:
-                if sim.time_s >= t_end_s - 1e-9:
+                if sim.time_s >= t_end_s - TIME_EPS_S:
                     plugin.outcome.end_reason = plugin.outcome.end_reason or "end time"
                     break
                 t_contact = plugin.outcome.t_contact_s

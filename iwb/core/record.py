@@ -1,0 +1,232 @@
+"""The record stage: outcome, per-step log and contact of one equipped vehicle (no SUMO).
+
+Contact is the car rectangle (the profile's footprint at the centre of mass) against each
+pedestrian's disc, computed for every pedestrian in range whether the system sees it or not
+(SUMO reports car-person collisions only on crossings; docs/sumo.md section 3).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from iwb.core.decision import Decision
+from iwb.core.geometry import distcarped
+from iwb.core.params import Geometry
+from iwb.core.perception import Observation, Percept
+from iwb.core.state import FloatArray
+
+STEP_COLUMNS = (
+    "t_s",
+    "x_m",
+    "y_m",
+    "psi_rad",
+    "v_mps",
+    "ax_mps2",
+    "ay_mps2",
+    "information",
+    "warning",
+    "braking",
+    "brake_onset",
+    "decel_cmd_mps2",
+    "decel_mps2",
+    "n_peds",
+    "min_distcarped_m",
+    "contact",
+    "sumo_collision",
+)
+PED_COLUMNS = (
+    "t_s",
+    "ped_id",
+    "x_m",
+    "y_m",
+    "phi_rad",
+    "vp_mps",
+    "distcarped_m",
+    "info",
+    "warn",
+    "brake",
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Collision:
+    """A collision the simulator reported for the vehicle: the other party's id and type, and
+    the collider's speed [m/s]."""
+
+    other_id: str
+    kind: str
+    collider_speed_mps: float
+
+
+def _cell(v: object) -> str:
+    if isinstance(v, bool):
+        return str(int(v))
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else ("inf" if v > 0 else "-inf" if v < 0 else "nan")
+    return str(v)
+
+
+@dataclass
+class RunLog:
+    """Per-step log of a run. ``steps``: one row per step (STEP_COLUMNS; ``decel_cmd_mps2`` is
+    what was commanded for the step ending at ``t_s``, ``decel_mps2`` what the simulator did in
+    it); ``pedestrians``: one row per perceived pedestrian per step (PED_COLUMNS)."""
+
+    steps: list[tuple[object, ...]] = field(default_factory=list)
+    pedestrians: list[tuple[object, ...]] = field(default_factory=list)
+    collisions: list[tuple[float, str, str, float]] = field(default_factory=list)
+    """Simulator collision records of the vehicle: (t s, other id, type, collider speed m/s)."""
+
+    def column(self, name: str) -> FloatArray:
+        i = STEP_COLUMNS.index(name)
+        return np.array([row[i] for row in self.steps], dtype=np.float64)
+
+    def write_csv(self, directory: str | Path) -> tuple[Path, Path]:
+        """Write ``steps.csv`` and ``pedestrians.csv`` into ``directory``."""
+        out = Path(directory)
+        out.mkdir(parents=True, exist_ok=True)
+        paths = (out / "steps.csv", out / "pedestrians.csv")
+        for path, cols, rows in (
+            (paths[0], STEP_COLUMNS, self.steps),
+            (paths[1], PED_COLUMNS, self.pedestrians),
+        ):
+            with path.open("w", newline="") as fh:
+                w = csv.writer(fh, lineterminator="\n")
+                w.writerow(cols)
+                w.writerows([_cell(v) for v in row] for row in rows)
+        return paths
+
+
+@dataclass
+class Outcome:
+    """Run summary (times in simulation seconds, inf when it never happened)."""
+
+    t_information_s: float = math.inf
+    t_warning_s: float = math.inf
+    t_brake_s: float = math.inf
+    speed_at_brake_mps: float = math.nan
+    a_exp_at_brake_mps2: float = math.nan
+    """The controller's expected deceleration a_exp (< 0) at the braking instant."""
+    trigger_id: str | None = None
+    t_contact_s: float = math.inf
+    impact_speed_mps: float = 0.0
+    contact_ped: str | None = None
+    min_distance_run_m: float = math.inf
+    """Smallest distcarped to any pedestrian over the whole run."""
+    min_distance_braking_m: float = math.inf
+    """Smallest distcarped while the automatic brake was engaged (inf if it never was)."""
+    t_sumo_collision_s: float = math.inf
+    t_stop_s: float = math.inf
+    end_reason: str = ""
+
+    @property
+    def contact(self) -> bool:
+        """Car rectangle and pedestrian disc touched (at any ego speed)."""
+        return math.isfinite(self.t_contact_s)
+
+
+class Recorder:
+    """The record stage: keeps the :class:`Outcome` and the :class:`RunLog` of one vehicle
+    with footprint ``geometry``; ``log_pedestrians`` adds one log row per perceived
+    pedestrian and step."""
+
+    def __init__(self, geometry: Geometry, log_pedestrians: bool = True) -> None:
+        self.geometry = geometry
+        self.log_pedestrians = log_pedestrians
+        self.log = RunLog()
+        self.outcome = Outcome()
+
+    def record(
+        self,
+        obs: Observation,
+        percept: Percept,
+        dec: Decision,
+        decel_cmd_mps2: float,
+        collisions: Sequence[Collision],
+        stopped_at_s: float | None,
+    ) -> None:
+        """Record one step: the truth ``obs``, what the controller saw and decided, the
+        deceleration commanded for the step just ended, the simulator's collisions, and the
+        time the vehicle came to a stop in this step's command (None: it did not)."""
+        out, ego, t, g = self.outcome, obs.ego, obs.t_s, self.geometry
+        xy = obs.ped_xy
+        d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0) - obs.ped_radius_m
+        d_min = float(d_all.min()) if d_all.size else math.inf
+        contact = d_min <= 0.0
+        if contact and not out.contact:
+            out.t_contact_s, out.impact_speed_mps = t, ego.v
+            out.contact_ped = obs.ped_ids[int(np.argmin(d_all))]
+        for c in collisions:
+            self.log.collisions.append((t, c.other_id, c.kind, c.collider_speed_mps))
+        if collisions and not math.isfinite(out.t_sumo_collision_s):
+            out.t_sumo_collision_s = t
+        out.min_distance_run_m = min(out.min_distance_run_m, d_min)
+        if dec.information and not math.isfinite(out.t_information_s):
+            out.t_information_s = t
+        if dec.warning and not math.isfinite(out.t_warning_s):
+            out.t_warning_s = t
+        if dec.brake_onset and not math.isfinite(out.t_brake_s):
+            out.t_brake_s, out.speed_at_brake_mps = t, ego.v
+            out.a_exp_at_brake_mps2 = dec.a_exp_mps2
+            out.trigger_id = None if dec.trigger_id is None else str(dec.trigger_id)
+        if math.isfinite(out.t_brake_s):
+            out.min_distance_braking_m = min(out.min_distance_braking_m, d_min)
+        if stopped_at_s is not None:
+            out.t_stop_s = stopped_at_s
+        n = len(percept.ped_ids)
+        self.log.steps.append(
+            (
+                t,
+                ego.x,
+                ego.y,
+                ego.psi,
+                ego.v,
+                ego.ax,
+                ego.ay,
+                bool(dec.information),
+                bool(dec.warning),
+                bool(dec.braking),
+                bool(dec.brake_onset),
+                decel_cmd_mps2,
+                0.0 - ego.ax,  # no "-0.0" in the log
+                n,
+                d_min,
+                contact,
+                bool(collisions),
+            )
+        )
+        if self.log_pedestrians and n:
+            self._log_pedestrians(obs, percept, dec, d_all)
+
+    def _log_pedestrians(
+        self, obs: Observation, percept: Percept, dec: Decision, d_all: FloatArray
+    ) -> None:
+        ego, peds = obs.ego, percept.peds
+        if percept.complete:
+            dist = d_all  # the same pedestrians in the same order
+        else:
+            dist = (
+                distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], self.geometry, 0.0)
+                - percept.ped_radius_m
+            )
+        for i, pid in enumerate(percept.ped_ids):
+            self.log.pedestrians.append(
+                (
+                    obs.t_s,
+                    pid,
+                    float(peds[i, 0]),
+                    float(peds[i, 1]),
+                    float(peds[i, 2]),
+                    float(peds[i, 3]),
+                    float(dist[i]),
+                    bool(dec.info[i]),
+                    bool(dec.warn[i]),
+                    bool(dec.brake[i]),
+                )
+            )

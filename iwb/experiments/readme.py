@@ -1,0 +1,554 @@
+"""Generate the README's result blocks from the committed files under ``results/``.
+
+Every figure in README.md's result sections sits between ``<!-- BEGIN generated:NAME -->`` and
+``<!-- END generated:NAME -->`` and is rewritten from ``results/`` here, so a regenerated table
+cannot leave the README stale (``tests/test_readme.py`` holds the two equal). Pure functions of
+the files; the same results give the same bytes. ``python -m iwb.experiments.readme [--check]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+import textwrap
+import tomllib
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+# Requirements of the performance figures (the project's targets, not measurements).
+BENCH_TARGETS = {
+    "predictor_1ped": "<= 25 us",
+    "predictor_100ped": "<= 1 ms",
+    "closed_loop": "<= 3x",
+    "batch": "< 30 s with 2",
+    "intersection": "> 1x",
+}
+
+
+class ReadmeError(Exception):
+    """A missing marker or results file; the message is one line naming the block."""
+
+
+# --------------------------------------------------------------------------- reading
+
+
+def _path(results_dir: Path, rel: str, block: str) -> Path:
+    path = results_dir / rel
+    if not path.is_file():
+        raise ReadmeError(f"generated:{block}: results file {path} is missing")
+    return path
+
+
+def _csv(results_dir: Path, rel: str, block: str) -> pd.DataFrame:
+    return pd.read_csv(_path(results_dir, rel, block))
+
+
+def _json(results_dir: Path, rel: str, block: str) -> dict[str, Any]:
+    data: dict[str, Any] = json.loads(_path(results_dir, rel, block).read_text())
+    return data
+
+
+def _toml(results_dir: Path, rel: str, block: str) -> dict[str, Any]:
+    with _path(results_dir, rel, block).open("rb") as fh:
+        return tomllib.load(fh)
+
+
+# --------------------------------------------------------------------------- formatting
+
+
+def _g(x: float) -> str:
+    """Shortest plain form of a parameter value (10.0 -> '10', 2.5 -> '2.5')."""
+    return f"{float(x):g}"
+
+
+def _range(values: pd.Series) -> str:
+    return f"{_g(values.min())}..{_g(values.max())}"
+
+
+def _uniq(values: pd.Series) -> list[float]:
+    return sorted(float(v) for v in values.unique())
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    def line(cells: Sequence[str]) -> str:
+        return "|" + "|".join(f" {c} " if c else " " for c in cells) + "|"
+
+    return "\n".join([line(header), "|" + "---|" * len(header), *(line(r) for r in rows)])
+
+
+def _collisions(df: pd.DataFrame, controller: str) -> tuple[int, int]:
+    sub = df[df.controller == controller]
+    return int(sub.collision.sum()), len(sub)
+
+
+def _wrap(text: str, width: int = 95) -> str:
+    """Fill a prose paragraph to ``width`` columns without starting a line with markdown syntax
+    (a lone sign, ``>`` or ``12.`` would turn the line into a list or a quote)."""
+    tokens: list[str] = []
+    for w in text.split(" "):
+        if tokens and (tokens[-1].rsplit("\0", 1)[-1] in _GLUE or re.fullmatch(r"\d+[.)]", w)):
+            tokens[-1] += "\0" + w
+        else:
+            tokens.append(w)
+    lines = textwrap.wrap(" ".join(tokens), width, break_long_words=False, break_on_hyphens=False)
+    return "\n".join(lines).replace("\0", " ")
+
+
+_GLUE = {"+", "-", "*", ">", "<", "<=", ">=", "=", "/", "->"}
+
+
+def _blocks(*parts: str) -> str:
+    """Join paragraphs and tables with blank lines, prose filled by :func:`_wrap`."""
+    return "\n\n".join(p if p.startswith("|") else _wrap(p) for p in parts)
+
+
+def _us(x: float) -> str:
+    """Microseconds: one decimal below 100 us, whole (with thousands separators) above."""
+    return f"{x:.1f}" if x < 100 else f"{round(x):,}"
+
+
+# --------------------------------------------------------------------------- blocks
+
+
+def _validation(results_dir: Path) -> str:
+    """Validation table (scenario 1, sudden changes, scenario 2) and the scenario-1 notes."""
+    b = "validation"
+    s1 = _csv(results_dir, "scenario1_min_distance.csv", b)
+    sc = _csv(results_dir, "sudden_changes.csv", b)
+    cmp_ = _csv(results_dir, "sudden_changes_comparison.csv", b)
+    s2 = _csv(results_dir, "scenario2_min_distance.csv", b)
+    straight = _csv(results_dir, "calibration/braking_straight.csv", b)
+    prof = _toml(results_dir, "calibration/sumo_ego.toml", b)
+    man = _json(results_dir, "scenario1_min_distance.manifest.json", b)
+    gamma_s = float(prof["braking"]["gamma_s"])
+    cases = sum(len(d[d.controller == "iwb"]) for d in (s1, sc, s2))
+
+    i1 = s1[s1.controller == "iwb"]
+    lo1, hi1 = i1.loc[i1.min_distance_m.idxmin()], i1.loc[i1.min_distance_m.idxmax()]
+    i2 = s2[s2.controller == "iwb"]
+    lo2, hi2 = i2.loc[i2.min_distance_m.idxmin()], i2.loc[i2.min_distance_m.idxmax()]
+    n_iwb, n_sc = _collisions(sc, "iwb")
+    hit = cmp_[cmp_.collision_iwb == 1]
+    unavoidable = int(hit.unavoidable.sum())
+    if n_iwb == 0:
+        sudden = f"**0/{n_sc}**"
+    else:
+        which = "both" if n_iwb == unavoidable == 2 else f"{unavoidable} of them"
+        if n_iwb == unavoidable and n_iwb > 2:
+            which = "all"
+        imp = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_iwb})
+        none = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_none})
+        sudden = (
+            f"**{n_iwb}/{n_sc}**, {which} physically unavoidable "
+            f"(impact {'/'.join(imp)} instead of {'/'.join(none)} km/h)"
+        )
+    rows = [
+        [
+            f"scenario 1, straight road (car {_range(i1.car_speed_kmh)} km/h x pedestrian "
+            f"{_range(i1.ped_speed_mps)} m/s x near/far side)",
+            str(len(s1)),
+            "{}/{}".format(*_collisions(s1, "none")),
+            "**{}/{}**".format(*_collisions(s1, "iwb")),
+            f"{lo1.min_distance_m:.2f} m ({_g(lo1.car_speed_kmh)} km/h) ... "
+            f"{hi1.min_distance_m:.2f} m ({_g(hi1.car_speed_kmh)} km/h)",
+        ],
+        [
+            f"sudden changes (speed {'/'.join(_g(v) for v in _uniq(cmp_.change_speed_mps))} "
+            f"m/s, turn {'/'.join(_g(v) for v in _uniq(cmp_.change_angle_deg))} deg, "
+            f"{' or '.join(f'{v:.1f}' for v in _uniq(cmp_.change_ttc_s))} s before the conflict)",
+            str(len(sc)),
+            "{}/{}".format(*_collisions(sc, "none")),
+            sudden,
+            "",
+        ],
+        [
+            f"scenario 2, ring curves R = {_range(i2.radius_m)} m, pedestrian "
+            f"{'/'.join(_g(v) for v in _uniq(i2.ped_speed_mps))} m/s",
+            str(len(s2)),
+            "{}/{}".format(*_collisions(s2, "none")),
+            "**{}/{}**".format(*_collisions(s2, "iwb")),
+            f"{lo2.min_distance_m:.2f} m (R = {_g(lo2.radius_m)}, {_g(lo2.car_speed_kmh)} km/h)"
+            f" ... {hi2.min_distance_m:.2f} m (R = {_g(hi2.radius_m)}, "
+            f"{_g(hi2.car_speed_kmh)} km/h)",
+        ],
+    ]
+    head = [
+        "experiment",
+        "runs",
+        "collisions without IWB",
+        "collisions with IWB",
+        "IWB minimum distance while braking",
+    ]
+
+    # Scenario 1 per car speed against the thesis's bound (gamma_s - 1) * Table 3.1 d_b.
+    by_v = i1.groupby("car_speed_kmh").min_distance_m
+    stats = pd.DataFrame({"min": by_v.min(), "median": by_v.median(), "max": by_v.max()})
+    parts = [
+        f"{_g(v)}{' km/h' if k == 0 else ':'} {r['min']:.3f} / {r['median']:.3f} / {r['max']:.3f}"
+        for k, (v, r) in enumerate(stats.iterrows())
+    ]
+    bound = straight.set_index("speed_kmh").thesis_distance_m * (gamma_s - 1.0)
+    over = i1[i1.min_distance_m > i1.car_speed_kmh.map(bound)]
+    over_v = over.groupby("car_speed_kmh").ped_speed_mps.max()
+    v_top = float(i1.car_speed_kmh.max())
+    top = i1[i1.car_speed_kmh == v_top]
+    slow, fast = (
+        top[top.ped_speed_mps == top.ped_speed_mps.min()],
+        top[top.ped_speed_mps == top.ped_speed_mps.max()],
+    )
+    d_fast, d_slow = float(fast.min_distance_m.min()), float(slow.min_distance_m.max())
+    t_fast, t_slow = float(fast.t_brake_s.max()), float(slow.t_brake_s.min())
+    v_slow, v_fast = _g(slow.ped_speed_mps.iloc[0]), _g(fast.ped_speed_mps.iloc[0])
+    reserve = f"{(gamma_s - 1.0) * 100:.0f} %"
+    thesis_at = [v for v in (40.0, 60.0) if v in bound.index]
+    thesis_txt = " and ".join(f"< {bound[v]:.2f} m at {_g(v)} km/h" for v in thesis_at)
+    if over_v.empty:
+        exceed = "ours stay within that bound at every car speed"
+    else:
+        exceed = (
+            "ours exceed that bound for pedestrians up to "
+            f"{' / '.join(_g(x) for x in over_v)} m/s at "
+            f"{' / '.join(_g(v) for v in over_v.index)} km/h"
+        )
+    later = "later" if t_fast > t_slow else "no later"
+    i2_pos = "all positive" if float(i2.min_distance_m.min()) > 0 else "not all positive"
+    notes = (
+        f"Scenario 1 per car speed (min / median / max of the minimum distance, m): "
+        f"{'; '.join(parts)}. The thesis found {thesis_txt} ({reserve} of the braking distance, "
+        f"from gamma_s = {_g(gamma_s)}); {exceed}, and unlike the thesis's they depend on the "
+        f"pedestrian's speed (fast pedestrians leave {d_fast:.2f} m, slow ones up to "
+        f"{d_slow:.2f} m at {_g(v_top)} km/h). The reason, from the per-step logs at "
+        f"{_g(v_top)} km/h: a {v_slow} m/s pedestrian is still in the lane when the car stops, "
+        f"so the gap is the {reserve} braking reserve of gamma_s ({d_slow:.2f} m at standstill); "
+        f"a {v_fast} m/s pedestrian crosses in front of the car while it is still braking, IWB "
+        f"triggers {later} ({t_fast:.2f} s instead of {t_slow:.2f} s) because its Braking "
+        f"prediction already misses the passing pedestrian, and the closest approach "
+        f"({d_fast:.2f} m) happens then, before the car stops. Scenario 2's distances grow with "
+        f"speed and, for the pedestrian from outside the curve, with the radius; {i2_pos} with "
+        f"the {_g(prof['m_curve_m'])} m cornering margin."
+    )
+    intro = (
+        f"Validation, SUMO ego profile `{man['profile']}` (from `make calibrate`), IWB against "
+        f"the distracted driver (`none`) on the same {cases} cases:"
+    )
+    return _blocks(intro, _table(head, rows), notes)
+
+
+def _calibration(results_dir: Path) -> str:
+    """Straight-braking table, cubic fit, curve slopes and factor of safety."""
+    b = "calibration"
+    st = _csv(results_dir, "calibration/braking_straight.csv", b)
+    curve = _csv(results_dir, "calibration/braking_curve.csv", b)
+    slopes = _csv(results_dir, "calibration/curve_slopes.csv", b)
+    fos = _csv(results_dir, "calibration/factor_of_safety.csv", b)
+    prof = _toml(results_dir, "calibration/sumo_ego.toml", b)
+    summary = _path(results_dir, "calibration/SUMMARY.md", b).read_text()
+    m = re.search(r"Cubic fit .*\(thesis: ([^)]*)\)", summary)
+    if m is None:
+        raise ReadmeError(f"generated:{b}: no thesis cubic in {results_dir}/calibration/SUMMARY.md")
+    thesis_cubic = m.group(1)
+    bm = prof["brake_model"]
+    c3, c2, c1, c0 = (float(c) for c in prof["braking"]["cubic"])
+
+    def term(c: float, suffix: str) -> str:
+        return f"{'-' if c < 0 else '+'} {abs(c):.6g}{suffix}"
+
+    fit = f"{c3:.6g} v^3 {term(c2, ' v^2')} {term(c1, ' v')} {term(c0, '')}"
+    head = ["km/h", *(_g(v) for v in st.speed_kmh)]
+    rows = [
+        ["SUMO braking distance [m]", *(f"{d:.3f}" for d in st.braking_distance_m)],
+        ["thesis Table 3.1 [m]", *(f"{d:.3f}" for d in st.thesis_distance_m)],
+        ["difference", *(f"{r * 100:+.1f} %" for r in st.rel_diff_distance)],
+    ]
+    ratio = slopes.slope_per_rad / slopes.thesis_slope_per_rad
+    text = (
+        f"Cubic fit a_b(v) = {fit} (thesis {thesis_cubic}). Curve braking (ring roads "
+        f"R = {_range(curve.radius_m)} m, v^2/R <= {_g(prof['limits']['ay_max_mps2'])} m/s^2): "
+        f"slopes of gamma_c over the steering angle "
+        f"{' / '.join(f'{s:.3f}' for s in slopes.slope_per_rad)} per rad at "
+        f"{' / '.join(_g(v) for v in slopes.speed_kmh)} km/h, "
+        f"{ratio.min() * 100:.1f} % to {ratio.max() * 100:.1f} % of the thesis's "
+        f"{' / '.join(f'{s:.3f}' for s in slopes.thesis_slope_per_rad)}: in SUMO the only curve "
+        f"effect is the friction circle, and gamma_c - 1 then grows with (v^2/R)^2, not linearly "
+        f"in delta. Factor of safety: {len(fos)} runs with a stationary pedestrian, worst "
+        f"a_cc / a_req = {fos.ratio_acc_areq.max():.4f} -> gamma_s = "
+        f"{_g(prof['braking']['gamma_s'])}, as in the thesis."
+    )
+    intro = (
+        f"Calibration of the SUMO ego (brake model: {_g(bm['jerk_mps3'])} m/s^3 ramp to "
+        f"{_g(bm['peak_decel_mps2'])} m/s^2, friction circle):"
+    )
+    return _blocks(intro, _table(head, rows), text)
+
+
+def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str]]:
+    df = _csv(results_dir, "ncap/summary.csv", block)
+    return df, list(dict.fromkeys(df.controller))
+
+
+def _ncap(results_dir: Path) -> str:
+    """Run count and the avoided / speed reduction / minimum distance table per test."""
+    b = "ncap"
+    df, ctrls = _ncap_summary(results_dir, b)
+    man = _json(results_dir, "ncap/summary.manifest.json", b)
+    tests = df[df.near_miss_valid.isna()]
+    rows = []
+    for scen, g in tests.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        cells = [
+            f"{r.avoided_pct[c]:.0f} % / {r.mean_speed_reduction_kmh[c]:.1f} / "
+            f"{r.mean_min_distance_m[c]:.2f}"
+            for c in ctrls
+        ]
+        rows.append([f"{scen} ({int(g.tests.iloc[0])})", *cells])
+    runs = (
+        f"{man['runs']} runs, {man['failed']} failed; `results/ncap/<scenario>.csv`, "
+        "`summary.csv`, `SUMMARY.md`, `ncap.png`. Raw figures only (the protocol's colour bands "
+        "are not public as text); CPTA counts only full avoidance."
+    )
+    caption = (
+        "Avoided % / mean impact-speed reduction [km/h] / mean minimum distance [m] "
+        "(negative: hit):"
+    )
+    return _blocks(runs, caption, _table(["scenario", *ctrls], rows))
+
+
+def _phantom(results_dir: Path) -> str:
+    """Near-miss activations per controller and the TTC thresholds that brake at the kerb."""
+    b = "phantom"
+    df, ctrls = _ncap_summary(results_dir, b)
+    nm = df[df.near_miss_valid.notna()]
+    rows = []
+    for scen, g in nm.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        cells = [
+            f"{int(r.activations[c])} / {int(r.near_miss_valid[c])} "
+            f"({r.mean_speed_loss_kmh[c]:.1f})"
+            for c in ctrls
+        ]
+        rows.append([str(scen), *cells])
+    kerb = nm[(nm.scenario == "nearmiss_kerb") & (nm.activations > 0)]
+    ttc = [c[3:] for c in kerb.controller if c.startswith("ttc")]
+    thr = f" ({' s and '.join(ttc)} s thresholds)" if ttc else ""
+    text = (
+        "IWB avoids every test with the smallest margins (it brakes as late as its prediction "
+        "allows) and never brakes in a near miss; the TTC rules avoid every test but brake for a "
+        f"pedestrian stopping at the kerb{thr}; the Autoware-style rule reacts only to "
+        "pedestrians already in the corridor, so it misses fast far-side crossers and brakes for "
+        "pedestrians that have just crossed ahead."
+    )
+    return _blocks(_table(["near miss", *ctrls], rows), text)
+
+
+def _unit_number(unit: str, pattern: str, block: str) -> str:
+    m = re.search(pattern, unit)
+    if m is None:
+        raise ReadmeError(f"generated:{block}: unit {unit!r} does not match {pattern!r}")
+    return m.group(1)
+
+
+def _bench(results_dir: Path) -> str:
+    """Performance table from ``bench/bench.csv`` (targets: :data:`BENCH_TARGETS`)."""
+    b = "bench"
+    df = _csv(results_dir, "bench/bench.csv", b).set_index("metric")
+
+    def v(name: str) -> float:
+        if name not in df.index:
+            raise ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
+        return float(df.value[name])
+
+    def unit(name: str) -> str:
+        v(name)
+        return str(df.unit[name])
+
+    def on(n: int) -> int:
+        return round(v(f"predictor_numba_{n}ped_information_on"))
+
+    run_s = _unit_number(unit("closed_loop_iwb_wall"), r"per (\S+) s run", b)
+    grid = _unit_number(unit("batch_scenario1_1w_wall"), r"for (\d+) runs", b)
+    rng = _unit_number(unit("intersection_iwb_in_range_median"), r"within (\S+) m", b)
+    t = BENCH_TARGETS
+    rows = [
+        [
+            "predictor, 1 pedestrian on a collision course (all 3 modules)",
+            f"**{_us(v('predictor_numba_1ped_median'))} us** median "
+            f"(p95 {round(v('predictor_numba_1ped_p95')):,})",
+            f"{_us(v('predictor_numpy_1ped_median'))} us",
+            t["predictor_1ped"],
+        ],
+        [
+            f"predictor, 10 pedestrians ({on(10)} pass Information)",
+            f"{_us(v('predictor_numba_10ped_median'))} us",
+            f"{_us(v('predictor_numpy_10ped_median'))} us",
+            "",
+        ],
+        [
+            f"predictor, 100 pedestrians ({on(100)} pass Information, the rest culled)",
+            f"**{_us(v('predictor_numba_100ped_median'))} us** "
+            f"(p95 {round(v('predictor_numba_100ped_p95')):,})",
+            f"{_us(v('predictor_numpy_100ped_median'))} us",
+            t["predictor_100ped"],
+        ],
+        [
+            f"closed loop, scenario-1 run of {run_s} s, IWB attached / detached",
+            f"**{v('closed_loop_ratio'):.2f}x** (IWB run "
+            f"{v('closed_loop_iwb_real_time_factor'):.0f}x faster than real time)",
+            "",
+            t["closed_loop"],
+        ],
+        [
+            f"scenario-1 grid, {grid} runs",
+            f"{v('batch_scenario1_1w_wall'):.1f} s with 1 worker, "
+            f"**{v('batch_scenario1_2w_wall'):.1f} s with 2** "
+            f"(speed-up {v('batch_speedup_2w'):.2f})",
+            "",
+            t["batch"],
+        ],
+        [
+            "peak memory of a batch worker",
+            f"{v('batch_worker_peak_rss'):.0f} MiB max RSS",
+            "",
+            "",
+        ],
+        [
+            f"busy intersection: {round(v('intersection_iwb_walkers'))} SUMO walkers at the start "
+            f"(median {round(v('intersection_iwb_in_range_median'))} within {rng} m), ego "
+            "turning left, IWB every SUMO step",
+            f"**{v('intersection_iwb_real_time_factor'):.1f}x faster than real time** "
+            f"({v('intersection_none_real_time_factor'):.1f}x without IWB)",
+            "",
+            t["intersection"],
+        ],
+    ]
+    head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
+    return _table(head, rows)
+
+
+def _other(results_dir: Path) -> str:
+    """Soundness escape counts and the SUMO-free point-mass demo."""
+    b = "other"
+    snd = _csv(results_dir, "soundness/summary.csv", b).set_index("mode")
+    pm = _csv(results_dir, "pointmass/scenario1_pointmass.csv", b)
+    rows = []
+    for mode, label, what in (
+        ("sound", "sound region", "colliding pairs"),
+        ("thesis", "thesis polygons", "pairs"),
+    ):
+        if mode not in snd.index:
+            raise ReadmeError(f"generated:{b}: mode {mode} missing from soundness/summary.csv")
+        r = snd.loc[mode]
+        esc = int(r.escapes)
+        share = f" ({esc / int(r.pairs) * 100:.2f} %)" if esc else ""
+        rows.append(
+            [
+                f"`make soundness`, {label}",
+                f"{int(r.pairs):,} {what}: **{esc:,}** escapes{share}, "
+                f"{int(r.slice_escapes):,} k*-slice escapes",
+            ]
+        )
+    rows.append(
+        [
+            "power of the soundness check",
+            "sampled contacts come within millimetres of the sound k*-slice boundary, and the "
+            "region shrunk slightly is caught (a test)",
+        ]
+    )
+    iwb, none = pm[pm.controller == "iwb"], pm[pm.controller == "none"]
+    lo, hi = iwb.loc[iwb.min_distance_m.idxmin()], iwb.loc[iwb.min_distance_m.idxmax()]
+    rows.append(
+        [
+            f"`make demo` (point mass, {len(iwb)} cases)",
+            f"collisions: {int(iwb.collision.sum())} with IWB, {int(none.collision.sum())} "
+            f"without; min distance {lo.min_distance_m:.2f} m ({_g(lo.v_car_kmh)} km/h) to "
+            f"{hi.min_distance_m:.2f} m ({_g(hi.v_car_kmh)} km/h, {_g(hi.v_ped_mps)} m/s "
+            "pedestrian)",
+        ]
+    )
+    return _table(["what", "figure"], rows)
+
+
+BLOCKS: dict[str, Callable[[Path], str]] = {
+    "validation": _validation,
+    "calibration": _calibration,
+    "ncap": _ncap,
+    "phantom": _phantom,
+    "bench": _bench,
+    "other": _other,
+}
+
+
+# --------------------------------------------------------------------------- README
+
+
+def render_blocks(results_dir: Path) -> dict[str, str]:
+    """Markdown of every generated block (name -> text without markers) from ``results_dir``.
+
+    Raises :class:`ReadmeError` naming the block if a results file is missing."""
+    return {name: fn(Path(results_dir)) for name, fn in BLOCKS.items()}
+
+
+def _marker(kind: str, name: str) -> str:
+    return f"<!-- {kind} generated:{name} -->"
+
+
+def apply_blocks(text: str, blocks: dict[str, str], where: str = "README.md") -> str:
+    """``text`` with each marked block's body replaced by ``blocks[name]``."""
+    found = set(re.findall(r"<!-- (?:BEGIN|END) generated:([\w-]+) -->", text))
+    unknown = sorted(found - set(blocks))
+    if unknown:
+        raise ReadmeError(f"{where}: unknown generated block {unknown[0]!r}")
+    for name, body in blocks.items():
+        begin, end = _marker("BEGIN", name), _marker("END", name)
+        for m in (begin, end):
+            if text.count(m) != 1:
+                what = "missing" if m not in text else "repeated"
+                raise ReadmeError(f"{where}: block {name!r}: marker {m!r} {what}")
+        i, j = text.index(begin) + len(begin), text.index(end)
+        if j < i:
+            raise ReadmeError(f"{where}: block {name!r}: END marker before BEGIN")
+        text = text[:i] + "\n" + body.rstrip("\n") + "\n" + text[j:]
+    return text
+
+
+def update_readme(readme: Path, results_dir: Path, check: bool = False) -> bool:
+    """Rewrite the generated blocks of ``readme`` from ``results_dir``; with ``check`` only
+    compare. Returns whether the file changed (or would change)."""
+    readme = Path(readme)
+    if not readme.is_file():
+        raise ReadmeError(f"{readme}: no such file")
+    old = readme.read_text(encoding="utf-8")
+    new = apply_blocks(old, render_blocks(results_dir), where=str(readme))
+    if new == old:
+        return False
+    if not check:
+        with readme.open("w", encoding="utf-8", newline="\n") as fh:
+            fh.write(new)
+    return True
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """CLI: rewrite README.md's generated blocks; ``--check`` exits 1 if they are stale."""
+    ap = argparse.ArgumentParser(prog="python -m iwb.experiments.readme", description=main.__doc__)
+    ap.add_argument("--check", action="store_true", help="only check, exit 1 if stale")
+    ap.add_argument("--readme", type=Path, default=Path("README.md"))
+    ap.add_argument("--results", type=Path, default=Path("results"))
+    args = ap.parse_args(argv)
+    try:
+        changed = update_readme(args.readme, args.results, check=args.check)
+    except ReadmeError as e:
+        print(f"error: {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+    if args.check and changed:
+        print(f"{args.readme} is stale: run `make readme`", file=sys.stderr)
+        return 1
+    print(f"{args.readme}: {'updated' if changed else 'up to date'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
