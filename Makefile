@@ -43,29 +43,35 @@ test: lint typecheck unit
 ## -> results/soundness/summary.csv
 soundness: $(STAMP)
 	$(PY) -m iwb.soundness --pairs 100000 --seed 1 --out results/soundness/summary.csv
+	$(PY) -m iwb.experiments.readme
 
 ## experiment: the main job, thesis chapter 4 in SUMO -> results/*.csv, *.png, SUMMARY.md
 experiment: $(STAMP) nets
 	$(PY) -m iwb.cli experiment --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
 
 ## calibrate: thesis 3.1.4-3.1.5 + 4.1 in SUMO -> results/calibration/ (incl. the fitted
 ## sumo_ego.toml); INSTALL=1 also installs it as the package's profile iwb/profiles/sumo_ego.toml
 calibrate: $(STAMP) nets
 	$(PY) -m iwb.cli calibrate $(if $(INSTALL),--install)
+	$(PY) -m iwb.experiments.readme
 
 ## ncap: Euro NCAP pedestrian suite + near misses, IWB vs baselines -> results/ncap/
 ncap: $(STAMP) nets
 	$(PY) -m iwb.cli ncap --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)
 bench: $(STAMP) nets
 	$(PY) -m iwb.bench
+	$(PY) -m iwb.experiments.readme
 
 ## demo: the SUMO-free point-mass closed loop (results/pointmass/)
 demo: $(STAMP)
 	$(PY) -m iwb.cli demo
 
-## readme: rewrite README.md's generated result blocks from results/ (--check: only compare)
+## readme: rewrite README.md's generated result blocks from results/ (the result targets
+## above end with it; python -m iwb.experiments.readme --check only compares)
 readme: $(STAMP)
 	$(PY) -m iwb.experiments.readme
 

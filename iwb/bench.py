@@ -31,8 +31,9 @@ import numpy as np
 from iwb.batch import RunSpec, execute, run_batch, specs_for
 from iwb.cases import build_case
 from iwb.core.controller import IWBController
-from iwb.core.params import IWBConfig, load_profile
+from iwb.core.params import STEP_S, IWBConfig, load_profile
 from iwb.core.state import EgoState
+from iwb.core.units import kmh_to_mps
 from iwb.scenario import load_scenario
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
@@ -83,7 +84,7 @@ def _time_us(fn: Callable[[], Any], repeat: int) -> tuple[float, float]:
 
 def predictor(repeat: int = 3000) -> list[Row]:
     profile = load_profile("sumo_ego")
-    ego = EgoState(0.0, 0.0, 0.0, 50 / 3.6)
+    ego = EgoState(0.0, 0.0, 0.0, kmh_to_mps(50))
     rows: list[Row] = []
     for kernel in ("numba", "numpy"):
         ctrl = IWBController(profile, IWBConfig(kernel=kernel))
@@ -183,7 +184,7 @@ def busy_intersection(period_s: float = 2.0, t_s: float = 20.0) -> list[Row]:
                 wall = time.perf_counter() - t0
                 in_range = plugin.log.column("n_peds")
                 rows += [
-                    (f"intersection_{ctrl}_real_time_factor", steps * 0.01 / wall, "x real time"),
+                    (f"intersection_{ctrl}_real_time_factor", steps * STEP_S / wall, "x real time"),
                     (f"intersection_{ctrl}_walkers", float(n_walkers), "walkers in the net"),
                     (
                         f"intersection_{ctrl}_in_range_median",

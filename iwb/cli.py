@@ -19,6 +19,7 @@ from iwb.core.controller import IWBController
 from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.pointmass import demo_grid
 from iwb.core.state import EgoState
+from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.soundness import run as run_soundness
 
 
@@ -39,7 +40,7 @@ def _demo(args: argparse.Namespace) -> int:
                 "t_brake_s",
                 "speed_at_brake_kmh",
                 "min_distance_m",
-                "collision",
+                "contact",
                 "impact_speed_kmh",
             ]
         )
@@ -53,25 +54,25 @@ def _demo(args: argparse.Namespace) -> int:
                         name,
                         int(braked),
                         f"{r.t_brake_s:.2f}" if braked else "",
-                        f"{r.v_brake_mps * 3.6:.2f}" if braked else "",
+                        f"{mps_to_kmh(r.v_brake_mps):.2f}" if braked else "",
                         f"{r.min_distance_m:.4f}",
-                        int(r.collision),
-                        f"{r.impact_speed_mps * 3.6:.2f}",
+                        int(r.contact),
+                        f"{mps_to_kmh(r.impact_speed_mps):.2f}",
                     ]
                 )
     print(f"point-mass closed loop, profile {profile.name}, Information {config.information_mode}")
     print(
         f"{'car km/h':>8} {'ped m/s':>7} | {'IWB: brake s':>12} {'min dist m':>10} "
-        f"{'coll':>4} | {'none: coll':>10} {'impact km/h':>11}"
+        f"{'cont':>4} | {'none: cont':>10} {'impact km/h':>11}"
     )
     for v_kmh, v_ped, a, b in rows:
         print(
             f"{v_kmh:8.0f} {v_ped:7.1f} | {a.t_brake_s:12.2f} {a.min_distance_m:10.3f} "
-            f"{int(a.collision):4d} | {int(b.collision):10d} {b.impact_speed_mps * 3.6:11.1f}"
+            f"{int(a.contact):4d} | {int(b.contact):10d} {mps_to_kmh(b.impact_speed_mps):11.1f}"
         )
-    n_iwb = sum(a.collision for *_, a, _ in rows)
-    n_none = sum(b.collision for *_, b in rows)
-    print(f"{len(rows)} cases: collisions with IWB {n_iwb}, without {n_none}; wrote {out}")
+    n_iwb = sum(a.contact for *_, a, _ in rows)
+    n_none = sum(b.contact for *_, b in rows)
+    print(f"{len(rows)} cases: contacts with IWB {n_iwb}, without {n_none}; wrote {out}")
     return 0
 
 
@@ -99,7 +100,7 @@ def _cost(args: argparse.Namespace) -> int:
     profile = load_profile(args.profile)
     ctrl = IWBController(profile, IWBConfig())
     rng = np.random.default_rng(0)
-    v = 50 / 3.6
+    v = kmh_to_mps(50)
     cases = []
     for n in (1, 100):
         # One pedestrian on a collision course 30 m ahead; the rest spread over 200 m x 200 m.

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from iwb.core.params import ConfigError, IWBConfig, coerce, from_mapping, read_toml
+from iwb.core.params import AY_EPS_MPS2, ConfigError, IWBConfig, coerce, from_mapping, read_toml
 from iwb.core.registry import check_name
 from iwb.core.units import kmh_to_mps
 from iwb.paths import project_dir
@@ -213,7 +213,7 @@ class Scenario:
                 values.update(part)
             case = dataclasses.replace(self.case, **values)
             if case.radius_m > 0 and case.car_speed_mps**2 / case.radius_m > (
-                self.max_lateral_accel_mps2 + 1e-9
+                self.max_lateral_accel_mps2 + AY_EPS_MPS2
             ):
                 continue
             out.append(case)

@@ -25,8 +25,10 @@ import shapely
 from iwb.core.derived import derive
 from iwb.core.geometry import distcarped
 from iwb.core.information import SoundInformation, ThesisInformation
+from iwb.core.kinematics import GRID_EPS
 from iwb.core.params import IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import FloatArray
+from iwb.core.units import kmh_to_mps
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,7 +70,7 @@ def sample_pairs(
     """Sample ``n`` colliding pairs (see module doc). ``v_grid_mps`` rounds v0 to a grid."""
     lim = profile.limits
     ts = config.ts_s
-    v0 = rng.uniform(0.0, 60.0 / 3.6, n)
+    v0 = rng.uniform(0.0, kmh_to_mps(60.0), n)
     v0[rng.random(n) < 0.05] = 0.0
     if v_grid_mps:
         v0 = np.round(v0 / v_grid_mps) * v_grid_mps
@@ -76,7 +78,7 @@ def sample_pairs(
     t_f = np.array(
         [derive(profile, config, float(v), float(a)).t_f_s for v, a in zip(v0, ay0, strict=True)]
     )
-    n_k = np.floor(t_f / ts + 1e-9).astype(np.int64) + 1
+    n_k = np.floor(t_f / ts + GRID_EPS).astype(np.int64) + 1
     i_star = (rng.random(n) * n_k).astype(np.int64)
     # Piecewise-constant controls on up to 5 segments, switching at random times.
     n_seg = 5

@@ -1,5 +1,5 @@
 """The stateful controller: gating, latch, decisions for kerb / clear / colliding pedestrians,
-and the SUMO-free closed loop (issue: foundation)."""
+and the SUMO-free closed loop."""
 
 from __future__ import annotations
 
@@ -12,10 +12,11 @@ import pytest
 from iwb import Decision, EgoState, IWBConfig, IWBController, load_profile, pedestrians_array
 from iwb.core.pointmass import Crossing, run_crossing
 from iwb.core.state import StateError
+from iwb.core.units import MPS_PER_KMH
 
 PROFILE = load_profile()
 CONFIG = IWBConfig()
-KMH = 1 / 3.6
+KMH = MPS_PER_KMH
 
 
 @pytest.mark.parametrize("v_kmh", [10, 20, 30, 40, 50, 60])
@@ -24,9 +25,9 @@ def test_closed_loop_avoids_and_none_collides(v_kmh: float, v_ped: float) -> Non
     case = Crossing(v_kmh * KMH, v_ped, ttc_s=4.0)
     with_iwb = run_crossing(case, PROFILE, CONFIG, with_iwb=True)
     without = run_crossing(case, PROFILE, CONFIG, with_iwb=False)
-    assert without.collision
+    assert without.contact
     assert without.impact_speed_mps == pytest.approx(v_kmh * KMH)
-    assert not with_iwb.collision
+    assert not with_iwb.contact
     assert with_iwb.min_distance_m > 0.0
     assert math.isfinite(with_iwb.t_brake_s)
 
@@ -34,8 +35,8 @@ def test_closed_loop_avoids_and_none_collides(v_kmh: float, v_ped: float) -> Non
 @pytest.mark.parametrize("offset", [-0.6, 0.6])
 def test_closed_loop_off_centre_impacts(offset: float) -> None:
     case = Crossing(40 * KMH, 1.5, impact_offset_m=offset)
-    assert run_crossing(case, PROFILE, CONFIG, with_iwb=False).collision
-    assert not run_crossing(case, PROFILE, CONFIG, with_iwb=True).collision
+    assert run_crossing(case, PROFILE, CONFIG, with_iwb=False).contact
+    assert not run_crossing(case, PROFILE, CONFIG, with_iwb=True).contact
 
 
 def _decisions(peds_fn: Callable[[float], np.ndarray], v: float, seconds: float) -> list[Decision]:
@@ -161,7 +162,7 @@ def test_information_period_holds_results() -> None:
 def test_thesis_mode_runs_closed_loop() -> None:
     cfg = IWBConfig(information_mode="thesis")
     res = run_crossing(Crossing(30 * KMH, 1.0), PROFILE, cfg, with_iwb=True)
-    assert not res.collision
+    assert not res.contact
 
 
 def test_bad_states_are_rejected() -> None:

@@ -8,8 +8,8 @@ import pytest
 
 from iwb.core.derived import braking_decel, curve_coefficient, derive, steering_angle
 from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.units import MPS_PER_KMH as KMH
 
-KMH = 1.0 / 3.6
 PROFILE = VehicleProfile()
 CONFIG = IWBConfig()
 
@@ -18,7 +18,8 @@ TABLE_3_1 = {10: 8.003, 20: 9.120, 30: 9.707, 40: 9.716, 50: 9.786, 60: 9.914}
 
 
 def _cubic(v: float) -> float:
-    """The thesis's fit (thesis 3.1.4, Fig. 3.3) written out independently of the profile's stored coefficients."""
+    """The thesis's fit (thesis 3.1.4, Fig. 3.3) written out independently of the profile's
+    stored coefficients."""
     return -0.0021 * v**3 + 0.0775 * v**2 - 0.9484 * v - 5.9141
 
 
@@ -28,7 +29,7 @@ def test_braking_decel_matches_spec_formula() -> None:
 
 
 def test_braking_decel_spec_check_values() -> None:
-    # thesis Table 3.1 (docs/model.md section 3): a_b(10 km/h) = -8.00 and a_b(50 km/h) = -9.76 (two decimals).
+    # thesis Table 3.1 (docs/model.md section 3): a_b(10 km/h) = -8.00, a_b(50 km/h) = -9.76.
     assert braking_decel(PROFILE, 10 * KMH) == pytest.approx(-8.00, abs=0.01)
     assert braking_decel(PROFILE, 50 * KMH) == pytest.approx(-9.76, abs=0.01)
 
@@ -89,28 +90,28 @@ def test_derive_straight_below_threshold() -> None:
         d = derive(PROFILE, CONFIG, 10.0, ay)
         assert math.isinf(d.radius_m)
         assert d.straight
-        assert d.sigma == 0.0
+        assert d.turn_sign == 0.0
         assert d.delta_rad == 0.0
         assert d.margin_m == 0.0
 
 
-def test_derive_cornering_radius_margin_sigma() -> None:
+def test_derive_cornering_radius_margin_turn_sign() -> None:
     d = derive(PROFILE, CONFIG, 20.0, 4.0)
     assert d.radius_m == pytest.approx(400.0 / 4.0)
     assert not d.straight
-    assert d.sigma == 1.0
+    assert d.turn_sign == 1.0
     assert d.margin_m == pytest.approx(0.2)
     assert d.delta_rad == pytest.approx(math.atan(2.57 / math.sqrt(100.0**2 - 1.3**2)))
 
     right = derive(PROFILE, CONFIG, 20.0, -4.0)
-    assert right.sigma == -1.0
+    assert right.turn_sign == -1.0
     assert right.radius_m == pytest.approx(100.0)
     assert right.margin_m == pytest.approx(0.2)
 
     # v^2 / |ay| = 25 / 9 < R_min = 3.616: floored.
     tight = derive(PROFILE, CONFIG, 5.0, -9.0)
     assert tight.radius_m == pytest.approx(3.616)
-    assert tight.sigma == -1.0
+    assert tight.turn_sign == -1.0
 
 
 def test_derive_cornering_braking_chain() -> None:

@@ -89,8 +89,16 @@ CASE_BLOCK = "[case]\nconflict_s_m = 260.0\nttc_s = 4.0\nped_speed_mps = 1.5"
         ("t_end_s = 7.0", 't_end_s = "soon"', r"key 't_end_s' must be a number"),
         ('["WM", "ME"]', '["WM", 3]', r"key 'route\[1\]' must be a string"),
         ('["WM", "ME"]', "[]", r"key 'route' must be a non-empty list"),
-        ("t_end_s = 7.0", "t_end_s = 7.0\nconflict_xy = [1.0]", r"key 'conflict_xy' must be a list of 2"),
-        ("t_end_s = 7.0", "t_end_s = 7.0\noccluders = [[0, 1, 2]]", r"key 'occluders\[0\]' must be"),
+        (
+            "t_end_s = 7.0",
+            "t_end_s = 7.0\nconflict_xy = [1.0]",
+            r"key 'conflict_xy' must be a list of 2",
+        ),
+        (
+            "t_end_s = 7.0",
+            "t_end_s = 7.0\noccluders = [[0, 1, 2]]",
+            r"key 'occluders\[0\]' must be",
+        ),
         ("t_end_s = 7.0", 't_end_s = 7.0\nperception = "onboard"', r"needs key 'occluders'"),
         ("t_end_s = 7.0", 't_end_s = 7.0\nsource = "x.toml"', r"unknown key 'source'"),
         ('["iwb", "none"]', '["iwb", "magic"]', r"unknown controller 'magic'"),

@@ -1,4 +1,4 @@
-"""Car-pedestrian distance (IWB_SPEC section 5) checked against shapely and by hand."""
+"""Car-pedestrian distance (docs/model.md section 4) checked against shapely and by hand."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The compiled kernels give the same decisions as the pure-numpy path (issue 5)."""
+"""The compiled kernels give the same decisions as the pure-numpy path."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from iwb.core import kernels, state
+from iwb.core import kernels
 from iwb.core.controller import IWBController
 from iwb.core.derived import derive
 from iwb.core.information import SoundInformation, ThesisInformation
@@ -103,7 +103,7 @@ def test_pose_kernel_matches_numpy_prediction() -> None:
                 d.a_exp_mps2,
                 0.02,
                 d.radius_m,
-                d.sigma,
+                d.turn_sign,
                 0.01,
                 n_k,
                 poses,
@@ -175,16 +175,6 @@ def test_bench_predictor_section_runs() -> None:
             )
     peds = realistic_pedestrians(100, np.random.default_rng(0))
     assert peds.shape == (100, 4) and np.isfinite(peds).all()
-
-
-def test_pedestrian_columns_agree_with_state() -> None:
-    """The kernels index pedestrian rows with their own PED_* (state imports kernels)."""
-    assert (kernels.PED_X, kernels.PED_Y, kernels.PED_PHI, kernels.PED_V) == (
-        state.PED_X,
-        state.PED_Y,
-        state.PED_PHI,
-        state.PED_V,
-    )
 
 
 BAD_PEDESTRIANS = [

@@ -1,4 +1,4 @@
-"""Prediction kinematics (IWB_SPEC section 4): arc lengths and poses on arcs."""
+"""Prediction kinematics (docs/model.md section 5): arc lengths and poses on arcs."""
 
 from __future__ import annotations
 
@@ -92,23 +92,23 @@ def test_poses_straight(psi: float) -> None:
     assert valid.all()
 
 
-@pytest.mark.parametrize(("sigma", "y_end"), [(1.0, 10.0), (-1.0, -10.0)])
-def test_poses_quarter_circle(sigma: float, y_end: float) -> None:
+@pytest.mark.parametrize(("turn_sign", "y_end"), [(1.0, 10.0), (-1.0, -10.0)])
+def test_poses_quarter_circle(turn_sign: float, y_end: float) -> None:
     r = 10.0
-    x, y, p, valid = poses_on_arc(0.0, 0.0, 0.0, np.array([math.pi * r / 2]), r, sigma)
+    x, y, p, valid = poses_on_arc(0.0, 0.0, 0.0, np.array([math.pi * r / 2]), r, turn_sign)
     assert x[0] == pytest.approx(r, abs=1e-12)
     assert y[0] == pytest.approx(y_end, abs=1e-12)
-    assert p[0] == pytest.approx(sigma * math.pi / 2, abs=1e-12)
+    assert p[0] == pytest.approx(turn_sign * math.pi / 2, abs=1e-12)
     assert valid[0]
 
 
 def test_poses_stay_on_circle() -> None:
-    r, sigma = 7.0, -1.0
+    r, turn_sign = 7.0, -1.0
     x0, y0, psi0 = 3.0, 4.0, 0.9
     s = np.linspace(0.0, math.pi * r, 50)
-    x, y, _, _ = poses_on_arc(x0, y0, psi0, s, r, sigma)
-    # Centre is R to the turning side of the start pose: p0 + sigma R n.
-    cx, cy = x0 - sigma * r * math.sin(psi0), y0 + sigma * r * math.cos(psi0)
+    x, y, _, _ = poses_on_arc(x0, y0, psi0, s, r, turn_sign)
+    # Centre is R to the turning side of the start pose: p0 + turn_sign R n.
+    cx, cy = x0 - turn_sign * r * math.sin(psi0), y0 + turn_sign * r * math.cos(psi0)
     np.testing.assert_allclose(np.hypot(x - cx, y - cy), r, atol=1e-12)
 
 
@@ -118,8 +118,8 @@ def test_poses_large_radius_tends_to_straight() -> None:
     # stays below 1e-6 m for s <= 4 m.
     s = np.linspace(0.0, 4.0, 41)
     xs, ys, ps, _ = poses_on_arc(x0, y0, psi0, s, math.inf, 0.0)
-    for sigma in (1.0, -1.0):
-        xa, ya, pa, va = poses_on_arc(x0, y0, psi0, s, 1e7, sigma)
+    for turn_sign in (1.0, -1.0):
+        xa, ya, pa, va = poses_on_arc(x0, y0, psi0, s, 1e7, turn_sign)
         np.testing.assert_allclose(xa, xs, atol=1e-6)
         np.testing.assert_allclose(ya, ys, atol=1e-6)
         np.testing.assert_allclose(pa, ps, atol=1e-6)
@@ -141,14 +141,14 @@ def test_poses_validity_mask_theta_beyond_pi() -> None:
     np.testing.assert_array_equal(valid, [True, True, True, False, False, False])
 
 
-@pytest.mark.parametrize("sigma", [1.0, -1.0])
-def test_poses_rotation_invariance(sigma: float) -> None:
+@pytest.mark.parametrize("turn_sign", [1.0, -1.0])
+def test_poses_rotation_invariance(turn_sign: float) -> None:
     x0, y0, psi0, phi = 1.5, -0.5, 0.3, 1.1
     s = np.linspace(0.0, 20.0, 30)
     r = 8.0
-    x, y, p, v = poses_on_arc(x0, y0, psi0, s, r, sigma)
+    x, y, p, v = poses_on_arc(x0, y0, psi0, s, r, turn_sign)
     c, sn = math.cos(phi), math.sin(phi)
-    xr, yr, pr, vr = poses_on_arc(c * x0 - sn * y0, sn * x0 + c * y0, psi0 + phi, s, r, sigma)
+    xr, yr, pr, vr = poses_on_arc(c * x0 - sn * y0, sn * x0 + c * y0, psi0 + phi, s, r, turn_sign)
     np.testing.assert_allclose(xr, c * x - sn * y, atol=1e-12)
     np.testing.assert_allclose(yr, sn * x + c * y, atol=1e-12)
     np.testing.assert_allclose(pr, p + phi, atol=1e-12)

@@ -1,4 +1,4 @@
-"""Parameter loading and validation (IWB_SPEC section 2)."""
+"""Parameter loading and validation (docs/model.md section 2)."""
 
 from __future__ import annotations
 

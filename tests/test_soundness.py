@@ -10,6 +10,7 @@ import pytest
 
 from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.params import IWBConfig, load_profile
+from iwb.core.units import kmh_to_mps
 from iwb.soundness import Report, count_escapes, run, sample_pairs
 
 PROFILE = load_profile()
@@ -52,7 +53,8 @@ def test_shrunken_region_is_caught() -> None:
 
 
 def test_thesis_construction_escapes() -> None:
-    """docs/model.md section 6.7, flaws 1-2: constant-control arcs and ax_last = -v/k miss reachable footprints."""
+    """docs/model.md section 6.7, flaws 1-2: constant-control arcs and ax_last = -v/k miss
+    reachable footprints."""
     report = run(1500, seed=5, mode="thesis", profile=PROFILE, config=CONFIG)
     assert report.escapes > 0
     assert report.slice_escapes >= report.escapes
@@ -62,7 +64,7 @@ def test_thesis_construction_escapes() -> None:
 def test_region_starts_as_footprint(v_kmh: float) -> None:
     """At k = 0 the region is the car rectangle grown by r_p (support values exact)."""
     info = SoundInformation(PROFILE, CONFIG)
-    reg = info.region(v_kmh / 3.6, 10)
+    reg = info.region(kmh_to_mps(v_kmh), 10)
     g = PROFILE.geometry
     beta = info.beta
     expect = (

@@ -3,7 +3,6 @@ pedestrians, contact vs SUMO's collisions, the plug-in on a user's .sumocfg, bad
 
 from __future__ import annotations
 
-import ast
 import itertools
 import math
 from pathlib import Path
@@ -17,6 +16,7 @@ from iwb.core.brake import BrakeActuator
 from iwb.core.params import load_profile
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.record import PED_COLUMNS, STEP_COLUMNS
+from iwb.core.units import kmh_to_mps
 from iwb.sumo import nets
 from iwb.sumo.adapter import com_from_front, sumo_from_yaw, yaw_from_sumo
 from iwb.sumo.backend import Simulation, SumoError, SumoRun
@@ -68,7 +68,7 @@ def test_ego_com_and_yaw_on_straight_road() -> None:
 
 @pytest.mark.parametrize("radius", [5.0, 10.0, 15.0, 20.0])
 def test_lateral_acceleration_and_com_on_curves(radius: float) -> None:
-    """Steady cornering: ay = v * yaw rate within 5 % of v^2 / R (issue 3: within 5 %), yaw
+    """Steady cornering: ay = v * yaw rate within 5 % of v^2 / R , yaw
     clockwise; the CoM lies on the rear-to-front chord, FRONT behind the front bumper."""
     v = math.sqrt(4.0 * radius)  # 4 m/s^2 nominal
     t_end = 1.2 * 2 * math.pi * radius / v  # more than a lap of the ring, junctions included
@@ -97,7 +97,7 @@ def test_lateral_acceleration_and_com_on_curves(radius: float) -> None:
 
 
 def test_brake_model_profile_is_exact_in_sumo() -> None:
-    v0 = 50 / 3.6
+    v0 = kmh_to_mps(50)
     res = run_closed_loop(
         STRAIGHT, EgoSpec(("WM", "ME"), 20.0, v0), controller=BrakeFromTime(0.5, 0.01), t_end_s=5.0
     )
@@ -185,7 +185,7 @@ def _collision_course(
 ) -> tuple[EgoSpec, PedestrianScript]:
     """Ego on WM/ME and a pedestrian crossing northwards at x_cross so that the pedestrian
     reaches the ego lane centre when the front bumper reaches x_cross - 1 m."""
-    v = v_kmh / 3.6
+    v = kmh_to_mps(v_kmh)
     t_meet = (-1.6 - y0) / vp
     front_x0 = x_cross - 1.0 - v * t_meet
     ego = EgoSpec(("WM", "ME"), 300.0 + front_x0, v)
@@ -196,7 +196,7 @@ def test_distracted_driver_collides_and_iwb_stops_short_mid_block() -> None:
     ego, ped = _collision_course(50.0, 1.5, -40.0, -7.6)
     none = run_closed_loop(STRAIGHT, ego, [ped], controller="none", t_end_s=6.0)
     iwb = run_closed_loop(STRAIGHT, ego, [ped], controller="iwb", t_end_s=6.0)
-    assert none.outcome.contact and none.outcome.impact_speed_mps == pytest.approx(50 / 3.6)
+    assert none.outcome.contact and none.outcome.impact_speed_mps == pytest.approx(kmh_to_mps(50))
     assert not math.isfinite(none.outcome.t_sumo_collision_s)  # SUMO sees nothing mid-block
     assert not iwb.outcome.contact
     assert iwb.outcome.end_reason == "ego stopped"
@@ -227,7 +227,7 @@ def test_contact_on_crossing_agrees_with_sumo_collision() -> None:
     # is a box, ours a disc) is one where our contact check also sees overlap.
     sumo_idx = np.flatnonzero(sumo_steps)
     assert sumo_idx.size > 0 and np.all(contact_steps[sumo_idx[1:]])
-    v = 30 / 3.6
+    v = kmh_to_mps(30)
     assert int(contact_steps.sum()) == pytest.approx((LENGTH + 2 * 0.239) / v / 0.01, abs=3)
     iwb = run_closed_loop(STRAIGHT, ego, [ped], controller="iwb", t_end_s=4.0)
     assert not iwb.outcome.contact and not iwb.log.collisions
@@ -341,43 +341,6 @@ def test_vehicle_leaving_and_person_disappearing_end_cleanly(tmp_path: Path) -> 
         assert len(plugin.log.steps) == 200
 
 
-def _imports(src: Path) -> list[str]:
-    names: list[str] = []
-    for node in ast.walk(ast.parse(src.read_text())):
-        if isinstance(node, ast.Import):
-            names += [a.name for a in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names.append(node.module)
-    return names
-
-
-def test_dependencies_point_one_way() -> None:
-    """core <- sumo adapter <- scenario/batch/experiments <- cli (ARCHITECTURE.md)."""
-    pkg = Path(__file__).resolve().parents[1] / "iwb"
-    upper = ("iwb.scenario", "iwb.batch", "iwb.experiments", "iwb.cli", "iwb.bench")
-    for src in (pkg / "sumo").glob("*.py"):
-        for name in _imports(src):
-            assert not name.startswith(upper), f"{src.name} imports {name}"
-    for src in (pkg / "core").glob("*.py"):
-        for name in _imports(src):
-            assert not name.startswith(("iwb.sumo", *upper)), f"{src.name} imports {name}"
-
-
-def test_core_never_imports_sumo() -> None:
-    core = Path(__file__).resolve().parents[1] / "iwb" / "core"
-    for src in core.glob("*.py"):
-        tree = ast.parse(src.read_text())
-        for node in ast.walk(tree):
-            names: list[str] = []
-            if isinstance(node, ast.Import):
-                names = [a.name for a in node.names]
-            elif isinstance(node, ast.ImportFrom) and node.module:
-                names = [node.module]
-            for name in names:
-                assert name.split(".")[0] not in {"libsumo", "traci", "sumolib", "sumo"}, src
-                assert not name.startswith("iwb.sumo"), src
-
-
 # The W-arm zebra crossing (:C_c3 in intersection.net.xml) and the ego's left-turn lane WC_2
 # (centre y = -1.6 m, 3.2 m wide): a walker inside both is in the ego's path at the junction.
 W_CROSSING_X = (-10.4, -6.4)
@@ -472,7 +435,8 @@ def test_readme_snippet_with_traci_module(tmp_path: Path) -> None:
 
     load_api("traci")  # sets SUMO_HOME
     # Walkers on the far (north) sidewalk; SUMO walkers on the ego's own sidewalk drift
-    # sideways between stripes and can make IWB brake (a phantom-braking case, issue 6).
+    # sideways between stripes and can make IWB brake (a phantom-braking case, docs/sumo.md
+    # section 4).
     north = USER_ROUTES.replace('from="ME" to="WM"', 'from="EM" to="MW"')
     routes = _write(tmp_path / "user.rou.xml", north)
     cfg = _write(

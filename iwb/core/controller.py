@@ -106,7 +106,7 @@ class IWBController:
             d.a_exp_mps2,
             cfg.reaction_steps * cfg.ts_s,
             d.radius_m,
-            d.sigma,
+            d.turn_sign,
             cfg.ts_s,
             n_k,
             peds,

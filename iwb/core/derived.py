@@ -1,4 +1,5 @@
-"""Quantities derived from the ego state every step (docs/model.md section 3; thesis 3.1.4-3.1.6)."""
+"""Quantities derived from the ego state every step (docs/model.md section 3; thesis
+3.1.4-3.1.6)."""
 
 from __future__ import annotations
 
@@ -6,15 +7,14 @@ import math
 from dataclasses import dataclass
 
 from iwb.core.params import IWBConfig, VehicleProfile
-
-KMH = 1.0 / 3.6  #: one km/h in m/s
+from iwb.core.units import MPS_PER_KMH
 
 
 def braking_decel(profile: VehicleProfile, v_mps: float) -> float:
     """Straight-road braking deceleration a_b(v) [m/s^2, negative]: the cubic fit of thesis
     Table 3.1 with v clamped to the fit's range (docs/model.md section 3)."""
     b = profile.braking
-    v = min(max(v_mps, b.fit_v_min_kmh * KMH), b.fit_v_max_kmh * KMH)
+    v = min(max(v_mps, b.fit_v_min_kmh * MPS_PER_KMH), b.fit_v_max_kmh * MPS_PER_KMH)
     c3, c2, c1, c0 = b.cubic
     return ((c3 * v + c2) * v + c1) * v + c0
 
@@ -37,11 +37,12 @@ def curve_coefficient(profile: VehicleProfile, v_mps: float, delta_rad: float) -
 
 @dataclass(frozen=True, slots=True)
 class Derived:
-    """Per-step derived quantities: radius R [m] (inf = straight), turn sign sigma, steering
-    delta [rad], a_b, a_cc, a_exp [m/s^2, negative], t_b, t_f [s], distance margin [m]."""
+    """Per-step derived quantities: radius R [m] (inf = straight), ``turn_sign`` (+1 left,
+    -1 right, 0 straight), steering delta [rad], a_b, a_cc, a_exp [m/s^2, negative], t_b,
+    t_f [s], distance margin [m]."""
 
     radius_m: float
-    sigma: float
+    turn_sign: float
     delta_rad: float
     a_b_mps2: float
     a_cc_mps2: float
@@ -56,13 +57,13 @@ class Derived:
 
 
 def derive(profile: VehicleProfile, config: IWBConfig, v_mps: float, ay_mps2: float) -> Derived:
-    """R, sigma, delta, the braking decelerations, t_b and t_f from v and ay
+    """R, turn_sign, delta, the braking decelerations, t_b and t_f from v and ay
     (docs/model.md section 3; thesis eqs. 3.1-3.8)."""
     if abs(ay_mps2) < config.ay_straight_mps2:
-        radius, sigma = math.inf, 0.0
+        radius, turn_sign = math.inf, 0.0
     else:
         radius = max(v_mps * v_mps / abs(ay_mps2), profile.limits.r_min_m)
-        sigma = math.copysign(1.0, ay_mps2)
+        turn_sign = math.copysign(1.0, ay_mps2)
     delta = steering_angle(profile, radius)
     a_b = braking_decel(profile, v_mps)
     # A curve never brakes better than the straight road (friction circle): gamma_c >= 1.
@@ -71,4 +72,4 @@ def derive(profile: VehicleProfile, config: IWBConfig, v_mps: float, ay_mps2: fl
     a_exp = a_cc / profile.braking.gamma_s
     t_b = -v_mps / a_exp
     margin = 0.0 if math.isinf(radius) else profile.m_curve_m
-    return Derived(radius, sigma, delta, a_b, a_cc, a_exp, t_b, t_b + profile.t_warn_s, margin)
+    return Derived(radius, turn_sign, delta, a_b, a_cc, a_exp, t_b, t_b + profile.t_warn_s, margin)

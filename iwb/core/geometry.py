@@ -1,4 +1,4 @@
-"""Car-pedestrian geometry (IWB_SPEC section 5; thesis 3.1.3, Fig. 3.2 "Distcarped")."""
+"""Car-pedestrian geometry (docs/model.md section 4; thesis 3.1.3, Fig. 3.2 "Distcarped")."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Information module: could a collision happen at all within t_f? (IWB_SPEC section 6;
+"""Information module: could a collision happen at all within t_f? (docs/model.md section 6;
 thesis 3.2.1.)
 
 Two constructions:
@@ -21,7 +21,7 @@ Two constructions:
 - :class:`ThesisInformation` reproduces the thesis's polygon from constant-control arcs
   (front/right/back/left borders, ax_last = -v/k on the back border, R < R_min and theta > pi
   dropped) with a 20-gon for the pedestrian, tested with shapely. It is *not* sound
-  (IWB_SPEC flaws 1-2) and is kept to compare against.
+  (docs/model.md section 6.7, flaws 1-2) and is kept to compare against.
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ _SHARED_MAX = 1024
 
 
 class SoundInformation:
-    """Sound Information region (IWB_SPEC section 6 decision), cached per speed bin."""
+    """Sound Information region (docs/model.md sections 6.1-6.5), cached per speed bin."""
 
     def __init__(
         self, profile: VehicleProfile, config: IWBConfig, ds_m: float = 0.02, shared: bool = True
@@ -212,7 +212,8 @@ class ThesisInformation:
     with ax swept ax_max..ax_last, offset half_width_m right; back: ax_last, ay swept back,
     offset rear_m behind; left: ay = +ay_max, ax_last..ax_max, offset half_width_m left), with
     corner points between groups. ax_last = max(ax_min, -v/k) is the thesis's "last ax that made
-    the car not stop" (IWB_SPEC flaw 1). Samples with R < R_min or theta > pi are dropped. The
+    the car not stop" (docs/model.md section 6.7, flaw 1). Samples with R < R_min or
+    theta > pi are dropped. The
     pedestrian region is a 20-gon of radius vp_max k + r_p (``exact_disc=True``: the disc
     itself, tested with shapely.dwithin, which is faster and slightly larger). ``n_samples``
     per sweep is odd so that ay = 0 is one of them. Polygons depend only on v (cached per speed).

@@ -1,4 +1,4 @@
-"""Compiled kernels for the per-step hot path (issue 5), with the same arithmetic as the numpy
+"""Compiled kernels for the per-step hot path, with the same arithmetic as the numpy
 path in ``information.py``, ``kinematics.py``, ``geometry.py`` and ``modules.py``.
 
 Each kernel does one module's whole work for all pedestrians in one call, with early exits
@@ -121,7 +121,7 @@ def predict_poses(
     a_brake: float,
     t_d: float,
     radius: float,
-    sigma: float,
+    turn_sign: float,
     ts: float,
     n_k: int,
     out: Any,
@@ -176,10 +176,10 @@ def predict_poses(
                 return i
             fwd = radius * math.sin(theta)
             half = math.sin(0.5 * theta)
-            lat = sigma * radius * 2.0 * (half * half)
+            lat = turn_sign * radius * 2.0 * (half * half)
             out[i, 1] = x + fwd * c - lat * sn
             out[i, 2] = y + fwd * sn + lat * c
-            out[i, 3] = psi + sigma * theta
+            out[i, 3] = psi + turn_sign * theta
             out[i, 4] = math.cos(out[i, 3])
             out[i, 5] = math.sin(out[i, 3])
     return n
@@ -249,7 +249,7 @@ def warn_brake(
     a_exp: float,
     t_d: float,
     radius: float,
-    sigma: float,
+    turn_sign: float,
     ts: float,
     n_k: int,
     peds: FloatArray,
@@ -272,7 +272,7 @@ def warn_brake(
     t_hit = np.empty(c)
     dmin = np.empty(c)
     tmin = np.empty(c)
-    n = predict_poses(x, y, psi, v, ax, False, a_exp, 0.0, radius, sigma, ts, n_k, poses)
+    n = predict_poses(x, y, psi, v, ax, False, a_exp, 0.0, radius, turn_sign, ts, n_k, poses)
     check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
     j = 0
     for i in range(1, c):
@@ -297,7 +297,7 @@ def warn_brake(
     t_hit2 = np.empty(n_warn)
     dmin2 = np.empty(n_warn)
     tmin2 = np.empty(n_warn)
-    n = predict_poses(x, y, psi, v, ax, True, a_exp, t_d, radius, sigma, ts, n_k, poses)
+    n = predict_poses(x, y, psi, v, ax, True, a_exp, t_d, radius, turn_sign, ts, n_k, poses)
     check_candidates(
         poses, n, peds, cand2, front, rear, half_w, r_p, margin, hit2, t_hit2, dmin2, tmin2
     )

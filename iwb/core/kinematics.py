@@ -1,4 +1,5 @@
-"""Prediction kinematics shared by the three modules (IWB_SPEC section 4; thesis eqs. 3.9-3.18).
+"""Prediction kinematics shared by the three modules (docs/model.md section 5; thesis eqs.
+3.9-3.18).
 
 All functions are vectorised over the prediction grid ``k`` (seconds from now, shape (K,)).
 """
@@ -13,10 +14,13 @@ import numpy.typing as npt
 from iwb.core.kernels import TURN_BACK_RAD
 from iwb.core.state import FloatArray
 
+GRID_EPS = 1e-9
+"""Tolerance (in steps) when counting grid points: t_f / ts = 3.0000000001 counts 4 points."""
+
 
 def grid_points(t_f_s: float, ts_s: float) -> int:
-    """Number of prediction grid points k = 0, ts, ..., <= t_f (IWB_SPEC section 4)."""
-    return math.floor(t_f_s / ts_s + 1e-9) + 1
+    """Number of prediction grid points k = 0, ts, ..., <= t_f (docs/model.md section 5)."""
+    return math.floor(t_f_s / ts_s + GRID_EPS) + 1
 
 
 def arc_length(v_mps: float, a_mps2: float, k_s: npt.ArrayLike) -> tuple[FloatArray, float]:
@@ -33,7 +37,8 @@ def arc_length_braking(
     v_mps: float, ax_mps2: float, a_brake_mps2: float, t_d_s: float, k_s: npt.ArrayLike
 ) -> tuple[FloatArray, float]:
     """Arc length when the car keeps ``ax`` for the reaction delay ``t_d`` and then brakes at
-    ``a_brake`` (< 0) until it stops: piecewise, not the thesis's eq. 3.18 (IWB_SPEC flaw 3).
+    ``a_brake`` (< 0) until it stops: piecewise, not the thesis's eq. 3.18 (docs/model.md
+    section 8.1, flaw 3).
 
     Returns ``(s, t_stop)``: s [m] on the grid and the predicted stop time [s]."""
     k = np.asarray(k_s, dtype=np.float64)
@@ -55,11 +60,11 @@ def poses_on_arc(
     psi: float,
     s_m: npt.ArrayLike,
     radius_m: float,
-    sigma: float,
+    turn_sign: float,
 ) -> tuple[FloatArray, FloatArray, FloatArray, npt.NDArray[np.bool_]]:
-    """CoM poses after arc length ``s`` on a circle of radius R turning ``sigma`` (+1 left,
-    -1 right), or on a straight line when R is infinite (IWB_SPEC section 4, thesis 3.14-3.17
-    in the world frame): p = p0 + R sin(theta) h + sigma R (1 - cos theta) n, theta = s / R.
+    """CoM poses after arc length ``s`` on a circle of radius R turning ``turn_sign`` (+1 left,
+    -1 right), or on a straight line when R is infinite (docs/model.md section 5, thesis 3.14-3.17
+    in the world frame): p = p0 + R sin(theta) h + turn_sign R (1 - cos theta) n, theta = s / R.
 
     Returns ``(x, y, psi, valid)``; ``valid`` is False where theta > TURN_BACK_RAD (= pi: the
     car would turn back; such poses are discarded, thesis 3.2.1)."""
@@ -69,10 +74,10 @@ def poses_on_arc(
         return x + s * c, y + s * sn, np.full_like(s, psi), np.ones(s.shape, dtype=np.bool_)
     theta = s / radius_m
     fwd = radius_m * np.sin(theta)
-    lat = sigma * radius_m * 2.0 * np.sin(0.5 * theta) ** 2  # = sigma R (1 - cos theta)
+    lat = turn_sign * radius_m * 2.0 * np.sin(0.5 * theta) ** 2  # = turn_sign R (1 - cos theta)
     return (
         x + fwd * c - lat * sn,
         y + fwd * sn + lat * c,
-        psi + sigma * theta,
+        psi + turn_sign * theta,
         theta <= TURN_BACK_RAD,
     )

@@ -1,4 +1,4 @@
-"""Warning and Braking modules (IWB_SPEC sections 7-8; thesis 3.2.2-3.2.3).
+"""Warning and Braking modules (docs/model.md sections 7-8; thesis 3.2.2-3.2.3).
 
 Both predict the car along one constant-radius arc and the pedestrians along straight lines
 at constant speed, and flag a pedestrian when distcarped drops below the margin at some grid
@@ -59,7 +59,7 @@ def _checked_length(k: FloatArray, t_stop: float, valid: npt.NDArray[np.bool_]) 
 def _predict(
     ego: EgoState, d: Derived, k: FloatArray, s: FloatArray, t_stop: float
 ) -> CarPrediction:
-    x, y, psi, valid = poses_on_arc(ego.x, ego.y, ego.psi, s, d.radius_m, d.sigma)
+    x, y, psi, valid = poses_on_arc(ego.x, ego.y, ego.psi, s, d.radius_m, d.turn_sign)
     n = _checked_length(k, t_stop, valid)
     return CarPrediction(k[:n], x[:n], y[:n], psi[:n], t_stop)
 
@@ -71,7 +71,7 @@ def predict_warning(ego: EgoState, d: Derived, k_s: FloatArray) -> CarPrediction
 
 
 def predict_braking(ego: EgoState, d: Derived, k_s: FloatArray, t_d_s: float) -> CarPrediction:
-    """Car keeps ax for t_d, then brakes at a_exp until it stops (IWB_SPEC section 8)."""
+    """Car keeps ax for t_d, then brakes at a_exp until it stops (docs/model.md section 8.1)."""
     s, t_stop = arc_length_braking(ego.v, ego.ax, d.a_exp_mps2, t_d_s, k_s)
     return _predict(ego, d, k_s, s, t_stop)
 

@@ -29,6 +29,8 @@ a contact counts as the pedestrian's doing (no collision)."""
 AY_MAX_MPS2 = 9.0
 """The car's lateral-acceleration bound [m/s^2] (thesis 3.2.1); also the largest v^2/R the
 curve nets' speed limits allow."""
+AY_EPS_MPS2 = 1e-9
+"""Tolerance [m/s^2] when comparing v^2/R with a lateral-acceleration limit."""
 TIME_EPS_S = 1e-9
 """Tolerance [s] when comparing simulation times built from sums of steps."""
 
@@ -86,7 +88,8 @@ class BrakeModel:
 
 @dataclass(frozen=True, slots=True)
 class VehicleProfile:
-    """One car: geometry, bounds, braking fits, margins, brake model (docs/model.md sections 2-3)."""
+    """One car: geometry, bounds, braking fits, margins, brake model (docs/model.md
+    sections 2-3)."""
 
     name: str = "carmaker_demo"
     description: str = ""

@@ -11,9 +11,11 @@ import numpy as np
 
 from iwb.core.brake import BrakeActuator, speed_after
 from iwb.core.controller import IWBController
+from iwb.core.decision import Controller, NullController
 from iwb.core.geometry import distcarped
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.state import EgoState, pedestrians_array
+from iwb.core.units import kmh_to_mps
 
 
 @dataclass(frozen=True, slots=True)
@@ -36,7 +38,7 @@ class LoopResult:
     minimum distcarped [m] over the run, braking onset time [s] (inf if never), car speed at the
     onset [m/s], final car position [m]."""
 
-    collision: bool
+    contact: bool
     impact_speed_mps: float
     min_distance_m: float
     t_brake_s: float
@@ -56,7 +58,7 @@ def run_crossing(
     front_x = case.v_car_mps * case.ttc_s + g.front_m  # car front at contact time, world x
     ped_x = front_x
     ped_y = case.impact_offset_m - case.v_ped_mps * case.ttc_s
-    ctrl = IWBController(profile, config) if with_iwb else None
+    ctrl: Controller = IWBController(profile, config) if with_iwb else NullController()
     brake = BrakeActuator(profile.brake_model, ts)
     x, v, ax = 0.0, case.v_car_mps, 0.0
     braking = False
@@ -69,7 +71,7 @@ def run_crossing(
         min_d = min(min_d, d)
         if d <= 0.0:
             return LoopResult(True, v, d, t_brake, v_brake, x)
-        if ctrl is not None and not braking:
+        if not braking:
             ego = EgoState(x, 0.0, 0.0, v, ax, 0.0)
             dec = ctrl.step(ego, pedestrians_array(ped_x, py, math.pi / 2, case.v_ped_mps))
             if dec.braking:
@@ -91,7 +93,7 @@ def demo_grid(
     rows = []
     for v_kmh in np.arange(10.0, 61.0, 10.0):
         for v_ped in (0.5, 1.0, 2.0, 3.0, 4.0):
-            case = Crossing(float(v_kmh) / 3.6, v_ped)
+            case = Crossing(kmh_to_mps(float(v_kmh)), v_ped)
             rows.append(
                 (
                     float(v_kmh),

@@ -14,8 +14,8 @@ from iwb.core import kernels
 
 FloatArray = npt.NDArray[np.floating[Any]]
 
-#: Column order of a pedestrian state array of shape (N, 4).
-PED_X, PED_Y, PED_PHI, PED_V = 0, 1, 2, 3
+#: Column order of a pedestrian state array of shape (N, 4) (defined once, in the kernels).
+PED_X, PED_Y, PED_PHI, PED_V = kernels.PED_X, kernels.PED_Y, kernels.PED_PHI, kernels.PED_V
 
 
 class StateError(ValueError):
@@ -65,5 +65,5 @@ def check_pedestrians(peds: npt.ArrayLike) -> FloatArray:
         raise StateError(f"pedestrian {bad} has a non-finite state: {arr[bad].tolist()}")
     if (arr[:, PED_V] < 0).any():
         bad = int(np.flatnonzero(arr[:, PED_V] < 0)[0])
-        raise StateError(f"pedestrian {bad} has a negative speed {arr[bad, PED_V]!r}")
+        raise StateError(f"pedestrian {bad} has a negative speed {float(arr[bad, PED_V])!r}")
     return arr

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 KMH_PER_MPS = 3.6
 """km/h in one m/s."""
+MPS_PER_KMH = 1.0 / KMH_PER_MPS
+"""m/s in one km/h."""
 
 
 def kmh_to_mps(v_kmh: float) -> float:

@@ -29,8 +29,9 @@ from iwb.cases import build_case
 from iwb.core.baselines import BrakeFromTime
 from iwb.core.controller import IWBController
 from iwb.core.derived import steering_angle
-from iwb.core.params import VehicleProfile, load_profile
+from iwb.core.params import AY_EPS_MPS2, STEP_S, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
+from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.experiments import THESIS_BRAKING_M
 from iwb.paths import project_root
 from iwb.scenario import Case, Scenario, load_scenario
@@ -66,8 +67,8 @@ def braking_distance(res: RunResult) -> tuple[float, float]:
 def _straight_run(v_kmh: float, profile: VehicleProfile) -> RunResult:
     return run_closed_loop(
         nets.net_path("straight"),
-        EgoSpec(("WM", "ME"), 20.0, v_kmh / 3.6),
-        controller=BrakeFromTime(BRAKE_AT_S, 0.01),
+        EgoSpec(("WM", "ME"), 20.0, kmh_to_mps(v_kmh)),
+        controller=BrakeFromTime(BRAKE_AT_S, STEP_S),
         profile=profile,
         t_end_s=BRAKE_AT_S + 5.0,
         log_pedestrians=False,
@@ -115,13 +116,13 @@ def curve_table(profile: VehicleProfile, straight: pd.DataFrame) -> pd.DataFrame
     ay_max = profile.limits.ay_max_mps2
     for radius in CURVE_RADII_M:
         for v_kmh in CURVE_SPEEDS_KMH:
-            v = v_kmh / 3.6
-            if v * v / radius > ay_max + 1e-9:
+            v = kmh_to_mps(v_kmh)
+            if v * v / radius > ay_max + AY_EPS_MPS2:
                 continue
             res = run_closed_loop(
                 _curve_net(radius),
                 EgoSpec(("C1", "C2") * 3, 4.6, v),
-                controller=BrakeFromTime(BRAKE_AT_S, 0.01),
+                controller=BrakeFromTime(BRAKE_AT_S, STEP_S),
                 profile=profile,
                 t_end_s=BRAKE_AT_S + 5.0,
                 log_pedestrians=False,
@@ -150,7 +151,7 @@ def slope_table(curves: pd.DataFrame) -> pd.DataFrame:
         rows.append(
             {
                 "speed_kmh": int(v_kmh),
-                "v_mps": round(v_kmh / 3.6, 6),
+                "v_mps": round(kmh_to_mps(v_kmh), 6),
                 "slope_per_rad": round(slope, 5),
                 "points": len(g),
                 "thesis_slope_per_rad": THESIS_SLOPES.get(int(v_kmh), math.nan),
@@ -191,7 +192,7 @@ def factor_of_safety_table(profile: VehicleProfile) -> pd.DataFrame:
                     "road": road,
                     "radius_m": radius,
                     "speed_kmh": v_kmh,
-                    "speed_at_brake_kmh": round(vb * 3.6, 3),
+                    "speed_at_brake_kmh": round(mps_to_kmh(vb), 3),
                     "a_cc_mps2": round(o.a_exp_at_brake_mps2, 4),
                     "distance_m": round(d, 4),
                     "a_req_mps2": round(a_req, 4),

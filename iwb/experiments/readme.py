@@ -463,7 +463,7 @@ def _other(results_dir: Path) -> str:
     rows.append(
         [
             f"`make demo` (point mass, {len(iwb)} cases)",
-            f"collisions: {int(iwb.collision.sum())} with IWB, {int(none.collision.sum())} "
+            f"contacts: {int(iwb.contact.sum())} with IWB, {int(none.contact.sum())} "
             f"without; min distance {lo.min_distance_m:.2f} m ({_g(lo.v_car_kmh)} km/h) to "
             f"{hi.min_distance_m:.2f} m ({_g(hi.v_car_kmh)} km/h, {_g(hi.v_ped_mps)} m/s "
             "pedestrian)",

@@ -174,9 +174,8 @@ def summary_markdown(out_dir: Path) -> str:
         for v, g in iwb.groupby("car_speed_kmh"):
             d = g["min_distance_m"]
             bound = THESIS_BRAKING_M.get(round(float(v)), math.nan) * 0.1
-            lines.append(
-                f"| {v:g} | {d.min():.3f} | {d.median():.3f} | {d.max():.3f} | {_two_decimals(bound)} |"
-            )
+            row = f"| {v:g} | {d.min():.3f} | {d.median():.3f} | {d.max():.3f} |"
+            lines.append(f"{row} {_two_decimals(bound)} |")
         lines.append("")
     sc = out_dir / "sudden_changes_comparison.csv"
     if sc.exists():

@@ -45,9 +45,9 @@ BASE_OPTIONS: tuple[str, ...] = (
     "--pedestrian.striping.dawdling",
     "0",
 )
-"""Options every run gets (docs/sumo.md section 5): ballistic update (exact v^2/2a stopping), car-person
-collisions reported on crossings, never teleport, no per-step console log, exact walking
-speeds. The step length is added separately (default 0.01 s)."""
+"""Options every run gets (docs/sumo.md section 5): ballistic update (exact v^2/2a
+stopping), car-person collisions reported on crossings, never teleport, no per-step console
+log, exact walking speeds. The step length is added separately (default 0.01 s)."""
 
 
 class SumoError(RuntimeError):

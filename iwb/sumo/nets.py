@@ -27,7 +27,8 @@ LANE_WIDTH_M = 3.2
 SIDEWALK_WIDTH_M = 2.0
 CROSSING_WIDTH_M = 4.0
 ARC_STEP_DEG = 0.5
-"""Shape-point spacing on arcs (0.5 deg + precision 5 keeps lanes within ~1 cm; docs/sumo.md section 4)."""
+"""Shape-point spacing on arcs (0.5 deg + precision 5 keeps lanes within ~1 cm; docs/sumo.md
+section 4)."""
 CURVE_CROSSING_DEG = 240.0
 """Arc angle from the curve's start to the crossing node, in the ego's direction [deg]."""
 NETS_DIR = project_dir("sumo_nets")
@@ -136,7 +137,12 @@ def write_straight(directory: Path = NETS_DIR, name: str = "straight") -> Path:
     _write_xml(directory / f"{name}.edg.xml", edges)
     cons = ET.Element("connections")
     ET.SubElement(
-        cons, "crossing", node="M", edges="ME EM", priority="true", width=_xml_number(CROSSING_WIDTH_M)
+        cons,
+        "crossing",
+        node="M",
+        edges="ME EM",
+        priority="true",
+        width=_xml_number(CROSSING_WIDTH_M),
     )
     _write_xml(directory / f"{name}.con.xml", cons)
     _netccfg(directory / f"{name}.netccfg", name)
@@ -173,9 +179,9 @@ def write_curve(
     as a test needs (route ``C1 C2 C1 C2 ...``). Edge C1 runs A (0 deg of arc, the origin,
     heading east) -> X (240 deg), C2 runs X -> A (360 deg); ``-C1``/``-C2`` are the opposite
     direction. A zebra crossing sits on node X (radial, across C2/-C2).
-    ``lane_lengths_m`` sets ``length=`` on the edges (docs/sumo.md section 4: all lanes get the edge's
-    average length; the fix is the ego lane's own) and ``internal_arc_deg`` (per node) the arc
-    angles spanned by the ego's internal lane there, which then gets an exact arc instead of
+    ``lane_lengths_m`` sets ``length=`` on the edges (docs/sumo.md section 4: all lanes get the
+    edge's average length; the fix is the ego lane's own) and ``internal_arc_deg`` (per node)
+    the arc angles spanned by the ego's internal lane there, which then gets an exact arc instead of
     netconvert's Bezier (10 cm off the circle at R = 10 m)."""
     if not (math.isfinite(radius_m) and radius_m >= 4.0):
         raise NetError(f"curve radius must be a number >= 4 m, got {radius_m!r}")
