@@ -19,9 +19,10 @@ import pandas as pd
 
 from iwb.batch import BatchReport, run_batch, specs_for
 from iwb.experiments import THESIS_BRAKING_M
+from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 
-RESULTS_DIR = Path(__file__).resolve().parents[2] / "results"
+RESULTS_DIR = project_dir("results")
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import ModuleType
+from typing import TypedDict, Unpack
 
 import numpy as np
 from traci.step import StepListener
@@ -384,42 +385,31 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         return out
 
 
+class PluginOptions(TypedDict, total=False):
+    """The keyword options of :class:`IWBPlugin` (and :func:`attach`)."""
+
+    controller: Controller | str
+    profile: VehicleProfile | None
+    config: IWBConfig | None
+    cruise_mps: float | None
+    sense_range_m: float
+    scripted: Sequence[PedestrianScript]
+    log_pedestrians: bool
+    colour: bool
+    wait_s: float
+    hold_s: float
+    perception: Perception | None
+
+
 def attach(
-    sim: Simulation | ModuleType,
-    vehicle_id: str,
-    *,
-    controller: Controller | str = "iwb",
-    profile: VehicleProfile | None = None,
-    config: IWBConfig | None = None,
-    cruise_mps: float | None = None,
-    sense_range_m: float = SENSE_RANGE_M,
-    scripted: Sequence[PedestrianScript] = (),
-    log_pedestrians: bool = True,
-    colour: bool = True,
-    wait_s: float = 60.0,
-    hold_s: float = 0.5,
-    perception: Perception | None = None,
+    sim: Simulation | ModuleType, vehicle_id: str, **options: Unpack[PluginOptions]
 ) -> IWBPlugin:
-    """Create an :class:`IWBPlugin` for ``vehicle_id``, create its scripted pedestrians and
-    register it as a StepListener of ``sim`` (an :class:`iwb.sumo.backend.Simulation`, which
-    removes it again on close, or the libsumo/traci module itself). Returns the plug-in; its
-    ``log`` and ``outcome`` fill as SUMO steps."""
+    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` as for the plug-in), create
+    its scripted pedestrians and register it as a StepListener of ``sim`` (an
+    :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the libsumo/traci
+    module itself). Returns the plug-in; its ``log`` and ``outcome`` fill as SUMO steps."""
     api = sim.api if isinstance(sim, Simulation) else sim
-    plugin = IWBPlugin(
-        api,
-        vehicle_id,
-        controller=controller,
-        profile=profile,
-        config=config,
-        cruise_mps=cruise_mps,
-        sense_range_m=sense_range_m,
-        scripted=scripted,
-        log_pedestrians=log_pedestrians,
-        colour=colour,
-        wait_s=wait_s,
-        hold_s=hold_s,
-        perception=perception,
-    )
+    plugin = IWBPlugin(api, vehicle_id, **options)
     plugin.begin()
     if isinstance(sim, Simulation):
         sim.add_step_listener(plugin)
