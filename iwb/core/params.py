@@ -59,6 +59,8 @@ class Limits:
     ay_max_mps2: float = AY_MAX_MPS2
     delta_max_deg: float = 37.3
     r_min_m: float = 3.616
+    v_max_mps: float = 70.0
+    """Top speed of the car [m/s]: ego states above it are rejected (not physical)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -179,6 +181,7 @@ def _check_profile(p: VehicleProfile) -> None:
         ("geometry.wheelbase_m", g.wheelbase_m),
         ("limits.ay_max_mps2", lim.ay_max_mps2),
         ("limits.r_min_m", lim.r_min_m),
+        ("limits.v_max_mps", lim.v_max_mps),
         ("braking.gamma_s", b.gamma_s),
         ("brake_model.jerk_mps3", p.brake_model.jerk_mps3),
         ("brake_model.peak_decel_mps2", p.brake_model.peak_decel_mps2),
