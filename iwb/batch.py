@@ -2,42 +2,78 @@
 
 - Deterministic: the run list, each run's SUMO seed and the final table's row order depend only
   on the scenario, never on the number of workers or the completion order.
+- Keyed by inputs: every run carries a key, the hash of everything that determines it (the
+  resolved case, the controller and seed, the scenario-level settings, the vehicle profile, the
+  net file's bytes, the model's source code and the SUMO version). A finished run is reused
+  only when its key matches; edit a scenario, a profile, a net or the model and the affected
+  runs are redone.
 - Resumable: every finished run is appended (and fsync'ed) to ``<table>.journal.jsonl`` as it
-  finishes; the journal is never rewritten. Re-running skips runs the journal has as finished;
-  runs recorded as failed are tried again (their failure records stay in the journal). A
-  SIGKILL loses at most the runs in flight.
+  finishes; the journal is never rewritten. Re-running skips runs the journal has as finished
+  with the same key; failed runs are tried again (their records stay in the journal). A
+  SIGKILL loses at most the runs in flight; Ctrl-C stops cleanly with the same guarantee.
 - A run that fails (bad input, SUMO error) is recorded with a one-line error and the batch goes
   on; a run that kills its worker (libsumo segfaults on some inputs) is isolated by re-running
   the in-flight runs one by one and recorded as ``worker crashed``. The report counts failures
   so the CLI can exit non-zero.
-- The table ``<table>.csv`` is regenerated from the journal at the end, sorted in run order.
+- The table ``<table>.csv`` is regenerated from the journal at the end: exactly the runs of the
+  current specs, in run order (runs of an older version of the scenario stay in the journal).
+- One batch per table at a time (a lock file); runs are generated lazily, so a huge grid costs
+  no memory before it runs (the CLI refuses more than :data:`MAX_RUNS` without ``--force``).
 - Local process pool by default; ``scheduler=ADDRESS`` runs the same tasks on a Dask cluster
-  (workers must have one thread each: libsumo allows one simulation per process).
+  (workers must have one thread each: libsumo allows one simulation per process). Runs carry
+  their resolved scenario, so workers need no path that only the client can resolve; a batch
+  whose workers are all gone fails after ``worker_timeout_s``.
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import csv
+import dataclasses
+import fcntl
+import hashlib
 import json
+import math
 import multiprocessing
 import os
+import signal
+import tempfile
+import time
 import zlib
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass
 from functools import lru_cache
+from importlib import resources
+from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any
 
 from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
-from iwb.scenario import CASE_FIELDS, Case, Scenario, load_scenario
+from iwb.core.params import load_profile
+from iwb.scenario import CASE_FIELDS, Case, Scenario
 
 DASK_CONNECT_TIMEOUT_S = 10
+DASK_WORKER_TIMEOUT_S = 60.0
+"""How long [s] a Dask batch waits without any worker before it gives up."""
+MAX_RUNS = 20_000
+"""Largest batch the CLI starts without ``--force``."""
+SECONDS_PER_RUN = 0.1
+"""Rough wall time [s] of one run on one worker (scenario 1: 0.076 s measured in make bench),
+for the estimate printed before a batch."""
+MODEL_PACKAGES = ("core", "sumo")
+MODEL_MODULES = ("cases.py", "scenario.py")
+"""The source files whose bytes make the model's version in every run key."""
 
 
 class BatchError(RuntimeError):
-    """The batch cannot run at all (bad scheduler, missing Dask); one line."""
+    """The batch cannot run at all (bad scheduler, missing Dask, locked or unwritable output,
+    interrupted); one line."""
+
+
+class InterruptedBatchError(BatchError):
+    """Ctrl-C: the batch stopped; what finished is in the journal."""
 
 
 RUN_ID_SEP = "|"
@@ -60,39 +96,160 @@ COLUMNS = (*KEY_COLUMNS, *RESULT_COLUMNS)
 
 @dataclass(frozen=True, slots=True)
 class RunSpec:
-    """One run: a case of a scenario file with one controller and its SUMO seed."""
+    """One run: a case of a (resolved) scenario with one controller, its SUMO seed and its
+    input key."""
 
     run_id: str
-    scenario: str
-    scenario_path: str
-    case: tuple[tuple[str, Any], ...]
+    scenario: Scenario
+    case: Case
     controller: str
     seed: int
+    key: str
+
+
+# ----------------------------------------------------------------------------- run keys
+
+
+@lru_cache(maxsize=1)
+def model_version() -> str:
+    """sha256 of the model's source files (:data:`MODEL_PACKAGES`, :data:`MODEL_MODULES`)."""
+    root = resources.files("iwb")
+    h = hashlib.sha256()
+    files: list[tuple[str, bytes]] = []
+    for pkg in MODEL_PACKAGES:
+        for f in root.joinpath(pkg).iterdir():
+            if f.name.endswith(".py"):
+                files.append((f"{pkg}/{f.name}", f.read_bytes()))
+    files += [(name, root.joinpath(name).read_bytes()) for name in MODEL_MODULES]
+    for name, data in sorted(files):
+        h.update(name.encode() + b"\0" + hashlib.sha256(data).digest())
+    return h.hexdigest()
+
+
+def sumo_version() -> str:
+    """The installed eclipse-sumo version."""
+    try:
+        return version("eclipse-sumo")
+    except PackageNotFoundError:  # pragma: no cover - depends on the installation
+        return "unknown"
+
+
+@lru_cache(maxsize=64)
+def _file_sha256(path: str, mtime_ns: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def file_sha256(path: Path) -> str:
+    """sha256 of a file's bytes ("missing" when it does not exist: the run then fails)."""
+    try:
+        return _file_sha256(str(path), path.stat().st_mtime_ns)
+    except OSError:
+        return "missing"
+
+
+SETTINGS_EXCLUDED = ("name", "description", "controllers", "case", "grid", "grid_zip", "source")
+"""Scenario fields that do not determine a single run (the run's case and controller do)."""
+
+
+def _settings_digest(scenario: Scenario) -> str:
+    fields = {
+        f.name: getattr(scenario, f.name)
+        for f in dataclasses.fields(scenario)
+        if f.name not in SETTINGS_EXCLUDED
+    }
+    try:
+        profile: Any = asdict(load_profile(_profile_ref(scenario)))
+    except Exception as exc:  # an unloadable profile fails the run; key it by the message
+        profile = f"error: {exc}"
+    payload = {"settings": fields, "profile": profile, "model": model_version()}
+    payload["sumo"] = sumo_version()
+    text = json.dumps(payload, sort_keys=True, default=_jsonable)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _profile_ref(scenario: Scenario) -> str | Path:
+    resolve = getattr(scenario, "profile_path", None)
+    return resolve() if callable(resolve) else scenario.profile
+
+
+def _jsonable(value: object) -> object:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return asdict(value)
+    return str(value)
+
+
+def run_key(scenario: Scenario, case: Case, controller: str, seed: int) -> str:
+    """The hash of everything that determines one run (see the module docstring)."""
+    payload = {
+        "case": asdict(case),
+        "controller": controller,
+        "seed": seed,
+        "settings": _settings_digest(scenario),
+        "net": file_sha256(scenario.net_path(case)),
+    }
+    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
+
+
+# ----------------------------------------------------------------------------- specs
+
+
+def _resolved(scenario: Scenario) -> Scenario:
+    """The scenario with an absolute source path, so that relative nets and profiles resolve
+    the same on every worker."""
+    if scenario.source.is_absolute():
+        return scenario
+    return dataclasses.replace(scenario, source=scenario.source.resolve())
+
+
+def iter_specs(scenario: Scenario) -> Iterator[RunSpec]:
+    """Every run of ``scenario``, lazily: cases in grid order x controllers in file order."""
+    sc = _resolved(scenario)
+    for case in sc.cases():
+        cid = sc.case_id(case)
+        seed = zlib.crc32(f"{sc.seed}|{cid}".encode()) % 2_000_000_000
+        for ctrl in sc.controllers:
+            yield RunSpec(
+                run_id=make_run_id(sc.name, cid, ctrl),
+                scenario=sc,
+                case=case,
+                controller=ctrl,
+                seed=seed,
+                key=run_key(sc, case, ctrl, seed),
+            )
 
 
 def specs_for(scenario: Scenario) -> list[RunSpec]:
-    """Every run of ``scenario``: cases in grid order x controllers in file order."""
-    out = []
-    for case in scenario.cases():
-        cid = scenario.case_id(case)
-        seed = zlib.crc32(f"{scenario.seed}|{cid}".encode()) % 2_000_000_000
-        for ctrl in scenario.controllers:
-            out.append(
-                RunSpec(
-                    run_id=make_run_id(scenario.name, cid, ctrl),
-                    scenario=scenario.name,
-                    scenario_path=str(scenario.source),
-                    case=tuple(asdict(case).items()),
-                    controller=ctrl,
-                    seed=seed,
-                )
-            )
-    return out
+    """Every run of ``scenario`` as a list (small scenarios; see :func:`iter_specs`)."""
+    return list(iter_specs(scenario))
 
 
-@lru_cache(maxsize=8)
-def _scenario(path: str) -> Scenario:
-    return load_scenario(path)
+def count_runs(scenario: Scenario) -> int:
+    """How many runs ``scenario`` has (cases x controllers), without building the runs: the
+    grid's product, or a count of the cases the lateral-acceleration limit lets through."""
+    if math.isfinite(scenario.max_lateral_accel_mps2):
+        n_cases = sum(1 for _ in scenario.cases())
+    else:
+        n_cases = 1
+        zipped = 0
+        for key, values in scenario.grid:
+            if key in scenario.grid_zip:
+                zipped = len(values)
+            else:
+                n_cases *= len(values)
+        n_cases *= max(zipped, 1)
+    return n_cases * len(scenario.controllers)
+
+
+def size_check(n_runs: int, workers: int, force: bool) -> str:
+    """A one-line estimate of the batch; BatchError above :data:`MAX_RUNS` without force."""
+    hours = n_runs * SECONDS_PER_RUN / max(1, workers) / 3600.0
+    text = f"{n_runs:,} runs, roughly {hours:.1f} h on {max(1, workers)} worker(s)"
+    if n_runs > MAX_RUNS and not force:
+        raise BatchError(f"{text}: more than {MAX_RUNS:,} runs; add --force to start it")
+    return text
+
+
+# ----------------------------------------------------------------------------- one run
 
 
 def _one_line(exc: BaseException) -> str:
@@ -103,10 +260,11 @@ def _one_line(exc: BaseException) -> str:
 def _base_row(spec: RunSpec) -> dict[str, Any]:
     return {
         "run_id": spec.run_id,
-        "scenario": spec.scenario,
+        "scenario": spec.scenario.name,
         "controller": spec.controller,
-        **dict(spec.case),
+        **asdict(spec.case),
         "seed": spec.seed,
+        "key": spec.key,
     }
 
 
@@ -114,9 +272,8 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     """Run one spec (in a worker process); never raises for a failing run."""
     row = _base_row(spec)
     try:
-        scenario = _scenario(spec.scenario_path)
-        res = run_case(scenario, Case(**dict(spec.case)), spec.controller, spec.seed)
-        row.update(outcome_row(res, scenario.config.standstill_mps))
+        res = run_case(spec.scenario, spec.case, spec.controller, spec.seed)
+        row.update(outcome_row(res, spec.scenario.config.standstill_mps))
         row.update(status="ok", error="")
     except Exception as exc:  # every failure becomes a recorded row
         row.update(status="error", error=_one_line(exc))
@@ -127,6 +284,9 @@ def crashed_row(spec: RunSpec, why: str) -> dict[str, Any]:
     return {**_base_row(spec), "status": "error", "error": why}
 
 
+# ----------------------------------------------------------------------------- journal
+
+
 @dataclass
 class BatchReport:
     total: int
@@ -135,6 +295,12 @@ class BatchReport:
     failed: int
     table: Path
     journal: Path
+    rows: int = 0
+    """Rows in the table (runs of the specs with a record of their key)."""
+    rows_sha256: str = ""
+    """sha256 of the run keys of the table's rows, in order: what the table describes."""
+    bad_journal_lines: int = 0
+    """Journal lines that could not be read (not UTF-8, not a JSON object); their runs redo."""
 
 
 def journal_path(table: Path) -> Path:
@@ -143,85 +309,173 @@ def journal_path(table: Path) -> Path:
 
 def read_journal(path: Path) -> list[dict[str, Any]]:
     """Records of a journal; a torn last line (SIGKILL mid-write) is ignored."""
+    return _read_journal(path)[0]
+
+
+def _read_journal(path: Path) -> tuple[list[dict[str, Any]], int]:
+    """(records, unreadable lines): lines that are not UTF-8, not JSON or not a run record are
+    skipped and counted (a torn last line counts too)."""
     rows: list[dict[str, Any]] = []
-    if not path.exists():
-        return rows
-    with path.open() as fh:
-        for line in fh:
-            try:
-                rows.append(json.loads(line))
-            except json.JSONDecodeError:
-                continue
-    return rows
+    bad = 0
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return rows, 0
+    except OSError as exc:
+        raise BatchError(f"cannot read {path}: {exc.strerror}") from None
+    for line in data.splitlines():
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError):
+            bad += 1
+            continue
+        if not isinstance(rec, dict) or not isinstance(rec.get("run_id"), str):
+            bad += 1
+            continue
+        rows.append(rec)
+    return rows, bad
 
 
 class _Journal:
     def __init__(self, path: Path) -> None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        # A torn last line from a killed run must not glue onto the next record.
-        if path.exists() and path.stat().st_size:
-            with path.open("rb") as fh:
-                fh.seek(-1, os.SEEK_END)
-                torn = fh.read(1) != b"\n"
-            if torn:
-                with path.open("a") as fh:
-                    fh.write("\n")
-        self.fh = path.open("a")
+        self.path = path
+        try:
+            # A torn last line from a killed run must not glue onto the next record.
+            if path.exists() and path.stat().st_size:
+                with path.open("rb") as fh:
+                    fh.seek(-1, os.SEEK_END)
+                    torn = fh.read(1) != b"\n"
+                if torn:
+                    with path.open("ab") as fh:
+                        fh.write(b"\n")
+            self.fh = path.open("a", encoding="utf-8")
+        except OSError as exc:
+            raise BatchError(f"cannot write {path}: {exc.strerror}") from None
 
     def write(self, row: dict[str, Any]) -> None:
-        self.fh.write(json.dumps(row, sort_keys=True) + "\n")
-        self.fh.flush()
-        os.fsync(self.fh.fileno())
+        try:
+            self.fh.write(json.dumps(row, sort_keys=True) + "\n")
+            self.fh.flush()
+            os.fsync(self.fh.fileno())
+        except OSError as exc:
+            raise BatchError(f"cannot write {self.path}: {exc.strerror}") from None
 
     def close(self) -> None:
-        self.fh.close()
+        with contextlib.suppress(OSError):
+            self.fh.close()
 
 
-def write_table(table: Path, specs: Sequence[RunSpec], records: Iterable[dict[str, Any]]) -> None:
-    """The tidy CSV: the latest record of each run, in ``specs`` order (then any other runs
-    the journal holds, by id). Written to a temporary file and renamed."""
-    latest: dict[str, dict[str, Any]] = {}
+@contextlib.contextmanager
+def _lock(table: Path) -> Iterator[None]:
+    """One batch per table: an exclusive lock on ``<table>.lock`` (released on exit, also
+    when the process dies)."""
+    path = table.with_name(table.name + ".lock")
+    try:
+        table.parent.mkdir(parents=True, exist_ok=True)
+        fh = path.open("a")
+    except OSError as exc:
+        raise BatchError(f"cannot write to {table.parent}: {exc.strerror}") from None
+    try:
+        try:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise BatchError(
+                f"another batch is writing {table} (lock {path}); wait for it or use another --out"
+            ) from None
+        yield
+    finally:
+        fh.close()
+
+
+def write_table(
+    table: Path, specs: Iterable[RunSpec], records: Iterable[dict[str, Any]]
+) -> tuple[int, str]:
+    """The tidy CSV: for each spec (in order) its latest journal record with the spec's key;
+    specs without one (not run yet) are left out. Written to a unique temporary file and
+    renamed. Returns (rows written, sha256 of their keys)."""
+    latest: dict[tuple[str, str], dict[str, Any]] = {}
     for rec in records:
-        latest[rec["run_id"]] = rec
-    order = [s.run_id for s in specs if s.run_id in latest]
-    order += sorted(set(latest) - set(order))
-    tmp = table.with_name(table.name + ".tmp")
-    with tmp.open("w", newline="") as fh:
-        w = csv.writer(fh, lineterminator="\n")
-        w.writerow(COLUMNS)
-        for rid in order:
-            rec = latest[rid]
-            w.writerow(["" if rec.get(c) is None else rec.get(c) for c in COLUMNS])
-    os.replace(tmp, table)
+        latest[(rec["run_id"], str(rec.get("key", "")))] = rec
+    digest = hashlib.sha256()
+    n = 0
+    fd, tmp_name = tempfile.mkstemp(dir=table.parent, prefix=f".{table.name}.", suffix=".tmp")
+    tmp = Path(tmp_name)
+    try:
+        with os.fdopen(fd, "w", newline="") as fh:
+            w = csv.writer(fh, lineterminator="\n")
+            w.writerow(COLUMNS)
+            for spec in specs:
+                row = latest.get((spec.run_id, spec.key))
+                if row is None:
+                    continue
+                w.writerow(["" if row.get(c) is None else row.get(c) for c in COLUMNS])
+                digest.update(spec.key.encode() + b"\n")
+                n += 1
+        os.replace(tmp, table)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise BatchError(f"cannot write {table}: {exc.strerror}") from None
+    return n, digest.hexdigest()
+
+
+# ----------------------------------------------------------------------------- the batch
+
+Specs = Sequence[RunSpec] | Callable[[], Iterable[RunSpec]]
+"""A list of runs, or a function that generates them (called more than once)."""
+
+
+def _iterate(specs: Specs) -> Iterable[RunSpec]:
+    return specs() if callable(specs) else specs
 
 
 def run_batch(
-    specs: Sequence[RunSpec],
+    specs: Specs,
     table: Path,
     *,
     workers: int = 2,
     scheduler: str | None = None,
     progress: bool = True,
     runner: Callable[[RunSpec], dict[str, Any]] = execute,
+    worker_timeout_s: float = DASK_WORKER_TIMEOUT_S,
 ) -> BatchReport:
-    """Run every spec not yet finished in ``table``'s journal; regenerate ``table``."""
+    """Run every spec not yet finished (with its key) in ``table``'s journal; regenerate
+    ``table``. Raises BatchError (one line) when the batch cannot go on; finished runs are in
+    the journal either way."""
     journal = journal_path(table)
-    done_ok = {r["run_id"] for r in read_journal(journal) if r.get("status") == "ok"}
-    todo = [s for s in specs if s.run_id not in done_ok]
-    log = _Journal(journal)
-    failed = 0
-    bar = _progress(len(todo), progress, table.stem)
-    try:
-        results = _dask(todo, scheduler, runner) if scheduler else _pool(todo, workers, runner)
-        for row in results:
-            log.write(row)
-            failed += row.get("status") != "ok"
-            bar.update(1)
-    finally:
-        log.close()
-        bar.close()
-    write_table(table, specs, read_journal(journal))
-    return BatchReport(len(specs), len(specs) - len(todo), len(todo), failed, table, journal)
+    with _lock(table):
+        records, bad = _read_journal(journal)
+        done_ok = {(r["run_id"], r.get("key")) for r in records if r.get("status") == "ok"}
+        total = todo_n = 0
+        for s in _iterate(specs):
+            total += 1
+            todo_n += (s.run_id, s.key) not in done_ok
+        todo = (s for s in _iterate(specs) if (s.run_id, s.key) not in done_ok)
+        log = _Journal(journal)
+        failed = finished = 0
+        bar = _progress(todo_n, progress, table.stem)
+        try:
+            results = (
+                _dask(todo, scheduler, runner, worker_timeout_s)
+                if scheduler
+                else _pool(todo, workers, runner)
+            )
+            for row in results:
+                log.write(row)
+                failed += row.get("status") != "ok"
+                finished += 1
+                bar.update(1)
+        except KeyboardInterrupt:
+            raise InterruptedBatchError(
+                f"interrupted: {finished} of {todo_n} runs finished now, kept in {journal} "
+                "with the earlier ones; run the same command again to resume"
+            ) from None
+        finally:
+            log.close()
+            bar.close()
+        n_rows, digest = write_table(table, _iterate(specs), _read_journal(journal)[0])
+    return BatchReport(total, total - todo_n, todo_n, failed, table, journal, n_rows, digest, bad)
 
 
 class _NoBar:
@@ -244,27 +498,39 @@ def _context() -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("forkserver")
 
 
+def _ignore_sigint() -> None:
+    """Worker initializer: Ctrl-C is the parent's to handle (it stops the batch cleanly); a
+    worker finishes its run quietly instead of printing a traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _executor(n: int) -> cf.ProcessPoolExecutor:
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=_context(), initializer=_ignore_sigint)
+
+
 def _pool(
-    todo: Sequence[RunSpec], workers: int, runner: Callable[[RunSpec], dict[str, Any]]
-) -> Iterable[dict[str, Any]]:
-    """Yield rows as runs finish, at most ``workers`` in flight; isolate worker crashes."""
-    queue = list(todo)
-    queue.reverse()
-    while queue:
+    todo: Iterable[RunSpec], workers: int, runner: Callable[[RunSpec], dict[str, Any]]
+) -> Iterator[dict[str, Any]]:
+    """Yield rows as runs finish, at most ``workers`` in flight (runs are taken from ``todo``
+    only when a slot is free); isolate worker crashes."""
+    pending = iter(todo)
+    n = max(1, workers)
+    broken = True
+    while broken:
+        broken = False
         crashed: list[RunSpec] = []
-        with cf.ProcessPoolExecutor(max_workers=max(1, workers), mp_context=_context()) as ex:
+        ex = _executor(n)
+        try:
             inflight: dict[cf.Future[dict[str, Any]], RunSpec] = {}
-            broken = False
-            while (queue or inflight) and not broken:
-                while queue and len(inflight) < max(1, workers):
+            while not broken:
+                while len(inflight) < n and (spec := next(pending, None)) is not None:
                     try:
-                        fut = ex.submit(runner, queue[-1])
+                        inflight[ex.submit(runner, spec)] = spec
                     except BrokenProcessPool:
+                        crashed.append(spec)
                         broken = True
                         break
-                    inflight[fut] = queue.pop()
-                if broken:
-                    crashed += list(inflight.values())
+                if not inflight:
                     break
                 finished, _ = cf.wait(inflight, return_when=cf.FIRST_COMPLETED)
                 for fut in finished:
@@ -274,15 +540,17 @@ def _pool(
                     except BrokenProcessPool:
                         crashed.append(spec)
                         broken = True
-                if broken:
-                    crashed += list(inflight.values())
-                    break
+            crashed += list(inflight.values())
+        except BaseException:
+            ex.shutdown(wait=False, cancel_futures=True)
+            raise
+        ex.shutdown(wait=True)
         for spec in crashed:  # one at a time, to find the run that kills its worker
             yield _isolated(spec, runner)
 
 
 def _isolated(spec: RunSpec, runner: Callable[[RunSpec], dict[str, Any]]) -> dict[str, Any]:
-    with cf.ProcessPoolExecutor(max_workers=1, mp_context=_context()) as ex:
+    with _executor(1) as ex:
         try:
             return ex.submit(runner, spec).result()
         except BrokenProcessPool:
@@ -290,10 +558,13 @@ def _isolated(spec: RunSpec, runner: Callable[[RunSpec], dict[str, Any]]) -> dic
 
 
 def _dask(
-    todo: Sequence[RunSpec], address: str, runner: Callable[[RunSpec], dict[str, Any]]
-) -> Iterable[dict[str, Any]]:
+    todo: Iterable[RunSpec],
+    address: str,
+    runner: Callable[[RunSpec], dict[str, Any]],
+    worker_timeout_s: float,
+) -> Iterator[dict[str, Any]]:
     try:
-        from dask.distributed import Client, as_completed
+        from dask.distributed import Client, wait
     except ImportError as exc:
         raise BatchError("--scheduler needs Dask: pip install 'iwb[dask]'") from exc
     try:
@@ -311,9 +582,27 @@ def _dask(
             client.submit(runner, spec, key=f"iwb-run-{i}-{spec.seed}", pure=False): spec
             for i, spec in enumerate(todo)
         }
-        for fut in as_completed(futures):  # type: ignore[no-untyped-call]
-            spec = futures[fut]
+        pending = set(futures)
+        no_worker_since: float | None = None
+        while pending:
             try:
-                yield fut.result()
-            except Exception as exc:  # KilledWorker and friends
-                yield crashed_row(spec, f"dask: {_one_line(exc)}")
+                done, pending = wait(  # type: ignore[no-untyped-call]
+                    pending, timeout=1.0, return_when="FIRST_COMPLETED"
+                )
+            except TimeoutError:
+                done = set()
+            for fut in done:
+                spec = futures[fut]
+                try:
+                    yield fut.result()
+                except Exception as exc:  # KilledWorker and friends
+                    yield crashed_row(spec, f"dask: {_one_line(exc)}")
+            if done or client.nthreads():  # type: ignore[no-untyped-call]
+                no_worker_since = None
+            elif no_worker_since is None:
+                no_worker_since = time.monotonic()
+            elif time.monotonic() - no_worker_since > worker_timeout_s:
+                raise BatchError(
+                    f"no Dask worker for {worker_timeout_s:g} s at {address}; {len(pending)} "
+                    "runs not done (finished ones are kept: run again to resume)"
+                )

@@ -153,19 +153,25 @@ def _nets(args: argparse.Namespace) -> int:
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from iwb.batch import run_batch, specs_for
+    from iwb.batch import count_runs, iter_specs, run_batch, size_check
     from iwb.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     out = Path(args.out) if args.out else Path("results") / f"{scenario.name}.csv"
-    out.parent.mkdir(parents=True, exist_ok=True)
+    print(f"{scenario.name}: {size_check(count_runs(scenario), args.workers, args.force)}")
     rep = run_batch(
-        specs_for(scenario),
+        lambda: iter_specs(scenario),
         out,
         workers=args.workers,
         scheduler=args.scheduler,
         progress=not args.quiet,
     )
+    if rep.bad_journal_lines:
+        print(
+            f"iwb: warning: {rep.bad_journal_lines} unreadable line(s) in {rep.journal} "
+            "ignored (their runs were redone)",
+            file=sys.stderr,
+        )
     print(
         f"{scenario.name}: {rep.total} runs, {rep.skipped} already done, {rep.done} run now, "
         f"{rep.failed} failed; wrote {rep.table}"
@@ -277,6 +283,7 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("batch", help="run every case of a scenario TOML (resumable)")
     p.add_argument("scenario", help="scenario name in scenarios/ or a path to a TOML file")
     p.add_argument("--out", help="table path (default results/NAME.csv)")
+    p.add_argument("--force", action="store_true", help="start a batch of any size")
     _runner_options(p)
     p.set_defaults(func=_batch)
     p = sub.add_parser("run", help="one case of a scenario, with its per-step log (or sumo-gui)")
@@ -305,12 +312,18 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.set_defaults(func=_calibrate)
     args = parser.parse_args(argv)
-    from iwb.batch import BatchError
+    from iwb.batch import BatchError, InterruptedBatchError
     from iwb.sumo.backend import SumoError
     from iwb.sumo.nets import NetError
 
     try:
         return int(args.func(args))
+    except InterruptedBatchError as exc:
+        print(f"iwb: {exc}", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print("iwb: interrupted", file=sys.stderr)
+        return 130
     except (ConfigError, NetError, SumoError, BatchError) as exc:
         print(f"iwb: error: {exc}", file=sys.stderr)
         return 2

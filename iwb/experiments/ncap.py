@@ -22,8 +22,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from iwb.batch import BatchReport, run_batch, specs_for, split_run_id
-from iwb.experiments.validation import RESULTS_DIR, code_version, sumo_version
+from iwb.batch import BatchReport, model_version, run_batch, specs_for, split_run_id, sumo_version
+from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
@@ -59,11 +59,12 @@ def run_ncap(
     summary = summarise(out_dir, names)
     summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
     manifest = {
-        "code_version": code_version(),
+        "model_sha256": model_version(),
         "sumo_version": sumo_version(),
         "runs": sum(r.total for r in reports.values()),
         "failed": sum(r.failed for r in reports.values()),
         "scenarios": list(names),
+        "rows_sha256": {name: rep.rows_sha256 for name, rep in reports.items()},
     }
     (out_dir / "summary.manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
     (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))

@@ -11,13 +11,12 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
-from iwb.batch import BatchReport, run_batch, specs_for
+from iwb.batch import BatchReport, model_version, run_batch, specs_for, sumo_version
 from iwb.experiments import THESIS_BRAKING_M
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, load_scenario
@@ -38,32 +37,13 @@ EXPERIMENTS = (
 )
 
 
-def code_version() -> str:
-    try:
-        out = subprocess.run(
-            ["git", "describe", "--always", "--dirty"],
-            capture_output=True,
-            text=True,
-            check=False,
-            cwd=Path(__file__).parent,
-        )
-        return out.stdout.strip() or "unknown"
-    except OSError:
-        return "unknown"
-
-
-def sumo_version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("eclipse-sumo")
-    except PackageNotFoundError:  # pragma: no cover
-        return "unknown"
-
-
 def write_manifest(table: Path, scenario_path: Path, report: BatchReport) -> Path:
-    """``<table>.manifest.json``: code and SUMO versions, scenario hash, run counts."""
+    """``<table>.manifest.json``: what the table's rows are: the scenario file's hash, the
+    model's source hash and SUMO's version they were run with, the hash of the rows' run keys
+    (:mod:`iwb.batch`), and the row counts. Content-based, so a re-run that changes nothing
+    writes the same bytes."""
     sc = load_scenario(scenario_path)
+    df = pd.read_csv(table)
     manifest = {
         "table": table.name,
         "scenario": sc.name,
@@ -71,10 +51,12 @@ def write_manifest(table: Path, scenario_path: Path, report: BatchReport) -> Pat
         "scenario_sha256": hashlib.sha256(scenario_path.read_bytes()).hexdigest(),
         "profile": sc.profile,
         "seed": sc.seed,
-        "code_version": code_version(),
+        "model_sha256": model_version(),
         "sumo_version": sumo_version(),
         "runs": report.total,
-        "failed": int(pd.read_csv(table)["status"].ne("ok").sum()),
+        "rows": len(df),
+        "rows_sha256": report.rows_sha256,
+        "failed": int(df["status"].ne("ok").sum()),
     }
     path = table.with_name(table.stem + ".manifest.json")
     path.write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
