@@ -51,7 +51,6 @@ from pathlib import Path
 from typing import Any
 
 from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
-from iwb.core.params import load_profile
 from iwb.scenario import CASE_FIELDS, Case, Scenario
 
 DASK_CONNECT_TIMEOUT_S = 10
@@ -158,18 +157,13 @@ def _settings_digest(scenario: Scenario) -> str:
         if f.name not in SETTINGS_EXCLUDED
     }
     try:
-        profile: Any = asdict(load_profile(_profile_ref(scenario)))
+        profile: Any = asdict(scenario.vehicle_profile())
     except Exception as exc:  # an unloadable profile fails the run; key it by the message
         profile = f"error: {exc}"
     payload = {"settings": fields, "profile": profile, "model": model_version()}
     payload["sumo"] = sumo_version()
     text = json.dumps(payload, sort_keys=True, default=_jsonable)
     return hashlib.sha256(text.encode()).hexdigest()
-
-
-def _profile_ref(scenario: Scenario) -> str | Path:
-    resolve = getattr(scenario, "profile_path", None)
-    return resolve() if callable(resolve) else scenario.profile
 
 
 def _jsonable(value: object) -> object:
@@ -204,7 +198,7 @@ def _resolved(scenario: Scenario) -> Scenario:
 def iter_specs(scenario: Scenario) -> Iterator[RunSpec]:
     """Every run of ``scenario``, lazily: cases in grid order x controllers in file order."""
     sc = _resolved(scenario)
-    for case in sc.cases():
+    for case in sc.iter_cases():
         cid = sc.case_id(case)
         seed = zlib.crc32(f"{sc.seed}|{cid}".encode()) % 2_000_000_000
         for ctrl in sc.controllers:
@@ -227,7 +221,7 @@ def count_runs(scenario: Scenario) -> int:
     """How many runs ``scenario`` has (cases x controllers), without building the runs: the
     grid's product, or a count of the cases the lateral-acceleration limit lets through."""
     if math.isfinite(scenario.max_lateral_accel_mps2):
-        n_cases = sum(1 for _ in scenario.cases())
+        n_cases = sum(1 for _ in scenario.iter_cases())
     else:
         n_cases = 1
         zipped = 0

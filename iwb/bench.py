@@ -108,7 +108,7 @@ def closed_loop(repeat: int = 5) -> list[Row]:
     sc = load_scenario("scenario1")
     case = dataclasses.replace(sc.case, car_speed_kmh=50.0, ped_speed_mps=1.5)
     net, ego, peds = build_case(sc, case)
-    profile = load_profile(sc.profile)
+    profile = sc.vehicle_profile()
     walls: dict[str, list[float]] = {"iwb": [], "none": []}
     for _ in range(repeat):
         for ctrl in ("iwb", "none"):  # interleaved, so drifts hit both

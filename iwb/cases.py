@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from iwb.core.params import STANDSTILL_MPS, ConfigError, load_profile
+from iwb.core.params import STANDSTILL_MPS, ConfigError
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.perception import Occlusion
 from iwb.core.registry import RunContext, make_controller
@@ -59,11 +59,31 @@ class Conflict:
 
 
 def conflict(scenario: Scenario, case: Case) -> Conflict:
-    """Where on the route the case's collision course meets the ego."""
+    """Where on the route the case's collision course meets the ego. ConfigError (one line
+    naming the scenario file and key) when the net cannot be read, the route or lane does not
+    fit it, or the car is faster than a route lane's speed limit (SUMO would not depart)."""
+    from iwb.sumo.route import DEPART_SPEED_TOL_MPS, RouteError
+
     net = scenario.net_path(case)
     if not net.exists():
         raise ConfigError(f"{scenario.source}: net '{net}' not found (run `make nets`?)")
-    path = RoutePath(net, scenario.route * scenario.laps, scenario.lane)
+    try:
+        path = RoutePath(net, scenario.route * scenario.laps, scenario.lane)
+    except RouteError as exc:
+        key, where = exc.key, ""
+        if exc.index is not None:  # a position in the route repeated `laps` times
+            lap, i = divmod(exc.index, len(scenario.route))
+            key, where = f"{exc.key}[{i}]", f" (lap {lap + 1} of {scenario.laps})" if lap else ""
+        raise ConfigError(f"{scenario.source}: key '{key}'{where}: {exc}") from None
+    limit_mps, lane_id = path.speed_limit()
+    if case.car_speed_mps > limit_mps + DEPART_SPEED_TOL_MPS:
+        cid = scenario.case_id(case)
+        raise ConfigError(
+            f"{scenario.source}: key 'car_speed_kmh' = {case.car_speed_kmh:g} km/h"
+            f"{'' if cid == 'default' else f' (case {cid})'} exceeds the "
+            f"{mps_to_kmh(limit_mps):.1f} km/h speed limit of lane {lane_id} in net {net} "
+            "(SUMO cannot depart faster)"
+        )
     s_conflict = case.conflict_s_m
     if scenario.conflict_xy is not None:
         s_conflict = path.project(*scenario.conflict_xy)
@@ -115,9 +135,10 @@ def _pedestrian(
 
 
 def build_case(scenario: Scenario, case: Case) -> tuple[Path, EgoSpec, list[PedestrianScript]]:
-    """Net file, ego and scripted pedestrian of ``case`` (the collision course)."""
+    """Net file, ego and scripted pedestrian of ``case`` (the collision course); ConfigError
+    if the car cannot start on the route or ``t_end_s`` ends the run before the conflict."""
     c = conflict(scenario, case)
-    g = load_profile(scenario.profile).geometry
+    g = scenario.vehicle_profile().geometry
     ped, t_car = _pedestrian(scenario, case, c.path.pose(c.s_m), g.half_width_m)
     # The ego is inserted at t = 0 and first moves in the step ending at 2 ts.
     v = case.car_speed_mps
@@ -128,6 +149,17 @@ def build_case(scenario: Scenario, case: Case) -> tuple[Path, EgoSpec, list[Pede
             f"{-s0:.1f} m before its route begins (increase conflict_s_m or laps)"
         )
     edge_index, pos = c.path.locate(s0)
+    # The run must outlast the conflict: the pedestrian's arrival (ped_delay_s after t_car) and
+    # the car's rear clearing the pedestrian's disc (relative to a pedestrian walking along).
+    v_rel = abs(v - case.ped_speed_mps) if case.ped_walk == "along" else v
+    t_pass = (g.front_m + g.rear_m + scenario.config.r_p_m) / v_rel if v_rel > 0 else 0.0
+    t_need = t_car + max(case.ped_delay_s, t_pass)
+    if scenario.t_end_s <= t_need:
+        raise ConfigError(
+            f"key 't_end_s' = {scenario.t_end_s:g} s must exceed {t_need:.2f} s, when the car "
+            f"of case {scenario.case_id(case)} has passed the conflict point (its runs would "
+            f"end before, without a collision) in {scenario.source}"
+        )
     route = scenario.route * scenario.laps
     return c.net, EgoSpec(route[edge_index:], pos, v, scenario.lane), [ped]
 
@@ -159,7 +191,7 @@ def run_case(
 ) -> RunResult:
     """Run one case with the registry's ``controller``; ``outcome_row(result)`` gives its
     table columns."""
-    profile = load_profile(scenario.profile)
+    profile = scenario.vehicle_profile()
     net, ego, peds = build_case(scenario, case)
     ctrl = make_controller(controller, profile, scenario.config, RunContext(case.t_change_s))
     return run_closed_loop(

@@ -22,11 +22,22 @@ import dataclasses
 import itertools
 import math
 import typing
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from iwb.core.params import AY_EPS_MPS2, ConfigError, IWBConfig, coerce, from_mapping, read_toml
+from iwb.core.params import (
+    AY_EPS_MPS2,
+    ConfigError,
+    IWBConfig,
+    VehicleProfile,
+    coerce,
+    from_mapping,
+    load_profile,
+    profile_file,
+    read_toml,
+)
 from iwb.core.registry import check_name
 from iwb.core.units import kmh_to_mps
 from iwb.paths import project_dir
@@ -102,6 +113,7 @@ class Case:
 
 
 CASE_FIELDS = tuple(f.name for f in dataclasses.fields(Case))
+_TWICE = "(its runs would be counted twice)"
 Grid = tuple[tuple[str, tuple[Any, ...]], ...]
 
 
@@ -144,6 +156,7 @@ class Scenario:
     lane: int = 1
     laps: int = 1
     profile: str = "sumo_ego"
+    """A built-in profile name or a ``.toml`` path, relative to the scenario file."""
     controllers: tuple[str, ...] = ("iwb", "none")
     """Controller names of :mod:`iwb.core.registry`."""
     t_end_s: float = 20.0
@@ -168,11 +181,16 @@ class Scenario:
     def __post_init__(self) -> None:
         if not self.route:
             raise ConfigError("key 'route' must be a non-empty list of edge ids")
+        if not self.controllers:
+            raise ConfigError("key 'controllers' must be a non-empty list (0 runs)")
         for i, name in enumerate(self.controllers):
             try:
                 check_name(name)
             except ConfigError as exc:
                 raise ConfigError(f"key 'controllers[{i}]': {exc}") from None
+            if name in self.controllers[:i]:
+                j = self.controllers.index(name)
+                raise ConfigError(f"key 'controllers[{i}]' repeats controllers[{j}] {_TWICE}")
         for key, values in self.grid:
             for i, v in enumerate(values):
                 try:
@@ -185,6 +203,7 @@ class Scenario:
                 raise ConfigError(f"key 'grid_zip' names '{key}', which is not in [grid]")
         if len({len(dict(self.grid)[k]) for k in self.grid_zip}) > 1:
             raise ConfigError("keys in 'grid_zip' need lists of equal length")
+        self._check_repeats()
         if self.perception == "onboard" and not self.occluders:
             raise ConfigError("perception 'onboard' needs key 'occluders'")
         if self.laps < 1 or self.lane < 0 or self.t_end_s <= 0:
@@ -192,10 +211,97 @@ class Scenario:
         swept = "radius_m" in keys
         if "{radius_m}" in self.net and not swept and self.case.radius_m <= 0:
             raise ConfigError(f"net '{self.net}' needs case.radius_m or grid.radius_m")
+        self._check_runs_reach_the_conflict()
+
+    def _check_repeats(self) -> None:
+        """No run id twice: no repeated value in a crossed grid list, no repeated grid_zip
+        tuple (values compared as written in run ids)."""
+        zipped = [(k, v) for k, v in self.grid if k in self.grid_zip]
+        for key, values in self.grid:
+            if key in self.grid_zip:
+                continue
+            seen: dict[str, int] = {}
+            for i, v in enumerate(map(id_value, values)):
+                if v in seen:
+                    first = f"grid.{key}[{seen[v]}]"
+                    raise ConfigError(f"key 'grid.{key}[{i}]' = {v} repeats {first} {_TWICE}")
+                seen[v] = i
+        tuples: dict[tuple[str, ...], int] = {}
+        for i, xs in enumerate(zip(*(v for _, v in zipped), strict=True)):
+            ids = tuple(map(id_value, xs))
+            if ids in tuples:
+                names = ", ".join(f"'grid.{k}[{i}]'" for k, _ in zipped)
+                written = ", ".join(f"{k}={x}" for (k, _), x in zip(zipped, ids, strict=True))
+                raise ConfigError(
+                    f"keys {names} ({written}) repeat element [{tuples[ids]}] of the "
+                    f"grid_zip keys {_TWICE}"
+                )
+            tuples[ids] = i
+
+    def _check_runs_reach_the_conflict(self) -> None:
+        """At least one case passes max_lateral_accel_mps2, and t_end_s exceeds every allowed
+        case's ttc_s + max(ped_delay_s, 0) (the exact check, with the net and the profile, is
+        :func:`iwb.cases.build_case`'s). Works on the swept values, not the grid's product."""
+        limit, timing = ("car_speed_kmh", "radius_m"), ("ttc_s", "ped_delay_s")
+        if not any(self._allows(c["car_speed_kmh"], c["radius_m"]) for c in self._combos(limit)):
+            raise ConfigError(
+                f"key 'max_lateral_accel_mps2' = {self.max_lateral_accel_mps2:g} m/s^2 drops "
+                "every case of the grid (0 runs)"
+            )
+        zipped = set(self.grid_zip)
+        if zipped & set(limit) and zipped & set(timing):  # paired: only allowed pairs count
+            combos = [
+                c
+                for c in self._combos((*limit, *timing))
+                if self._allows(c["car_speed_kmh"], c["radius_m"])
+            ]
+        else:
+            combos = list(self._combos(timing))
+
+        def need(c: dict[str, Any]) -> float:
+            return float(c["ttc_s"]) + max(float(c["ped_delay_s"]), 0.0)
+
+        worst = max(combos, key=need)
+        if self.t_end_s <= need(worst):
+            swept = [k for k in timing if k in dict(self.grid)]
+            which = ", ".join(f"{k}={id_value(worst[k])}" for k in swept)
+            raise ConfigError(
+                f"key 't_end_s' = {self.t_end_s:g} s must exceed the time to the conflict point, "
+                f"ttc_s + max(ped_delay_s, 0) = {need(worst):g} s"
+                + (f", of the cases with {which}" if which else "")
+                + " (its runs would end before it, without a collision)"
+            )
+
+    def _combos(self, keys: tuple[str, ...]) -> Iterator[dict[str, Any]]:
+        """The distinct value combinations that ``keys`` take over the grid (the default case's
+        value for an unswept key): the product of only these keys' axes."""
+        axes: list[list[dict[str, Any]]] = []
+        for key, values in self.grid:
+            if key in keys and key not in self.grid_zip:
+                axes.append([{key: v} for v in values])
+        zipped = [(k, v) for k, v in self.grid if k in keys and k in self.grid_zip]
+        if zipped:
+            names = [k for k, _ in zipped]
+            tuples = dict.fromkeys(zip(*(v for _, v in zipped), strict=True))
+            axes.append([dict(zip(names, xs, strict=True)) for xs in tuples])
+        for combo in itertools.product(*axes):
+            out = {k: getattr(self.case, k) for k in keys}
+            for part in combo:
+                out.update(part)
+            yield out
+
+    def _allows(self, car_speed_kmh: float, radius_m: float) -> bool:
+        """Whether max_lateral_accel_mps2 lets a case of this speed and radius run."""
+        ay = kmh_to_mps(car_speed_kmh) ** 2 / radius_m if radius_m > 0 else 0.0
+        return ay <= self.max_lateral_accel_mps2 + AY_EPS_MPS2
 
     def cases(self) -> list[Case]:
         """Every case of the grid (Cartesian product, keys in file order) that the lateral
         acceleration limit allows (v^2 / R on curves)."""
+        return list(self.iter_cases())
+
+    def iter_cases(self) -> Iterator[Case]:
+        """:meth:`cases`, lazily (a large grid's cases are made one at a time)."""
         crossed = [(k, v) for k, v in self.grid if k not in self.grid_zip]
         zipped = [(k, v) for k, v in self.grid if k in self.grid_zip]
         axes: list[list[dict[str, Any]]] = [[{k: x} for x in v] for k, v in crossed]
@@ -206,18 +312,21 @@ class Scenario:
                     for xs in zip(*(v for _, v in zipped), strict=True)
                 ]
             )
-        out = []
         for combo in itertools.product(*axes):
             values: dict[str, Any] = {}
             for part in combo:
                 values.update(part)
             case = dataclasses.replace(self.case, **values)
-            if case.radius_m > 0 and case.car_speed_mps**2 / case.radius_m > (
-                self.max_lateral_accel_mps2 + AY_EPS_MPS2
-            ):
-                continue
-            out.append(case)
-        return out
+            if self._allows(case.car_speed_kmh, case.radius_m):
+                yield case
+
+    def profile_path(self) -> Path:
+        """The ``profile``'s TOML file (a relative path is taken from the scenario's folder)."""
+        return profile_file(self.profile, relative_to=self.source.parent)
+
+    def vehicle_profile(self) -> VehicleProfile:
+        """The loaded ``profile`` (see :meth:`profile_path`)."""
+        return load_profile(self.profile_path())
 
     def case_id(self, case: Case) -> str:
         """Stable id from the swept values, e.g. ``car_speed_kmh=50,ped_side=right``."""
@@ -235,8 +344,14 @@ class Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Load and validate a scenario TOML (a path, or a name in ``scenarios/``)."""
+    """Load and validate a scenario TOML (a path, or a name in ``scenarios/``), its vehicle
+    profile included."""
     p = Path(path)
     if not p.suffix and not p.exists():
         p = SCENARIOS_DIR / f"{p}.toml"
-    return from_mapping(Scenario, read_toml(p), where=str(p), fixed={"source": p})
+    scenario = from_mapping(Scenario, read_toml(p), where=str(p), fixed={"source": p})
+    try:
+        scenario.vehicle_profile()
+    except ConfigError as exc:
+        raise ConfigError(f"key 'profile' in {p}: {exc}") from None
+    return scenario

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from tiny_scenario import TINY_ONE_SIDE as TINY
 
 from iwb import batch
 from iwb.batch import BatchError, journal_path, read_journal, run_batch, specs_for
@@ -26,22 +27,6 @@ from iwb.scenario import load_scenario
 from iwb.sumo import nets
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = """
-name = "tiny"
-net = "straight"
-route = ["WM", "ME"]
-profile = "sumo_ego"
-controllers = ["iwb", "none"]
-t_end_s = 7.0
-
-[case]
-conflict_s_m = 260.0
-ttc_s = 4.0
-ped_speed_mps = 1.5
-
-[grid]
-car_speed_kmh = [20, 50]
-"""
 
 
 @pytest.fixture(scope="module", autouse=True)

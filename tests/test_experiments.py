@@ -13,6 +13,7 @@ from typing import Any
 
 import pandas as pd
 import pytest
+from tiny_scenario import TINY
 
 from iwb.batch import (
     COLUMNS,
@@ -31,24 +32,6 @@ from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.sumo import nets
 
 ROOT = Path(__file__).resolve().parents[1]
-
-TINY = """
-name = "tiny"
-net = "straight"
-route = ["WM", "ME"]
-profile = "sumo_ego"
-controllers = ["iwb", "none"]
-t_end_s = 7.0
-
-[case]
-conflict_s_m = 260.0
-ttc_s = 4.0
-ped_speed_mps = 1.5
-
-[grid]
-car_speed_kmh = [20, 50]
-ped_side = ["right", "left"]
-"""
 
 
 @pytest.fixture(scope="module", autouse=True)

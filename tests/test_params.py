@@ -74,6 +74,7 @@ def test_builtin_profiles_differ() -> None:
 def test_user_profile_file_loads(tmp_path: Path) -> None:
     f = tmp_path / "ego.toml"
     f.write_text(
+        'base = "carmaker_demo"\n'
         'name = "sumo_ego"\n'
         "t_warn_s = 1.5\n"
         "[geometry]\nfront_m = 2\nrear_m = 2.5\n"
@@ -85,7 +86,7 @@ def test_user_profile_file_loads(tmp_path: Path) -> None:
     assert p.geometry.front_m == 2.0
     assert isinstance(p.geometry.front_m, float)  # TOML int coerced to float
     assert p.geometry.rear_m == 2.5
-    assert p.geometry.half_width_m == 0.75  # unspecified keys keep defaults
+    assert p.geometry.half_width_m == 0.75  # unspecified keys come from the base
     assert p.braking.cubic == (0.0, 0.0, 0.0, -9.0)
     assert load_profile(str(f)) == p
 

@@ -1,7 +1,9 @@
 """Simpler AEB logic to compare IWB against on the same cases, and scripted braking.
 
 The two baselines brake fully (the plug-in's brake model) once triggered and hold it until
-standstill, like IWB; both see the same pedestrian states.
+standstill, like IWB; both see the same pedestrian states and refuse the same inputs
+(:func:`iwb.core.state.check_step_inputs`: ego above ``limits.v_max_mps``, pedestrian speeds
+above the bound, duplicate ids).
 
 - :class:`TTCController`: classic time-to-collision AEB. Car and pedestrians are extrapolated
   at constant velocity (the car along its current arc at constant speed, ax = 0); the time of
@@ -28,13 +30,21 @@ from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
 from iwb.core.params import STEP_S, TIME_EPS_S, IWBConfig, VehicleProfile
-from iwb.core.state import PED_X, PED_Y, EgoState, check_pedestrians
+from iwb.core.state import PED_X, PED_Y, EgoState, FloatArray, check_step_inputs, ped_speed_limit
 
 
 class _Latched:
     def __init__(self, profile: VehicleProfile, config: IWBConfig) -> None:
         self.profile, self.config = profile, config
+        self._vp_limit_mps = ped_speed_limit(config.vp_max_mps)
         self.reset()
+
+    def _check(
+        self, ego: EgoState, peds: npt.ArrayLike, ids: Sequence[Hashable] | None
+    ) -> FloatArray:
+        """The inputs, checked as IWBController checks them (StateError)."""
+        v_max = self.profile.limits.v_max_mps
+        return check_step_inputs(ego, peds, ids, v_max, self._vp_limit_mps)
 
     def reset(self) -> None:
         self.latched = False
@@ -72,7 +82,7 @@ class TTCController(_Latched):
     def step(
         self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
     ) -> Decision:
-        arr = check_pedestrians(peds)
+        arr = self._check(ego, peds, ped_ids)
         trig = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
             cfg = self.config
@@ -102,7 +112,7 @@ class RSSController(_Latched):
     def step(
         self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
     ) -> Decision:
-        arr = check_pedestrians(peds)
+        arr = self._check(ego, peds, ped_ids)
         g, r_p = self.profile.geometry, self.config.r_p_m
         c, s = math.cos(ego.psi), math.sin(ego.psi)
         dx, dy = arr[:, PED_X] - ego.x, arr[:, PED_Y] - ego.y

@@ -14,9 +14,10 @@ from iwb.core.decision import BoolArray, Decision
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
-from iwb.core.modules import check, predict_braking, predict_warning
+from iwb.core.modules import CarPrediction, CheckResult, check, predict_braking, predict_warning
 from iwb.core.params import IWBConfig, VehicleProfile, load_profile
-from iwb.core.state import EgoState, FloatArray, check_pedestrians
+from iwb.core.path import PathAhead
+from iwb.core.state import EgoState, FloatArray, check_step_inputs, ped_speed_limit
 
 
 class IWBController:
@@ -24,7 +25,17 @@ class IWBController:
 
     ``step(ego, peds)`` takes the ego state at its centre of mass and a (N, 4) array of
     pedestrian states [x m, y m, phi rad, vp m/s] in the same world frame, and returns a
-    :class:`Decision`. Call it once per ``config.ts_s``.
+    :class:`Decision`. Call it once per ``config.ts_s``. ``ped_ids`` (one unique id per row)
+    key the Information results held between steps (``information_period_steps`` > 1).
+
+    Rejected with :class:`iwb.core.state.StateError`, before anything is allocated: an ego
+    faster than ``profile.limits.v_max_mps``, a pedestrian faster than
+    :func:`iwb.core.state.ped_speed_limit` (40 m/s by default), duplicate ids. A pedestrian
+    between ``config.vp_max_mps`` and that bound is accepted as it always was: Information
+    assumes vp <= vp_max (it uses positions only), Warning and Braking predict with its own vp.
+
+    With ``config.prediction == "route"``, ``step(..., path=...)`` predicts the car along the
+    planned path instead of the arc (docs/model.md section 8.3).
     """
 
     def __init__(
@@ -40,6 +51,8 @@ class IWBController:
         self._k: FloatArray = np.zeros(0)
         self._poses: FloatArray = np.zeros((0, 6))
         self._fast = self.config.kernel_enabled
+        self._v_max_mps = self.profile.limits.v_max_mps
+        self._vp_limit_mps = ped_speed_limit(self.config.vp_max_mps)
         self.reset()
 
     def reset(self) -> None:
@@ -122,17 +135,50 @@ class IWBController:
         )
         return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
 
+    def reach_m(self, ego: EgoState) -> float:
+        """Arc length [m] the Warning and Braking predictions can reach this step, an upper
+        bound: v t_f + max(ax, 0) t_f^2 / 2 with this step's t_f (the length a ``path`` for
+        :meth:`step` must cover; beyond its end the car is predicted straight)."""
+        t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
+        return ego.v * t_f + 0.5 * max(ego.ax, 0.0) * t_f * t_f
+
+    def _check(
+        self, pred: CarPrediction, peds: FloatArray, cand: npt.NDArray[np.int64], margin_m: float
+    ) -> CheckResult:
+        """modules.check of ``peds[cand]``, or the same with the compiled check_candidates."""
+        g, r_p = self.profile.geometry, self.config.r_p_m
+        if not self._fast:
+            return check(pred, peds[cand], g, r_p, margin_m)
+        n, c = pred.k_s.shape[0], cand.shape[0]
+        poses = np.empty((n, 6))
+        poses[:, 0], poses[:, 1], poses[:, 2], poses[:, 3] = pred.k_s, pred.x, pred.y, pred.psi
+        poses[:, 4], poses[:, 5] = np.cos(pred.psi), np.sin(pred.psi)  # as distcarped
+        res = CheckResult(np.empty(c, dtype=np.bool_), np.empty(c), np.empty(c), np.empty(c))
+        kernels.check_candidates(
+            poses, n, peds, cand, g.front_m, g.rear_m, g.half_width_m, r_p, margin_m,
+            res.hit, res.t_hit_s, res.min_distance_m, res.t_min_s,
+        )  # fmt: skip
+        return res
+
     def step(
         self,
         ego: EgoState,
         peds: npt.ArrayLike,
         ped_ids: Sequence[Hashable] | None = None,
+        path: PathAhead | None = None,
     ) -> Decision:
-        """One IWB step (docs/model.md sections 6-8). Raises StateError on non-finite input."""
-        arr = check_pedestrians(peds)
+        """One IWB step (docs/model.md sections 6-8). Raises StateError on input that is not
+        finite or not physical (class docstring).
+
+        ``path``: the ego's planned CoM path ahead, starting at its CoM. Used only when
+        ``config.prediction == "route"``: Warning and Braking then take the car's poses along
+        it at the arc lengths s(k) the arc prediction uses (same speed profiles), with the
+        same distance check (docs/model.md section 8.3); a_exp (via gamma_c), t_f and the
+        margin still come from the current ay. Without a path (None), or with ``prediction
+        == "arc"``, the arc is used (thesis 3.2.2-3.2.3), bit for bit as without the option.
+        :meth:`reach_m` is the length the path must cover."""
+        arr = check_step_inputs(ego, peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
         n = arr.shape[0]
-        if ped_ids is not None and len(ped_ids) != n:
-            raise ValueError(f"{len(ped_ids)} pedestrian ids for {n} pedestrian states")
         cfg, prof = self.config, self.profile
         d = derive(prof, cfg, ego.v, ego.ay)
         if self.latched and ego.v <= cfg.standstill_mps:
@@ -145,24 +191,21 @@ class IWBController:
         if n:
             info_on = self._information(ego, d, arr, ped_ids).on
         cand = np.flatnonzero(info_on)
-        if cand.size and self._fast:
+        route = path if cfg.prediction == "route" else None
+        if cand.size and self._fast and route is None:
             min_d, t_min, brake_min, trigger = self._warn_brake_kernel(
                 ego, d, arr, cand, warn_on, brake_on
             )
         elif cand.size:
             k = self._grid(d.t_f_s)
-            warn = check(
-                predict_warning(ego, d, k), arr[cand], prof.geometry, cfg.r_p_m, d.margin_m
-            )
+            warn = self._check(predict_warning(ego, d, k, route), arr, cand, d.margin_m)
             j = int(np.argmin(warn.min_distance_m))
             min_d, t_min = float(warn.min_distance_m[j]), float(warn.t_min_s[j])
             warn_on[cand] = warn.hit
             cand = cand[warn.hit]
             if cand.size:
                 t_d = cfg.reaction_steps * cfg.ts_s
-                brk = check(
-                    predict_braking(ego, d, k, t_d), arr[cand], prof.geometry, cfg.r_p_m, d.margin_m
-                )
+                brk = self._check(predict_braking(ego, d, k, t_d, route), arr, cand, d.margin_m)
                 brake_on[cand] = brk.hit
                 brake_min = float(brk.min_distance_m.min())
                 if brk.hit.any():

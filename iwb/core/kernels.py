@@ -315,13 +315,15 @@ def warn_brake(
 
 
 @_jit
-def first_bad_pedestrian(peds: FloatArray) -> int:
-    """Index of the first row with a non-finite value or a negative speed (column PED_V), or
-    -1 (as state.check_pedestrians)."""
+def first_bad_pedestrian(peds: FloatArray, vp_limit_mps: float) -> int:
+    """Index of the first row with a non-finite value or a speed (column PED_V) outside
+    [0, vp_limit_mps], or -1 (the fast path of state.check_pedestrians, whose slow path words
+    the error)."""
     for i in range(peds.shape[0]):
         for j in range(peds.shape[1]):
             if not math.isfinite(peds[i, j]):
                 return i
-        if peds[i, PED_V] < 0:
+        v = peds[i, PED_V]
+        if v < 0 or v > vp_limit_mps:
             return i
     return -1

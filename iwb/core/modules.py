@@ -3,7 +3,9 @@
 Both predict the car along one constant-radius arc and the pedestrians along straight lines
 at constant speed, and flag a pedestrian when distcarped drops below the margin at some grid
 time. They differ only in the car's arc length: Warning keeps the current ax; Braking keeps
-ax for the reaction delay t_d and then decelerates at a_exp until it stops.
+ax for the reaction delay t_d and then decelerates at a_exp until it stops. Given a
+:class:`PathAhead` (``prediction = "route"``, docs/model.md section 8.3) the car's poses at
+the same arc lengths come from that path instead of the arc.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from iwb.core.geometry import distcarped
 from iwb.core.kernels import PED_PHI, PED_V, PED_X, PED_Y, STOP_EPS_S
 from iwb.core.kinematics import arc_length, arc_length_braking, poses_on_arc
 from iwb.core.params import Geometry
+from iwb.core.path import PathAhead, poses_along
 from iwb.core.state import EgoState, FloatArray
 
 
@@ -57,23 +60,39 @@ def _checked_length(k: FloatArray, t_stop: float, valid: npt.NDArray[np.bool_]) 
 
 
 def _predict(
-    ego: EgoState, d: Derived, k: FloatArray, s: FloatArray, t_stop: float
+    ego: EgoState,
+    d: Derived,
+    k: FloatArray,
+    s: FloatArray,
+    t_stop: float,
+    path: PathAhead | None,
 ) -> CarPrediction:
-    x, y, psi, valid = poses_on_arc(ego.x, ego.y, ego.psi, s, d.radius_m, d.turn_sign)
-    n = _checked_length(k, t_stop, valid)
-    return CarPrediction(k[:n], x[:n], y[:n], psi[:n], t_stop)
+    if path is None:
+        x, y, psi, valid = poses_on_arc(ego.x, ego.y, ego.psi, s, d.radius_m, d.turn_sign)
+        n = _checked_length(k, t_stop, valid)
+        return CarPrediction(k[:n], x[:n], y[:n], psi[:n], t_stop)
+    # A planned path may turn by more than pi (loops, U-turns): no turn-back cut.
+    n = _checked_length(k, t_stop, np.ones(k.shape[0], dtype=np.bool_))
+    x, y, psi = poses_along(path, s[:n])
+    return CarPrediction(k[:n], x, y, psi, t_stop)
 
 
-def predict_warning(ego: EgoState, d: Derived, k_s: FloatArray) -> CarPrediction:
-    """Car keeps its current v, ax and turning radius (thesis eqs. 3.14-3.17), stop-aware."""
+def predict_warning(
+    ego: EgoState, d: Derived, k_s: FloatArray, path: PathAhead | None = None
+) -> CarPrediction:
+    """Car keeps its current v, ax and turning radius (thesis eqs. 3.14-3.17), stop-aware;
+    with ``path``, at the same arc lengths along it (docs/model.md section 8.3)."""
     s, t_stop = arc_length(ego.v, ego.ax, k_s)
-    return _predict(ego, d, k_s, s, t_stop)
+    return _predict(ego, d, k_s, s, t_stop, path)
 
 
-def predict_braking(ego: EgoState, d: Derived, k_s: FloatArray, t_d_s: float) -> CarPrediction:
-    """Car keeps ax for t_d, then brakes at a_exp until it stops (docs/model.md section 8.1)."""
+def predict_braking(
+    ego: EgoState, d: Derived, k_s: FloatArray, t_d_s: float, path: PathAhead | None = None
+) -> CarPrediction:
+    """Car keeps ax for t_d, then brakes at a_exp until it stops (docs/model.md section 8.1);
+    with ``path``, at the same arc lengths along it (section 8.3)."""
     s, t_stop = arc_length_braking(ego.v, ego.ax, d.a_exp_mps2, t_d_s, k_s)
-    return _predict(ego, d, k_s, s, t_stop)
+    return _predict(ego, d, k_s, s, t_stop, path)
 
 
 def check(

@@ -121,6 +121,9 @@ class IWBConfig:
     - ``standstill_mps``: speed below which the car counts as stopped (releases the latch).
     - ``kernel``: ``auto`` (compiled kernels when numba is installed), ``numba`` or ``numpy``
       (the vectorised reference path); both give the same decisions.
+    - ``prediction``: where Warning and Braking put the car: ``"arc"`` (default, thesis
+      3.2.2-3.2.3: the constant-curvature arc of the current ay) or ``"route"`` (along the
+      planned path passed to ``IWBController.step``, the arc when none is; section 8.3).
     """
 
     ts_s: float = STEP_S
@@ -134,6 +137,7 @@ class IWBConfig:
     sound_speed_bin_mps: float = 0.25
     standstill_mps: float = STANDSTILL_MPS
     kernel: Literal["auto", "numba", "numpy"] = "auto"
+    prediction: Literal["arc", "route"] = "arc"
 
     @property
     def kernel_enabled(self) -> bool:
@@ -159,6 +163,8 @@ class IWBConfig:
             )
         if self.kernel not in ("auto", "numba", "numpy"):
             raise ConfigError(f"kernel must be 'auto', 'numba' or 'numpy', got {self.kernel!r}")
+        if self.prediction not in ("arc", "route"):
+            raise ConfigError(f"prediction must be 'arc' or 'route', got {self.prediction!r}")
         if self.kernel == "numba":
             from iwb.core.kernels import HAVE_NUMBA
 
@@ -316,19 +322,97 @@ def read_toml(path: Path) -> dict[str, Any]:
 
 BUILTIN_PROFILES = ("carmaker_demo", "sumo_ego")
 """Shipped profiles: the thesis's CarMaker car, and the SUMO ego calibrated by `make calibrate`."""
+PROFILE_OPTIONAL_KEYS = frozenset({"description"})
+"""Top-level profile keys a file without a ``base`` may leave out (every other key is required)."""
 
 
-def load_profile(name_or_path: str | Path = "carmaker_demo") -> VehicleProfile:
-    """Load a vehicle profile: a built-in name (``carmaker_demo``) or a path to a TOML file."""
-    if isinstance(name_or_path, str) and name_or_path in BUILTIN_PROFILES:
-        ref = resources.files("iwb") / "profiles" / f"{name_or_path}.toml"
-        with resources.as_file(ref) as path:
-            return from_mapping(VehicleProfile, read_toml(path), where=str(path))
-    path = Path(name_or_path)
-    return from_mapping(VehicleProfile, read_toml(path), where=str(path))
+def profile_file(ref: str | Path, relative_to: Path | None = None) -> Path:
+    """The TOML file of a profile reference: a built-in name, or a path (a relative one taken
+    from ``relative_to`` when given, else from the working directory)."""
+    if isinstance(ref, str) and ref in BUILTIN_PROFILES:
+        return Path(str(resources.files("iwb"))) / "profiles" / f"{ref}.toml"
+    path = Path(ref)
+    if isinstance(ref, str) and not path.suffix and len(path.parts) == 1:
+        known = ", ".join(BUILTIN_PROFILES)
+        raise ConfigError(f"unknown profile {ref!r} (built-ins: {known}; or a .toml path)")
+    if relative_to is not None and not path.is_absolute():
+        path = relative_to / path
+    return path
+
+
+def load_profile(
+    name_or_path: str | Path = "carmaker_demo", relative_to: Path | None = None
+) -> VehicleProfile:
+    """Load a vehicle profile: a built-in name (``carmaker_demo``) or a path to a TOML file
+    (see :func:`profile_file` for ``relative_to``).
+
+    A file gives every key (``description`` may be left out), or names its base profile with a
+    top-level ``base`` (a built-in name, or a path relative to the file): the keys it leaves out
+    then come from the base, recursively.
+    """
+    path = profile_file(name_or_path, relative_to)
+    return _profile(path, ())[1]
+
+
+def _profile(path: Path, chain: tuple[Path, ...]) -> tuple[dict[str, Any], VehicleProfile]:
+    """The complete key mapping of profile file ``path`` (its bases merged in) and the profile;
+    ``chain`` holds the files that named it as their base (resolved), for cycles."""
+    where = str(path)
+    if path.resolve() in chain:
+        cycle = " -> ".join(str(p) for p in (*chain, path.resolve()))
+        raise ConfigError(f"key 'base' in {chain[-1]} makes a cycle: {cycle}")
+    data = read_toml(path)
+    base = data.pop("base", None)
+    if base is None:
+        profile = from_mapping(VehicleProfile, data, where=where)  # unknown keys, types first
+        missing = _missing_key(VehicleProfile, data, "", PROFILE_OPTIONAL_KEYS)
+        if missing:
+            raise ConfigError(
+                f"missing key '{missing}' in {where} (give every key, or name the base profile "
+                'it extends, e.g. base = "carmaker_demo")'
+            )
+        return data, profile
+    if not isinstance(base, str):
+        raise ConfigError(f"key 'base' must be a string in {where}, got {base!r}")
+    try:
+        base_path = profile_file(base, path.parent)
+        if not base_path.exists():
+            raise ConfigError(f"file not found: {base_path}")
+    except ConfigError as exc:
+        raise ConfigError(f"key 'base' in {where}: {exc}") from None
+    merged = _merge(_profile(base_path, (*chain, path.resolve()))[0], data)
+    return merged, from_mapping(VehicleProfile, merged, where=where)
+
+
+def _missing_key(cls: type, data: dict[str, Any], prefix: str, optional: frozenset[str]) -> str:
+    """The first field of dataclass ``cls`` (dotted, nested ones included) absent from
+    ``data``, or ``""``; top-level names in ``optional`` may be absent."""
+    hints = typing.get_type_hints(cls)
+    for f in dataclasses.fields(cls):
+        if not f.metadata.get("from_file", True) or (not prefix and f.name in optional):
+            continue
+        if f.name not in data:
+            return f"{prefix}{f.name}"
+        if dataclasses.is_dataclass(hints[f.name]) and isinstance(data[f.name], dict):
+            inner = _missing_key(hints[f.name], data[f.name], f"{prefix}{f.name}.", optional)
+            if inner:
+                return inner
+    return ""
+
+
+def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``over`` on top of ``base``; tables merge key by key, any other value replaces."""
+    out = dict(base)
+    for key, value in over.items():
+        old = out.get(key)
+        if isinstance(old, dict) and isinstance(value, dict):
+            value = _merge(old, value)
+        out[key] = value
+    return out
 
 
 def load_config(path: str | Path) -> IWBConfig:
-    """Load an :class:`IWBConfig` from a TOML file (unknown keys are errors)."""
+    """Load an :class:`IWBConfig` from a TOML file (unknown keys are errors; keys left out keep
+    their documented defaults, unlike a profile's)."""
     p = Path(path)
     return from_mapping(IWBConfig, read_toml(p), where=str(p))

@@ -2,10 +2,12 @@
 
 The plug-in's observe stage (:class:`iwb.sumo.plugin.Observe`) turns SUMO's state into an
 :class:`Observation` (the truth); :class:`Perceive` applies a :class:`Perception` model (which
-pedestrians the system sees) and the :class:`PedestrianTracker` (their speed and direction from
-successive positions) and hands a :class:`Percept` to the controller. Today's models:
-:class:`PerfectPerception` (every pedestrian in range, e.g. V2X) and :class:`Occlusion` (an
-onboard line of sight blocked by obstacles). See docs/sumo.md section 2.
+pedestrians the system sees) and a tracker (their speed and direction) and hands a
+:class:`Percept` to the controller. Today's models: :class:`PerfectPerception` (every pedestrian
+in range, e.g. V2X) and :class:`Occlusion` (an onboard line of sight blocked by obstacles).
+Trackers: :class:`WalkerTracker` when the observation carries the simulator's own walker
+kinematics (the SUMO plug-in's), else :class:`PedestrianTracker` (positions only). See
+docs/sumo.md sections 2 and 2.2.
 """
 
 from __future__ import annotations
@@ -18,11 +20,22 @@ from typing import Protocol
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.params import IWBConfig
 from iwb.core.state import EgoState, FloatArray
 
 BoolArray = npt.NDArray[np.bool_]
 MOVED_EPS_M = 1e-9
 """A pedestrian that moved less than this [m] in a step keeps its last direction."""
+PATH_SPEED_FACTOR = 1.1
+"""A SUMO walker's xy speed over its along-path speed that is still motion (measured: 7.7 %
+faster on walking areas and crossings, docs/sumo.md section 2.2)."""
+STRIPE_SPEED_MPS = 0.7
+"""Sideways speed [m/s] of a SUMO stripe change that is still motion (measured 0.55-0.64 m/s,
+also while SUMO's speed is 0)."""
+SPEED_TOL_MPS = 0.1
+"""Tolerance [m/s] on a SUMO walker's plausible speed (:func:`walker_speed_bound`)."""
+DEFAULT_VP_MAX_MPS = IWBConfig().vp_max_mps
+"""The default pedestrian top speed [m/s] (IWBConfig.vp_max_mps, 4 m/s)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -32,7 +45,10 @@ class Observation:
     ``ego``: the vehicle at its centre of mass; ``sensor_xy``: its front-bumper centre [m];
     ``ped_ids`` (sorted), ``ped_xy`` (N, 2) [m] and ``ped_radius_m`` (N,): every pedestrian in
     range with its true centre and contact disc; ``ped_motion(id)``: its true
-    (heading rad, speed m/s), asked only when a pedestrian is first seen (a simulator query)."""
+    (heading rad, speed m/s), asked only when a pedestrian is first seen (a simulator query).
+    ``ped_sumo_speed_mps`` and ``ped_sumo_heading_rad`` (N,), optional: the simulator's own
+    along-path speed [m/s] and heading [rad, CCW from east] of each pedestrian, NaN where the
+    positions are exact (scripted pedestrians); None when the simulator gives none."""
 
     t_s: float
     ego: EgoState
@@ -41,6 +57,8 @@ class Observation:
     ped_xy: FloatArray
     ped_radius_m: FloatArray
     ped_motion: Callable[[str], tuple[float, float]]
+    ped_sumo_speed_mps: FloatArray | None = None
+    ped_sumo_heading_rad: FloatArray | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -152,27 +170,134 @@ class PedestrianTracker:
         return ids, out
 
 
-class Perceive:
-    """The perceive stage of one equipped vehicle: perception model + tracker."""
+def walker_speed_bound(sumo_speed_mps: float, vp_max_mps: float) -> float:
+    """Fastest plausible xy speed [m/s] of a SUMO walker whose along-path speed is
+    ``sumo_speed_mps``: ``min(vp_max, hypot(1.1 v_sumo, 0.7 m/s) + 0.1 m/s)`` (walking-area
+    excess and one stripe change sideways, :data:`PATH_SPEED_FACTOR`,
+    :data:`STRIPE_SPEED_MPS`, :data:`SPEED_TOL_MPS`), never above ``vp_max_mps``."""
+    bound = math.hypot(PATH_SPEED_FACTOR * sumo_speed_mps, STRIPE_SPEED_MPS) + SPEED_TOL_MPS
+    return min(vp_max_mps, bound)
 
-    def __init__(self, perception: Perception | None = None) -> None:
+
+class WalkerTracker:
+    """Pedestrian states [x m, y m, phi rad, vp m/s] from positions and, for simulator-driven
+    walkers, the simulator's own speed and heading; a pedestrian's state never exceeds what
+    the model allows.
+
+    ``update(t, positions, first_sight, sumo)``: as :meth:`PedestrianTracker.update`, plus
+    ``sumo`` (heading rad, along-path speed m/s) by id for simulator-driven walkers.
+
+    - Pedestrians not in ``sumo`` (or with a NaN speed: scripted, exact positions) get exactly
+      :class:`PedestrianTracker`'s backward difference, bit for bit.
+    - Walkers: the displacement speed ``d = |dxy| / dt`` since the last sighting counts as
+      motion only when ``d <= walker_speed_bound(v_sumo, vp_max)`` (SUMO's along-path speed,
+      10 % more on walking areas, a stripe change sideways; at most ``vp_max_mps``); then the
+      state is (SUMO's heading, ``d``). SUMO's heading is exact (it matches the one-step
+      displacement); ``d`` includes the sideways motion SUMO's speed leaves out (0 while a
+      standing walker changes stripe). A faster displacement is a position jump (SUMO moves
+      walkers up to 3.5 m in 0.01 s at walking areas): the previous (phi, vp) are kept, vp
+      capped to the bound. A first sighting takes ``first_sight`` with vp capped to
+      ``vp_max_mps``. So no walker state is ever above ``vp_max_mps``.
+    """
+
+    def __init__(self, vp_max_mps: float = DEFAULT_VP_MAX_MPS) -> None:
+        self.vp_max_mps = vp_max_mps
+        self._seen: dict[Hashable, tuple[float, float, float, float, float]] = {}  # t x y phi vp
+        self.jumps = 0
+        """Walker displacements rejected as position jumps so far."""
+
+    def knows(self, pid: Hashable) -> bool:
+        return pid in self._seen
+
+    def update(
+        self,
+        t_s: float,
+        positions: Mapping[str, tuple[float, float]],
+        first_sight: Mapping[str, tuple[float, float]],
+        sumo: Mapping[str, tuple[float, float]],
+    ) -> tuple[list[str], FloatArray]:
+        ids = sorted(positions)
+        out = np.empty((len(ids), 4))
+        seen = self._seen
+        vp_max = self.vp_max_mps
+        hypot, atan2 = math.hypot, math.atan2
+        k_path, v_lat, tol = PATH_SPEED_FACTOR, STRIPE_SPEED_MPS, SPEED_TOL_MPS
+        for i, pid in enumerate(ids):
+            x, y = positions[pid]
+            prev = seen.get(pid)
+            kin = sumo.get(pid)
+            if kin is not None and kin[1] != kin[1]:  # NaN speed: scripted, exact positions
+                kin = None
+            if prev is None or t_s <= prev[0]:
+                phi, vp = first_sight.get(pid, (0.0, 0.0))
+                if kin is not None and vp > vp_max:
+                    vp = vp_max
+            else:
+                dt = t_s - prev[0]
+                dx, dy = x - prev[1], y - prev[2]
+                dist = hypot(dx, dy)
+                vp = dist / dt
+                if kin is None:
+                    phi = atan2(dy, dx) if dist > MOVED_EPS_M else prev[3]
+                else:
+                    bound = hypot(k_path * kin[1], v_lat) + tol  # walker_speed_bound, inlined
+                    if bound > vp_max:
+                        bound = vp_max
+                    if vp <= bound:
+                        phi = kin[0]
+                    else:
+                        self.jumps += 1
+                        phi, vp = prev[3], min(prev[4], bound)
+            seen[pid] = (t_s, x, y, phi, vp)
+            out[i] = (x, y, phi, vp)
+        for gone in [p for p in seen if p not in positions]:
+            del seen[gone]
+        return ids, out
+
+
+class Perceive:
+    """The perceive stage of one equipped vehicle: perception model + tracker.
+
+    The perception model decides which pedestrians are seen and whether a first sighting
+    carries their velocity; the tracker recovers the motion of those seen. An observation with
+    the simulator's walker kinematics (``ped_sumo_speed_mps``, the SUMO plug-in's) goes to the
+    :class:`WalkerTracker` (bounded by ``vp_max_mps``, the controller's IWBConfig value),
+    whatever the perception model (with :class:`Occlusion` too: from its second sighting a walker
+    is tracked, as a scripted pedestrian is by its exact positions); one with positions only to
+    the :class:`PedestrianTracker` (backward difference)."""
+
+    def __init__(
+        self, perception: Perception | None = None, vp_max_mps: float = DEFAULT_VP_MAX_MPS
+    ) -> None:
         self.perception: Perception = perception if perception is not None else PerfectPerception()
         self.tracker = PedestrianTracker()
+        self.walkers = WalkerTracker(vp_max_mps)
 
     def __call__(self, obs: Observation) -> Percept:
         vis = self.perception.visible(obs.sensor_xy, obs.ped_xy)
         complete = bool(vis.all())
         xy = obs.ped_xy.tolist()
+        ids_all = obs.ped_ids
         if complete:
-            seen = {p: (x, y) for p, (x, y) in zip(obs.ped_ids, xy, strict=True)}
+            seen = {p: (x, y) for p, (x, y) in zip(ids_all, xy, strict=True)}
         else:
             mask = vis.tolist()
-            seen = {p: (x, y) for p, (x, y), v in zip(obs.ped_ids, xy, mask, strict=True) if v}
+            seen = {p: (x, y) for p, (x, y), v in zip(ids_all, xy, mask, strict=True) if v}
+        speed, heading = obs.ped_sumo_speed_mps, obs.ped_sumo_heading_rad
+        tracker = self.tracker if speed is None or heading is None else self.walkers
         first: dict[str, tuple[float, float]] = {}
         for pid in seen:
-            if not self.tracker.knows(pid):
+            if not tracker.knows(pid):
                 known = self.perception.velocity_at_first_sight
                 first[pid] = obs.ped_motion(pid) if known else (0.0, 0.0)
-        ids, peds = self.tracker.update(obs.t_s, seen, first)
+        if speed is None or heading is None:
+            ids, peds = self.tracker.update(obs.t_s, seen, first)
+        else:
+            sumo = {
+                p: (h, v)
+                for p, h, v in zip(ids_all, heading.tolist(), speed.tolist(), strict=True)
+                if v == v and p in seen  # v == v: not NaN (not scripted)
+            }
+            ids, peds = self.walkers.update(obs.t_s, seen, first, sumo)
         radius = obs.ped_radius_m if complete else obs.ped_radius_m[vis]
         return Percept(ids, peds, radius, complete)

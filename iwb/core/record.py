@@ -1,8 +1,9 @@
 """The record stage: outcome, per-step log and contact of one equipped vehicle (no SUMO).
 
-Contact is the car rectangle (the profile's footprint at the centre of mass) against each
-pedestrian's disc, computed for every pedestrian in range whether the system sees it or not
-(SUMO reports car-person collisions only on crossings; docs/sumo.md section 3).
+Contact is the car rectangle (the vehicle's footprint around its centre of mass: the
+profile's, or the SUMO vType's, docs/sumo.md section 1.4) against each pedestrian's disc,
+computed for every pedestrian in range whether the system sees it or not (SUMO reports
+car-person collisions only on crossings; docs/sumo.md section 3).
 """
 
 from __future__ import annotations
@@ -104,8 +105,22 @@ class RunLog:
 
 
 @dataclass
+class Activation:
+    """One activation of the automatic brake (times in simulation seconds, inf when it never
+    happened): onset, speed at onset, trigger, standstill, hand-back to the driver."""
+
+    t_onset_s: float
+    speed_at_onset_mps: float
+    trigger_id: str | None
+    t_stop_s: float = math.inf
+    t_restart_s: float = math.inf
+
+
+@dataclass
 class Outcome:
-    """Run summary (times in simulation seconds, inf when it never happened)."""
+    """Run summary (times in simulation seconds, inf when it never happened). The brake and
+    stop fields are those of the first activation; ``activations`` lists every one (a driver
+    that moves off again after a hold can have several; docs/sumo.md section 1.2)."""
 
     t_information_s: float = math.inf
     t_warning_s: float = math.inf
@@ -119,11 +134,17 @@ class Outcome:
     contact_ped: str | None = None
     min_distance_run_m: float = math.inf
     """Smallest distcarped to any pedestrian over the whole run."""
+    min_distance_by_ped_m: dict[str, float] = field(default_factory=dict)
+    """Smallest distcarped to each pedestrian over the run (only with ``per_pedestrian``)."""
+    contacts: list[tuple[float, str, float]] = field(default_factory=list)
+    """Every pedestrian's first contact: (t s, pedestrian id, ego speed m/s) (only with
+    ``per_pedestrian``)."""
     min_distance_braking_m: float = math.inf
     """Smallest distcarped while the automatic brake was engaged (inf if it never was)."""
     t_sumo_collision_s: float = math.inf
     t_stop_s: float = math.inf
     end_reason: str = ""
+    activations: list[Activation] = field(default_factory=list)
 
     @property
     def contact(self) -> bool:
@@ -134,11 +155,15 @@ class Outcome:
 class Recorder:
     """The record stage: keeps the :class:`Outcome` and the :class:`RunLog` of one vehicle
     with footprint ``geometry``; ``log_pedestrians`` adds one log row per perceived
-    pedestrian and step."""
+    pedestrian and step; ``per_pedestrian`` keeps each pedestrian's minimum distance and first
+    contact in the outcome (for comparisons between runs, e.g. the traffic suite's twins)."""
 
-    def __init__(self, geometry: Geometry, log_pedestrians: bool = True) -> None:
+    def __init__(
+        self, geometry: Geometry, log_pedestrians: bool = True, per_pedestrian: bool = False
+    ) -> None:
         self.geometry = geometry
         self.log_pedestrians = log_pedestrians
+        self.per_pedestrian = per_pedestrian
         self.log = RunLog()
         self.outcome = Outcome()
 
@@ -150,10 +175,12 @@ class Recorder:
         decel_cmd_mps2: float,
         collisions: Sequence[Collision],
         stopped_at_s: float | None,
+        restarted_at_s: float | None = None,
     ) -> None:
         """Record one step: the truth ``obs``, what the controller saw and decided, the
-        deceleration commanded for the step just ended, the simulator's collisions, and the
-        time the vehicle came to a stop in this step's command (None: it did not)."""
+        deceleration commanded for the step just ended, the simulator's collisions, the time
+        the vehicle came to a stop in this step's command (None: it did not) and the time this
+        step's command handed it back to its driver (None: it did not)."""
         out, ego, t, g = self.outcome, obs.ego, obs.t_s, self.geometry
         xy = obs.ped_xy
         d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0) - obs.ped_radius_m
@@ -167,18 +194,28 @@ class Recorder:
         if collisions and not math.isfinite(out.t_sumo_collision_s):
             out.t_sumo_collision_s = t
         out.min_distance_run_m = min(out.min_distance_run_m, d_min)
+        if self.per_pedestrian and d_all.size:
+            self._per_pedestrian(obs, d_all)
         if dec.information and not math.isfinite(out.t_information_s):
             out.t_information_s = t
         if dec.warning and not math.isfinite(out.t_warning_s):
             out.t_warning_s = t
-        if dec.brake_onset and not math.isfinite(out.t_brake_s):
-            out.t_brake_s, out.speed_at_brake_mps = t, ego.v
-            out.a_exp_at_brake_mps2 = dec.a_exp_mps2
-            out.trigger_id = None if dec.trigger_id is None else str(dec.trigger_id)
+        if dec.brake_onset:
+            trigger = None if dec.trigger_id is None else str(dec.trigger_id)
+            out.activations.append(Activation(t, ego.v, trigger))
+            if not math.isfinite(out.t_brake_s):
+                out.t_brake_s, out.speed_at_brake_mps = t, ego.v
+                out.a_exp_at_brake_mps2 = dec.a_exp_mps2
+                out.trigger_id = trigger
         if math.isfinite(out.t_brake_s):
             out.min_distance_braking_m = min(out.min_distance_braking_m, d_min)
         if stopped_at_s is not None:
-            out.t_stop_s = stopped_at_s
+            if not math.isfinite(out.t_stop_s):
+                out.t_stop_s = stopped_at_s
+            if out.activations and not math.isfinite(out.activations[-1].t_stop_s):
+                out.activations[-1].t_stop_s = stopped_at_s
+        if restarted_at_s is not None and out.activations:
+            out.activations[-1].t_restart_s = restarted_at_s
         n = len(percept.ped_ids)
         self.log.steps.append(
             (
@@ -203,6 +240,14 @@ class Recorder:
         )
         if self.log_pedestrians and n:
             self._log_pedestrians(obs, percept, dec, d_all)
+
+    def _per_pedestrian(self, obs: Observation, d_all: FloatArray) -> None:
+        out, mins = self.outcome, self.outcome.min_distance_by_ped_m
+        for pid, d in zip(obs.ped_ids, d_all.tolist(), strict=True):
+            if d < mins.get(pid, math.inf):
+                if d <= 0.0 and mins.get(pid, math.inf) > 0.0:
+                    out.contacts.append((obs.t_s, pid, obs.ego.v))
+                mins[pid] = d
 
     def _log_pedestrians(
         self, obs: Observation, percept: Percept, dec: Decision, d_all: FloatArray

@@ -4,7 +4,9 @@ Scenario validation (``controllers = [...]``), :func:`iwb.sumo.plugin.attach` (`
 and the batch runs all go through :func:`check_name` and :func:`make_controller`.
 
 Names: ``iwb`` (IWB with the sound Information region), ``iwb_thesis`` (IWB with the thesis's
-Information polygons, thesis 3.2.1), ``none`` (no system: the unassisted driver), ``oracle``
+Information polygons, thesis 3.2.1), ``iwb_route`` (IWB predicting Warning and Braking along
+the route ahead, which the plug-in takes from SUMO; docs/model.md section 8.3), ``none`` (no
+system: the unassisted driver), ``oracle``
 (full braking from the pedestrian's sudden change on: the best any system could do, which
 decides "physically unavoidable"), ``rss`` (the Autoware-style stop rule), ``ttc<T>`` (e.g.
 ``ttc1.5``: classic TTC AEB with threshold T seconds).
@@ -48,6 +50,7 @@ CONTROLLERS: dict[str, Factory] = {
         p, dataclasses.replace(c, information_mode="thesis")
     ),
     "rss": lambda p, c, r: RSSController(p, c),
+    "iwb_route": lambda p, c, r: IWBController(p, dataclasses.replace(c, prediction="route")),
 }
 """Fixed names -> factories (profile, config, run context) -> controller."""
 _TTC = re.compile(r"ttc(\d+(\.\d+)?)")

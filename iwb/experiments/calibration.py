@@ -241,6 +241,7 @@ ax_min_mps2 = {lim.ax_min_mps2!r}
 ay_max_mps2 = {lim.ay_max_mps2!r}
 delta_max_deg = {lim.delta_max_deg!r}
 r_min_m = {lim.r_min_m!r}
+v_max_mps = {lim.v_max_mps!r}
 
 [braking]
 # a_b(v) = c3 v^3 + c2 v^2 + c1 v + c0 [m/s^2], v in m/s clamped to 10..60 km/h.

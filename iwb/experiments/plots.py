@@ -166,3 +166,33 @@ def ncap_plot(summary_csv: Path, out: Path) -> None:
     b.set_title("Near misses (phantom braking)")
     b.grid(alpha=0.3, axis="y")
     _save(fig, out)
+
+
+def traffic_plot(summary_csv: Path, out: Path) -> None:
+    """Left: unwarranted activations per hour of driving; right: contacts while moving; per
+    network / pedestrian model and controller (``make traffic``)."""
+    df = pd.read_csv(summary_csv)
+    df["where"] = df["network"] + " / " + df["ped_model"]
+    ctrls = list(dict.fromkeys(df["controller"]))
+    places = list(dict.fromkeys(df["where"]))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    width = 0.8 / max(len(ctrls), 1)
+    for ax, col, label in (
+        (axes[0], "unwarranted_per_h", "unwarranted activations per hour"),
+        (axes[1], "contacts_moving", "contacts while moving"),
+    ):
+        for i, c in enumerate(ctrls):
+            g = df[df["controller"] == c].set_index("where")
+            ax.bar(
+                [j + i * width for j in range(len(places))],
+                [float(g.loc[p, col]) if p in g.index else 0.0 for p in places],
+                width,
+                label=c,
+            )
+        ax.set_xticks([j + 0.4 - width / 2 for j in range(len(places))], places, rotation=10)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3, axis="y")
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("Phantom braking on real SUMO traffic")
+    axes[1].set_title("Contacts (the unassisted twin is 'none')")
+    _save(fig, out)

@@ -125,29 +125,48 @@ def _validation(results_dir: Path) -> str:
     straight = _csv(results_dir, "calibration/braking_straight.csv", b)
     prof = _toml(results_dir, "calibration/sumo_ego.toml", b)
     man = _json(results_dir, "scenario1_min_distance.manifest.json", b)
-    gamma_s = float(prof["braking"]["gamma_s"])
     cases = sum(len(d[d.controller == "iwb"]) for d in (s1, sc, s2))
+    head = [
+        "experiment",
+        "runs",
+        "collisions without IWB",
+        "collisions with IWB",
+        "IWB minimum distance while braking",
+    ]
+    intro = (
+        f"Validation, SUMO ego profile `{man['profile']}` (from `make calibrate`), IWB against "
+        f"the distracted driver (`none`) on the same {cases} cases:"
+    )
+    rows = _validation_rows(s1, sc, cmp_, s2)
+    return _blocks(intro, _table(head, rows), _validation_notes(s1, s2, straight, prof))
 
-    i1 = s1[s1.controller == "iwb"]
-    lo1, hi1 = i1.loc[i1.min_distance_m.idxmin()], i1.loc[i1.min_distance_m.idxmax()]
-    i2 = s2[s2.controller == "iwb"]
-    lo2, hi2 = i2.loc[i2.min_distance_m.idxmin()], i2.loc[i2.min_distance_m.idxmax()]
+
+def _sudden_cell(sc: pd.DataFrame, cmp_: pd.DataFrame) -> str:
+    """IWB's collisions in the sudden-change cases, with how many were unavoidable."""
     n_iwb, n_sc = _collisions(sc, "iwb")
     hit = cmp_[cmp_.collision_iwb == 1]
     unavoidable = int(hit.unavoidable.sum())
     if n_iwb == 0:
-        sudden = f"**0/{n_sc}**"
-    else:
-        which = "both" if n_iwb == unavoidable == 2 else f"{unavoidable} of them"
-        if n_iwb == unavoidable and n_iwb > 2:
-            which = "all"
-        imp = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_iwb})
-        none = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_none})
-        sudden = (
-            f"**{n_iwb}/{n_sc}**, {which} physically unavoidable "
-            f"(impact {'/'.join(imp)} instead of {'/'.join(none)} km/h)"
-        )
-    rows = [
+        return f"**0/{n_sc}**"
+    which = "both" if n_iwb == unavoidable == 2 else f"{unavoidable} of them"
+    if n_iwb == unavoidable and n_iwb > 2:
+        which = "all"
+    imp = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_iwb})
+    none = sorted({f"{v:.0f}" for v in hit.impact_speed_kmh_none})
+    return (
+        f"**{n_iwb}/{n_sc}**, {which} physically unavoidable "
+        f"(impact {'/'.join(imp)} instead of {'/'.join(none)} km/h)"
+    )
+
+
+def _validation_rows(
+    s1: pd.DataFrame, sc: pd.DataFrame, cmp_: pd.DataFrame, s2: pd.DataFrame
+) -> list[list[str]]:
+    i1 = s1[s1.controller == "iwb"]
+    lo1, hi1 = i1.loc[i1.min_distance_m.idxmin()], i1.loc[i1.min_distance_m.idxmax()]
+    i2 = s2[s2.controller == "iwb"]
+    lo2, hi2 = i2.loc[i2.min_distance_m.idxmin()], i2.loc[i2.min_distance_m.idxmax()]
+    return [
         [
             f"scenario 1, straight road (car {_range(i1.car_speed_kmh)} km/h x pedestrian "
             f"{_range(i1.ped_speed_mps)} m/s x near/far side)",
@@ -163,7 +182,7 @@ def _validation(results_dir: Path) -> str:
             f"{' or '.join(f'{v:.1f}' for v in _uniq(cmp_.change_ttc_s))} s before the conflict)",
             str(len(sc)),
             "{}/{}".format(*_collisions(sc, "none")),
-            sudden,
+            _sudden_cell(sc, cmp_),
             "",
         ],
         [
@@ -177,15 +196,14 @@ def _validation(results_dir: Path) -> str:
             f"{_g(hi2.car_speed_kmh)} km/h)",
         ],
     ]
-    head = [
-        "experiment",
-        "runs",
-        "collisions without IWB",
-        "collisions with IWB",
-        "IWB minimum distance while braking",
-    ]
 
-    # Scenario 1 per car speed against the thesis's bound (gamma_s - 1) * Table 3.1 d_b.
+
+def _validation_notes(
+    s1: pd.DataFrame, s2: pd.DataFrame, straight: pd.DataFrame, prof: dict[str, Any]
+) -> str:
+    """Scenario 1 per car speed against the thesis's bound (gamma_s - 1) * Table 3.1 d_b."""
+    i1, i2 = s1[s1.controller == "iwb"], s2[s2.controller == "iwb"]
+    gamma_s = float(prof["braking"]["gamma_s"])
     by_v = i1.groupby("car_speed_kmh").min_distance_m
     stats = pd.DataFrame({"min": by_v.min(), "median": by_v.median(), "max": by_v.max()})
     parts = [
@@ -232,11 +250,7 @@ def _validation(results_dir: Path) -> str:
         f"speed and, for the pedestrian from outside the curve, with the radius; {i2_pos} with "
         f"the {_g(prof['m_curve_m'])} m cornering margin."
     )
-    intro = (
-        f"Validation, SUMO ego profile `{man['profile']}` (from `make calibrate`), IWB against "
-        f"the distracted driver (`none`) on the same {cases} cases:"
-    )
-    return _blocks(intro, _table(head, rows), notes)
+    return notes
 
 
 def _calibration(results_dir: Path) -> str:

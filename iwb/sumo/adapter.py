@@ -9,17 +9,24 @@
 - Pedestrian speed and direction come from the motion between steps (``person.getSpeed`` is wrong
   after moveToXY); a pedestrian seen for the first time takes SUMO's own speed and angle.
 
+- Drivers: the distracted ``EgoDriver`` (speed mode 0) or SUMO's own driver made blind to
+  pedestrians only (``PedestrianBlindDriver``, section 1.2); footprint from the vType
+  (``sumo_footprint``, section 1.4).
+
 The classes here take the ``api`` module (libsumo or traci) as an argument; none imports it.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from types import ModuleType
+from typing import Literal
 
 from iwb.core.brake import BrakeActuator
-from iwb.core.params import BrakeModel, ConfigError
+from iwb.core.params import BrakeModel, ConfigError, Geometry
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.state import EgoState
 from iwb.sumo.backend import traci_exceptions
@@ -103,12 +110,26 @@ class EgoDriver:
         self.stopped = False
         self.decel_cmd_mps2 = 0.0
 
-    def take_over(self, api: ModuleType, v_mps: float) -> None:
-        """Switch SUMO's driver off for the ego (speed and lane-change modes 0)."""
-        api.vehicle.setSpeedMode(self.ego_id, 0)
-        api.vehicle.setLaneChangeMode(self.ego_id, 0)
+    def take_over(self, api: ModuleType, v_mps: float) -> str | None:
+        """Switch SUMO's driver off for the ego (speed and lane-change modes 0), and raise its
+        decel and emergencyDecel to the brake model's peak where they are lower (SUMO's
+        default vType has 4.5 and 9 m/s^2 and would report every full brake as "emergency
+        braking"; docs/sumo.md section 1.2). Returns a one-line notice when it raised them."""
+        veh, vid = api.vehicle, self.ego_id
+        veh.setSpeedMode(vid, 0)
+        veh.setLaneChangeMode(vid, 0)
         if self.cruise_mps is None:
             self.cruise_mps = v_mps
+        peak = self.actuator.model.peak_decel_mps2
+        decel, emergency = float(veh.getDecel(vid)), float(veh.getEmergencyDecel(vid))
+        if decel >= peak and emergency >= peak:
+            return None
+        veh.setEmergencyDecel(vid, max(emergency, peak))  # first: never below decel
+        veh.setDecel(vid, max(decel, peak))
+        return (
+            f"vehicle '{vid}': decel {decel:g} and emergencyDecel {emergency:g} m/s^2 raised to "
+            f"the brake model's peak {peak:g} m/s^2 (else SUMO reports emergency braking)"
+        )
 
     def command(self, api: ModuleType, braking: bool, v_mps: float, ay_mps2: float) -> float:
         """Set the speed SUMO applies during the next step; returns the commanded deceleration
@@ -126,6 +147,141 @@ class EgoDriver:
         api.vehicle.setSpeed(self.ego_id, v_next)
         self.decel_cmd_mps2 = decel
         return decel
+
+
+FOOTPRINT_TOL_M = 1e-6
+"""vType and profile footprints within this of each other [m] count as equal."""
+
+
+def sumo_footprint(
+    api: ModuleType, vehicle_id: str, profile: Geometry
+) -> tuple[Geometry, str | None]:
+    """The vehicle's footprint from its vType (docs/sumo.md section 1.4): ``vehicle.getLength``
+    and ``getWidth``, placed from the front bumper (SUMO's reference point). The CoM stays where
+    the sensor puts it, the profile's ``front_m`` behind the front bumper, so ``rear_m = length
+    - front_m`` and ``half_width_m = width / 2``; the rectangle is then exactly SUMO's. Returns
+    ``profile`` itself when the two agree within FOOTPRINT_TOL_M (else a one-line notice)."""
+    length = float(api.vehicle.getLength(vehicle_id))
+    width = float(api.vehicle.getWidth(vehicle_id))
+    p_len, p_width = profile.front_m + profile.rear_m, 2.0 * profile.half_width_m
+    if abs(length - p_len) <= FOOTPRINT_TOL_M and abs(width - p_width) <= FOOTPRINT_TOL_M:
+        return profile, None
+    geometry = dataclasses.replace(
+        profile, rear_m=length - profile.front_m, half_width_m=0.5 * width
+    )
+    return geometry, (
+        f"vehicle '{vehicle_id}': vType footprint {length:g} x {width:g} m differs from the "
+        f"profile's {p_len:g} x {p_width:g} m: contact uses the vType's (CoM {profile.front_m:g} m "
+        "behind the front bumper), the controller's prediction the profile's"
+    )
+
+
+def person_types(api: ModuleType) -> list[str]:
+    """Ids of every vType whose vehicle class is ``pedestrian`` (sorted)."""
+    vt = api.vehicletype
+    return sorted(str(t) for t in vt.getIDList() if vt.getVehicleClass(t) == "pedestrian")
+
+
+DriverName = Literal["distracted", "pedestrian_blind"]
+"""Driver names of the plug-in's ``driver=`` option (docs/sumo.md section 1.2)."""
+
+
+@dataclass(frozen=True, slots=True)
+class PedestrianBlind:
+    """A driver who misses pedestrians only (docs/sumo.md section 1.2): SUMO's driver with
+    right of way, signals and car-following, blind to persons during ``windows`` (closed
+    intervals [start, end] in simulation seconds; None: always). ``lane_change_mode`` is
+    SUMO's (0: keeps its lane; otherwise it overtakes a stopped leader)."""
+
+    windows: tuple[tuple[float, float], ...] | None = None
+    lane_change_mode: int = 0
+
+    def __post_init__(self) -> None:
+        for w in self.windows or ():
+            if len(w) != 2 or not all(math.isfinite(x) for x in w) or w[0] > w[1]:
+                raise ConfigError(f"distraction window must be finite (start, end), got {w!r}")
+
+    def blind_at(self, t_s: float) -> bool:
+        """Whether the driver misses pedestrians at ``t_s``."""
+        if self.windows is None:
+            return True
+        return any(a <= t_s <= b for a, b in self.windows)
+
+
+SPEED_MODE_SUMO = 31
+"""SUMO's default speed mode: all safety checks on (signals, leader, right of way)."""
+
+
+class PedestrianBlindDriver(EgoDriver):
+    """SUMO drives, blind to pedestrians (``junctionModel.ignoreTypes`` = every person vType,
+    refreshed when vTypes are added; speed mode 31; ``setSpeed(-1)``). When the automatic
+    brake engages: speed mode 0 and the brake model's speed every step (as :class:`EgoDriver`);
+    at standstill held ``hold_s``, then handed back to SUMO (``setSpeed(-1)``, speed mode 31),
+    which moves off when its way is clear: a drive can have several activations
+    (docs/sumo.md section 1.2). ``restarted`` is True after the command that handed back."""
+
+    def __init__(
+        self, ego_id: str, model: BrakeModel, ts_s: float, spec: PedestrianBlind, hold_s: float
+    ) -> None:
+        super().__init__(ego_id, model, ts_s, None)
+        if not (math.isfinite(hold_s) and hold_s >= 0.0):
+            raise ConfigError(f"hold_s must be a finite time >= 0 s, got {hold_s!r}")
+        self.spec = spec
+        self.hold_steps = round(hold_s / ts_s)
+        self.engaged = False
+        self.restarted = False
+        self.blind = False
+        self._held = 0
+        self._n_types = -1
+        self._ignored = ""
+
+    def take_over(self, api: ModuleType, v_mps: float) -> str | None:
+        """Raise decel as :meth:`EgoDriver.take_over`, then hand the ego to SUMO's driver."""
+        notice = super().take_over(api, v_mps)
+        veh, vid = api.vehicle, self.ego_id
+        veh.setLaneChangeMode(vid, self.spec.lane_change_mode)
+        veh.setSpeedMode(vid, SPEED_MODE_SUMO)
+        veh.setSpeed(vid, -1.0)
+        self._see(api)
+        return notice
+
+    def _see(self, api: ModuleType) -> None:
+        """Set ``junctionModel.ignoreTypes`` for the current time and person vTypes."""
+        t_s = float(api.simulation.getTime()) if self.spec.windows is not None else 0.0
+        blind = self.spec.blind_at(t_s)
+        n = int(api.vehicletype.getIDCount()) if blind else self._n_types
+        if blind == self.blind and n == self._n_types:
+            return
+        ignored = " ".join(person_types(api)) if blind else ""
+        self.blind, self._n_types = blind, n
+        if ignored != self._ignored:
+            self._ignored = ignored
+            api.vehicle.setParameter(self.ego_id, "junctionModel.ignoreTypes", ignored)
+
+    def command(self, api: ModuleType, braking: bool, v_mps: float, ay_mps2: float) -> float:
+        """Brake model while braking, hold at standstill, SUMO otherwise; returns the
+        commanded deceleration [m/s^2] (0 while SUMO drives or the ego is held)."""
+        self.restarted = False
+        self._see(api)
+        veh, vid = api.vehicle, self.ego_id
+        if self.stopped:
+            self._held += 1
+            if self._held > self.hold_steps and not braking:
+                veh.setSpeed(vid, -1.0)
+                veh.setSpeedMode(vid, SPEED_MODE_SUMO)
+                self.stopped = self.engaged = False
+                self.restarted = True
+                self._held = 0
+                self.actuator.reset()
+            self.decel_cmd_mps2 = 0.0
+            return 0.0
+        if braking or self.actuator.decel_mps2 > 0.0:
+            if not self.engaged:
+                self.engaged = True
+                veh.setSpeedMode(vid, 0)
+            return super().command(api, True, v_mps, ay_mps2)
+        self.decel_cmd_mps2 = 0.0
+        return 0.0
 
 
 class ScriptedPedestrians:

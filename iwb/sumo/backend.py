@@ -15,7 +15,9 @@ SUMO failure modes handled here, each turned into a one-line :class:`SumoError`:
 from __future__ import annotations
 
 import contextlib
+import gzip
 import importlib
+import math
 import os
 import shutil
 import subprocess
@@ -26,7 +28,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
-from typing import Any, Literal
+from typing import IO, Any, Literal, NoReturn, cast
+from xml.parsers import expat
 
 from iwb.core.params import STEP_S
 
@@ -102,14 +105,232 @@ def traci_exceptions(api: ModuleType) -> tuple[type[BaseException], ...]:
     return tuple(types)
 
 
+def _open_xml(path: Path) -> IO[bytes]:
+    """An XML file for reading, gzip-compressed (``.gz``, as SUMO accepts) or plain."""
+    if path.suffix == ".gz":
+        return cast(IO[bytes], gzip.open(path, "rb"))
+    return path.open("rb")
+
+
 def check_xml_file(path: Path, kind: str) -> None:
-    """Raise SumoError unless ``path`` exists and is well-formed XML."""
+    """Raise SumoError unless ``path`` exists and is well-formed XML; a ``net`` file must
+    also pass :func:`net_file_problem` (libsumo segfaults on XML that is not well-formed)."""
     if not path.exists():
         raise SumoError(f"{kind} file not found: {path}")
+    if kind == "net":
+        problem = net_file_problem(path)
+        if problem is not None:
+            raise SumoError(f"{kind} file {path} {problem}")
+        return
     try:
-        ET.parse(path)
-    except ET.ParseError as exc:
+        with _open_xml(path) as f:
+            ET.parse(f)
+    except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
         raise SumoError(f"{kind} file {path} is not well-formed XML: {exc}") from exc
+    except OSError as exc:
+        raise SumoError(f"{kind} file {path} cannot be read: {exc.strerror or exc}") from exc
+
+
+class _NetDefectError(Exception):
+    """A defect :class:`_NetChecker` found in a net file (the message completes "net file
+    PATH ...")."""
+
+
+def _shape_defect(text: str, min_points: int) -> str | None:
+    """What is wrong with a SUMO shape (``"x,y[,z] x,y[,z] ..."`` in m), or None."""
+    points = text.split()
+    if len(points) < min_points:
+        return f"has {len(points)} point(s), needs at least {min_points}"
+    for point in points:
+        coords = point.split(",")
+        try:
+            values = [float(c) for c in coords]
+        except ValueError:
+            values = []
+        if len(coords) not in (2, 3) or len(values) != len(coords):
+            return f"has point {point!r} (expected x,y or x,y,z numbers)"
+        if not all(math.isfinite(v) for v in values):
+            return f"has a non-finite point {point!r}"
+    return None
+
+
+class _NetChecker:
+    """Streaming (expat) check of a .net.xml: the elements and attributes that sumolib and
+    SUMO need to read a net, with the line of the first defect."""
+
+    # (element, attribute) that must be numbers; (element, attribute) that must be indices.
+    FLOATS = (
+        ("lane", "speed"),
+        ("lane", "length"),
+        ("lane", "width"),
+        ("junction", "x"),
+        ("junction", "y"),
+    )
+    INDICES = (
+        ("lane", "index"),
+        ("connection", "fromLane"),
+        ("connection", "toLane"),
+        ("connection", "linkIndex"),
+        ("request", "index"),
+    )
+    MAY_BE_EMPTY = ("incLanes", "intLanes")
+    JUNCTION_EDGES = ("internal", "crossing", "walkingarea")
+
+    def __init__(self) -> None:
+        self.parser = expat.ParserCreate()
+        self.parser.StartElementHandler = self.start
+        self.parser.EndElementHandler = self.end
+        self.depth = 0
+        self.edge: str | None = None  # the <edge> being read
+        self.lanes: dict[str, int] = {}  # lanes per edge id
+        self.lane_ids: set[str] = set()
+        self.edge_lines: dict[str, int] = {}
+        self.connections: list[tuple[int, dict[str, str]]] = []
+        self.edge_to: dict[str, str] = {}  # normal edge id -> its end junction
+        self.with_internal: set[str] = set()  # junctions that have internal lanes
+        self.problem: str | None = None  # the first defect found
+
+    def fail(self, what: str, line: int | None = None) -> NoReturn:
+        line = self.parser.CurrentLineNumber if line is None else line
+        raise _NetDefectError(f"is not a valid SUMO net: line {line}: {what}")
+
+    def start(self, name: str, attrs: dict[str, str]) -> None:
+        """Check one element; the first defect is kept and the rest only parsed, so that a
+        file that is not well-formed is reported as such whatever comes before the error."""
+        self.depth += 1
+        if self.problem is None:
+            try:
+                self.check(name, attrs)
+            except _NetDefectError as exc:
+                self.problem = str(exc)
+
+    def check(self, name: str, attrs: dict[str, str]) -> None:
+        if self.depth == 1:
+            self.root(name, attrs)
+            return
+        ident = attrs.get("id", "")
+        label = f"<{name} id={ident!r}>" if ident else f"<{name}>"
+        required = {
+            "edge": ("id",),
+            "lane": ("id", "speed", "length", "shape"),
+            "junction": ("id",),
+            "connection": ("from", "to", "fromLane", "toLane", "dir", "state"),
+            "location": ("netOffset", "convBoundary", "origBoundary", "projParameter"),
+            "request": ("index", "foes", "response"),
+        }.get(name, ())
+        if name == "junction" and not ident.startswith(":"):
+            required = ("id", "type", "x", "y", "incLanes", "intLanes")
+        if name == "edge" and attrs.get("function") == "crossing":
+            required = ("id", "crossingEdges")
+        where = f" (in edge {self.edge!r})" if name == "lane" and self.edge else ""
+        for key in required:  # lane lists may be empty, nothing else
+            if key not in attrs or (key not in self.MAY_BE_EMPTY and not attrs[key].strip()):
+                self.fail(f"{label}{where} has no {key!r}")
+        for el, key in self.FLOATS:
+            if el == name and key in attrs:
+                try:
+                    value = float(attrs[key])
+                except ValueError:
+                    value = math.nan
+                if not math.isfinite(value) or (el == "lane" and value < 0):
+                    need = "a number >= 0" if el == "lane" else "a number"
+                    self.fail(f"{label}{where}: {key}={attrs[key]!r} is not {need}")
+        for el, key in self.INDICES:
+            if el == name and key in attrs and not attrs[key].strip().isdigit():
+                self.fail(f"{label}{where}: {key}={attrs[key]!r} is not an index (0, 1, ...)")
+        if name == "edge" and "priority" in attrs:
+            try:
+                int(attrs["priority"])
+            except ValueError:
+                self.fail(f"{label}: priority={attrs['priority']!r} is not an integer")
+        if "shape" in attrs:
+            defect = _shape_defect(attrs["shape"], 2 if name == "lane" else 0)
+            if defect is not None:
+                self.fail(f"{label}{where}: shape {defect}")
+        if name == "edge":
+            junction_edge = attrs.get("function", "normal") in self.JUNCTION_EDGES
+            if junction_edge != ident.startswith(":"):  # SUMO segfaults on some of these
+                self.fail(
+                    f"{label}: junction edges (function internal, crossing or walkingarea) "
+                    "and only they have ids starting with ':'"
+                )
+            if ident in self.edge_lines:
+                self.fail(f"edge {ident!r} is defined twice (also line {self.edge_lines[ident]})")
+            self.edge, self.lanes[ident] = ident, 0
+            self.edge_lines[ident] = self.parser.CurrentLineNumber
+            if attrs.get("function", "normal") == "normal":
+                self.edge_to[ident] = attrs.get("to", "")
+        elif name == "junction" and attrs.get("intLanes", "").strip():
+            self.with_internal.add(ident)
+        elif name == "lane" and self.edge is not None:
+            self.lanes[self.edge] += 1
+            self.lane_ids.add(ident)
+        elif name == "connection":
+            self.connections.append((self.parser.CurrentLineNumber, attrs))
+
+    def root(self, name: str, attrs: dict[str, str]) -> None:
+        if name != "net":
+            raise _NetDefectError(f"is not a SUMO net: its root element is <{name}>, not <net>")
+        parts = attrs.get("version", "").split(".")
+        if len(parts) < 2 or not all(p.isdigit() for p in parts):
+            self.fail(f"<net> has no valid 'version' (got {attrs.get('version', '')!r})")
+
+    def end(self, name: str) -> None:
+        self.depth -= 1
+        if name == "edge":
+            self.edge = None
+
+    def finish(self) -> None:
+        """Connections name existing edges, lane indices and via lanes."""
+        for line, attrs in self.connections:
+            for end, lane_key in (("from", "fromLane"), ("to", "toLane")):
+                edge = attrs[end]
+                if edge not in self.lanes:
+                    self.fail(f"<connection> {end}={edge!r}: no such edge", line)
+                if int(attrs[lane_key]) >= self.lanes[edge]:
+                    self.fail(
+                        f"<connection> {lane_key}={attrs[lane_key]}: edge {edge!r} has "
+                        f"{self.lanes[edge]} lane(s)",
+                        line,
+                    )
+            via = attrs.get("via", "")
+            if via and via not in self.lane_ids:
+                self.fail(f"<connection> via={via!r}: no such lane", line)
+            src, dst = attrs["from"], attrs["to"]
+            node = self.edge_to.get(src)
+            if not via and dst in self.edge_to and node in self.with_internal:
+                # SUMO 1.28 (libsumo and the sumo binary) segfaults on such a connection.
+                self.fail(
+                    f"<connection> from {src!r} to {dst!r} has no 'via' although junction "
+                    f"{node!r} has internal lanes",
+                    line,
+                )
+
+
+def net_file_problem(path: Path) -> str | None:
+    """What makes ``path`` unusable as a SUMO net, worded to follow "net file PATH " (e.g. "is
+    not well-formed XML: ..."), or None. Checks well-formedness (libsumo segfaults otherwise)
+    and what sumolib and SUMO need: a <net> root with a version, ids on edges, lanes and
+    junctions, numeric lane speeds [m/s] and lengths [m], lane shapes of >= 2 finite points,
+    and connections between existing lanes, through a junction lane where the junction has
+    them (SUMO segfaults on a net without a version or on such a connection without one).
+    SUMO still reports other semantic errors itself."""
+    checker = _NetChecker()
+    try:
+        if path.stat().st_size == 0:
+            return "is empty"
+        with _open_xml(path) as f:
+            checker.parser.ParseFile(f)
+        if checker.problem is not None:
+            return checker.problem
+        checker.finish()
+    except _NetDefectError as exc:
+        return str(exc)
+    except expat.ExpatError as exc:
+        return f"is not well-formed XML: {exc}"
+    except (OSError, EOFError) as exc:
+        return f"cannot be read: {getattr(exc, 'strerror', None) or exc}"
+    return None
 
 
 def _sumocfg_inputs(cfg: Path) -> list[tuple[Path, str]]:

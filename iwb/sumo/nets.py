@@ -20,6 +20,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from iwb.core.params import AY_MAX_MPS2
+from iwb.core.units import kmh_to_mps
 from iwb.paths import project_dir
 from iwb.sumo.backend import sumo_binary
 
@@ -44,6 +45,18 @@ DEFAULT_NETS = (
     "intersection_cpta_r14.75",
 )
 SOURCE_SUFFIXES = (".nod.xml", ".edg.xml", ".con.xml", ".netccfg")
+ROAD_SPEED_LIMIT_KMH = 130.0
+"""Speed limit of the straight and intersection nets [km/h]: the scenario format's top car
+speed (``Case.car_speed_kmh`` in (0, 130]), so that every case departs (SUMO refuses a
+``departSpeed`` above the lane's limit). The distracted ego ignores limits after departure
+(speed mode 0), so the limit changes no result. Curve nets keep their physical limit
+(:func:`_curve_speed_limit`)."""
+ROAD_SPEED_LIMIT_MPS = math.ceil(kmh_to_mps(ROAD_SPEED_LIMIT_KMH) * 1e5) / 1e5
+"""The same [m/s], rounded up to the sources' 5 decimals (36.11112)."""
+TLS_OPTIONS = (("tls.yellow.time", "3"), ("tls.minor-left.max-speed", "40"))
+"""netconvert options that keep the intersections' signal plan that of a 50 km/h design:
+netconvert derives yellow times [s] and protected left-turn phases from the approach speed
+[m/s], which :data:`ROAD_SPEED_LIMIT_KMH` would otherwise change (7 s yellow, extra phases)."""
 
 
 class NetError(RuntimeError):
@@ -98,7 +111,7 @@ def _edge(
     lanes: int = 1,
     shape: Sequence[tuple[float, float]] | None = None,
     length_m: float | None = None,
-    speed_mps: float = 16.67,
+    speed_mps: float = ROAD_SPEED_LIMIT_MPS,
 ) -> None:
     attrs = {
         "id": edge_id,
@@ -122,7 +135,8 @@ def _edge(
 def write_straight(directory: Path = NETS_DIR, name: str = "straight") -> Path:
     """Thesis scenario 1 road: a straight two-way urban road along the x axis, one car lane each
     way plus sidewalks, split at node M = (0, 0) for a zebra crossing (pedestrian priority).
-    Eastbound (ego) edges W->M->E; the eastbound car lane centre is y = -LANE_WIDTH_M / 2."""
+    Eastbound (ego) edges W->M->E; the eastbound car lane centre is y = -LANE_WIDTH_M / 2.
+    Speed limit :data:`ROAD_SPEED_LIMIT_KMH`."""
     directory.mkdir(parents=True, exist_ok=True)
     nodes = ET.Element("nodes")
     _node(nodes, "W", -300.0, 0.0)
@@ -244,7 +258,9 @@ def write_intersection(
     two car lanes per direction (index 1: straight + right, index 2: a left-turn lane), sidewalks
     on every edge and a crossing on every arm (guessed by netconvert), walking areas included.
     ``corner_radius_m`` sets the node's corner radius (a bigger junction); ``turn_shapes``
-    gives exact internal-lane shapes for (from edge, to edge) turns (see :func:`turn_arc`)."""
+    gives exact internal-lane shapes for (from edge, to edge) turns (see :func:`turn_arc`).
+    Speed limit :data:`ROAD_SPEED_LIMIT_KMH`, signal plan of a 50 km/h design
+    (:data:`TLS_OPTIONS`)."""
     directory.mkdir(parents=True, exist_ok=True)
     arms = {"N": (0.0, 150.0), "E": (150.0, 0.0), "S": (0.0, -150.0), "W": (-150.0, 0.0)}
     nodes = ET.Element("nodes")
@@ -256,8 +272,8 @@ def write_intersection(
     _write_xml(directory / f"{name}.nod.xml", nodes)
     edges = ET.Element("edges")
     for arm in arms:
-        _edge(edges, f"{arm}C", arm, "C", lanes=2, speed_mps=13.89)
-        _edge(edges, f"C{arm}", "C", arm, lanes=2, speed_mps=13.89)
+        _edge(edges, f"{arm}C", arm, "C", lanes=2)
+        _edge(edges, f"C{arm}", "C", arm, lanes=2)
     _write_xml(directory / f"{name}.edg.xml", edges)
     order = ["N", "E", "S", "W"]  # clockwise seen from above
     shapes = turn_shapes or {}
@@ -273,7 +289,7 @@ def write_intersection(
                 attrs["shape"] = _shape(shapes[(src, f"C{dst}")])
             ET.SubElement(cons, "connection", attrs)
     _write_xml(directory / f"{name}.con.xml", cons)
-    _netccfg(directory / f"{name}.netccfg", name, extra=[("crossings.guess", "true")])
+    _netccfg(directory / f"{name}.netccfg", name, extra=[("crossings.guess", "true"), *TLS_OPTIONS])
     return directory / f"{name}.netccfg"
 
 

@@ -20,11 +20,16 @@ After every SUMO step each equipped vehicle runs five stages (docs/sumo.md secti
 ``observe`` and ``act`` talk to SUMO (this module); ``perceive``, ``decide`` and ``record`` are
 SUMO-free (:mod:`iwb.core.perception`, :mod:`iwb.core.decision`, :mod:`iwb.core.record`).
 Simulation-wide work (scripted pedestrians, SUMO's collision list) is done once per step for
-all equipped vehicles.
+all equipped vehicles. Guards (docs/sumo.md section 2.1): SUMO's step length must be the
+controller's ``ts``; a vehicle removed by the user ends its run ("ego removed"); a vType
+whose decel is below the brake model's peak is raised, and one whose footprint differs from the
+profile's is used for contact (a notice each in ``notices``). ``driver=``: the distracted
+driver (default) or SUMO's pedestrian-blind one, which drives on after each stop.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -34,21 +39,28 @@ from typing import TypedDict, Unpack
 import numpy as np
 from traci.step import StepListener
 
+from iwb.core.controller import IWBController
 from iwb.core.decision import Controller, Decision
-from iwb.core.params import IWBConfig, VehicleProfile, load_profile
+from iwb.core.params import TIME_EPS_S, ConfigError, IWBConfig, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
+from iwb.core.state import PED_V, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
+    DriverName,
     EgoDriver,
     EgoSensor,
+    PedestrianBlind,
+    PedestrianBlindDriver,
     ScriptedPedestrians,
+    sumo_footprint,
     yaw_from_sumo,
 )
 from iwb.sumo.backend import Simulation, SumoError, traci_exceptions
+from iwb.sumo.path_ahead import PathAheadBuilder
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -60,13 +72,26 @@ COLOURS: dict[str, tuple[int, int, int, int]] = {
 """Ego colour in sumo-gui by state."""
 SENSE_RANGE_M = 150.0
 """Default radius [m] of the persons each equipped vehicle observes."""
+DEFAULT_PROFILE = "sumo_ego"
+"""The plug-in's default vehicle profile: the ego calibrated in SUMO (docs/model.md 9.2)."""
+LOG = logging.getLogger("iwb")
+"""Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
 
 
 class Observe:
     """The observe stage of one vehicle: its state (front bumper -> CoM, navigational angle ->
-    yaw, ay = v * yaw rate) and every person within ``sense_range_m`` (a context
-    subscription). Scripted pedestrians are reported at their scripted (true) positions, since
-    SUMO misplaces persons on walking areas (docs/sumo.md section 4)."""
+    yaw, ay = v * yaw rate) and every person within ``sense_range_m`` (a one-step context
+    subscription, renewed every step: a lasting one makes SUMO's next step fail once the user
+    removes the vehicle, docs/sumo.md section 4, item 23). Scripted pedestrians are reported at
+    their scripted (true) positions, since SUMO misplaces persons on walking areas. The same
+    subscription carries SUMO's speed and angle of every person: the observation's
+    ``ped_sumo_speed_mps`` / ``ped_sumo_heading_rad`` (NaN for scripted pedestrians, whose
+    SUMO speed is wrong after moveToXY) for the walker tracker (docs/sumo.md section 2.2)."""
+
+    VAR_SPEED = 0x40
+    """TraCI variable id of a speed (traci.constants.VAR_SPEED)."""
+    VAR_ANGLE = 0x43
+    """TraCI variable id of an angle (traci.constants.VAR_ANGLE)."""
 
     def __init__(
         self,
@@ -83,34 +108,81 @@ class Observe:
         self.r_p_m = r_p_m
         self.radii = {pid: s.radius_m for pid, s in self.scripts.items() if s.radius_m is not None}
 
-    def subscribe(self, api: ModuleType) -> None:
-        api.vehicle.subscribeContext(
-            self.vehicle_id, CMD_GET_PERSON_VARIABLE, self.sense_range_m, [VAR_POSITION]
-        )
-
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
         ego = self.sensor.read(api, t_s)
-        ctx = api.vehicle.getContextSubscriptionResults(self.vehicle_id) or {}
+        vid = self.vehicle_id
+        # begin = end = now: answered at once, dropped by SUMO before its next step.
+        var_v, var_a = self.VAR_SPEED, self.VAR_ANGLE
+        api.vehicle.subscribeContext(
+            vid, CMD_GET_PERSON_VARIABLE, self.sense_range_m, [VAR_POSITION, var_v, var_a], t_s, t_s
+        )
+        ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
         ids = sorted(str(p) for p in ctx)
-        xy = np.empty((len(ids), 2))
-        for i, pid in enumerate(ids):
+        pos: list[tuple[float, float]] = []
+        v: list[float] = []
+        ang: list[float] = []  # SUMO's navigational degrees; NaN for scripted
+        nan = math.nan
+        for pid in ids:
             script = self.scripts.get(pid)
-            xy[i] = script.state(t_s)[:2] if script is not None else ctx[pid][VAR_POSITION][:2]
+            if script is not None:
+                s = script.state(t_s)
+                pos.append((s[0], s[1]))
+                v.append(nan)
+                ang.append(nan)
+            else:
+                res = ctx[pid]
+                p = res[VAR_POSITION]
+                pos.append((p[0], p[1]))
+                v.append(res[var_v])
+                ang.append(res[var_a])
+        xy = np.array(pos, dtype=np.float64).reshape(-1, 2)
+        speed = np.array(v, dtype=np.float64)
+        heading = (np.radians(90.0 - np.array(ang, dtype=np.float64)) + math.pi) % (
+            2.0 * math.pi
+        ) - math.pi  # yaw_from_sumo, vectorised
         radius = np.array([self.radii.get(p, self.r_p_m) for p in ids], dtype=np.float64)
 
         def motion(pid: str) -> tuple[float, float]:
             script = self.scripts.get(pid)
             if script is not None:
                 return script.state(t_s)[2:]
-            return yaw_from_sumo(float(api.person.getAngle(pid))), float(api.person.getSpeed(pid))
+            i = ids.index(pid)  # only at a first sighting
+            return yaw_from_sumo(ang[i]), v[i]
 
-        return Observation(t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion)
+        return Observation(
+            t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading
+        )
+
+
+DriverOption = DriverName | PedestrianBlind
+"""The ``driver=`` option: "distracted" (:class:`EgoDriver`, default), "pedestrian_blind"
+(always blind) or a :class:`PedestrianBlind` with distraction windows (docs/sumo.md 1.2)."""
+
+
+def make_driver(
+    option: DriverOption,
+    vehicle_id: str,
+    profile: VehicleProfile,
+    ts_s: float,
+    cruise_mps: float | None,
+    hold_s: float,
+) -> EgoDriver:
+    """The driver model named by ``option`` (ConfigError for an unknown name)."""
+    if option == "distracted":
+        return EgoDriver(vehicle_id, profile.brake_model, ts_s, cruise_mps)
+    spec = PedestrianBlind() if option == "pedestrian_blind" else option
+    if not isinstance(spec, PedestrianBlind):
+        raise ConfigError(
+            f"unknown driver {option!r}: 'distracted', 'pedestrian_blind' or PedestrianBlind(...)"
+        )
+    return PedestrianBlindDriver(vehicle_id, profile.brake_model, ts_s, spec, hold_s)
 
 
 class Act:
     """The act stage of one vehicle: the driver model sets the speed SUMO applies in the next
-    step (distracted driver, or the brake model while the automatic brake is engaged, held at
-    standstill); in sumo-gui the vehicle is coloured by state."""
+    step (distracted driver or SUMO's pedestrian-blind one, or the brake model while the
+    automatic brake is engaged, held at standstill); in sumo-gui the vehicle is coloured by
+    state."""
 
     def __init__(self, driver: EgoDriver, colour: bool) -> None:
         self.driver = driver
@@ -153,11 +225,17 @@ class Settings:
     wait_s: float = 60.0
     """How long [s] a vehicle may take to appear before the plug-in raises SumoError."""
     hold_s: float = 0.5
-    """How long [s] a stopped vehicle is held before its run ends."""
+    """How long [s] a stopped vehicle is held before its run ends (distracted driver) or it is
+    handed back to SUMO's driver (pedestrian-blind driver)."""
+    driver: DriverOption = "distracted"
+    """The default driver model of equipped vehicles."""
+    per_pedestrian: bool = False
+    """Keep each pedestrian's minimum distance and first contact in the outcomes."""
 
 
 class EquippedVehicle:
-    """One vehicle with IWB: its five stages, its controller state and its outcome."""
+    """One vehicle with IWB: its five stages, its controller state, its outcome and its
+    ``notices`` (one line each, also logged as warnings to the ``iwb`` logger)."""
 
     def __init__(
         self,
@@ -167,6 +245,7 @@ class EquippedVehicle:
         scripted: ScriptedPedestrians,
         cruise_mps: float | None = None,
         perception: Perception | None = None,
+        driver: DriverOption | None = None,
     ) -> None:
         prof, cfg = settings.profile, settings.config
         self.vehicle_id = vehicle_id
@@ -175,11 +254,28 @@ class EquippedVehicle:
         self.observe = Observe(
             vehicle_id, prof.geometry.front_m, settings.sense_range_m, scripted, cfg.r_p_m
         )
-        self.perceive = Perceive(perception)
+        self.perceive = Perceive(perception, vp_max_mps=cfg.vp_max_mps)
+        option = settings.driver if driver is None else driver
         self.act = Act(
-            EgoDriver(vehicle_id, prof.brake_model, cfg.ts_s, cruise_mps), settings.colour
+            make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, settings.hold_s),
+            settings.colour,
         )
-        self.recorder = Recorder(prof.geometry, settings.log_pedestrians)
+        self.recorder = Recorder(prof.geometry, settings.log_pedestrians, settings.per_pedestrian)
+        g = prof.geometry
+        route = isinstance(controller, IWBController) and controller.config.prediction == "route"
+        self.route_ctrl = controller if route and isinstance(controller, IWBController) else None
+        """The controller when it predicts along the route (it then gets the path ahead)."""
+        self.path_ahead = (
+            PathAheadBuilder(vehicle_id, g.front_m, heading_window_m=g.front_m + g.rear_m)
+            if self.route_ctrl is not None
+            else None
+        )
+        own = getattr(controller, "config", None)
+        ctrl_cfg = own if isinstance(own, IWBConfig) else cfg  # whose speed bound applies
+        self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
+        self.notices: list[str] = []
+        self.clamped = 0
+        """Steps whose pedestrian speed estimates were clamped to ``vp_limit_mps``."""
         self.finished = False
         self.seen = False
 
@@ -195,24 +291,48 @@ class EquippedVehicle:
         self.finished = True
         self.outcome.end_reason = reason
 
-    def step(
-        self, api: ModuleType, t_s: float, present: bool, collisions: Sequence[Collision]
-    ) -> None:
-        """One step after SUMO's; ``present``: the vehicle is in the simulation."""
-        if not present:
-            if self.seen:
-                self.finish("ego left the simulation")
-            return
+    def notice(self, text: str) -> None:
+        """Keep a one-line notice and log it as a warning."""
+        self.notices.append(text)
+        LOG.warning("%s", text)
+
+    def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
+        """One step after SUMO's, the vehicle being in the simulation."""
         if not self.seen:
             self.seen = True
-            self.observe.subscribe(api)
-            self.act.driver.take_over(api, float(api.vehicle.getSpeed(self.vehicle_id)))
+            raised = self.act.driver.take_over(api, float(api.vehicle.getSpeed(self.vehicle_id)))
+            if raised:
+                self.notice(raised)
+            footprint, mismatch = sumo_footprint(
+                api, self.vehicle_id, self.settings.profile.geometry
+            )
+            self.recorder.geometry = footprint  # contact with SUMO's footprint
+            if mismatch:
+                self.notice(mismatch)
         obs = self.observe(api, t_s)
         percept: Percept = self.perceive(obs)
-        dec = self.controller.step(obs.ego, percept.peds, percept.ped_ids)
+        try:
+            dec = self._decide(api, obs, percept.peds, percept.ped_ids)
+        except StateError:  # no cost on the hot path: only a rejected step pays
+            peds = self._clamped(percept, t_s)
+            if peds is None:
+                raise
+            dec = self._decide(api, obs, peds, percept.ped_ids)
         decel_cmd = self.act.driver.decel_cmd_mps2  # commanded for the step just ended
         stopped = self.act(api, dec, obs.ego.v, obs.ego.ay)
         ts = self.settings.config.ts_s
+        driver = self.act.driver
+        if isinstance(driver, PedestrianBlindDriver):  # runs on after a stop
+            self.recorder.record(
+                obs,
+                percept,
+                dec,
+                decel_cmd,
+                collisions,
+                t_s + ts if stopped else None,
+                t_s if driver.restarted else None,
+            )
+            return
         self.recorder.record(
             obs, percept, dec, decel_cmd, collisions, t_s + ts if stopped else None
         )
@@ -220,19 +340,60 @@ class EquippedVehicle:
         if math.isfinite(t_stop) and t_s >= t_stop + self.settings.hold_s:
             self.finish("ego stopped")
 
+    def _decide(
+        self, api: ModuleType, obs: Observation, peds: FloatArray, ids: Sequence[str]
+    ) -> Decision:
+        """The decide stage; a route-predicting IWB also gets the path ahead from SUMO."""
+        if self.route_ctrl is None or self.path_ahead is None:
+            return self.controller.step(obs.ego, peds, ids)
+        path = self.path_ahead(api, self.route_ctrl.reach_m(obs.ego))
+        return self.route_ctrl.step(obs.ego, peds, ids, path=path)
+
+    def _clamped(self, percept: Percept, t_s: float) -> FloatArray | None:
+        """The percept's states with speed estimates above ``vp_limit_mps`` clamped to it, or
+        None if none is above. Such estimates come from position jumps, not walking: SUMO
+        walkers jump up to 3.5 m in a step at walking areas (measured up to 355 m/s at the
+        intersection). The log keeps the estimates; the controller gets the clamped copy."""
+        vp = percept.peds[:, PED_V]
+        fast = vp > self.vp_limit_mps
+        if not fast.any():
+            return None
+        self.clamped += 1
+        if self.clamped == 1:
+            i = int(np.flatnonzero(fast)[0])
+            self.notice(
+                f"vehicle '{self.vehicle_id}': pedestrian '{percept.ped_ids[i]}' speed estimate "
+                f"{float(vp[i]):.4g} m/s at t = {t_s:.2f} s is above {self.vp_limit_mps:g} m/s "
+                f"(a position jump); such estimates are clamped to {self.vp_limit_mps:g} m/s "
+                "for the controller (count: EquippedVehicle.clamped)"
+            )
+        peds = percept.peds.copy()
+        peds[fast, PED_V] = self.vp_limit_mps
+        return peds
+
 
 class IWBPlugin(StepListener):  # type: ignore[misc]
     """IWB as a SUMO StepListener for one or more equipped vehicles (module docstring).
 
     ``api`` is the libsumo or traci module the simulation runs in. ``vehicle_id`` is equipped
     at once (more with :meth:`equip`). ``controller``: a registry name (``iwb``, ``none``,
-    ``rss``, ``ttc1.5``, ...; :mod:`iwb.core.registry`) or a controller object.
+    ``rss``, ``ttc1.5``, ...; :mod:`iwb.core.registry`) or a controller object. ``profile``:
+    default ``sumo_ego`` (the car calibrated in SUMO); ``config``: default ``IWBConfig()``,
+    whose ``ts_s`` SUMO's step length must equal (SumoError otherwise, at :meth:`begin` or the
+    first step).
+    ``driver``: "distracted" (default: holds ``cruise_mps``, ignores pedestrians, speed mode 0;
+    the thesis experiments' driver), "pedestrian_blind" (SUMO drives, blind to pedestrians
+    only) or :class:`PedestrianBlind` (blind during given windows; docs/sumo.md section 1.2).
     ``cruise_mps``: the distracted driver's speed (None: the vehicle's speed when the plug-in
     takes over). A vehicle that has not appeared ``wait_s`` after attaching raises SumoError;
-    a vehicle's run ends (``finished`` once all have ended) when it leaves the simulation, or
-    ``hold_s`` after it stopped. ``perception`` (e.g. :class:`iwb.core.perception.Occlusion`)
-    decides which pedestrians the controller sees; default: all within ``sense_range_m``.
-    ``scripted`` pedestrians are added and moved by the plug-in."""
+    a vehicle's run ends (``finished`` once all have ended) when it leaves the simulation at
+    the end of its route ("ego left the simulation"), is removed ("ego removed"), or, with the
+    distracted driver, ``hold_s`` after it stopped ("ego stopped"); the pedestrian-blind driver
+    is handed back to SUMO ``hold_s`` after each stop and drives on (every activation in
+    ``outcome.activations``). ``perception`` (e.g.
+    :class:`iwb.core.perception.Occlusion`) decides which pedestrians the controller sees;
+    default: all within ``sense_range_m``. ``scripted`` pedestrians are added and moved by the
+    plug-in. ``notices`` lists what the plug-in changed or worked around (one line each)."""
 
     def __init__(
         self,
@@ -250,16 +411,20 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         wait_s: float = 60.0,
         hold_s: float = 0.5,
         perception: Perception | None = None,
+        driver: DriverOption = "distracted",
+        per_pedestrian: bool = False,
     ) -> None:
         self.api = api
         self.settings = Settings(
-            profile=profile if profile is not None else load_profile(),
+            profile=profile if profile is not None else load_profile(DEFAULT_PROFILE),
             config=config if config is not None else IWBConfig(),
             sense_range_m=sense_range_m,
             log_pedestrians=log_pedestrians,
             colour=colour,
             wait_s=wait_s,
             hold_s=hold_s,
+            driver=driver,
+            per_pedestrian=per_pedestrian,
         )
         self.ts_s = self.settings.config.ts_s
         self.scripted = ScriptedPedestrians(scripted)
@@ -277,8 +442,10 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         controller: Controller | str = "iwb",
         cruise_mps: float | None = None,
         perception: Perception | None = None,
+        driver: DriverOption | None = None,
     ) -> EquippedVehicle:
-        """Equip ``vehicle_id`` (present now or later) with its own controller and stages."""
+        """Equip ``vehicle_id`` (present now or later) with its own controller, driver (None:
+        the plug-in's) and stages."""
         if vehicle_id in self.vehicles:
             raise SumoError(f"vehicle '{vehicle_id}' is already equipped")
         s = self.settings
@@ -287,6 +454,12 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             if isinstance(controller, str)
             else controller
         )
+        own = getattr(ctrl, "config", None)
+        if isinstance(own, IWBConfig) and abs(own.ts_s - self.ts_s) > TIME_EPS_S:
+            raise SumoError(
+                f"controller for '{vehicle_id}' has ts {own.ts_s:g} s, the plug-in's config "
+                f"{self.ts_s:g} s: pass the same IWBConfig to both"
+            )
         vehicle = EquippedVehicle(
             vehicle_id,
             s,
@@ -294,6 +467,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             self.scripted,
             cruise_mps,
             perception if perception is not None else self.perception,
+            driver,
         )
         self.vehicles[vehicle_id] = vehicle
         return vehicle
@@ -319,13 +493,20 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         """All equipped vehicles have ended their runs."""
         return all(v.finished for v in self.vehicles.values())
 
+    @property
+    def notices(self) -> list[str]:
+        """The one-line notices of all equipped vehicles (also logged to ``iwb`` as warnings)."""
+        return [n for v in self.vehicles.values() for n in v.notices]
+
     # ------------------------------------------------------------------ StepListener
     def cleanUp(self) -> None:  # noqa: N802 - traci's StepListener API
         """Called by traci/libsumo when the listener is removed."""
 
     def begin(self) -> None:
-        """Create the scripted pedestrians at the current time (before the first step), and
-        show occluders (obstacles of a line-of-sight perception) as polygons in sumo-gui."""
+        """Check SUMO's step length, create the scripted pedestrians at the current time (before
+        the first step), and show occluders (obstacles of a line-of-sight perception) as
+        polygons in sumo-gui."""
+        self._check_step_length()
         try:
             self.scripted.add_to(self.api, float(self.api.simulation.getTime()) + self.ts_s)
             obstacles = self.perception.obstacles if self.perception is not None else ()
@@ -347,22 +528,45 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             raise SumoError(f"IWB plug-in: {exc}") from exc
         return not self.finished
 
+    def _check_step_length(self) -> None:
+        """SumoError unless SUMO's step length is the controller's ts (a 0.1 s step with the
+        0.01 s controller would brake ten times too weakly)."""
+        dt = float(self.api.simulation.getDeltaT())
+        if abs(dt - self.ts_s) > TIME_EPS_S:
+            raise SumoError(
+                f"SUMO step length {dt:g} s differs from the controller's ts {self.ts_s:g} s "
+                f"(config.ts_s): start SUMO with --step-length {self.ts_s:g}"
+            )
+
     def _step(self) -> None:
         api = self.api
         t = float(api.simulation.getTime())
         if self._t_attach is None:
+            self._check_step_length()  # also when begin() was not called
             self._t_attach = t - self.ts_s
         present = set(api.vehicle.getIDList())
         collisions = self._collisions()
+        arrived: set[str] | None = None
         for vid, vehicle in self.vehicles.items():
             if vehicle.finished:
                 continue
-            if vid not in present and not vehicle.seen:
-                self._check_waiting(vid, t)
+            if vid not in present:
+                if not vehicle.seen:
+                    self._check_waiting(vid, t)
+                    continue
+                # Arrived in this step (end of route, or removed by SUMO) or removed by the
+                # user since the last step: SUMO lists the latter as arrived only until the
+                # next step starts (docs/sumo.md section 4, item 23).
+                if arrived is None:
+                    arrived = set(api.simulation.getArrivedIDList())
+                vehicle.finish("ego left the simulation" if vid in arrived else "ego removed")
+                continue
             try:
-                vehicle.step(api, t, vid in present, collisions.get(vid, ()))
+                vehicle.step(api, t, collisions.get(vid, ()))
             except self.errors as exc:
                 raise SumoError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
+            except StateError as exc:
+                raise StateError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
         self.scripted.check_and_place(api, t, t + self.ts_s)
 
     def _check_waiting(self, vehicle_id: str, t_s: float) -> None:
@@ -399,15 +603,19 @@ class PluginOptions(TypedDict, total=False):
     wait_s: float
     hold_s: float
     perception: Perception | None
+    driver: DriverOption
+    per_pedestrian: bool
 
 
 def attach(
     sim: Simulation | ModuleType, vehicle_id: str, **options: Unpack[PluginOptions]
 ) -> IWBPlugin:
-    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` as for the plug-in), create
-    its scripted pedestrians and register it as a StepListener of ``sim`` (an
-    :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the libsumo/traci
-    module itself). Returns the plug-in; its ``log`` and ``outcome`` fill as SUMO steps."""
+    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` as for the plug-in; the
+    profile defaults to ``sumo_ego``), check SUMO's step length against ``config.ts_s``
+    (SumoError), create its scripted pedestrians and register it as a StepListener of ``sim``
+    (an :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the
+    libsumo/traci module itself). Returns the plug-in; its ``log``, ``outcome`` and
+    ``notices`` fill as SUMO steps."""
     api = sim.api if isinstance(sim, Simulation) else sim
     plugin = IWBPlugin(api, vehicle_id, **options)
     plugin.begin()

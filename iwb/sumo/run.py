@@ -21,7 +21,7 @@ from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Perception
 from iwb.core.record import Outcome, RunLog
 from iwb.sumo.backend import BackendName, Simulation, SumoError, SumoRun
-from iwb.sumo.plugin import IWBPlugin
+from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
 
 EGO_ID = "ego"
 EGO_TYPE = "iwb_ego"
@@ -99,6 +99,21 @@ class RunResult:
         return self.sim_s / self.wall_s if self.wall_s > 0 else math.inf
 
 
+def _check_no_step_length(extra_options: Sequence[str], ts_s: float) -> None:
+    """SumoError if ``extra_options`` set SUMO's step length, which a run takes from
+    ``config.ts_s`` (SUMO would refuse the duplicate option at start-up, and traci would retry
+    for a minute; the plug-in refuses any step length but ts, docs/sumo.md section 2.1)."""
+    for i, opt in enumerate(extra_options):
+        if opt == "--step-length" or opt.startswith("--step-length="):
+            value = opt.partition("=")[2] or (
+                extra_options[i + 1] if i + 1 < len(extra_options) else "?"
+            )
+            raise SumoError(
+                f"extra_options set --step-length {value} s, but a run's step length is the "
+                f"controller's ts {ts_s:g} s (config.ts_s): drop it or pass IWBConfig(ts_s=...)"
+            )
+
+
 def run_closed_loop(
     net: Path,
     ego: EgoSpec,
@@ -121,11 +136,13 @@ def run_closed_loop(
 ) -> RunResult:
     """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
     run also ends that long after the first contact. Raises SumoError with a one-line message
-    on bad input or a SUMO failure; SUMO is always closed afterwards. ``fixed_duration``: run
+    on bad input or a SUMO failure (also for a ``--step-length`` in ``extra_options``: the
+    step length is ``config.ts_s``); SUMO is always closed afterwards. ``fixed_duration``: run
     to ``t_end_s`` whatever happens (for timing comparisons). ``gui``: sumo-gui via traci (use
     backend="traci"), the ego coloured by IWB state."""
-    profile = profile if profile is not None else load_profile()
+    profile = profile if profile is not None else load_profile(DEFAULT_PROFILE)
     config = config if config is not None else IWBConfig()
+    _check_no_step_length(extra_options, config.ts_s)
     with tempfile.TemporaryDirectory(prefix="iwb-run-") as tmp:
         ego_routes = write_ego_routes(Path(tmp) / "ego.rou.xml", ego, profile)
         run = SumoRun(

@@ -1,0 +1,218 @@
+"""The walker estimator (:class:`iwb.core.perception.WalkerTracker`, docs/sumo.md 2.2): no
+pedestrian state above vp_max reaches the controller at a busy SUMO intersection (where the
+backward difference does), jumps and bounds without SUMO, scripted pedestrians exact."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tempfile
+from collections.abc import Hashable, Sequence
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+import pytest
+
+from iwb.core.decision import Controller, Decision
+from iwb.core.params import IWBConfig, load_profile
+from iwb.core.pedestrians import Leg, PedestrianScript
+from iwb.core.perception import (
+    Observation,
+    Occlusion,
+    PedestrianTracker,
+    Perceive,
+    Percept,
+    WalkerTracker,
+    walker_speed_bound,
+)
+from iwb.core.registry import make_controller
+from iwb.core.state import EgoState
+from iwb.sumo import nets
+from iwb.sumo.backend import Simulation, SumoRun
+from iwb.sumo.demand import write_intersection_walkers
+from iwb.sumo.plugin import attach
+
+CONFIG = IWBConfig()
+VP_MAX = CONFIG.vp_max_mps
+DT = CONFIG.ts_s
+
+
+class Recording:
+    """A controller that records the largest pedestrian speed it is given."""
+
+    def __init__(self, inner: Controller, config: IWBConfig) -> None:
+        self.inner = inner
+        self.config = config
+        self.max_vp = 0.0
+        self.steps = 0
+        self.peds = 0
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> Decision:
+        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
+        if arr.shape[0]:
+            self.max_vp = max(self.max_vp, float(arr[:, 3].max()))
+        self.steps += 1
+        self.peds += arr.shape[0]
+        return self.inner.step(ego, peds, ped_ids)
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+
+def _obs(
+    t: float,
+    xy: list[tuple[float, float]],
+    sumo: list[tuple[float, float]] | None = None,
+    motion: tuple[float, float] = (0.0, 1.2),
+) -> Observation:
+    ids = tuple(f"p{i}" for i in range(len(xy)))
+    kin = np.array(sumo, dtype=np.float64).reshape(-1, 2) if sumo is not None else None
+    return Observation(
+        t_s=t,
+        ego=EgoState(0.0, 0.0, 0.0, 10.0),
+        sensor_xy=(1.858, 0.0),
+        ped_ids=ids,
+        ped_xy=np.array(xy, dtype=np.float64).reshape(-1, 2),
+        ped_radius_m=np.full(len(xy), 0.3),
+        ped_motion=lambda pid: motion,
+        ped_sumo_speed_mps=kin[:, 1] if kin is not None else None,
+        ped_sumo_heading_rad=kin[:, 0] if kin is not None else None,
+    )
+
+
+# ----------------------------------------------------------------- real SUMO walkers
+
+
+@pytest.fixture(scope="module")
+def busy_run() -> tuple[Recording, float, int, int]:
+    """20 s of the busy intersection (walkers every 2 s per flow, ~100-200 in range) with IWB;
+    the old tracker runs on the same observations beside the plug-in's perceive stage."""
+    nets.build_all()
+    with tempfile.TemporaryDirectory() as tmp:
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
+        run = SumoRun(net=nets.net_path("intersection"), routes=[walkers])
+        with Simulation(run) as sim:
+            api = sim.api
+            while sim.time_s < 20.0:
+                sim.step()
+            api.route.add("ego_route", ["WC", "CN"])
+            api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+            ctrl = Recording(make_controller("iwb", load_profile("sumo_ego"), CONFIG), CONFIG)
+            plugin = attach(sim, "ego", controller=ctrl, log_pedestrians=False, hold_s=math.inf)
+            vehicle = plugin.ego
+            new, old = vehicle.perceive, Perceive()
+            old_max = [0.0]
+
+            def both(obs: Observation) -> Percept:
+                assert obs.ped_sumo_speed_mps is not None
+                bare = dataclasses.replace(obs, ped_sumo_speed_mps=None, ped_sumo_heading_rad=None)
+                peds = old(bare).peds
+                if peds.shape[0]:
+                    old_max[0] = max(old_max[0], float(peds[:, 3].max()))
+                return new(obs)
+
+            vehicle.perceive = both  # type: ignore[assignment]
+            while sim.time_s < 40.0 and not plugin.finished:
+                sim.step()
+            return ctrl, old_max[0], vehicle.clamped, new.walkers.jumps
+
+
+def test_no_walker_state_above_vp_max_reaches_the_controller(
+    busy_run: tuple[Recording, float, int, int],
+) -> None:
+    ctrl, old_max, clamped, jumps = busy_run
+    assert ctrl.steps >= 1500 and ctrl.peds / ctrl.steps >= 100  # busy: >= 100 in range
+    assert 0.5 < ctrl.max_vp <= VP_MAX
+    assert clamped == 0  # the plug-in's clamp-and-retry never fired
+    # the reason: the backward difference of SUMO's positions exceeds it (jumps)
+    assert old_max > VP_MAX and jumps > 0
+
+
+# ----------------------------------------------------------------- without SUMO
+
+
+def test_walker_jump_keeps_the_previous_velocity() -> None:
+    tr = WalkerTracker(VP_MAX)
+    heading = math.pi / 2
+    kin = {"w": (heading, 1.3)}
+    _, s0 = tr.update(0.01, {"w": (0.0, 0.0)}, {"w": (heading, 1.3)}, kin)
+    assert s0[0].tolist() == [0.0, 0.0, heading, 1.3]
+    _, s1 = tr.update(0.02, {"w": (0.0, 0.013)}, {}, kin)  # walking at 1.3 m/s
+    assert s1[0, 2] == heading and s1[0, 3] == pytest.approx(1.3)
+    _, s2 = tr.update(0.03, {"w": (3.5, 0.013)}, {}, {"w": (0.0, 1.3)})  # 3.5 m jump east
+    assert s2[0, :2].tolist() == [3.5, 0.013]  # the position is the truth
+    assert s2[0, 2] == heading and s2[0, 3] == pytest.approx(1.3)  # velocity kept
+    assert tr.jumps == 1
+    _, s3 = tr.update(0.04, {"w": (3.5, 0.026)}, {}, kin)  # walks on from there
+    assert s3[0, 2] == heading and s3[0, 3] == pytest.approx(1.3)
+    # the jump threshold is vp_max * dt (+ tolerance): 5 cm in 0.01 s is a jump
+    _, s4 = tr.update(0.05, {"w": (3.55, 0.026)}, {}, {"w": (0.0, 4.0)})
+    assert s4[0, 3] == pytest.approx(1.3) and tr.jumps == 2
+
+
+def test_walker_states_are_bounded_and_follow_sumo_heading() -> None:
+    tr = WalkerTracker(VP_MAX)
+    # first sighting: SUMO's speed, but never above vp_max
+    _, s0 = tr.update(0.01, {"w": (0.0, 0.0)}, {"w": (0.0, 9.0)}, {"w": (0.0, 9.0)})
+    assert s0[0, 3] == VP_MAX
+    # SUMO says 0 (standing) but the walker changes stripe sideways at 0.6 m/s: shown
+    _, s1 = tr.update(0.02, {"w": (0.0, -0.006)}, {}, {"w": (-math.pi / 2, 0.0)})
+    assert s1[0, 3] == pytest.approx(0.6) and s1[0, 2] == -math.pi / 2
+    # faster than SUMO's speed allows (hypot(1.1 * 0, 0.7) + 0.1 = 0.8 m/s): a jump
+    assert walker_speed_bound(0.0, VP_MAX) == pytest.approx(0.8)
+    _, s2 = tr.update(0.03, {"w": (0.0, -0.016)}, {}, {"w": (-math.pi / 2, 0.0)})
+    assert s2[0, 3] == pytest.approx(0.6) and tr.jumps == 1
+    # the bound never exceeds vp_max, also for a fast SUMO speed
+    assert walker_speed_bound(10.0, VP_MAX) == VP_MAX
+    small = WalkerTracker(0.5)
+    _, s3 = small.update(0.01, {"w": (0.0, 0.0)}, {"w": (0.0, 1.3)}, {"w": (0.0, 1.3)})
+    _, s4 = small.update(0.02, {"w": (0.013, 0.0)}, {}, {"w": (0.0, 1.3)})
+    assert s3[0, 3] == 0.5 and s4[0, 3] == 0.5
+    # after a gap (not seen for 1 s) the displacement counts over the whole time
+    tr2 = WalkerTracker(VP_MAX)
+    tr2.update(1.0, {"w": (0.0, 0.0)}, {"w": (0.0, 1.3)}, {"w": (0.0, 1.3)})
+    _, s5 = tr2.update(2.0, {"w": (1.3, 0.0)}, {}, {"w": (0.0, 1.3)})
+    assert s5[0, 3] == pytest.approx(1.3) and tr2.jumps == 0
+
+
+def test_perceive_uses_the_walker_tracker_only_with_sumo_kinematics() -> None:
+    far = 0.5  # 0.5 m in 0.01 s: a jump for a walker
+    with_sumo = Perceive()
+    with_sumo(_obs(0.01, [(10.0, 0.0)], sumo=[(0.0, 1.2)]))
+    p = with_sumo(_obs(0.02, [(10.0 + far, 0.0)], sumo=[(0.0, 1.2)]))
+    assert p.peds[0, 3] == pytest.approx(1.2)
+    positions_only = Perceive()
+    positions_only(_obs(0.01, [(10.0, 0.0)]))
+    q = positions_only(_obs(0.02, [(10.0 + far, 0.0)]))
+    assert q.peds[0, 3] == pytest.approx(far / DT)  # backward difference, as before
+    # a position-only sensor: no velocity at first sight, tracked from the second on
+    wall = [(5.0, 5.0), (6.0, 5.0), (6.0, 6.0)]
+    occl = Perceive(Occlusion([wall]))
+    r0 = occl(_obs(0.01, [(10.0, 0.0)], sumo=[(0.0, 1.2)]))
+    r1 = occl(_obs(0.02, [(10.012, 0.0)], sumo=[(0.0, 1.2)]))
+    assert r0.peds[0, 3] == 0.0 and r1.peds[0, 3] == pytest.approx(1.2)
+
+
+# ----------------------------------------------------------------- scripted: exact
+
+
+def test_scripted_pedestrians_keep_the_exact_backward_difference() -> None:
+    """NaN SUMO kinematics (scripted): bit-identical to PedestrianTracker, also for jumps and
+    speeds above vp_max (their positions are exact)."""
+    script = PedestrianScript(
+        "s", 0.0, -5.0, (Leg(0.0, 1.4, math.pi / 2), Leg(1.0, 6.0, 0.3), Leg(2.0, 0.0, 0.0))
+    )
+    old, new = PedestrianTracker(), WalkerTracker(VP_MAX)
+    nan = {"s": (math.nan, math.nan)}
+    for k in range(1, 300):
+        t = k * DT
+        x, y, phi, vp = script.state(t)
+        first = {"s": (phi, vp)}
+        pos = {"s": (x, y)} if k != 150 else {"s": (x + 3.0, y)}  # a jump: kept as is
+        _, a = old.update(t, pos, first)
+        _, b = new.update(t, pos, first, nan)
+        assert a.tobytes() == b.tobytes()
+    assert new.jumps == 0
