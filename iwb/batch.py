@@ -37,6 +37,7 @@ import json
 import math
 import multiprocessing
 import os
+import re
 import signal
 import tempfile
 import time
@@ -133,13 +134,20 @@ def sumo_version() -> str:
         return "unknown"
 
 
+_XML_COMMENT = re.compile(rb"<!--.*?-->", re.DOTALL)
+
+
 @lru_cache(maxsize=64)
 def _file_sha256(path: str, mtime_ns: int) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    data = Path(path).read_bytes()
+    if path.endswith(".xml"):
+        data = _XML_COMMENT.sub(b"", data)
+    return hashlib.sha256(data).hexdigest()
 
 
 def file_sha256(path: Path) -> str:
-    """sha256 of a file's bytes ("missing" when it does not exist: the run then fails)."""
+    """sha256 of a file's bytes, XML comments left out (netconvert's header comment holds the
+    build's date and absolute paths); "missing" when it does not exist (the run then fails)."""
     try:
         return _file_sha256(str(path), path.stat().st_mtime_ns)
     except OSError:

@@ -77,7 +77,7 @@ def test_finished_runs_are_reused_only_when_their_inputs_match(tmp_path: Path) -
     net.write_bytes(nets.net_path("straight").read_bytes())
     _write(path, text.replace('net = "straight"', f'net = "{net}"'))
     run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
-    net.write_bytes(net.read_bytes() + b"<!-- edited -->\n")
+    net.write_bytes(net.read_bytes().replace(b'speed="36.11112"', b'speed="36.11111"', 1))
     rerun = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     assert (rerun.done, rerun.rows) == (4, 4)
     df = pd.read_csv(table)
@@ -273,3 +273,15 @@ def test_dask_workers_need_no_client_paths_and_lost_workers_end_the_batch(
         killer.join()
         assert time.perf_counter() - t0 < 90
         assert read_journal(journal)  # what finished is kept
+
+
+def test_net_hash_ignores_the_netconvert_header(tmp_path: Path) -> None:
+    """Nets built on another machine differ only in netconvert's header comment (date, paths):
+    same run keys, so a fresh clone's manifests match the committed ones."""
+    src = nets.net_path("straight").read_bytes()
+    a, b, c = tmp_path / "a.net.xml", tmp_path / "b.net.xml", tmp_path / "c.net.xml"
+    a.write_bytes(src)
+    b.write_bytes(src.replace(b"generated on ", b"generated elsewhere on ", 1))
+    c.write_bytes(src.replace(b'speed="36.11112"', b'speed="36.11111"', 1))
+    assert a.read_bytes() != b.read_bytes()
+    assert batch.file_sha256(a) == batch.file_sha256(b) != batch.file_sha256(c)
