@@ -6,7 +6,8 @@ pedestrians the system sees) and a tracker (their speed and direction) and hands
 :class:`Percept` to the controller. Today's models: :class:`PerfectPerception` (every pedestrian
 in range, e.g. V2X) and :class:`Occlusion` (an onboard line of sight blocked by obstacles).
 Trackers: :class:`WalkerTracker` when the observation carries the simulator's own walker
-kinematics (the SUMO plug-in's), else :class:`PedestrianTracker` (positions only). See
+kinematics (the SUMO plug-in's; without them it is exactly :class:`PedestrianTracker`'s
+backward difference, which stays as the positions-only reference). See
 docs/sumo.md sections 2 and 2.2.
 """
 
@@ -270,8 +271,8 @@ class Perceive:
         self, perception: Perception | None = None, vp_max_mps: float = DEFAULT_VP_MAX_MPS
     ) -> None:
         self.perception: Perception = perception if perception is not None else PerfectPerception()
-        self.tracker = PedestrianTracker()
         self.walkers = WalkerTracker(vp_max_mps)
+        """The tracker: without simulator kinematics it is the plain backward difference."""
 
     def __call__(self, obs: Observation) -> Percept:
         vis = self.perception.visible(obs.sensor_xy, obs.ped_xy)
@@ -284,20 +285,18 @@ class Perceive:
             mask = vis.tolist()
             seen = {p: (x, y) for p, (x, y), v in zip(ids_all, xy, mask, strict=True) if v}
         speed, heading = obs.ped_sumo_speed_mps, obs.ped_sumo_heading_rad
-        tracker = self.tracker if speed is None or heading is None else self.walkers
         first: dict[str, tuple[float, float]] = {}
         for pid in seen:
-            if not tracker.knows(pid):
+            if not self.walkers.knows(pid):
                 known = self.perception.velocity_at_first_sight
                 first[pid] = obs.ped_motion(pid) if known else (0.0, 0.0)
-        if speed is None or heading is None:
-            ids, peds = self.tracker.update(obs.t_s, seen, first)
-        else:
+        sumo: dict[str, tuple[float, float]] = {}
+        if speed is not None and heading is not None:
             sumo = {
                 p: (h, v)
                 for p, h, v in zip(ids_all, heading.tolist(), speed.tolist(), strict=True)
                 if v == v and p in seen  # v == v: not NaN (not scripted)
             }
-            ids, peds = self.walkers.update(obs.t_s, seen, first, sumo)
+        ids, peds = self.walkers.update(obs.t_s, seen, first, sumo)
         radius = obs.ped_radius_m if complete else obs.ped_radius_m[vis]
         return Percept(ids, peds, radius, complete)

@@ -25,10 +25,12 @@ from dataclasses import dataclass
 from types import ModuleType
 from typing import Literal
 
+import numpy as np
+
 from iwb.core.brake import BrakeActuator
 from iwb.core.params import BrakeModel, ConfigError, Geometry
 from iwb.core.pedestrians import PedestrianScript
-from iwb.core.state import EgoState
+from iwb.core.state import EgoState, FloatArray
 from iwb.sumo.backend import traci_exceptions
 
 VAR_POSITION = 0x42
@@ -45,6 +47,11 @@ def wrap_angle(a_rad: float) -> float:
 def yaw_from_sumo(angle_deg: float) -> float:
     """SUMO navigational angle [deg, clockwise from north] -> yaw [rad, CCW from east]."""
     return wrap_angle(math.radians(90.0 - angle_deg))
+
+
+def yaw_from_sumo_array(angle_deg: FloatArray) -> FloatArray:
+    """:func:`yaw_from_sumo` for an array of angles (NaN stays NaN)."""
+    return np.asarray((np.radians(90.0 - angle_deg) + math.pi) % (2.0 * math.pi) - math.pi)
 
 
 def sumo_from_yaw(yaw_rad: float) -> float:

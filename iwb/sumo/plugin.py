@@ -58,6 +58,7 @@ from iwb.sumo.adapter import (
     ScriptedPedestrians,
     sumo_footprint,
     yaw_from_sumo,
+    yaw_from_sumo_array,
 )
 from iwb.sumo.backend import Simulation, SumoError, traci_exceptions
 from iwb.sumo.path_ahead import PathAheadBuilder
@@ -137,9 +138,7 @@ class Observe:
                 ang.append(res[var_a])
         xy = np.array(pos, dtype=np.float64).reshape(-1, 2)
         speed = np.array(v, dtype=np.float64)
-        heading = (np.radians(90.0 - np.array(ang, dtype=np.float64)) + math.pi) % (
-            2.0 * math.pi
-        ) - math.pi  # yaw_from_sumo, vectorised
+        heading = yaw_from_sumo_array(np.array(ang, dtype=np.float64))
         radius = np.array([self.radii.get(p, self.r_p_m) for p in ids], dtype=np.float64)
 
         def motion(pid: str) -> tuple[float, float]:
@@ -233,6 +232,12 @@ class Settings:
     """Keep each pedestrian's minimum distance and first contact in the outcomes."""
 
 
+def _config_of(controller: Controller) -> IWBConfig | None:
+    """The controller's own IWBConfig, if it has one (IWB and the baselines do)."""
+    own = getattr(controller, "config", None)
+    return own if isinstance(own, IWBConfig) else None
+
+
 class EquippedVehicle:
     """One vehicle with IWB: its five stages, its controller state, its outcome and its
     ``notices`` (one line each, also logged as warnings to the ``iwb`` logger)."""
@@ -254,7 +259,6 @@ class EquippedVehicle:
         self.observe = Observe(
             vehicle_id, prof.geometry.front_m, settings.sense_range_m, scripted, cfg.r_p_m
         )
-        self.perceive = Perceive(perception, vp_max_mps=cfg.vp_max_mps)
         option = settings.driver if driver is None else driver
         self.act = Act(
             make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, settings.hold_s),
@@ -270,8 +274,8 @@ class EquippedVehicle:
             if self.route_ctrl is not None
             else None
         )
-        own = getattr(controller, "config", None)
-        ctrl_cfg = own if isinstance(own, IWBConfig) else cfg  # whose speed bound applies
+        ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
+        self.perceive = Perceive(perception, vp_max_mps=ctrl_cfg.vp_max_mps)
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
         self.notices: list[str] = []
         self.clamped = 0
@@ -454,8 +458,8 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             if isinstance(controller, str)
             else controller
         )
-        own = getattr(ctrl, "config", None)
-        if isinstance(own, IWBConfig) and abs(own.ts_s - self.ts_s) > TIME_EPS_S:
+        own = _config_of(ctrl)
+        if own is not None and abs(own.ts_s - self.ts_s) > TIME_EPS_S:
             raise SumoError(
                 f"controller for '{vehicle_id}' has ts {own.ts_s:g} s, the plug-in's config "
                 f"{self.ts_s:g} s: pass the same IWBConfig to both"
