@@ -140,13 +140,34 @@ def test_iwb_brakes_for_the_walker_and_the_car_moves_off_again(tmp_path: Path) -
     assert out.t_brake_s == acts[0].t_onset_s and out.t_stop_s == acts[0].t_stop_s
     for a in acts[:-1]:
         assert a.t_onset_s < a.t_stop_s < a.t_restart_s
-    # Handed back 0.5 s after the stop; the car then drives on once the walker has passed.
+    # Handed back at least 0.5 s after the stop, once the way is clear; then it drives on.
     last = acts[-1]
-    assert last.t_restart_s == pytest.approx(last.t_stop_s + 0.5, abs=0.011)
+    assert last.t_restart_s >= last.t_stop_s + 0.5 - 1e-9
     assert trace[-1][3] > 10.0 and trace[-1][4] > 5.0
     assert plugin.outcome.end_reason == ""
     col = STEP_COLUMNS.index("brake_onset")
     assert sum(bool(r[col]) for r in plugin.log.steps) == len(acts)
+
+
+def test_stopped_car_waits_until_a_slow_walker_has_left_its_path(tmp_path: Path) -> None:
+    """A walker crossing the ego lane at 0.4 m/s: handed back after 0.5 s, the car moved off,
+    braked again within centimetres, 8 times, and touched the walker at the last restart.
+    With the drive-off check the car waits: one activation, no contact, and at the restart the
+    walker's centre has left the band the car sweeps (lane centre y = -1.6 m, half width; the
+    rest of its disc leaves it before the moving-off car gets there)."""
+    routes = _routes(tmp_path / "r.rou.xml", _ego("WM ME", 245.0))
+    vp, y0 = 0.4, -5.0
+    ped = PedestrianScript("slow", 0.0, y0, (Leg(0.0, vp, math.pi / 2),))
+    plugin, trace = _drive(routes, "straight", 25.0, controller="iwb", scripted=(ped,))
+    out = plugin.outcome
+    assert not out.contact
+    assert len(out.activations) == 1
+    act = out.activations[0]
+    assert act.trigger_id == "slow" and act.speed_at_onset_mps > 5.0
+    y_restart = y0 + vp * act.t_restart_s
+    assert y_restart > -1.6 + G.half_width_m  # its centre has passed the car's left side
+    assert act.t_restart_s > act.t_stop_s + 2.0  # it did wait, well beyond hold_s
+    assert trace[-1][4] > 5.0  # and drove on
 
 
 def test_distraction_window(tmp_path: Path) -> None:

@@ -223,8 +223,9 @@ class PedestrianBlindDriver(EgoDriver):
     """SUMO drives, blind to pedestrians (``junctionModel.ignoreTypes`` = every person vType,
     refreshed when vTypes are added; speed mode 31; ``setSpeed(-1)``). When the automatic
     brake engages: speed mode 0 and the brake model's speed every step (as :class:`EgoDriver`);
-    at standstill held ``hold_s``, then handed back to SUMO (``setSpeed(-1)``, speed mode 31),
-    which moves off when its way is clear: a drive can have several activations
+    at standstill held ``hold_s`` and, while the plug-in's drive-off check says the way is not
+    clear, longer (``command(braking=True)``); then handed back to SUMO (``setSpeed(-1)``,
+    speed mode 31), which moves off: a drive can have several activations
     (docs/sumo.md section 1.2). ``restarted`` is True after the command that handed back."""
 
     def __init__(
@@ -241,6 +242,12 @@ class PedestrianBlindDriver(EgoDriver):
         self._held = 0
         self._n_types = -1
         self._ignored = ""
+
+    @property
+    def restart_due(self) -> bool:
+        """Stopped and held ``hold_s``: the next command hands the ego back to SUMO unless it
+        is told to keep braking (the plug-in's drive-off check)."""
+        return self.stopped and self._held >= self.hold_steps
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
         """Raise decel as :meth:`EgoDriver.take_over`, then hand the ego to SUMO's driver."""

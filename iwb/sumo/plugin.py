@@ -29,6 +29,7 @@ driver (default) or SUMO's pedestrian-blind one, which drives on after each stop
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
 from collections.abc import Mapping, Sequence
@@ -46,7 +47,7 @@ from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
-from iwb.core.state import PED_V, FloatArray, StateError, ped_speed_limit
+from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
@@ -75,6 +76,13 @@ SENSE_RANGE_M = 150.0
 """Default radius [m] of the persons each equipped vehicle observes."""
 DEFAULT_PROFILE = "sumo_ego"
 """The plug-in's default vehicle profile: the ego calibrated in SUMO (docs/model.md 9.2)."""
+DRIVE_OFF_MPS = 3.0
+"""A vehicle the automatic brake stopped (pedestrian-blind driver) is handed back to SUMO only
+once its way is clear: its controller, evaluated on the vehicle as if it were moving off at
+this speed [m/s] (about 11 km/h, reached within about 1.5 s at SUMO's default acceleration)
+with the same pedestrians, neither warns nor brakes. Without the check the car moved off,
+braked again for the same walker within a metre and stopped, up to 99 times in a drive
+(docs/sumo.md section 1.2)."""
 LOG = logging.getLogger("iwb")
 """Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
 
@@ -188,10 +196,13 @@ class Act:
         self.colour = colour
         self._state = ""
 
-    def __call__(self, api: ModuleType, dec: Decision, v_mps: float, ay_mps2: float) -> bool:
-        """Act on ``dec``; True when this command brings the vehicle to a stop."""
+    def __call__(
+        self, api: ModuleType, dec: Decision, v_mps: float, ay_mps2: float, hold: bool = False
+    ) -> bool:
+        """Act on ``dec`` (``hold``: keep a stopped vehicle stopped); True when this command
+        brings the vehicle to a stop."""
         was_stopped = self.driver.stopped
-        self.driver.command(api, dec.braking, v_mps, ay_mps2)
+        self.driver.command(api, dec.braking or hold, v_mps, ay_mps2)
         if self.colour:
             self._paint(api, dec)
         return self.driver.stopped and not was_stopped
@@ -230,6 +241,8 @@ class Settings:
     """The default driver model of equipped vehicles."""
     per_pedestrian: bool = False
     """Keep each pedestrian's minimum distance and first contact in the outcomes."""
+    drive_off_mps: float = DRIVE_OFF_MPS
+    """The pedestrian-blind driver's drive-off check speed [m/s] (:data:`DRIVE_OFF_MPS`)."""
 
 
 def _config_of(controller: Controller) -> IWBConfig | None:
@@ -277,6 +290,12 @@ class EquippedVehicle:
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
         self.perceive = Perceive(perception, vp_max_mps=ctrl_cfg.vp_max_mps)
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
+        self.probe = (
+            copy.deepcopy(controller)
+            if isinstance(self.act.driver, PedestrianBlindDriver)
+            else None
+        )
+        """A copy of the controller for the drive-off check (:data:`DRIVE_OFF_MPS`)."""
         self.notices: list[str] = []
         self.clamped = 0
         """Steps whose pedestrian speed estimates were clamped to ``vp_limit_mps``."""
@@ -315,17 +334,24 @@ class EquippedVehicle:
                 self.notice(mismatch)
         obs = self.observe(api, t_s)
         percept: Percept = self.perceive(obs)
+        peds = percept.peds
         try:
-            dec = self._decide(api, obs, percept.peds, percept.ped_ids)
-        except StateError:  # no cost on the hot path: only a rejected step pays
-            peds = self._clamped(percept, t_s)
-            if peds is None:
-                raise
             dec = self._decide(api, obs, peds, percept.ped_ids)
-        decel_cmd = self.act.driver.decel_cmd_mps2  # commanded for the step just ended
-        stopped = self.act(api, dec, obs.ego.v, obs.ego.ay)
-        ts = self.settings.config.ts_s
+        except StateError:  # no cost on the hot path: only a rejected step pays
+            clamped = self._clamped(percept, t_s)
+            if clamped is None:
+                raise
+            peds = clamped
+            dec = self._decide(api, obs, peds, percept.ped_ids)
         driver = self.act.driver
+        decel_cmd = driver.decel_cmd_mps2  # commanded for the step just ended
+        hold = (
+            isinstance(driver, PedestrianBlindDriver)
+            and driver.restart_due
+            and not self._way_clear(api, obs.ego, peds, percept.ped_ids)
+        )
+        stopped = self.act(api, dec, obs.ego.v, obs.ego.ay, hold)
+        ts = self.settings.config.ts_s
         if isinstance(driver, PedestrianBlindDriver):  # runs on after a stop
             self.recorder.record(
                 obs,
@@ -352,6 +378,25 @@ class EquippedVehicle:
             return self.controller.step(obs.ego, peds, ids)
         path = self.path_ahead(api, self.route_ctrl.reach_m(obs.ego))
         return self.route_ctrl.step(obs.ego, peds, ids, path=path)
+
+    def _way_clear(
+        self, api: ModuleType, ego: EgoState, peds: FloatArray, ids: Sequence[str]
+    ) -> bool:
+        """The drive-off check of a stopped vehicle (:data:`DRIVE_OFF_MPS`): True when its
+        controller (a fresh copy), given the vehicle at its pose moving at ``drive_off_mps``
+        with ax = ay = 0 and this step's pedestrians, neither warns nor brakes (IWB: the
+        Warning module finds no collision, thesis 3.2.2; a baseline: it would not trigger)."""
+        probe = self.probe
+        if probe is None:
+            return True
+        moving = EgoState(ego.x, ego.y, ego.psi, self.settings.drive_off_mps)
+        probe.reset()
+        if isinstance(probe, IWBController) and self.route_ctrl is not None:
+            path = self.path_ahead(api, probe.reach_m(moving)) if self.path_ahead else None
+            dec = probe.step(moving, peds, ids, path=path)
+        else:
+            dec = probe.step(moving, peds, ids)
+        return not (dec.warning or dec.braking)
 
     def _clamped(self, percept: Percept, t_s: float) -> FloatArray | None:
         """The percept's states with speed estimates above ``vp_limit_mps`` clamped to it, or
