@@ -73,3 +73,21 @@ def test_region_starts_as_footprint(v_kmh: float) -> None:
         + CONFIG.r_p_m
     )
     assert np.allclose(reg.bound[0], expect, atol=1e-9)
+
+
+@pytest.mark.parametrize("v_kmh", [0.0, 10.0, 40.0, 70.0])
+def test_extent_contains_every_information_on_pedestrian(v_kmh: float) -> None:
+    """The observed range of an adaptive plug-in (SoundInformation.extent_m): no pedestrian
+    beyond it is ever ON, and it is not loose by more than the polygon factor 1/cos(pi/M)."""
+    prof, cfg = load_profile("sumo_ego"), IWBConfig()
+    info = SoundInformation(prof, cfg, shared=False)
+    v, t_f = kmh_to_mps(v_kmh), 3.0
+    r = info.extent_m(v, t_f)
+    rng = np.random.default_rng(7)
+    ang = rng.uniform(-np.pi, np.pi, 20000)
+    rad = r * np.sqrt(rng.uniform(0.0, 1.6, 20000))  # up to 1.26 r
+    peds = np.column_stack([rad * np.cos(ang) + 3.0, rad * np.sin(ang) - 2.0])
+    on = info.evaluate(3.0, -2.0, 0.7, v, peds, t_f).on
+    assert on.any() and (~on).any()
+    assert rad[on].max() <= r
+    assert rad[on].max() >= r * np.cos(np.pi / cfg.sound_directions) * 0.9

@@ -26,6 +26,7 @@ from iwb.core.perception import (
     WalkerTracker,
     walker_speed_bound,
 )
+from iwb.core.record import PED_COLUMNS
 from iwb.core.registry import make_controller
 from iwb.core.state import EgoState
 from iwb.sumo import nets
@@ -216,3 +217,38 @@ def test_scripted_pedestrians_keep_the_exact_backward_difference() -> None:
         _, b = new.update(t, pos, first, nan)
         assert a.tobytes() == b.tobytes()
     assert new.jumps == 0
+
+
+def _busy_info(adaptive: bool) -> tuple[set[tuple[float, str]], int, list[tuple[float, str]]]:
+    """12 s of the busy intersection with an IWB ego turning left at 8 m/s: the (t, id) of
+    every pedestrian Information switched on, the pedestrian-steps observed, the onsets."""
+    with tempfile.TemporaryDirectory() as tmp:
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
+        run = SumoRun(net=nets.net_path("intersection"), routes=[walkers])
+        with Simulation(run) as sim:
+            api = sim.api
+            while sim.time_s < 20.0:
+                sim.step()
+            api.route.add("ego_route", ["WC", "CN"])
+            api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+            plugin = attach(sim, "ego", adaptive_range=adaptive, driver="pedestrian_blind")
+            while sim.time_s < 32.0 and not plugin.finished:
+                sim.step()
+    log = plugin.log
+    t_col, id_col = PED_COLUMNS.index("t_s"), PED_COLUMNS.index("ped_id")
+    info_col = PED_COLUMNS.index("info")
+    on = {(r[t_col], r[id_col]) for r in log.pedestrians if r[info_col]}
+    onsets = [(a.t_onset_s, a.trigger_id or "") for a in plugin.outcome.activations]
+    return on, len(log.pedestrians), onsets
+
+
+def test_adaptive_range_sees_fewer_walkers_and_decides_the_same() -> None:
+    """adaptive_range observes only the sound Information region's extent: Information is on
+    for exactly the same walkers at the same steps, the same brake onsets, far fewer walkers."""
+    nets.build_all()
+    on_full, n_full, onsets_full = _busy_info(False)
+    on_adapt, n_adapt, onsets_adapt = _busy_info(True)
+    assert len(on_full) > 100
+    assert on_adapt == on_full
+    assert onsets_adapt == onsets_full
+    assert n_adapt < 0.7 * n_full

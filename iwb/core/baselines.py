@@ -124,6 +124,13 @@ class RSSController(_Latched):
         trig = np.asarray(in_path & (gap < need), dtype=np.bool_)
         return self._decide(ego, trig, ped_ids)
 
+    def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] from the CoM beyond which no pedestrian can trigger: the far corner of
+        the in-path band up to the stopping gap (a pedestrian's speed plays no part)."""
+        g, r_p = self.profile.geometry, self.config.r_p_m
+        need = ego.v * self.t_response_s + ego.v * ego.v / (2.0 * self.a_min_mps2) + self.offset_m
+        return math.hypot(g.front_m + need + 2.0 * r_p, g.half_width_m + r_p)
+
 
 class BrakeFromTime:
     """Full automatic braking from simulation time ``t_s`` on (the 'oracle'); one step is

@@ -142,6 +142,15 @@ class IWBController:
         t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
         return ego.v * t_f + 0.5 * max(ego.ax, 0.0) * t_f * t_f
 
+    def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] from the CoM beyond which no pedestrian can matter this step: the sound
+        Information region's extent (:meth:`SoundInformation.extent_m`; Warning and Braking
+        see only pedestrians Information switched on); inf with the thesis's Information."""
+        if not isinstance(self.info_module, SoundInformation):
+            return math.inf
+        t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
+        return self.info_module.extent_m(ego.v, t_f)
+
     def _check(
         self, pred: CarPrediction, peds: FloatArray, cand: npt.NDArray[np.int64], margin_m: float
     ) -> CheckResult:

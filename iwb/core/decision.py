@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 import numpy.typing as npt
@@ -101,6 +101,15 @@ class Controller(Protocol):
         ...
 
 
+@runtime_checkable
+class RangeLimited(Protocol):
+    """A controller that can say how far pedestrians can matter to it this step."""
+
+    def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] from the CoM beyond which no pedestrian can change its decision."""
+        ...
+
+
 class NullController:
     """No system: never brakes (the unassisted driver, controller name ``none``)."""
 
@@ -108,6 +117,10 @@ class NullController:
         self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
     ) -> Decision:
         return Decision.flags(len(np.asarray(peds)))
+
+    def observe_range_m(self, ego: EgoState) -> float:
+        """No pedestrian matters to a controller that never brakes [m]."""
+        return 0.0
 
     def reset(self) -> None:
         """Nothing to forget."""

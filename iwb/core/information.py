@@ -173,6 +173,15 @@ class SoundInformation:
             self._cache[b] = reg
         return reg
 
+    def extent_m(self, v_mps: float, t_f_s: float) -> float:
+        """A radius [m] around the CoM outside which Information is OFF for every pedestrian
+        at speed v and foresight t_f: a point at distance r has some direction u_j within
+        pi / M of its own, so it violates that half-plane once r cos(pi / M) > max_kj bound."""
+        n_k = grid_points(t_f_s, self.config.ts_s)
+        reg = self.region(v_mps, n_k)
+        top = float(reg.bound[:n_k].max())
+        return max(top, 0.0) / math.cos(math.pi / self.config.sound_directions)
+
     # -- evaluation -------------------------------------------------------------------------
     def evaluate(
         self, x: float, y: float, psi: float, v_mps: float, peds_xy: FloatArray, t_f_s: float

@@ -203,12 +203,15 @@ class WalkerTracker:
 
     def __init__(self, vp_max_mps: float = DEFAULT_VP_MAX_MPS) -> None:
         self.vp_max_mps = vp_max_mps
-        self._seen: dict[Hashable, tuple[float, float, float, float, float]] = {}  # t x y phi vp
+        self._row: dict[str, int] = {}
+        """Row of each pedestrian seen at the last update in the state arrays below."""
+        self._t: FloatArray = np.zeros(0)
+        self._x, self._y, self._phi, self._vp = self._t, self._t, self._t, self._t
         self.jumps = 0
         """Walker displacements rejected as position jumps so far."""
 
     def knows(self, pid: Hashable) -> bool:
-        return pid in self._seen
+        return pid in self._row
 
     def update(
         self,
@@ -217,43 +220,70 @@ class WalkerTracker:
         first_sight: Mapping[str, tuple[float, float]],
         sumo: Mapping[str, tuple[float, float]],
     ) -> tuple[list[str], FloatArray]:
+        """The mapping form of :meth:`track`."""
         ids = sorted(positions)
-        out = np.empty((len(ids), 4))
-        seen = self._seen
-        vp_max = self.vp_max_mps
-        hypot, atan2 = math.hypot, math.atan2
-        k_path, v_lat, tol = PATH_SPEED_FACTOR, STRIPE_SPEED_MPS, SPEED_TOL_MPS
-        for i, pid in enumerate(ids):
-            x, y = positions[pid]
-            prev = seen.get(pid)
-            kin = sumo.get(pid)
-            if kin is not None and kin[1] != kin[1]:  # NaN speed: scripted, exact positions
-                kin = None
-            if prev is None or t_s <= prev[0]:
-                phi, vp = first_sight.get(pid, (0.0, 0.0))
-                if kin is not None and vp > vp_max:
-                    vp = vp_max
-            else:
-                dt = t_s - prev[0]
-                dx, dy = x - prev[1], y - prev[2]
-                dist = hypot(dx, dy)
-                vp = dist / dt
-                if kin is None:
-                    phi = atan2(dy, dx) if dist > MOVED_EPS_M else prev[3]
-                else:
-                    bound = hypot(k_path * kin[1], v_lat) + tol  # walker_speed_bound, inlined
-                    if bound > vp_max:
-                        bound = vp_max
-                    if vp <= bound:
-                        phi = kin[0]
-                    else:
-                        self.jumps += 1
-                        phi, vp = prev[3], min(prev[4], bound)
-            seen[pid] = (t_s, x, y, phi, vp)
-            out[i] = (x, y, phi, vp)
-        for gone in [p for p in seen if p not in positions]:
-            del seen[gone]
-        return ids, out
+        xy = np.array([positions[p] for p in ids], dtype=np.float64).reshape(-1, 2)
+        nan = (math.nan, math.nan)
+        kin = np.array([sumo.get(p, nan) for p in ids], dtype=np.float64).reshape(-1, 2)
+        return ids, self.track(t_s, ids, xy, kin[:, 0], kin[:, 1], first_sight.get)
+
+    def track(
+        self,
+        t_s: float,
+        ids: Sequence[str],
+        xy: FloatArray,
+        sumo_heading_rad: FloatArray,
+        sumo_speed_mps: FloatArray,
+        first_sight: Callable[[str], tuple[float, float] | None],
+    ) -> FloatArray:
+        """The (N, 4) states of pedestrians ``ids`` (unique) at ``xy`` (N, 2), with the
+        simulator's heading and speed (N,) (NaN speed: none, exact positions) and
+        ``first_sight(id)`` -> (phi, vp) or None ((0, 0)) for those not seen before;
+        vectorised (numpy's hypot, arctan2 and division give the same bits as math's)."""
+        n = len(ids)
+        row = self._row
+        prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
+        known = prev >= 0
+        j = np.where(known, prev, 0)
+        if self._t.shape[0] == 0:
+            known[:] = False
+        else:
+            known &= t_s > self._t[j]
+        x, y = xy[:, 0], xy[:, 1]
+        kin = sumo_speed_mps == sumo_speed_mps  # not NaN: a simulator-driven walker
+        phi = np.zeros(n)
+        vp = np.zeros(n)
+        if known.any():
+            pt, px, py = self._t[j], self._x[j], self._y[j]
+            pphi, pvp = self._phi[j], self._vp[j]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                dx, dy = x - px, y - py
+                dist = np.hypot(dx, dy)
+                d_speed = dist / (t_s - pt)
+                phi = np.where(dist > MOVED_EPS_M, np.arctan2(dy, dx), pphi)  # exact positions
+                vp = d_speed
+                bound = np.minimum(
+                    np.hypot(PATH_SPEED_FACTOR * sumo_speed_mps, STRIPE_SPEED_MPS) + SPEED_TOL_MPS,
+                    self.vp_max_mps,
+                )  # walker_speed_bound, vectorised
+                ok = d_speed <= bound
+                jump = known & kin & ~ok
+                self.jumps += int(jump.sum())
+                phi = np.where(kin, np.where(ok, sumo_heading_rad, pphi), phi)
+                vp = np.where(kin & ~ok, np.minimum(pvp, bound), vp)
+        for i in np.flatnonzero(~known).tolist():
+            first = first_sight(ids[i]) if prev[i] < 0 else None  # never seen before
+            f_phi, f_vp = first if first is not None else (0.0, 0.0)
+            if kin[i] and f_vp > self.vp_max_mps:
+                f_vp = self.vp_max_mps
+            phi[i], vp[i] = f_phi, f_vp
+        self._row = {p: i for i, p in enumerate(ids)}
+        self._t = np.full(n, t_s)
+        self._x, self._y = np.array(x), np.array(y)
+        self._phi, self._vp = phi, vp
+        out = np.empty((n, 4))
+        out[:, 0], out[:, 1], out[:, 2], out[:, 3] = x, y, phi, vp
+        return out
 
 
 class Perceive:
@@ -277,26 +307,23 @@ class Perceive:
     def __call__(self, obs: Observation) -> Percept:
         vis = self.perception.visible(obs.sensor_xy, obs.ped_xy)
         complete = bool(vis.all())
-        xy = obs.ped_xy.tolist()
-        ids_all = obs.ped_ids
-        if complete:
-            seen = {p: (x, y) for p, (x, y) in zip(ids_all, xy, strict=True)}
-        else:
-            mask = vis.tolist()
-            seen = {p: (x, y) for p, (x, y), v in zip(ids_all, xy, mask, strict=True) if v}
+        ids: Sequence[str] = obs.ped_ids
+        xy = obs.ped_xy
+        n = xy.shape[0]
         speed, heading = obs.ped_sumo_speed_mps, obs.ped_sumo_heading_rad
-        first: dict[str, tuple[float, float]] = {}
-        for pid in seen:
-            if not self.walkers.knows(pid):
-                known = self.perception.velocity_at_first_sight
-                first[pid] = obs.ped_motion(pid) if known else (0.0, 0.0)
-        sumo: dict[str, tuple[float, float]] = {}
-        if speed is not None and heading is not None:
-            sumo = {
-                p: (h, v)
-                for p, h, v in zip(ids_all, heading.tolist(), speed.tolist(), strict=True)
-                if v == v and p in seen  # v == v: not NaN (not scripted)
-            }
-        ids, peds = self.walkers.update(obs.t_s, seen, first, sumo)
-        radius = obs.ped_radius_m if complete else obs.ped_radius_m[vis]
-        return Percept(ids, peds, radius, complete)
+        if speed is None or heading is None:
+            speed, heading = np.full(n, math.nan), np.full(n, math.nan)
+        radius = obs.ped_radius_m
+        if not complete:
+            keep = np.flatnonzero(vis)
+            ids = [ids[i] for i in keep.tolist()]
+            xy, speed, heading, radius = xy[keep], speed[keep], heading[keep], radius[keep]
+        known = self.perception.velocity_at_first_sight
+        motion = obs.ped_motion if known else _no_motion
+        peds = self.walkers.track(obs.t_s, ids, xy, heading, speed, motion)
+        return Percept(list(ids), peds, radius, complete)
+
+
+def _no_motion(pid: str) -> None:
+    """A first sighting without velocity (the tracker starts from (0, 0))."""
+    return None

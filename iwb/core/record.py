@@ -55,6 +55,11 @@ PED_COLUMNS = (
 )
 
 
+PER_PED_NEAR_M = 10.0
+"""Per-pedestrian minimum distances are kept for pedestrians nearer than this [m] (the others
+cost a dictionary update per pedestrian and step and matter for no result)."""
+
+
 @dataclass(frozen=True, slots=True)
 class Collision:
     """A collision the simulator reported for the vehicle: the other party's id and type, and
@@ -135,7 +140,8 @@ class Outcome:
     min_distance_run_m: float = math.inf
     """Smallest distcarped to any pedestrian over the whole run."""
     min_distance_by_ped_m: dict[str, float] = field(default_factory=dict)
-    """Smallest distcarped to each pedestrian over the run (only with ``per_pedestrian``)."""
+    """Smallest distcarped to each pedestrian that came within :data:`PER_PED_NEAR_M` of the
+    car over the run (only with ``per_pedestrian``)."""
     contacts: list[tuple[float, str, float]] = field(default_factory=list)
     """Every pedestrian's first contact: (t s, pedestrian id, ego speed m/s) (only with
     ``per_pedestrian``)."""
@@ -243,7 +249,9 @@ class Recorder:
 
     def _per_pedestrian(self, obs: Observation, d_all: FloatArray) -> None:
         out, mins = self.outcome, self.outcome.min_distance_by_ped_m
-        for pid, d in zip(obs.ped_ids, d_all.tolist(), strict=True):
+        near = np.flatnonzero(d_all < PER_PED_NEAR_M).tolist()
+        ids = obs.ped_ids
+        for pid, d in zip([ids[i] for i in near], d_all[near].tolist(), strict=True):
             if d < mins.get(pid, math.inf):
                 if d <= 0.0 and mins.get(pid, math.inf) > 0.0:
                     out.contacts.append((obs.t_s, pid, obs.ego.v))

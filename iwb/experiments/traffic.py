@@ -40,7 +40,7 @@ from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import IWBPlugin
 
 OUT_DIR = project_dir("results") / "traffic"
-CONTROLLERS = ("none", "iwb", "ttc1.5", "rss")
+CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
 """Compared on exactly the same simulations (``none`` is the twin)."""
 WARRANTED_M = 0.5
 """An activation is warranted when the unassisted twin comes this close [m] to its trigger."""
@@ -177,6 +177,7 @@ def run_simulation(tr: TrafficRun) -> list[dict[str, Any]]:
                 driver="pedestrian_blind",
                 per_pedestrian=True,
                 sense_range_m=SENSE_RANGE_M,
+                adaptive_range=True,
             )
             for vid in egos:
                 plugin.equip(vid, controller=tr.controller)

@@ -32,7 +32,7 @@ from __future__ import annotations
 import copy
 import logging
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import TypedDict, Unpack
@@ -41,11 +41,11 @@ import numpy as np
 from traci.step import StepListener
 
 from iwb.core.controller import IWBController
-from iwb.core.decision import Controller, Decision
+from iwb.core.decision import Controller, Decision, RangeLimited
 from iwb.core.params import TIME_EPS_S, ConfigError, IWBConfig, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
-from iwb.core.record import Collision, Outcome, Recorder, RunLog
+from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
@@ -116,45 +116,42 @@ class Observe:
         self.scripts = scripted.scripts
         self.r_p_m = r_p_m
         self.radii = {pid: s.radius_m for pid, s in self.scripts.items() if s.radius_m is not None}
+        self.range_m: Callable[[EgoState], float] | None = None
+        """Observed radius [m] around the front bumper for the vehicle's state (None:
+        ``sense_range_m``); set by :class:`EquippedVehicle` with ``adaptive_range``."""
 
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
         ego = self.sensor.read(api, t_s)
         vid = self.vehicle_id
+        r_m = self.sense_range_m if self.range_m is None else self.range_m(ego)
         # begin = end = now: answered at once, dropped by SUMO before its next step.
         var_v, var_a = self.VAR_SPEED, self.VAR_ANGLE
         api.vehicle.subscribeContext(
-            vid, CMD_GET_PERSON_VARIABLE, self.sense_range_m, [VAR_POSITION, var_v, var_a], t_s, t_s
+            vid, CMD_GET_PERSON_VARIABLE, r_m, [VAR_POSITION, var_v, var_a], t_s, t_s
         )
         ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
-        ids = sorted(str(p) for p in ctx)
-        pos: list[tuple[float, float]] = []
-        v: list[float] = []
-        ang: list[float] = []  # SUMO's navigational degrees; NaN for scripted
-        nan = math.nan
-        for pid in ids:
-            script = self.scripts.get(pid)
-            if script is not None:
-                s = script.state(t_s)
-                pos.append((s[0], s[1]))
-                v.append(nan)
-                ang.append(nan)
-            else:
-                res = ctx[pid]
-                p = res[VAR_POSITION]
-                pos.append((p[0], p[1]))
-                v.append(res[var_v])
-                ang.append(res[var_a])
-        xy = np.array(pos, dtype=np.float64).reshape(-1, 2)
-        speed = np.array(v, dtype=np.float64)
-        heading = yaw_from_sumo_array(np.array(ang, dtype=np.float64))
-        radius = np.array([self.radii.get(p, self.r_p_m) for p in ids], dtype=np.float64)
+        ids = sorted(ctx)
+        res = [ctx[p] for p in ids]
+        xy = np.array([r[VAR_POSITION] for r in res], dtype=np.float64).reshape(-1, 2)
+        speed = np.array([r[var_v] for r in res], dtype=np.float64)
+        ang = np.array([r[var_a] for r in res], dtype=np.float64)  # navigational degrees
+        radius = np.full(len(ids), self.r_p_m)
+        scripts = self.scripts
+        for i, pid in enumerate(ids) if scripts else ():
+            script = scripts.get(pid)
+            if script is not None:  # at its scripted (true) place; no SUMO kinematics
+                st = script.state(t_s)
+                xy[i] = st[0], st[1]
+                speed[i] = ang[i] = math.nan
+                radius[i] = self.radii.get(pid, self.r_p_m)
+        heading = yaw_from_sumo_array(ang)
 
         def motion(pid: str) -> tuple[float, float]:
             script = self.scripts.get(pid)
             if script is not None:
                 return script.state(t_s)[2:]
             i = ids.index(pid)  # only at a first sighting
-            return yaw_from_sumo(ang[i]), v[i]
+            return yaw_from_sumo(float(ang[i])), float(speed[i])
 
         return Observation(
             t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading
@@ -243,6 +240,14 @@ class Settings:
     """Keep each pedestrian's minimum distance and first contact in the outcomes."""
     drive_off_mps: float = DRIVE_OFF_MPS
     """The pedestrian-blind driver's drive-off check speed [m/s] (:data:`DRIVE_OFF_MPS`)."""
+    adaptive_range: bool = False
+    """Observe, each step, only the persons that can matter: within the controller's
+    ``observe_range_m`` (IWB: the sound Information region's extent at the current speed, also
+    at ``drive_off_mps``; :class:`iwb.core.decision.RangeLimited`) plus the front overhang,
+    at least the recorder's :data:`iwb.core.record.PER_PED_NEAR_M` around the car, at most
+    ``sense_range_m``. Decisions are unchanged, since Information is off beyond that; a
+    pedestrian entering the range is first seen with its simulator velocity. Slow cars in
+    dense walker traffic then cost a fraction (the traffic suite; default off)."""
 
 
 def _config_of(controller: Controller) -> IWBConfig | None:
@@ -287,6 +292,8 @@ class EquippedVehicle:
             if self.route_ctrl is not None
             else None
         )
+        if settings.adaptive_range:
+            self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
         self.perceive = Perceive(perception, vp_max_mps=ctrl_cfg.vp_max_mps)
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
@@ -379,6 +386,20 @@ class EquippedVehicle:
         path = self.path_ahead(api, self.route_ctrl.reach_m(obs.ego))
         return self.route_ctrl.step(obs.ego, peds, ids, path=path)
 
+    def _observe_range(self, ego: EgoState) -> float:
+        """The observed radius with ``adaptive_range`` (:attr:`Settings.adaptive_range`)."""
+        s, g = self.settings, self.recorder.geometry
+        front = self.settings.profile.geometry.front_m  # CoM -> front bumper (SUMO's position)
+        r_car = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
+        floor = front + r_car + PER_PED_NEAR_M + max([s.config.r_p_m, *self.observe.radii.values()])
+        ctrl = self.controller
+        if not isinstance(ctrl, RangeLimited):
+            return s.sense_range_m
+        need = ctrl.observe_range_m(ego)
+        if self.probe is not None and ego.v < s.drive_off_mps:
+            need = max(need, ctrl.observe_range_m(EgoState(ego.x, ego.y, ego.psi, s.drive_off_mps)))
+        return min(s.sense_range_m, max(floor, front + need))
+
     def _way_clear(
         self, api: ModuleType, ego: EgoState, peds: FloatArray, ids: Sequence[str]
     ) -> bool:
@@ -462,6 +483,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         perception: Perception | None = None,
         driver: DriverOption = "distracted",
         per_pedestrian: bool = False,
+        adaptive_range: bool = False,
     ) -> None:
         self.api = api
         self.settings = Settings(
@@ -474,6 +496,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             hold_s=hold_s,
             driver=driver,
             per_pedestrian=per_pedestrian,
+            adaptive_range=adaptive_range,
         )
         self.ts_s = self.settings.config.ts_s
         self.scripted = ScriptedPedestrians(scripted)
@@ -654,6 +677,7 @@ class PluginOptions(TypedDict, total=False):
     perception: Perception | None
     driver: DriverOption
     per_pedestrian: bool
+    adaptive_range: bool
 
 
 def attach(
