@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic nets curve clean readme
 
 all: test
 
@@ -59,6 +59,14 @@ calibrate: $(STAMP) nets
 ## ncap: Euro NCAP pedestrian suite + near misses, IWB vs baselines -> results/ncap/
 ncap: $(STAMP) nets
 	$(PY) -m iwb.cli ncap --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## traffic: real SUMO traffic (SUMO's walkers, signals, other vehicles; the project's
+## intersection and SUMO's Braunschweig scenario), IWB vs baselines, each with its unassisted
+## twin -> results/traffic/quick/ (a few minutes); FULL=1: an hour of driving per network ->
+## results/traffic/ (the committed reference, about 1.5 h on 2 cores; resumable)
+traffic: $(STAMP) nets
+	$(PY) -m iwb.experiments.traffic $(if $(FULL),--full) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from iwb.core import kernels
+from iwb.core.baselines import TTCController
 from iwb.core.controller import IWBController
 from iwb.core.derived import derive
 from iwb.core.information import SoundInformation, ThesisInformation
@@ -75,6 +76,20 @@ def test_random_states_same_decisions() -> None:
         slow.reset()
     # The sample exercises every module (not only the broad phase).
     assert flags[0] > 500 and flags[1] > 200 and flags[2] > 50
+
+
+def test_ttc_baseline_same_triggers_with_the_compiled_check() -> None:
+    rng = np.random.default_rng(11)
+    fast, slow = TTCController(PROFILE, FAST, 1.5), TTCController(PROFILE, SLOW, 1.5)
+    onsets = 0
+    for _ in range(1500):
+        ego, peds = _random_case(rng)
+        a, b = fast.step(ego, peds), slow.step(ego, peds)
+        assert np.array_equal(a.brake, b.brake) and a.trigger == b.trigger
+        onsets += a.brake_onset
+        fast.reset()
+        slow.reset()
+    assert onsets > 50
 
 
 def test_closed_loop_grid_identical() -> None:

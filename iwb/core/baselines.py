@@ -25,12 +25,21 @@ from collections.abc import Hashable, Sequence
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.controller import check_compiled
 from iwb.core.decision import BoolArray, Decision
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
 from iwb.core.params import STEP_S, TIME_EPS_S, IWBConfig, VehicleProfile
-from iwb.core.state import PED_X, PED_Y, EgoState, FloatArray, check_step_inputs, ped_speed_limit
+from iwb.core.state import (
+    PED_V,
+    PED_X,
+    PED_Y,
+    EgoState,
+    FloatArray,
+    check_step_inputs,
+    ped_speed_limit,
+)
 
 
 class _Latched:
@@ -89,8 +98,18 @@ class TTCController(_Latched):
             d = derive(self.profile, cfg, ego.v, ego.ay)
             k = np.arange(grid_points(self.threshold_s, cfg.ts_s)) * cfg.ts_s
             steady = dataclasses.replace(ego, ax=0.0)
-            res = check(predict_warning(steady, d, k), arr, self.profile.geometry, cfg.r_p_m, 0.0)
-            trig = res.t_hit_s < self.threshold_s
+            pred, g = predict_warning(steady, d, k), self.profile.geometry
+            # Only pedestrians that can reach the car within the threshold, each at its own
+            # constant speed (the prediction's own model, so no decision changes).
+            t = self.threshold_s
+            reach = ego.v * t + math.hypot(max(g.front_m, g.rear_m), g.half_width_m) + cfg.r_p_m
+            dist = np.hypot(arr[:, PED_X] - ego.x, arr[:, PED_Y] - ego.y)
+            cand = np.flatnonzero(dist <= reach + arr[:, PED_V] * t + 1e-6)
+            if cfg.kernel_enabled:
+                res = check_compiled(pred, arr, cand, g, cfg.r_p_m, 0.0)
+            else:
+                res = check(pred, arr[cand], g, cfg.r_p_m, 0.0)
+            trig[cand] = res.t_hit_s < t
         return self._decide(ego, trig, ped_ids)
 
 

@@ -15,7 +15,7 @@ from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import CarPrediction, CheckResult, check, predict_braking, predict_warning
-from iwb.core.params import IWBConfig, VehicleProfile, load_profile
+from iwb.core.params import Geometry, IWBConfig, VehicleProfile, load_profile
 from iwb.core.path import PathAhead
 from iwb.core.state import EgoState, FloatArray, check_step_inputs, ped_speed_limit
 
@@ -158,16 +158,7 @@ class IWBController:
         g, r_p = self.profile.geometry, self.config.r_p_m
         if not self._fast:
             return check(pred, peds[cand], g, r_p, margin_m)
-        n, c = pred.k_s.shape[0], cand.shape[0]
-        poses = np.empty((n, 6))
-        poses[:, 0], poses[:, 1], poses[:, 2], poses[:, 3] = pred.k_s, pred.x, pred.y, pred.psi
-        poses[:, 4], poses[:, 5] = np.cos(pred.psi), np.sin(pred.psi)  # as distcarped
-        res = CheckResult(np.empty(c, dtype=np.bool_), np.empty(c), np.empty(c), np.empty(c))
-        kernels.check_candidates(
-            poses, n, peds, cand, g.front_m, g.rear_m, g.half_width_m, r_p, margin_m,
-            res.hit, res.t_hit_s, res.min_distance_m, res.t_min_s,
-        )  # fmt: skip
-        return res
+        return check_compiled(pred, peds, cand, g, r_p, margin_m)
 
     def step(
         self,
@@ -242,3 +233,25 @@ class IWBController:
             warn=warn_on,
             brake=brake_on,
         )
+
+
+def check_compiled(
+    pred: CarPrediction,
+    peds: FloatArray,
+    cand: npt.NDArray[np.int64],
+    g: Geometry,
+    r_p_m: float,
+    margin_m: float,
+) -> CheckResult:
+    """:func:`iwb.core.modules.check` of ``peds[cand]`` with the compiled
+    ``kernels.check_candidates`` (the same results, bit for bit)."""
+    n, c = pred.k_s.shape[0], cand.shape[0]
+    poses = np.empty((n, 6))
+    poses[:, 0], poses[:, 1], poses[:, 2], poses[:, 3] = pred.k_s, pred.x, pred.y, pred.psi
+    poses[:, 4], poses[:, 5] = np.cos(pred.psi), np.sin(pred.psi)  # as distcarped
+    res = CheckResult(np.empty(c, dtype=np.bool_), np.empty(c), np.empty(c), np.empty(c))
+    kernels.check_candidates(
+        poses, n, peds, cand, g.front_m, g.rear_m, g.half_width_m, r_p_m, margin_m,
+        res.hit, res.t_hit_s, res.min_distance_m, res.t_min_s,
+    )  # fmt: skip
+    return res

@@ -142,8 +142,9 @@ class Outcome:
     min_distance_by_ped_m: dict[str, float] = field(default_factory=dict)
     """Smallest distcarped to each pedestrian that came within :data:`PER_PED_NEAR_M` of the
     car over the run (only with ``per_pedestrian``)."""
-    contacts: list[tuple[float, str, float]] = field(default_factory=list)
-    """Every pedestrian's first contact: (t s, pedestrian id, ego speed m/s) (only with
+    contacts: list[tuple[float, str, float, float]] = field(default_factory=list)
+    """Every pedestrian's first contact: (t s, pedestrian id, ego speed m/s, the pedestrian
+    centre's distance ahead of the CoM along the car's heading m) (only with
     ``per_pedestrian``)."""
     min_distance_braking_m: float = math.inf
     """Smallest distcarped while the automatic brake was engaged (inf if it never was)."""
@@ -254,7 +255,10 @@ class Recorder:
         for pid, d in zip([ids[i] for i in near], d_all[near].tolist(), strict=True):
             if d < mins.get(pid, math.inf):
                 if d <= 0.0 and mins.get(pid, math.inf) > 0.0:
-                    out.contacts.append((obs.t_s, pid, obs.ego.v))
+                    e = obs.ego
+                    px, py = obs.ped_xy[ids.index(pid)]
+                    ahead = (px - e.x) * math.cos(e.psi) + (py - e.y) * math.sin(e.psi)
+                    out.contacts.append((obs.t_s, pid, e.v, float(ahead)))
                 mins[pid] = d
 
     def _log_pedestrians(

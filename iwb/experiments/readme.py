@@ -359,6 +359,97 @@ def _phantom(results_dir: Path) -> str:
     return _blocks(_table(["near miss", *ctrls], rows), text)
 
 
+TRAFFIC_UNWARRANTED_PER_H = 2.0
+"""Target: unwarranted activations per hour of driving with the route-aware prediction."""
+
+
+def _traffic(results_dir: Path) -> str:
+    """The real-traffic targets (measured, met or missed by how much) and the per-controller
+    table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
+    b = "traffic"
+    df = _csv(results_dir, "traffic/summary.csv", b)
+    md = _path(results_dir, "traffic/SUMMARY.md", b).read_text()
+    suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
+    df["where"] = df.network + " / " + df.ped_model
+
+    def verdict(value: float, target: float) -> str:
+        return "met" if value <= target else f"missed by {_g(value - target)}"
+
+    rows = []
+    for where, g in df.groupby("where", sort=True):
+        r = g.set_index("controller")
+        if "iwb_route" in r.index:
+            u = float(r.unwarranted_per_h["iwb_route"])
+            rows.append(
+                [
+                    f"unwarranted activations per hour, iwb_route, {where}",
+                    f"<= {_g(TRAFFIC_UNWARRANTED_PER_H)}",
+                    f"{_g(u)} ({int(r.unwarranted['iwb_route'])} in {r.hours['iwb_route']:.2f} h)",
+                    verdict(u, TRAFFIC_UNWARRANTED_PER_H),
+                ]
+            )
+        for c in ("iwb", "iwb_route"):
+            if c in r.index:
+                f = int(r.frontal_contacts[c])
+                rows.append(
+                    [
+                        f"frontal contacts while moving, {c}, {where}",
+                        "0",
+                        f"{f} (all contacts while moving: {int(r.contacts_moving[c])}; "
+                        f"unassisted: {int(r.contacts_moving['none'])})",
+                        verdict(f, 0),
+                    ]
+                )
+        if "none" in r.index:
+            v = int(r.vehicle_collisions["none"])
+            rows.append(
+                [f"unassisted ego collisions with vehicles, {where}", "0", str(v), verdict(v, 0)]
+            )
+    clamped = int(df.clamped_steps.sum())
+    rows.append(
+        [
+            "steps with a pedestrian estimate above the controller's bound (all runs)",
+            "0",
+            str(clamped),
+            verdict(clamped, 0),
+        ]
+    )
+    head = ["target", "goal", "measured", ""]
+    per = []
+    for where, g in df.groupby("where", sort=True):
+        for _, r in g.iterrows():
+            per.append(
+                [
+                    str(where),
+                    str(r.controller),
+                    f"{r.hours:.2f}",
+                    str(int(r.activations)),
+                    f"{int(r.unwarranted)} ({_g(float(r.unwarranted_per_h))}/h)",
+                    f"{int(r.contacts_moving)} / {int(r.frontal_contacts)}",
+                    _g(float(r.max_impact_kmh)),
+                    str(int(r.vehicle_collisions)),
+                    _g(float(r.time_lost_s_per_h)),
+                ]
+            )
+    per_head = [
+        "network / walkers",
+        "controller",
+        "hours",
+        "activations",
+        "unwarranted",
+        "contacts / frontal",
+        "max impact km/h",
+        "vehicle collisions",
+        "time lost s/h",
+    ]
+    return _blocks(
+        f"{suite} Targets:",
+        _table(head, rows),
+        "Per controller (`results/traffic/summary.csv`, one row per ego in `egos.csv`):",
+        _table(per_head, per),
+    )
+
+
 def _unit_number(unit: str, pattern: str, block: str) -> str:
     m = re.search(pattern, unit)
     if m is None:
@@ -491,6 +582,7 @@ BLOCKS: dict[str, Callable[[Path], str]] = {
     "calibration": _calibration,
     "ncap": _ncap,
     "phantom": _phantom,
+    "traffic": _traffic,
     "bench": _bench,
     "other": _other,
 }

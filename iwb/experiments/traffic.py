@@ -27,6 +27,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import pandas as pd
@@ -128,17 +129,31 @@ def braunschweig_config() -> Path:
     return path
 
 
-def _bs_egos(cfg: Path, n: int) -> list[str]:
-    """The first ``n`` passenger cars departing at or after :data:`BS_FIRST_EGO_S`."""
+BS_SLACK_S = 400.0
+"""Simulated time [s] after the last Braunschweig ego's departure (a crossing takes about
+90 s; the rest is for waiting at signals and for pedestrians)."""
+
+
+def _bs_trips(cfg: Path) -> list[tuple[float, str]]:
+    """(depart s, id) of the scenario's passenger-car trips from :data:`BS_FIRST_EGO_S`."""
     trips = cfg.parent / "fokr_bs_demo" / "15_16_veh.trips.xml.gz"
     with gzip.open(trips) as fh:
         root = ET.parse(fh).getroot()
-    cars = [
+    return sorted(
         (float(t.get("depart", "0")), t.get("id", ""))
         for t in root.iter("trip")
         if t.get("type") == "veh_car" and float(t.get("depart", "0")) >= BS_FIRST_EGO_S
-    ]
-    return [vid for _, vid in sorted(cars)[:n]]
+    )
+
+
+def _bs_last_depart(cfg: Path, egos: Sequence[str]) -> float:
+    want = set(egos)
+    return max(t for t, vid in _bs_trips(cfg) if vid in want)
+
+
+def _bs_egos(cfg: Path, n: int) -> list[str]:
+    """The first ``n`` passenger cars departing at or after :data:`BS_FIRST_EGO_S`."""
+    return [vid for _, vid in _bs_trips(cfg)[:n]]
 
 
 def run_simulation(tr: TrafficRun) -> list[dict[str, Any]]:
@@ -164,9 +179,10 @@ def run_simulation(tr: TrafficRun) -> list[dict[str, Any]]:
             cfg = braunschweig_config()
             egos = _bs_egos(cfg, tr.egos)
             run = SumoRun(sumocfg=cfg, seed=tr.seed, extra_options=tuple(extra))
-            t_end = BS_FIRST_EGO_S + 600.0
+            t_end = _bs_last_depart(cfg, egos) + BS_SLACK_S
         if tr.t_end_s is not None:
             t_end = tr.t_end_s
+        hits: dict[str, set[str]] = {vid: set() for vid in egos}
         with Simulation(run) as sim:
             plugin = IWBPlugin(
                 sim.api,
@@ -185,14 +201,28 @@ def run_simulation(tr: TrafficRun) -> list[dict[str, Any]]:
             sim.add_step_listener(plugin)
             while not plugin.finished and sim.time_s < t_end:
                 sim.step()
-    return [_ego_row(tr, vid, plugin) for vid in egos]
+                _vehicle_collisions(sim.api, hits)
+    return [_ego_row(tr, vid, plugin, len(hits[vid])) for vid in egos]
 
 
-def _ego_row(tr: TrafficRun, vid: str, plugin: IWBPlugin) -> dict[str, Any]:
+def _vehicle_collisions(api: ModuleType, hits: dict[str, set[str]]) -> None:
+    """Add this step's collisions between an ego and another vehicle to ``hits``."""
+    cols = api.simulation.getCollisions()
+    if not cols:
+        return
+    persons = set(api.person.getIDList())
+    for c in cols:
+        for ego, other in ((c.collider, c.victim), (c.victim, c.collider)):
+            if ego in hits and other not in persons:
+                hits[ego].add(str(other))
+
+
+def _ego_row(tr: TrafficRun, vid: str, plugin: IWBPlugin, vehicle_hits: int) -> dict[str, Any]:
     v = plugin.vehicles[vid]
     o = v.outcome
     t = v.log.column("t_s")
-    moving = [(tc, pid, sp) for tc, pid, sp in o.contacts if sp > STANDSTILL_MPS]
+    front = plugin.settings.profile.geometry.front_m - plugin.settings.config.r_p_m
+    moving = [(tc, pid, sp, a) for tc, pid, sp, a in o.contacts if sp > STANDSTILL_MPS]
     return {
         "network": tr.network,
         "ped_model": tr.ped_model,
@@ -204,43 +234,118 @@ def _ego_row(tr: TrafficRun, vid: str, plugin: IWBPlugin) -> dict[str, Any]:
         "activations": len(o.activations),
         "triggers": " ".join(a.trigger_id or "?" for a in o.activations),
         "contacts_moving": len(moving),
-        "impact_speeds_kmh": " ".join(f"{mps_to_kmh(sp):.1f}" for _, _, sp in moving),
-        "contact_peds": " ".join(pid for _, pid, _ in moving),
+        "frontal_contacts": sum(a >= front for *_, a in moving),
+        "impact_speeds_kmh": " ".join(f"{mps_to_kmh(sp):.1f}" for _, _, sp, _ in moving),
+        "contact_peds": " ".join(pid for _, pid, _, _ in moving),
+        "vehicle_collisions": vehicle_hits,
+        "clamped_steps": v.clamped,
         "near_peds": " ".join(
             sorted(p for p, d in o.min_distance_by_ped_m.items() if d <= WARRANTED_M)
         ),
     }
 
 
-def suite(full: bool = False) -> list[TrafficRun]:
-    """The simulations: default (about 0.25 h of ego driving per network) or ``full`` (at
-    least an hour per network)."""
-    seeds = range(1, 9) if full else range(1, 3)
-    bs_egos = 60 if full else 20
-    sims = [TrafficRun("intersection", s, c, "striping", 12) for s in seeds for c in CONTROLLERS]
-    sims += [TrafficRun("braunschweig", 1, c, "striping", bs_egos) for c in CONTROLLERS]
-    sims += [TrafficRun("braunschweig", 1, c, "jupedsim", bs_egos // 2) for c in CONTROLLERS]
+@dataclass(frozen=True, slots=True)
+class SuiteSize:
+    """How much of the suite to run: intersection seeds, egos per intersection simulation
+    (of 12; all 12: about 0.17 h of unassisted driving per seed), Braunschweig egos with
+    striping walkers (about 86 s of driving each) and with JuPedSim (0: none)."""
+
+    seeds: int = 1
+    int_egos: int = 6
+    bs_egos: int = 8
+    jps_egos: int = 3
+
+    def label(self) -> str:
+        return (
+            f"--seeds {self.seeds} --int-egos {self.int_egos} --bs-egos {self.bs_egos} "
+            f"--jps-egos {self.jps_egos}"
+        )
+
+
+QUICK = SuiteSize()
+"""``make traffic``: a few minutes on 2 cores (results/traffic/quick/)."""
+FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=45, jps_egos=12)
+"""``make traffic FULL=1``: at least an hour of unassisted driving per network."""
+
+
+def suite(size: SuiteSize = QUICK) -> list[TrafficRun]:
+    """The simulations of ``size``, every controller on each (the slowest kind first)."""
+    sims = [
+        TrafficRun("intersection", s, c, "striping", size.int_egos)
+        for s in range(1, size.seeds + 1)
+        for c in CONTROLLERS
+    ]
+    if size.jps_egos:
+        sims = [
+            TrafficRun("braunschweig", 1, c, "jupedsim", size.jps_egos) for c in CONTROLLERS
+        ] + sims
+    sims += [TrafficRun("braunschweig", 1, c, "striping", size.bs_egos) for c in CONTROLLERS]
     return sims
+
+
+def run_key(tr: TrafficRun) -> str:
+    """File name of one simulation's rows under ``runs/``."""
+    return f"{tr.network}_{tr.ped_model}_s{tr.seed}_{tr.egos}egos_{tr.controller}.csv"
 
 
 def _context() -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("forkserver")
 
 
-def run_traffic(out_dir: Path = OUT_DIR, *, full: bool = False, workers: int = 2) -> pd.DataFrame:
-    """Run the suite and write the tables, the summary and the plot; returns the summary."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    sims = suite(full)
-    rows: list[dict[str, Any]] = []
+def _run_one(args: tuple[TrafficRun, Path]) -> tuple[TrafficRun, str]:
+    """Run one simulation and write its rows (a worker; returns an error line or "")."""
+    tr, path = args
+    try:
+        rows = run_simulation(tr)
+    except Exception as exc:  # one failed simulation must not stop the suite
+        return tr, f"{type(exc).__name__}: {exc}".splitlines()[0]
+    tmp = path.with_suffix(".tmp")
+    pd.DataFrame(rows).to_csv(tmp, index=False, lineterminator="\n")
+    tmp.replace(path)
+    return tr, ""
+
+
+def run_traffic(
+    out_dir: Path = OUT_DIR / "quick", *, size: SuiteSize = QUICK, workers: int = 2
+) -> pd.DataFrame:
+    """Run the suite (resumable: a simulation whose rows are under ``runs/`` is not run
+    again) and write the tables, the summary and the plot; returns the summary. A simulation
+    that fails is reported and left out (its twin comparison then has no row)."""
+    runs = out_dir / "runs"
+    runs.mkdir(parents=True, exist_ok=True)
+    sims = suite(size)
+    todo = [(tr, runs / run_key(tr)) for tr in sims if not (runs / run_key(tr)).exists()]
+    failed: list[str] = []
     with cf.ProcessPoolExecutor(max_workers=max(1, workers), mp_context=_context()) as ex:
-        for res in ex.map(run_simulation, sims):
-            rows += res
-    egos = pd.DataFrame(rows).sort_values(["network", "ped_model", "seed", "controller", "ego"])
+        for tr, err in ex.map(_run_one, todo):
+            if err:
+                failed.append(f"{run_key(tr)}: {err}")
+                print(f"FAILED {run_key(tr)}: {err}")
+            else:
+                print(f"done {run_key(tr)}")
+    frames = [
+        pd.read_csv(runs / run_key(tr), dtype=str, keep_default_na=False)
+        for tr in sims
+        if (runs / run_key(tr)).exists()
+    ]
+    egos = pd.concat(frames, ignore_index=True)
+    for col in (
+        "seed",
+        "activations",
+        "contacts_moving",
+        "frontal_contacts",
+        "vehicle_collisions",
+        "clamped_steps",
+    ):
+        egos[col] = egos[col].astype(int)
+    egos["drive_s"] = egos["drive_s"].astype(float)
+    egos = egos.sort_values(["network", "ped_model", "seed", "controller", "ego"], kind="stable")
     egos = _warranted(egos)
     egos.to_csv(out_dir / "egos.csv", index=False, lineterminator="\n")
     summary = summarise(egos)
     summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary, size, failed))
     from iwb.experiments import plots
 
     plots.traffic_plot(out_dir / "summary.csv", out_dir / "traffic.png")
@@ -256,7 +361,7 @@ def _warranted(egos: pd.DataFrame) -> pd.DataFrame:
         k = tuple(r[c] for c in key)
         t = twin.loc[k] if k in twin.index else None
         near = set(str(t["near_peds"]).split()) if t is not None else set()
-        triggers = str(r["triggers"]).split() if r["activations"] else []
+        triggers = str(r["triggers"]).split()
         warranted.append(sum(p in near for p in triggers))
         ok = t is not None and r["end_reason"] == t["end_reason"] == "ego left the simulation"
         lost.append(
@@ -271,7 +376,7 @@ def summarise(egos: pd.DataFrame) -> pd.DataFrame:
     for (net, model, ctrl), g in egos.groupby(["network", "ped_model", "controller"], sort=True):
         hours = float(g.drive_s.sum()) / 3600.0
         unwarranted = int((g.activations - g.warranted).sum())
-        speeds = [float(x) for s in g.impact_speeds_kmh.dropna() for x in str(s).split()]
+        speeds = [float(x) for s in g.impact_speeds_kmh for x in str(s).split()]
         rows.append(
             {
                 "network": net,
@@ -284,7 +389,10 @@ def summarise(egos: pd.DataFrame) -> pd.DataFrame:
                 "unwarranted": unwarranted,
                 "unwarranted_per_h": round(unwarranted / hours, 1) if hours else math.nan,
                 "contacts_moving": int(g.contacts_moving.sum()),
-                "mean_impact_kmh": round(sum(speeds) / len(speeds), 1) if speeds else 0.0,
+                "frontal_contacts": int(g.frontal_contacts.sum()),
+                "max_impact_kmh": round(max(speeds), 1) if speeds else 0.0,
+                "vehicle_collisions": int(g.vehicle_collisions.sum()),
+                "clamped_steps": int(g.clamped_steps.sum()),
                 "time_lost_s_per_h": round(float(g.time_lost_s.sum()) / hours, 1)
                 if hours
                 else math.nan,
@@ -293,35 +401,59 @@ def summarise(egos: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def summary_markdown(summary: pd.DataFrame) -> str:
+def summary_markdown(
+    summary: pd.DataFrame, size: SuiteSize | None = None, failed: Sequence[str] = ()
+) -> str:
     cols: Sequence[str] = list(summary.columns)
     lines = [
         "# Real SUMO traffic: activations and contacts per hour of driving",
         "",
-        "| " + " | ".join(cols) + " |",
-        "|" + "---|" * len(cols),
     ]
+    if size is not None:
+        lines += [f"Suite: `python -m iwb.experiments.traffic {size.label()}`.", ""]
+    lines += ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in summary.iterrows():
         lines.append("| " + " | ".join(str(r[c]) for c in cols) + " |")
     lines += [
         "",
         f"Warranted: the unassisted twin's same ego came within {WARRANTED_M} m of the "
-        "triggering pedestrian. Contacts while moving: ego speed above standstill.",
+        "triggering pedestrian. Contacts while moving: ego speed above standstill; frontal: "
+        "the pedestrian's centre at most r_p behind the front bumper line (the others walked "
+        "into the car's side). Vehicle collisions: SUMO's collisions of an ego with another "
+        "vehicle. Clamped steps: pedestrian estimates above the controller's bound (0: none "
+        "ever reached it). Time lost: against the twin, for egos that left the network in "
+        "both.",
         "",
     ]
+    if failed:
+        lines += ["Failed simulations (left out):", ""] + [f"- {f}" for f in failed] + [""]
     return "\n".join(lines)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m iwb.experiments.traffic [--full] [--workers N] [--out DIR]``."""
+    """``python -m iwb.experiments.traffic [--full | --seeds N --bs-egos N --jps-egos N]
+    [--workers N] [--out DIR]``."""
     import argparse
 
     parser = argparse.ArgumentParser(prog="iwb-traffic", description=__doc__)
     parser.add_argument("--full", action="store_true", help="an hour of driving per network")
+    parser.add_argument("--seeds", type=int, default=None)
+    parser.add_argument("--int-egos", type=int, default=None)
+    parser.add_argument("--bs-egos", type=int, default=None)
+    parser.add_argument("--jps-egos", type=int, default=None)
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--out", type=Path, default=OUT_DIR)
+    parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args(argv)
-    print(summary_markdown(run_traffic(args.out, full=args.full, workers=args.workers)))
+    base = FULL if args.full else QUICK
+    size = SuiteSize(
+        base.seeds if args.seeds is None else args.seeds,
+        base.int_egos if args.int_egos is None else args.int_egos,
+        base.bs_egos if args.bs_egos is None else args.bs_egos,
+        base.jps_egos if args.jps_egos is None else args.jps_egos,
+    )
+    custom = size != QUICK
+    out = args.out if args.out is not None else (OUT_DIR if custom else OUT_DIR / "quick")
+    print(summary_markdown(run_traffic(out, size=size, workers=args.workers), size))
     return 0
 
 

@@ -292,6 +292,7 @@ class EquippedVehicle:
             if self.route_ctrl is not None
             else None
         )
+        self._range_ctrl = controller if isinstance(controller, RangeLimited) else None
         if settings.adaptive_range:
             self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
@@ -392,8 +393,8 @@ class EquippedVehicle:
         front = self.settings.profile.geometry.front_m  # CoM -> front bumper (SUMO's position)
         r_car = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
         floor = front + r_car + PER_PED_NEAR_M + max([s.config.r_p_m, *self.observe.radii.values()])
-        ctrl = self.controller
-        if not isinstance(ctrl, RangeLimited):
+        ctrl = self._range_ctrl
+        if ctrl is None:
             return s.sense_range_m
         need = ctrl.observe_range_m(ego)
         if self.probe is not None and ego.v < s.drive_off_mps:
