@@ -43,6 +43,8 @@ from iwb.sumo.plugin import IWBPlugin
 OUT_DIR = project_dir("results") / "traffic"
 CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
 """Compared on exactly the same simulations (``none`` is the twin)."""
+NETWORKS = ("intersection", "braunschweig")
+PED_MODELS = ("striping", "jupedsim")
 WARRANTED_M = 0.5
 """An activation is warranted when the unassisted twin comes this close [m] to its trigger."""
 MOVEMENTS = {"straight": 40.0, "left": 25.0, "right": 15.0}
@@ -158,6 +160,12 @@ def _bs_egos(cfg: Path, n: int) -> list[str]:
 
 def run_simulation(tr: TrafficRun) -> list[dict[str, Any]]:
     """One simulation with every ego equipped; one row per ego (see :func:`_ego_row`)."""
+    if tr.network not in NETWORKS:
+        raise ValueError(f"unknown traffic network {tr.network!r}: one of {', '.join(NETWORKS)}")
+    if tr.ped_model not in PED_MODELS:
+        raise ValueError(
+            f"unknown pedestrian model {tr.ped_model!r}: one of {', '.join(PED_MODELS)}"
+        )
     extra: list[str] = []
     if tr.ped_model == "jupedsim":
         extra += ["--pedestrian.model", "jupedsim"]
