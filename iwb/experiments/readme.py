@@ -422,6 +422,7 @@ def _traffic(results_dir: Path) -> str:
                 [
                     str(where),
                     str(r.controller),
+                    f"{int(r.egos)} ({int(r.not_left)})",
                     f"{r.hours:.2f}",
                     str(int(r.activations)),
                     f"{int(r.unwarranted)} ({_g(float(r.unwarranted_per_h))}/h)",
@@ -434,6 +435,7 @@ def _traffic(results_dir: Path) -> str:
     per_head = [
         "network / walkers",
         "controller",
+        "egos (not left)",
         "hours",
         "activations",
         "unwarranted",
