@@ -260,9 +260,9 @@ class SuiteSize:
     striping walkers (about 86 s of driving each) and with JuPedSim (0: none)."""
 
     seeds: int = 1
-    int_egos: int = 6
-    bs_egos: int = 8
-    jps_egos: int = 3
+    int_egos: int = 4
+    bs_egos: int = 6
+    jps_egos: int = 0
 
     def label(self) -> str:
         return (
@@ -272,7 +272,9 @@ class SuiteSize:
 
 
 QUICK = SuiteSize()
-"""``make traffic``: a few minutes on 2 cores (results/traffic/quick/)."""
+"""``make traffic``: a few minutes on 2 cores (results/traffic/quick/); JuPedSim only in the
+full suite (SUMO with JuPedSim runs the Braunschweig scenario at about 2x real time at 0.01 s,
+from its start at 54000 s, whatever the number of egos)."""
 FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=45, jps_egos=12)
 """``make traffic FULL=1``: at least an hour of unassisted driving per network."""
 
