@@ -280,17 +280,17 @@ FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=45, jps_egos=12)
 
 
 def suite(size: SuiteSize = QUICK) -> list[TrafficRun]:
-    """The simulations of ``size``, every controller on each (the slowest kind first)."""
-    sims = [
+    """The simulations of ``size``, every controller on each: JuPedSim (the slowest) first,
+    then Braunschweig, then the intersection seed by seed (a suite stopped early has whole
+    seeds)."""
+    sims = [TrafficRun("braunschweig", 1, c, "jupedsim", size.jps_egos) for c in CONTROLLERS]
+    sims = sims if size.jps_egos else []
+    sims += [TrafficRun("braunschweig", 1, c, "striping", size.bs_egos) for c in CONTROLLERS]
+    sims += [
         TrafficRun("intersection", s, c, "striping", size.int_egos)
         for s in range(1, size.seeds + 1)
         for c in CONTROLLERS
     ]
-    if size.jps_egos:
-        sims = [
-            TrafficRun("braunschweig", 1, c, "jupedsim", size.jps_egos) for c in CONTROLLERS
-        ] + sims
-    sims += [TrafficRun("braunschweig", 1, c, "striping", size.bs_egos) for c in CONTROLLERS]
     return sims
 
 
