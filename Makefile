@@ -64,7 +64,8 @@ ncap: $(STAMP) nets
 ## traffic: real SUMO traffic (SUMO's walkers, signals, other vehicles; the project's
 ## intersection and SUMO's Braunschweig scenario), IWB vs baselines, each with its unassisted
 ## twin -> results/traffic/quick/ (a few minutes); FULL=1: an hour of driving per network ->
-## results/traffic/ (the committed reference, about 1.5 h on 2 cores; resumable)
+## results/traffic/ (about 2 h on 2 cores; resumable; the committed reference's size is in
+## results/traffic/SUMMARY.md)
 traffic: $(STAMP) nets
 	$(PY) -m iwb.experiments.traffic $(if $(FULL),--full) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
