@@ -432,7 +432,8 @@ def summary_markdown(
         "the pedestrian's centre at most r_p behind the front bumper line (the others walked "
         "into the car's side). Vehicle collisions: SUMO's collisions of an ego with another "
         "vehicle. Hours: time in the network, stops included; not left: egos still in the "
-        "network at the simulation's end (stuck in SUMO's traffic, as in the twin). Clamped "
+        "network at the simulation's end (held at a crossing by the drive-off check while walkers "
+        "keep coming, or stuck in SUMO's traffic as in the twin). Clamped "
         "steps: pedestrian estimates above the controller's bound (0: none ever reached it). "
         "Time lost: against the twin, for egos that left the network in "
         "both.",
