@@ -256,7 +256,19 @@ def _runner_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
+def _ctrl_c_stops() -> None:
+    """Ctrl-C (SIGINT) stops a command cleanly (batches resume), also when the parent
+    process left SIGINT blocked or ignored (both are inherited across exec; a test harness or
+    a shell's background job can leave them so)."""
+    import signal
+
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def main(argv: list[str] | None = None) -> int:
+    _ctrl_c_stops()
     parser = argparse.ArgumentParser(prog="iwb", description=__doc__)
     parser.add_argument(
         "--profile", default="carmaker_demo", help="vehicle profile: built-in name or TOML path"

@@ -217,9 +217,11 @@ def test_ctrl_c_stops_in_one_line_and_resumes(tmp_path: Path) -> None:
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and len(read_journal(journal_path(table))) < 2:
         time.sleep(0.05)
+    status = Path(f"/proc/{proc.pid}/status")
+    masks = [ln for ln in status.read_text().splitlines() if ln.startswith("Sig")]
     os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130
+    assert proc.returncode == 130, masks
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("iwb: interrupted: "), err
     assert "Traceback" not in err
