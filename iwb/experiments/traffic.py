@@ -275,7 +275,7 @@ QUICK = SuiteSize()
 """``make traffic``: a few minutes on 2 cores (results/traffic/quick/); JuPedSim only in the
 full suite (SUMO with JuPedSim runs the Braunschweig scenario at about 2x real time at 0.01 s,
 from its start at 54000 s, whatever the number of egos)."""
-FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=45, jps_egos=12)
+FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=56, jps_egos=12)
 """``make traffic FULL=1``: at least an hour of unassisted driving per network."""
 
 
