@@ -4,10 +4,11 @@ backward difference does), jumps and bounds without SUMO, scripted pedestrians e
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import tempfile
-from collections.abc import Hashable, Sequence
+from collections.abc import Hashable, Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -87,38 +88,45 @@ def _obs(
 # ----------------------------------------------------------------- real SUMO walkers
 
 
+@contextlib.contextmanager
+def _busy_intersection() -> Iterator[Simulation]:
+    """The busy intersection (walkers every 2 s per flow) after 20 s, with an ego "ego"
+    added to turn left (WC -> CN) at 8 m/s."""
+    with tempfile.TemporaryDirectory() as tmp:
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
+        run = SumoRun(net=nets.net_path("intersection"), routes=[walkers])
+        with Simulation(run) as sim:
+            while sim.time_s < 20.0:
+                sim.step()
+            sim.api.route.add("ego_route", ["WC", "CN"])
+            sim.api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+            yield sim
+
+
 @pytest.fixture(scope="module")
 def busy_run() -> tuple[Recording, float, int, int]:
     """20 s of the busy intersection (walkers every 2 s per flow, ~100-200 in range) with IWB;
     the old tracker runs on the same observations beside the plug-in's perceive stage."""
     nets.build_all()
-    with tempfile.TemporaryDirectory() as tmp:
-        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
-        run = SumoRun(net=nets.net_path("intersection"), routes=[walkers])
-        with Simulation(run) as sim:
-            api = sim.api
-            while sim.time_s < 20.0:
-                sim.step()
-            api.route.add("ego_route", ["WC", "CN"])
-            api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
-            ctrl = Recording(make_controller("iwb", load_profile("sumo_ego"), CONFIG), CONFIG)
-            plugin = attach(sim, "ego", controller=ctrl, log_pedestrians=False, hold_s=math.inf)
-            vehicle = plugin.ego
-            new, old = vehicle.perceive, Perceive()
-            old_max = [0.0]
+    with _busy_intersection() as sim:
+        ctrl = Recording(make_controller("iwb", load_profile("sumo_ego"), CONFIG), CONFIG)
+        plugin = attach(sim, "ego", controller=ctrl, log_pedestrians=False, hold_s=math.inf)
+        vehicle = plugin.ego
+        new, old = vehicle.perceive, Perceive()
+        old_max = [0.0]
 
-            def both(obs: Observation) -> Percept:
-                assert obs.ped_sumo_speed_mps is not None
-                bare = dataclasses.replace(obs, ped_sumo_speed_mps=None, ped_sumo_heading_rad=None)
-                peds = old(bare).peds
-                if peds.shape[0]:
-                    old_max[0] = max(old_max[0], float(peds[:, 3].max()))
-                return new(obs)
+        def both(obs: Observation) -> Percept:
+            assert obs.ped_sumo_speed_mps is not None
+            bare = dataclasses.replace(obs, ped_sumo_speed_mps=None, ped_sumo_heading_rad=None)
+            peds = old(bare).peds
+            if peds.shape[0]:
+                old_max[0] = max(old_max[0], float(peds[:, 3].max()))
+            return new(obs)
 
-            vehicle.perceive = both  # type: ignore[assignment]
-            while sim.time_s < 40.0 and not plugin.finished:
-                sim.step()
-            return ctrl, old_max[0], vehicle.clamped, new.walkers.jumps
+        vehicle.perceive = both  # type: ignore[assignment]
+        while sim.time_s < 40.0 and not plugin.finished:
+            sim.step()
+        return ctrl, old_max[0], vehicle.clamped, new.walkers.jumps
 
 
 def test_no_walker_state_above_vp_max_reaches_the_controller(
@@ -222,18 +230,10 @@ def test_scripted_pedestrians_keep_the_exact_backward_difference() -> None:
 def _busy_info(adaptive: bool) -> tuple[set[tuple[float, str]], int, list[tuple[float, str]]]:
     """12 s of the busy intersection with an IWB ego turning left at 8 m/s: the (t, id) of
     every pedestrian Information switched on, the pedestrian-steps observed, the onsets."""
-    with tempfile.TemporaryDirectory() as tmp:
-        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
-        run = SumoRun(net=nets.net_path("intersection"), routes=[walkers])
-        with Simulation(run) as sim:
-            api = sim.api
-            while sim.time_s < 20.0:
-                sim.step()
-            api.route.add("ego_route", ["WC", "CN"])
-            api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
-            plugin = attach(sim, "ego", adaptive_range=adaptive, driver="pedestrian_blind")
-            while sim.time_s < 32.0 and not plugin.finished:
-                sim.step()
+    with _busy_intersection() as sim:
+        plugin = attach(sim, "ego", adaptive_range=adaptive, driver="pedestrian_blind")
+        while sim.time_s < 32.0 and not plugin.finished:
+            sim.step()
     log = plugin.log
     t_col, id_col = PED_COLUMNS.index("t_s"), PED_COLUMNS.index("ped_id")
     info_col = PED_COLUMNS.index("info")
