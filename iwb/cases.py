@@ -17,6 +17,7 @@ from iwb.core.params import STANDSTILL_MPS, ConfigError
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.perception import Occlusion
 from iwb.core.registry import RunContext, make_controller
+from iwb.core.sensing import SensingSpec
 from iwb.core.units import mps_to_kmh
 from iwb.scenario import Case, Scenario
 from iwb.sumo.backend import BackendName
@@ -188,9 +189,10 @@ def run_case(
     log_pedestrians: bool = False,
     backend: BackendName = "libsumo",
     gui: bool = False,
+    sensing: SensingSpec | None = None,
 ) -> RunResult:
     """Run one case with the registry's ``controller``; ``outcome_row(result)`` gives its
-    table columns."""
+    table columns. ``sensing``: imperfect knowledge (None: the truth)."""
     profile = scenario.vehicle_profile()
     net, ego, peds = build_case(scenario, case)
     ctrl = make_controller(controller, profile, scenario.config, RunContext(case.t_change_s))
@@ -207,6 +209,7 @@ def run_case(
         perception=perception_model(scenario, case),
         backend=backend,
         gui=gui,
+        sensing=sensing,
     )
 
 

@@ -49,7 +49,9 @@ class Observation:
     (heading rad, speed m/s), asked only when a pedestrian is first seen (a simulator query).
     ``ped_sumo_speed_mps`` and ``ped_sumo_heading_rad`` (N,), optional: the simulator's own
     along-path speed [m/s] and heading [rad, CCW from east] of each pedestrian, NaN where the
-    positions are exact (scripted pedestrians); None when the simulator gives none."""
+    positions are exact (scripted pedestrians); None when the simulator gives none.
+    ``vehicles`` (M, 4, 2), optional: the corners [m] of the other vehicles' footprints in
+    range, for a sensor whose line of sight they block (asked only by such a sensor)."""
 
     t_s: float
     ego: EgoState
@@ -60,18 +62,25 @@ class Observation:
     ped_motion: Callable[[str], tuple[float, float]]
     ped_sumo_speed_mps: FloatArray | None = None
     ped_sumo_heading_rad: FloatArray | None = None
+    vehicles: FloatArray | None = None
 
 
 @dataclass(frozen=True, slots=True)
 class Percept:
     """What the controller gets: ``ped_ids`` (sorted), ``peds`` (N, 4) [x m, y m, phi rad,
     vp m/s] and the contact discs ``ped_radius_m`` (N,). ``complete``: every observed
-    pedestrian, in the observation's order (distances to the truth can be reused)."""
+    pedestrian, in the observation's order (distances to the truth can be reused).
+    With imperfect knowledge (:mod:`iwb.core.sensing`): ``cov`` (N, 4, 4), each track's
+    covariance of [x m, y m, vx m/s, vy m/s]; ``age_s`` (N,), the time since its last
+    measurement; ``ego``, the ego state as the system knows it (None: the truth)."""
 
     ped_ids: list[str]
     peds: FloatArray
     ped_radius_m: FloatArray
     complete: bool
+    cov: FloatArray | None = None
+    age_s: FloatArray | None = None
+    ego: EgoState | None = None
 
 
 class Perception(Protocol):

@@ -32,6 +32,7 @@ from __future__ import annotations
 import copy
 import logging
 import math
+import zlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import ModuleType
@@ -47,6 +48,7 @@ from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
+from iwb.core.sensing import SensedPerceive, SensingSpec
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     CMD_GET_PERSON_VARIABLE,
@@ -101,6 +103,9 @@ class Observe:
     """TraCI variable id of a speed (traci.constants.VAR_SPEED)."""
     VAR_ANGLE = 0x43
     """TraCI variable id of an angle (traci.constants.VAR_ANGLE)."""
+    VAR_LENGTH = 0x44
+    VAR_WIDTH = 0x4D
+    CMD_GET_VEHICLE_VARIABLE = 0xA4
 
     def __init__(
         self,
@@ -119,6 +124,9 @@ class Observe:
         self.range_m: Callable[[EgoState], float] | None = None
         """Observed radius [m] around the front bumper for the vehicle's state (None:
         ``sense_range_m``); set by :class:`EquippedVehicle` with ``adaptive_range``."""
+        self.vehicles_range_m = 0.0
+        """Radius [m] of the other vehicles whose footprints the observation carries (0:
+        none; an onboard sensor with occlusion sets it to its range)."""
 
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
         ego = self.sensor.read(api, t_s)
@@ -153,9 +161,34 @@ class Observe:
             i = ids.index(pid)  # only at a first sighting
             return yaw_from_sumo(float(ang[i])), float(speed[i])
 
+        vehicles = self._vehicles(api, t_s) if self.vehicles_range_m > 0 else None
         return Observation(
-            t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading
+            t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading,
+            vehicles,
+        )  # fmt: skip
+
+    def _vehicles(self, api: ModuleType, t_s: float) -> FloatArray:
+        """(M, 4, 2) footprint corners [m] of every other vehicle within
+        ``vehicles_range_m`` of the front bumper (SUMO: position = front-bumper centre,
+        navigational angle; the vType's length and width)."""
+        vid = self.vehicle_id
+        var = [VAR_POSITION, self.VAR_ANGLE, self.VAR_LENGTH, self.VAR_WIDTH]
+        api.vehicle.subscribeContext(
+            vid, self.CMD_GET_VEHICLE_VARIABLE, self.vehicles_range_m, var, t_s, t_s
         )
+        ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
+        length_key = self.VAR_LENGTH  # the results also hold this step's persons
+        others = [ctx[v] for v in sorted(ctx) if v != vid and length_key in ctx[v]]
+        out = np.empty((len(others), 4, 2))
+        for i, r in enumerate(others):
+            (x, y), psi = r[VAR_POSITION], yaw_from_sumo(float(r[self.VAR_ANGLE]))
+            length, half = float(r[self.VAR_LENGTH]), 0.5 * float(r[self.VAR_WIDTH])
+            c, sn = math.cos(psi), math.sin(psi)
+            for j, (a, b) in enumerate(
+                ((0.0, half), (0.0, -half), (-length, -half), (-length, half))
+            ):
+                out[i, j] = x + a * c - b * sn, y + a * sn + b * c
+        return out
 
 
 DriverOption = DriverName | PedestrianBlind
@@ -188,9 +221,13 @@ class Act:
     automatic brake is engaged, held at standstill); in sumo-gui the vehicle is coloured by
     state."""
 
-    def __init__(self, driver: EgoDriver, colour: bool) -> None:
+    def __init__(self, driver: EgoDriver, colour: bool, delay_steps: int = 0) -> None:
         self.driver = driver
         self.colour = colour
+        self.delay_steps = delay_steps
+        """Brake-actuation delay [steps]: the brake engages this many steps after the
+        decision (:class:`iwb.core.sensing.EgoNoiseSpec`); 0: at once."""
+        self._braking_steps = 0
         self._state = ""
 
     def __call__(
@@ -199,7 +236,9 @@ class Act:
         """Act on ``dec`` (``hold``: keep a stopped vehicle stopped); True when this command
         brings the vehicle to a stop."""
         was_stopped = self.driver.stopped
-        self.driver.command(api, dec.braking or hold, v_mps, ay_mps2)
+        self._braking_steps = self._braking_steps + 1 if dec.braking else 0
+        braking = dec.braking and self._braking_steps > self.delay_steps
+        self.driver.command(api, braking or hold, v_mps, ay_mps2)
         if self.colour:
             self._paint(api, dec)
         return self.driver.stopped and not was_stopped
@@ -248,6 +287,9 @@ class Settings:
     ``sense_range_m``. Decisions are unchanged, since Information is off beyond that; a
     pedestrian entering the range is first seen with its simulator velocity. Slow cars in
     dense walker traffic then cost a fraction (the traffic suite; default off)."""
+    sensing: SensingSpec | None = None
+    """Imperfect knowledge (onboard sensor, V2X, ego noise, actuation delay;
+    :mod:`iwb.core.sensing`); None or a perfect spec: the truth, as without it."""
 
 
 def _config_of(controller: Controller) -> IWBConfig | None:
@@ -278,9 +320,12 @@ class EquippedVehicle:
             vehicle_id, prof.geometry.front_m, settings.sense_range_m, scripted, cfg.r_p_m
         )
         option = settings.driver if driver is None else driver
+        sensing = settings.sensing
+        delay = sensing.ego.actuation_delay_s if sensing is not None else 0.0
         self.act = Act(
             make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, settings.hold_s),
             settings.colour,
+            round(delay / cfg.ts_s),
         )
         self.recorder = Recorder(prof.geometry, settings.log_pedestrians, settings.per_pedestrian)
         g = prof.geometry
@@ -296,7 +341,17 @@ class EquippedVehicle:
         if settings.adaptive_range:
             self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
-        self.perceive = Perceive(perception, vp_max_mps=ctrl_cfg.vp_max_mps)
+        self.perceive: Perceive | SensedPerceive = Perceive(
+            perception, vp_max_mps=ctrl_cfg.vp_max_mps
+        )
+        if sensing is not None and not sensing.perfect:
+            obstacles = perception.obstacles if perception is not None else ()
+            seed = (sensing.seed * 1_000_003 + zlib.crc32(vehicle_id.encode())) & 0xFFFFFFFF
+            self.perceive = SensedPerceive(
+                sensing, cfg.ts_s, ctrl_cfg.vp_max_mps, obstacles, seed=seed
+            )
+            if sensing.onboard is not None and sensing.onboard.occlusion:
+                self.observe.vehicles_range_m = sensing.onboard.range_m
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
         self.probe = (
             copy.deepcopy(controller)
@@ -343,20 +398,21 @@ class EquippedVehicle:
         obs = self.observe(api, t_s)
         percept: Percept = self.perceive(obs)
         peds = percept.peds
+        ego = obs.ego if percept.ego is None else percept.ego  # as the system knows it
         try:
-            dec = self._decide(api, obs, peds, percept.ped_ids)
+            dec = self._decide(api, ego, peds, percept.ped_ids)
         except StateError:  # no cost on the hot path: only a rejected step pays
             clamped = self._clamped(percept, t_s)
             if clamped is None:
                 raise
             peds = clamped
-            dec = self._decide(api, obs, peds, percept.ped_ids)
+            dec = self._decide(api, ego, peds, percept.ped_ids)
         driver = self.act.driver
         decel_cmd = driver.decel_cmd_mps2  # commanded for the step just ended
         hold = (
             isinstance(driver, PedestrianBlindDriver)
             and driver.restart_due
-            and not self._way_clear(api, obs.ego, peds, percept.ped_ids)
+            and not self._way_clear(api, ego, peds, percept.ped_ids)
         )
         stopped = self.act(api, dec, obs.ego.v, obs.ego.ay, hold)
         ts = self.settings.config.ts_s
@@ -379,13 +435,14 @@ class EquippedVehicle:
             self.finish("ego stopped")
 
     def _decide(
-        self, api: ModuleType, obs: Observation, peds: FloatArray, ids: Sequence[str]
+        self, api: ModuleType, ego: EgoState, peds: FloatArray, ids: Sequence[str]
     ) -> Decision:
-        """The decide stage; a route-predicting IWB also gets the path ahead from SUMO."""
+        """The decide stage on the ego state the system knows; a route-predicting IWB also
+        gets the path ahead from SUMO."""
         if self.route_ctrl is None or self.path_ahead is None:
-            return self.controller.step(obs.ego, peds, ids)
-        path = self.path_ahead(api, self.route_ctrl.reach_m(obs.ego))
-        return self.route_ctrl.step(obs.ego, peds, ids, path=path)
+            return self.controller.step(ego, peds, ids)
+        path = self.path_ahead(api, self.route_ctrl.reach_m(ego))
+        return self.route_ctrl.step(ego, peds, ids, path=path)
 
     def _observe_range(self, ego: EgoState) -> float:
         """The observed radius with ``adaptive_range`` (:attr:`Settings.adaptive_range`)."""
@@ -463,8 +520,12 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
     is handed back to SUMO ``hold_s`` after each stop and drives on (every activation in
     ``outcome.activations``). ``perception`` (e.g.
     :class:`iwb.core.perception.Occlusion`) decides which pedestrians the controller sees;
-    default: all within ``sense_range_m``. ``scripted`` pedestrians are added and moved by the
-    plug-in. ``notices`` lists what the plug-in changed or worked around (one line each)."""
+    default: all within ``sense_range_m``. ``sensing`` (:class:`iwb.core.sensing.SensingSpec`):
+    imperfect knowledge (onboard sensor whose line of sight other SUMO vehicles and the
+    perception's obstacles block, V2X messages, a tracker, ego localisation noise, brake
+    actuation delay; docs/sensing.md); default None: the truth. ``scripted`` pedestrians are
+    added and moved by the plug-in. ``notices`` lists what the plug-in changed or worked
+    around (one line each)."""
 
     def __init__(
         self,
@@ -485,6 +546,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         driver: DriverOption = "distracted",
         per_pedestrian: bool = False,
         adaptive_range: bool = False,
+        sensing: SensingSpec | None = None,
     ) -> None:
         self.api = api
         self.settings = Settings(
@@ -498,6 +560,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             driver=driver,
             per_pedestrian=per_pedestrian,
             adaptive_range=adaptive_range,
+            sensing=sensing,
         )
         self.ts_s = self.settings.config.ts_s
         self.scripted = ScriptedPedestrians(scripted)
@@ -679,6 +742,7 @@ class PluginOptions(TypedDict, total=False):
     driver: DriverOption
     per_pedestrian: bool
     adaptive_range: bool
+    sensing: SensingSpec | None
 
 
 def attach(

@@ -20,6 +20,7 @@ from iwb.core.params import TIME_EPS_S, ConfigError, IWBConfig, VehicleProfile, 
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Perception
 from iwb.core.record import Outcome, RunLog
+from iwb.core.sensing import SensingSpec
 from iwb.sumo.backend import BackendName, Simulation, SumoError, SumoRun
 from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
 
@@ -133,13 +134,15 @@ def run_closed_loop(
     fixed_duration: bool = False,
     perception: Perception | None = None,
     gui: bool = False,
+    sensing: SensingSpec | None = None,
 ) -> RunResult:
     """Run one scenario to its end (see the module docstring); with ``end_after_contact_s`` the
     run also ends that long after the first contact. Raises SumoError with a one-line message
     on bad input or a SUMO failure (also for a ``--step-length`` in ``extra_options``: the
     step length is ``config.ts_s``); SUMO is always closed afterwards. ``fixed_duration``: run
     to ``t_end_s`` whatever happens (for timing comparisons). ``gui``: sumo-gui via traci (use
-    backend="traci"), the ego coloured by IWB state."""
+    backend="traci"), the ego coloured by IWB state. ``sensing``: imperfect knowledge
+    (:class:`iwb.core.sensing.SensingSpec`; None: the truth)."""
     profile = profile if profile is not None else load_profile(DEFAULT_PROFILE)
     config = config if config is not None else IWBConfig()
     _check_no_step_length(extra_options, config.ts_s)
@@ -169,6 +172,7 @@ def run_closed_loop(
                 wait_s=0.0,
                 hold_s=math.inf if fixed_duration else 0.5,
                 perception=perception,
+                sensing=sensing,
             )
             if fixed_duration:
                 end_after_contact_s = None

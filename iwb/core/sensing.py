@@ -1,0 +1,693 @@
+"""Imperfect knowledge: onboard sensor, V2X messages, ego localisation noise, tracking (no SUMO).
+
+The thesis assumes the true pedestrian state at every 0.01 s step and names delays, sensor
+limits and uncertainty as open questions (thesis chapter 5, outlook). This module models them
+between the truth (:class:`iwb.core.perception.Observation`) and the controller, as data
+(:class:`SensingSpec`, a TOML table, docs/sensing.md):
+
+- :class:`OnboardSensor`: range, horizontal field of view from a mounting pose, frame rate,
+  latency (fixed + uniform jitter), Gaussian position / speed / heading noise, detection
+  probability with dropout streaks (a two-state Markov chain), line of sight blocked by
+  polygons (the scenario's occluders and the footprints of the SUMO vehicles in range).
+- :class:`V2XChannel`: pedestrians' VRU awareness messages after ETSI TS 103 300-3: checked
+  every ``t_gen_min_s`` (100 ms), sent when the position changed > 4 m, the speed > 0.5 m/s or
+  the heading > 4 deg since the last message, or ``t_gen_max_s`` (5 s) passed; latency, jitter,
+  packet loss and the pedestrian's own positioning error.
+- :class:`TrackBank`: one constant-velocity Kalman filter per pedestrian over both sources
+  (fusion: each track takes the freshest measurement; older ones are dropped), predicted to
+  the present every step, so latency is compensated, with its covariance.
+- :class:`EgoNoise`: the ego's localisation error (first-order Gauss-Markov) and, in the act
+  stage, the brake-actuation delay.
+
+Reproducible: every random draw comes from a generator keyed by (seed, source, pedestrian id)
+and a fixed number of draws is taken per pedestrian and frame whatever is visible, so two
+controllers on the same seed see the same noise until their trajectories differ.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from iwb.core.params import ConfigError, from_mapping, read_toml
+from iwb.core.perception import BoolArray, Observation, Perceive, Percept
+from iwb.core.state import EgoState, FloatArray
+
+TIME_EPS_S = 1e-9
+TRACK_TIMEOUT_S = 1.0
+"""Default time [s] without a measurement after which a track is dropped (onboard only)."""
+
+
+def _check(cond: bool, key: str, what: str, value: object) -> None:
+    if not cond:
+        raise ConfigError(f"key '{key}' must be {what}, got {value!r}")
+
+
+@dataclass(frozen=True, slots=True)
+class OnboardSpec:
+    """An onboard pedestrian sensor (camera/radar/lidar fused to one object list)."""
+
+    range_m: float = 80.0
+    """Detection range [m] from the mounting point."""
+    fov_deg: float = 360.0
+    """Horizontal field of view [deg], centred on the mounting yaw."""
+    mount_x_m: float = 0.0
+    """Mounting point [m] ahead of the front-bumper centre (negative: behind it)."""
+    mount_y_m: float = 0.0
+    """Mounting point [m] left of the car's centre line."""
+    mount_yaw_deg: float = 0.0
+    """Boresight [deg] relative to the car's heading (CCW)."""
+    rate_hz: float = 100.0
+    """Frame rate [Hz]; its period must be a whole number of simulation steps."""
+    latency_s: float = 0.0
+    """Fixed delay [s] from a frame to its arrival at the controller."""
+    jitter_s: float = 0.0
+    """Extra delay [s], uniform in [0, jitter_s], drawn per frame and pedestrian."""
+    pos_sigma_m: float = 0.0
+    """Position noise [m], per axis."""
+    speed_sigma_mps: float = 0.0
+    """Speed noise [m/s]."""
+    heading_sigma_deg: float = 0.0
+    """Heading (direction of walking) noise [deg]."""
+    measures_velocity: bool = True
+    """False: the sensor reports positions only (the tracker estimates velocity)."""
+    p_detect: float = 1.0
+    """Probability that a visible pedestrian is detected in a frame (long-run share)."""
+    dropout_frames: float = 1.0
+    """Mean length [frames] of a streak of missed detections (1: independent misses)."""
+    occlusion: bool = True
+    """Line of sight blocked by occluders and other vehicles' footprints."""
+
+    def __post_init__(self) -> None:
+        _check(self.range_m > 0, "range_m", "> 0 m", self.range_m)
+        _check(0 < self.fov_deg <= 360, "fov_deg", "in (0, 360] deg", self.fov_deg)
+        _check(self.rate_hz > 0, "rate_hz", "> 0 Hz", self.rate_hz)
+        _check(self.latency_s >= 0, "latency_s", ">= 0 s", self.latency_s)
+        _check(self.jitter_s >= 0, "jitter_s", ">= 0 s", self.jitter_s)
+        for key in ("pos_sigma_m", "speed_sigma_mps", "heading_sigma_deg"):
+            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
+        _check(0 < self.p_detect <= 1, "p_detect", "in (0, 1]", self.p_detect)
+        _check(self.dropout_frames >= 1, "dropout_frames", ">= 1", self.dropout_frames)
+        if self.p_detect < 1:  # the hit -> miss probability must be a probability
+            p_hm = (1 - self.p_detect) / (self.p_detect * self.dropout_frames)
+            _check(p_hm <= 1, "dropout_frames", "large enough for p_detect", self.dropout_frames)
+
+
+@dataclass(frozen=True, slots=True)
+class V2XSpec:
+    """Pedestrians' VRU awareness messages (ETSI TS 103 300-3) received by the ego."""
+
+    range_m: float = 300.0
+    """Communication range [m] (ego to pedestrian)."""
+    latency_s: float = 0.0
+    """Fixed transmission delay [s]."""
+    jitter_s: float = 0.0
+    """Extra delay [s], uniform in [0, jitter_s], per message."""
+    loss: float = 0.0
+    """Packet-loss probability per message."""
+    pos_sigma_m: float = 0.0
+    """The pedestrian device's positioning error [m], per axis."""
+    speed_sigma_mps: float = 0.0
+    """Its speed error [m/s]."""
+    heading_sigma_deg: float = 0.0
+    """Its heading error [deg]."""
+    t_gen_min_s: float = 0.1
+    """T_GenVamMin [s]: generation is checked this often, and no faster."""
+    t_gen_max_s: float = 5.0
+    """T_GenVamMax [s]: a message at least this often."""
+    d_pos_m: float = 4.0
+    """Position change [m] since the last message that triggers one."""
+    d_speed_mps: float = 0.5
+    """Speed change [m/s] that triggers one."""
+    d_heading_deg: float = 4.0
+    """Heading change [deg] that triggers one."""
+
+    def __post_init__(self) -> None:
+        _check(self.range_m > 0, "range_m", "> 0 m", self.range_m)
+        for key in ("latency_s", "jitter_s", "pos_sigma_m", "speed_sigma_mps",
+                    "heading_sigma_deg", "d_pos_m", "d_speed_mps", "d_heading_deg"):  # fmt: skip
+            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
+        _check(0 <= self.loss < 1, "loss", "in [0, 1)", self.loss)
+        _check(self.t_gen_min_s > 0, "t_gen_min_s", "> 0 s", self.t_gen_min_s)
+        _check(self.t_gen_max_s >= self.t_gen_min_s, "t_gen_max_s", ">= t_gen_min_s",
+               self.t_gen_max_s)  # fmt: skip
+
+
+@dataclass(frozen=True, slots=True)
+class EgoNoiseSpec:
+    """The ego's own imperfections: localisation error and brake-actuation delay."""
+
+    pos_sigma_m: float = 0.0
+    """Localisation error [m] per axis (stationary standard deviation)."""
+    heading_sigma_deg: float = 0.0
+    """Yaw error [deg]."""
+    speed_sigma_mps: float = 0.0
+    """Speed error [m/s]."""
+    correlation_s: float = 1.0
+    """Correlation time [s] of the errors (first-order Gauss-Markov; 0: white per step)."""
+    actuation_delay_s: float = 0.0
+    """Delay [s] from the brake decision to the start of the brake's jerk ramp."""
+
+    def __post_init__(self) -> None:
+        for key in ("pos_sigma_m", "heading_sigma_deg", "speed_sigma_mps", "correlation_s",
+                    "actuation_delay_s"):  # fmt: skip
+            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
+
+    @property
+    def noisy(self) -> bool:
+        return self.pos_sigma_m > 0 or self.heading_sigma_deg > 0 or self.speed_sigma_mps > 0
+
+
+@dataclass(frozen=True, slots=True)
+class TrackerSpec:
+    """The per-pedestrian constant-velocity Kalman filter."""
+
+    accel_sigma_mps2: float = 1.0
+    """Process noise: white acceleration [m/s^2] per axis (a walker starting or stopping)."""
+    timeout_s: float | None = None
+    """A track without a measurement for this long [s] is dropped. Default: 1 s, and with
+    V2X ``t_gen_max_s`` + latency + jitter + 0.5 s (a standing walker sends every 5 s)."""
+    min_pos_sigma_m: float = 0.01
+    """Floor [m] of the measurement noise the filter assumes (exact measurements are fine)."""
+    min_speed_sigma_mps: float = 0.01
+    """Floor [m/s] of the velocity measurement noise it assumes."""
+
+    def __post_init__(self) -> None:
+        _check(self.accel_sigma_mps2 > 0, "accel_sigma_mps2", "> 0", self.accel_sigma_mps2)
+        t = self.timeout_s
+        _check(t is None or t > 0, "timeout_s", "> 0 s", t)
+        _check(self.min_pos_sigma_m > 0, "min_pos_sigma_m", "> 0 m", self.min_pos_sigma_m)
+        _check(self.min_speed_sigma_mps > 0, "min_speed_sigma_mps", "> 0", self.min_speed_sigma_mps)
+
+
+@dataclass(frozen=True, slots=True)
+class SensingSpec:
+    """What the system knows and how (docs/sensing.md). Neither ``onboard`` nor ``v2x`` and no
+    ego noise: perfect, instant knowledge (the plug-in's :class:`iwb.core.perception.Perceive`,
+    bit for bit as without this spec)."""
+
+    name: str = "perfect"
+    onboard: OnboardSpec | None = None
+    v2x: V2XSpec | None = None
+    ego: EgoNoiseSpec = field(default_factory=EgoNoiseSpec)
+    tracker: TrackerSpec = field(default_factory=TrackerSpec)
+    seed: int = 0
+    """Noise seed (mixed with the run's seed by the runners)."""
+
+    @property
+    def perfect(self) -> bool:
+        """No sensor model, no V2X, no ego noise, no actuation delay."""
+        return (
+            self.onboard is None
+            and self.v2x is None
+            and not self.ego.noisy
+            and self.ego.actuation_delay_s == 0.0
+        )
+
+    @property
+    def timeout_s(self) -> float:
+        """The tracker's timeout [s] (:attr:`TrackerSpec.timeout_s`, its default resolved)."""
+        if self.tracker.timeout_s is not None:
+            return self.tracker.timeout_s
+        if self.v2x is None:
+            return TRACK_TIMEOUT_S
+        return max(TRACK_TIMEOUT_S,
+                   self.v2x.t_gen_max_s + self.v2x.latency_s + self.v2x.jitter_s + 0.5)  # fmt: skip
+
+    @property
+    def tracked(self) -> bool:
+        """Pedestrians come through sensors and the tracker (not the truth)."""
+        return self.onboard is not None or self.v2x is not None
+
+
+PERFECT = SensingSpec()
+
+
+def sensing_from_mapping(data: dict[str, Any], where: str = "") -> SensingSpec:
+    """A :class:`SensingSpec` from a TOML table (unknown keys and bad values: ConfigError)."""
+    return from_mapping(SensingSpec, data, where=where)
+
+
+def load_sensing(path: str | Path) -> SensingSpec:
+    """Load a sensing spec from a TOML file (``name`` defaults to the file's stem)."""
+    p = Path(path)
+    data = read_toml(p)
+    data.setdefault("name", p.stem)
+    return sensing_from_mapping(data, where=str(p))
+
+
+# ----------------------------------------------------------------------------- random draws
+def _rng(seed: int, source: int, key: str) -> np.random.Generator:
+    """The generator of one (seed, source, id): independent of which other ids exist."""
+    return np.random.default_rng([seed & 0xFFFFFFFF, source, zlib.crc32(key.encode())])
+
+
+SRC_EGO, SRC_ONBOARD, SRC_V2X = 0, 1, 2
+
+
+@dataclass(slots=True)
+class Measurement:
+    """One pedestrian measurement: taken at ``t_meas_s``, available from ``t_avail_s``;
+    ``z`` [x m, y m, vx m/s, vy m/s] (velocity NaN when not measured), ``sigma_pos_m``,
+    ``sigma_speed_mps``, ``sigma_heading_rad`` its noise (the tracker's R)."""
+
+    pid: str
+    t_meas_s: float
+    t_avail_s: float
+    z: FloatArray
+    sigma_pos_m: float
+    sigma_speed_mps: float
+    sigma_heading_rad: float
+    source: int
+
+
+def _noisy(
+    rng_normals: FloatArray, x: float, y: float, vx: float, vy: float,
+    s_pos: float, s_speed: float, s_head: float, with_vel: bool,
+) -> FloatArray:  # fmt: skip
+    """[x, y, vx, vy] with noise from four standard normals (position x/y, speed, heading):
+    the speed error lies along the noisy heading, unclipped (no bias near standstill)."""
+    n = rng_normals
+    z = np.empty(4)
+    z[0], z[1] = x + s_pos * n[0], y + s_pos * n[1]
+    if not with_vel:
+        z[2] = z[3] = math.nan
+        return z
+    v = math.hypot(vx, vy) + s_speed * n[2]  # may be < 0: the vector then points back
+    phi = math.atan2(vy, vx) + s_head * n[3]
+    z[2], z[3] = v * math.cos(phi), v * math.sin(phi)
+    return z
+
+
+class OnboardSensor:
+    """Frames of an onboard sensor (:class:`OnboardSpec`) from the truth, step by step."""
+
+    def __init__(self, spec: OnboardSpec, ts_s: float, seed: int) -> None:
+        self.spec = spec
+        period = 1.0 / (spec.rate_hz * ts_s)
+        if abs(period - round(period)) > 1e-6 or round(period) < 1:
+            raise ConfigError(
+                f"key 'onboard.rate_hz' = {spec.rate_hz:g} Hz: its period must be a whole "
+                f"number of {ts_s:g} s steps"
+            )
+        self.period_steps = round(period)
+        self.seed = seed
+        self._rngs: dict[str, np.random.Generator] = {}
+        self._missing: dict[str, bool] = {}
+        """Each pedestrian's dropout-chain state (True: in a missed streak)."""
+        p, streak = spec.p_detect, spec.dropout_frames
+        self._p_end = 1.0 / streak  # miss -> hit
+        self._p_start = (1.0 - p) / (p * streak) if p < 1 else 0.0  # hit -> miss
+        self.frames = 0
+
+    def mount(self, ego: EgoState, front_xy: tuple[float, float]) -> tuple[float, float, float]:
+        """The sensor's world pose (x m, y m, boresight rad)."""
+        s, c, sn = self.spec, math.cos(ego.psi), math.sin(ego.psi)
+        x = front_xy[0] + s.mount_x_m * c - s.mount_y_m * sn
+        y = front_xy[1] + s.mount_x_m * sn + s.mount_y_m * c
+        return x, y, ego.psi + math.radians(s.mount_yaw_deg)
+
+    def frame(
+        self,
+        step: int,
+        t_s: float,
+        pose: tuple[float, float, float],
+        ids: Sequence[str],
+        xy: FloatArray,
+        vel: FloatArray,
+        blocked: BoolArray | None,
+    ) -> list[Measurement]:
+        """This step's measurements (none between frames). ``ids``/``xy`` (N, 2)/``vel``
+        (N, 2): the true pedestrians; ``blocked`` (N,) bool: line of sight blocked (None:
+        nothing blocks)."""
+        if step % self.period_steps:
+            return []
+        self.frames += 1
+        s = self.spec
+        out: list[Measurement] = []
+        if not ids:
+            return out
+        dx, dy = xy[:, 0] - pose[0], xy[:, 1] - pose[1]
+        dist = np.hypot(dx, dy)
+        rel = (np.arctan2(dy, dx) - pose[2] + math.pi) % (2 * math.pi) - math.pi
+        seen = dist <= s.range_m
+        if s.fov_deg < 360:
+            seen &= np.abs(rel) <= math.radians(s.fov_deg) / 2
+        if blocked is not None and s.occlusion:
+            seen &= ~blocked
+        s_head = math.radians(s.heading_sigma_deg)
+        for i, pid in enumerate(ids):
+            rng = self._rngs.get(pid)
+            if rng is None:
+                rng = self._rngs[pid] = _rng(self.seed, SRC_ONBOARD, pid)
+            u = rng.random(2)  # detection chain, jitter
+            n = rng.standard_normal(4)  # x, y, speed, heading: drawn whatever is seen
+            missing = self._missing.get(pid, False)
+            missing = (u[0] >= self._p_end) if missing else (u[0] < self._p_start)
+            self._missing[pid] = missing
+            if not seen[i] or missing:
+                continue
+            z = _noisy(n, float(xy[i, 0]), float(xy[i, 1]), float(vel[i, 0]), float(vel[i, 1]),
+                       s.pos_sigma_m, s.speed_sigma_mps, s_head, s.measures_velocity)  # fmt: skip
+            delay = s.latency_s + s.jitter_s * float(u[1])
+            out.append(Measurement(pid, t_s, t_s + delay, z, s.pos_sigma_m,
+                                   s.speed_sigma_mps, s_head, SRC_ONBOARD))  # fmt: skip
+        return out
+
+
+class V2XChannel:
+    """VRU awareness messages (:class:`V2XSpec`) of every pedestrian within range."""
+
+    def __init__(self, spec: V2XSpec, ts_s: float, seed: int) -> None:
+        self.spec = spec
+        check = spec.t_gen_min_s / ts_s
+        if abs(check - round(check)) > 1e-6 or round(check) < 1:
+            raise ConfigError(
+                f"key 'v2x.t_gen_min_s' = {spec.t_gen_min_s:g} s must be a whole number of "
+                f"{ts_s:g} s steps"
+            )
+        self.check_steps = round(check)
+        self.seed = seed
+        self._rngs: dict[str, np.random.Generator] = {}
+        self._last: dict[str, tuple[float, float, float, float, float]] = {}
+        """Each pedestrian's last generated message: (t, x, y, speed, heading) (true values)."""
+        self.generated = 0
+        self.lost = 0
+
+    def messages(
+        self,
+        step: int,
+        t_s: float,
+        ego_xy: tuple[float, float],
+        ids: Sequence[str],
+        xy: FloatArray,
+        vel: FloatArray,
+    ) -> list[Measurement]:
+        """This step's received messages (generated now, arriving after their latency)."""
+        if step % self.check_steps or not ids:
+            return []
+        s = self.spec
+        out: list[Measurement] = []
+        s_head = math.radians(s.heading_sigma_deg)
+        dist = np.hypot(xy[:, 0] - ego_xy[0], xy[:, 1] - ego_xy[1])
+        for i, pid in enumerate(ids):
+            rng = self._rngs.get(pid)
+            if rng is None:
+                rng = self._rngs[pid] = _rng(self.seed, SRC_V2X, pid)
+            u = rng.random(2)  # loss, jitter
+            n = rng.standard_normal(4)
+            x, y = float(xy[i, 0]), float(xy[i, 1])
+            vx, vy = float(vel[i, 0]), float(vel[i, 1])
+            v, head = math.hypot(vx, vy), math.atan2(vy, vx)
+            last = self._last.get(pid)
+            if last is not None:
+                t0, x0, y0, v0, h0 = last
+                d_head = abs((head - h0 + math.pi) % (2 * math.pi) - math.pi)
+                due = (
+                    t_s - t0 >= s.t_gen_max_s - TIME_EPS_S
+                    or math.hypot(x - x0, y - y0) > s.d_pos_m
+                    or abs(v - v0) > s.d_speed_mps
+                    or (max(v, v0) > 0 and d_head > math.radians(s.d_heading_deg))
+                )
+                if not due:
+                    continue
+            self._last[pid] = (t_s, x, y, v, head)
+            self.generated += 1
+            if dist[i] > s.range_m or u[0] < s.loss:
+                self.lost += 1
+                continue
+            z = _noisy(n, x, y, vx, vy, s.pos_sigma_m, s.speed_sigma_mps, s_head, True)
+            delay = s.latency_s + s.jitter_s * float(u[1])
+            out.append(Measurement(pid, t_s, t_s + delay, z, s.pos_sigma_m,
+                                   s.speed_sigma_mps, s_head, SRC_V2X))  # fmt: skip
+        return out
+
+
+class GaussMarkov:
+    """A first-order Gauss-Markov error (AR(1) per step): stationary standard deviations
+    ``sigma`` (k,), correlation time ``tau_s`` (0: white), from its own generator."""
+
+    def __init__(self, sigma: Sequence[float], tau_s: float, ts_s: float, rng: np.random.Generator):
+        self.sigma = np.asarray(sigma, dtype=np.float64)
+        self.a = math.exp(-ts_s / tau_s) if tau_s > 0 else 0.0
+        self.rng = rng
+        self.e = self.sigma * rng.standard_normal(self.sigma.shape[0])  # stationary start
+
+    def step(self) -> FloatArray:
+        n = self.rng.standard_normal(self.sigma.shape[0])
+        self.e = self.a * self.e + math.sqrt(1.0 - self.a * self.a) * self.sigma * n
+        return self.e
+
+
+class EgoNoise:
+    """The ego state the controller gets: the truth plus localisation error (x, y, yaw,
+    speed; :class:`EgoNoiseSpec`), speed kept >= 0."""
+
+    def __init__(self, spec: EgoNoiseSpec, ts_s: float, seed: int) -> None:
+        sig = (spec.pos_sigma_m, spec.pos_sigma_m, math.radians(spec.heading_sigma_deg),
+               spec.speed_sigma_mps)  # fmt: skip
+        self.process = GaussMarkov(sig, spec.correlation_s, ts_s, _rng(seed, SRC_EGO, "ego"))
+
+    def __call__(self, ego: EgoState) -> EgoState:
+        e = self.process.step()
+        return EgoState(
+            ego.x + float(e[0]),
+            ego.y + float(e[1]),
+            ego.psi + float(e[2]),
+            max(ego.v + float(e[3]), 0.0),
+            ego.ax,
+            ego.ay,
+        )
+
+
+# ------------------------------------------------------------------------------ the tracker
+def cv_transition(dt_s: float) -> tuple[FloatArray, FloatArray]:
+    """F and Q/q of the constant-velocity model over ``dt_s`` (state [x, y, vx, vy]; white
+    acceleration of unit spectral density: Q = q [[dt^3/3, dt^2/2], [dt^2/2, dt]] per axis)."""
+    f = np.eye(4)
+    f[0, 2] = f[1, 3] = dt_s
+    q = np.zeros((4, 4))
+    a, b, c = dt_s**3 / 3.0, dt_s**2 / 2.0, dt_s
+    q[0, 0] = q[1, 1] = a
+    q[0, 2] = q[2, 0] = q[1, 3] = q[3, 1] = b
+    q[2, 2] = q[3, 3] = c
+    return f, q
+
+
+def measurement_cov(
+    z: FloatArray, s_pos: float, s_speed: float, s_head: float, s_floor: float = 0.0
+) -> FloatArray:
+    """R (4, 4) of a measurement [x, y, vx, vy]: position noise per axis, and the velocity
+    noise of speed and heading errors rotated into x/y (first order: along-track s_speed,
+    across-track max(v s_head, s_floor), so a slow walker's direction is never taken as
+    exact)."""
+    r = np.zeros((4, 4))
+    r[0, 0] = r[1, 1] = s_pos * s_pos
+    v = math.hypot(z[2], z[3])
+    phi = math.atan2(z[3], z[2])  # the axis of the measured vector (its sign does not matter)
+    c, s = math.cos(phi), math.sin(phi)
+    rot = np.array([[c, -s], [s, c]])
+    d = np.diag([s_speed * s_speed, max(v * s_head, s_floor) ** 2])
+    r[2:, 2:] = rot @ d @ rot.T
+    return r
+
+
+class TrackBank:
+    """Constant-velocity Kalman filters, one per pedestrian id (:class:`TrackerSpec`).
+
+    ``update(measurements)`` takes measurements (any order, any source) and fuses each into
+    its pedestrian's track in the order they were taken; one taken before the track's latest
+    is dropped (the freshest information wins; counted in ``stale``). ``predict(t)`` gives
+    every live track at time ``t`` (mean and covariance), so latency is compensated. The
+    state is [x, y, vx, vy]; a track starts at its first measurement's position with its
+    velocity (or zero velocity with variance ``vp_max^2`` when the source measures positions
+    only)."""
+
+    def __init__(
+        self, spec: TrackerSpec, vp_max_mps: float, timeout_s: float = TRACK_TIMEOUT_S
+    ) -> None:
+        self.spec = spec
+        self.timeout_s = timeout_s
+        self.vp_max_mps = vp_max_mps
+        self.x: dict[str, FloatArray] = {}
+        self.p: dict[str, FloatArray] = {}
+        self.t: dict[str, float] = {}
+        self.stale = 0
+        self._q = spec.accel_sigma_mps2**2
+
+    def _r(self, m: Measurement) -> FloatArray:
+        s = self.spec
+        s_v = max(m.sigma_speed_mps, s.min_speed_sigma_mps)
+        return measurement_cov(m.z, max(m.sigma_pos_m, s.min_pos_sigma_m), s_v,
+                               m.sigma_heading_rad, s_v)  # fmt: skip
+
+    def update(self, measurements: Sequence[Measurement]) -> None:
+        for m in sorted(measurements, key=lambda m: (m.t_meas_s, m.source, m.pid)):
+            self._fuse(m)
+
+    def _fuse(self, m: Measurement) -> None:
+        has_vel = not math.isnan(m.z[2])
+        t0 = self.t.get(m.pid)
+        if t0 is None:
+            x = np.zeros(4)
+            x[:2] = m.z[:2]
+            p = np.zeros((4, 4))
+            r = self._r(m)
+            p[:2, :2] = r[:2, :2]
+            if has_vel:
+                x[2:] = m.z[2:]
+                p[2:, 2:] = r[2:, 2:]
+            else:
+                p[2, 2] = p[3, 3] = self.vp_max_mps**2
+            self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
+            return
+        if m.t_meas_s < t0 - TIME_EPS_S:
+            self.stale += 1
+            return
+        f, q = cv_transition(m.t_meas_s - t0)
+        x = f @ self.x[m.pid]
+        p = f @ self.p[m.pid] @ f.T + self._q * q
+        r = self._r(m)
+        idx = slice(0, 4) if has_vel else slice(0, 2)
+        h = np.eye(4)[idx]
+        s = h @ p @ h.T + r[idx, idx]
+        k = np.linalg.solve(s, h @ p).T  # P H' S^-1 (S symmetric)
+        x = x + k @ (m.z[idx] - h @ x)
+        ikh = np.eye(4) - k @ h
+        p = ikh @ p @ ikh.T + k @ r[idx, idx] @ k.T  # Joseph form: stays symmetric PSD
+        self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
+
+    def drop_older_than(self, t_s: float) -> None:
+        """Forget tracks whose last measurement is more than ``timeout_s`` before ``t_s``."""
+        for pid in [p for p, t in self.t.items() if t_s - t > self.timeout_s + TIME_EPS_S]:
+            del self.x[pid], self.p[pid], self.t[pid]
+
+    def predict(self, t_s: float) -> tuple[list[str], FloatArray, FloatArray, FloatArray]:
+        """(ids sorted, means (N, 4) [x, y, vx, vy], covariances (N, 4, 4), ages (N,) [s])
+        of every live track at ``t_s``."""
+        ids = sorted(self.t)
+        n = len(ids)
+        xs, ps, ages = np.empty((n, 4)), np.empty((n, 4, 4)), np.empty(n)
+        for i, pid in enumerate(ids):
+            dt = max(t_s - self.t[pid], 0.0)
+            f, q = cv_transition(dt)
+            xs[i] = f @ self.x[pid]
+            ps[i] = f @ self.p[pid] @ f.T + self._q * q
+            ages[i] = dt
+        return ids, xs, ps, ages
+
+
+def to_model_states(means: FloatArray, vp_max_mps: float) -> FloatArray:
+    """Tracker means [x, y, vx, vy] (N, 4) as model states [x, y, phi, vp] (N, 4), the speed
+    capped to ``vp_max_mps`` (no state the model calls impossible reaches a controller)."""
+    out = np.empty_like(means)
+    out[:, 0], out[:, 1] = means[:, 0], means[:, 1]
+    out[:, 2] = np.arctan2(means[:, 3], means[:, 2])
+    out[:, 3] = np.minimum(np.hypot(means[:, 2], means[:, 3]), vp_max_mps)
+    return out
+
+
+# ------------------------------------------------------------------------ the perceive stage
+def true_velocity(obs: Observation) -> FloatArray:
+    """(N, 2) true velocity [m/s] of the observed pedestrians: the simulator's heading and
+    speed for simulator-driven walkers, the scripted motion (``obs.ped_motion``) otherwise."""
+    n = len(obs.ped_ids)
+    vel = np.empty((n, 2))
+    speed, head = obs.ped_sumo_speed_mps, obs.ped_sumo_heading_rad
+    for i, pid in enumerate(obs.ped_ids):
+        if speed is not None and head is not None and speed[i] == speed[i]:
+            phi, v = float(head[i]), float(speed[i])
+        else:
+            phi, v = obs.ped_motion(pid)
+        vel[i, 0], vel[i, 1] = v * math.cos(phi), v * math.sin(phi)
+    return vel
+
+
+def blocked_lines(
+    origin: tuple[float, float], xy: FloatArray, polygons: Sequence[FloatArray]
+) -> BoolArray | None:
+    """(N,) bool: the segment from ``origin`` to each point of ``xy`` (N, 2) crosses one of
+    ``polygons`` (each (k, 2) corners [m]); None when there are none."""
+    if not len(polygons) or xy.shape[0] == 0:
+        return None
+    import shapely
+
+    union = shapely.union_all([shapely.Polygon(p) for p in polygons])
+    coords = np.empty((xy.shape[0], 2, 2))
+    coords[:, 0, :] = origin
+    coords[:, 1, :] = xy
+    return np.asarray(shapely.intersects(shapely.linestrings(coords), union), dtype=np.bool_)
+
+
+class SensedPerceive:
+    """The perceive stage with imperfect knowledge (:class:`SensingSpec`): onboard frames and
+    V2X messages from the truth, each arriving after its latency, fused by the
+    :class:`TrackBank` and predicted to the present; the ego state with localisation error.
+
+    Same interface as :class:`iwb.core.perception.Perceive`: ``__call__(obs) -> Percept``; the
+    percept also carries each track's covariance [x, y, vx, vy], its age (time since its last
+    measurement) and the perceived ego. ``obstacles``: fixed polygons that block the onboard
+    sensor (e.g. parked cars), besides the vehicle footprints in ``obs.vehicles``."""
+
+    def __init__(
+        self,
+        spec: SensingSpec,
+        ts_s: float,
+        vp_max_mps: float,
+        obstacles: Sequence[Sequence[tuple[float, float]]] = (),
+        seed: int | None = None,
+    ) -> None:
+        self.spec = spec
+        self.ts_s = ts_s
+        self.vp_max_mps = vp_max_mps
+        s = spec.seed if seed is None else seed
+        self.onboard = OnboardSensor(spec.onboard, ts_s, s) if spec.onboard else None
+        self.v2x = V2XChannel(spec.v2x, ts_s, s) if spec.v2x else None
+        self.ego_noise = EgoNoise(spec.ego, ts_s, s) if spec.ego.noisy else None
+        self.tracks = TrackBank(spec.tracker, vp_max_mps, spec.timeout_s)
+        self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
+        self._pending: list[Measurement] = []
+        self._radius: dict[str, float] = {}
+        self.delivered = 0
+        self.truth = None if spec.tracked else Perceive(vp_max_mps=vp_max_mps)
+        """Pedestrians as without sensing when only the ego is imperfect."""
+
+    def __call__(self, obs: Observation) -> Percept:
+        if self.truth is not None:
+            p = self.truth(obs)
+            ego = self.ego_noise(obs.ego) if self.ego_noise is not None else None
+            return Percept(p.ped_ids, p.peds, p.ped_radius_m, p.complete, ego=ego)
+        step = round(obs.t_s / self.ts_s)
+        ids = list(obs.ped_ids)
+        for pid, r in zip(ids, obs.ped_radius_m.tolist(), strict=True):
+            self._radius[pid] = r
+        vel = true_velocity(obs) if ids else np.zeros((0, 2))
+        new: list[Measurement] = []
+        if self.onboard is not None:
+            pose = self.onboard.mount(obs.ego, obs.sensor_xy)
+            polys = list(self.obstacles)
+            if obs.vehicles is not None:
+                polys.extend(obs.vehicles)
+            blocked = blocked_lines((pose[0], pose[1]), obs.ped_xy, polys) if ids else None
+            new += self.onboard.frame(step, obs.t_s, pose, ids, obs.ped_xy, vel, blocked)
+        if self.v2x is not None:
+            new += self.v2x.messages(step, obs.t_s, obs.sensor_xy, ids, obs.ped_xy, vel)
+        self._pending += new
+        now = obs.t_s + TIME_EPS_S
+        ready = [m for m in self._pending if m.t_avail_s <= now]
+        if ready:
+            self._pending = [m for m in self._pending if m.t_avail_s > now]
+            self.tracks.update(ready)
+            self.delivered += len(ready)
+        self.tracks.drop_older_than(obs.t_s)
+        tids, means, covs, ages = self.tracks.predict(obs.t_s)
+        radius = np.array([self._radius.get(p, 0.0) for p in tids], dtype=np.float64)
+        ego = self.ego_noise(obs.ego) if self.ego_noise is not None else None
+        peds = to_model_states(means, self.vp_max_mps)
+        return Percept(tids, peds, radius, False, cov=covs, age_s=ages, ego=ego)

@@ -1,0 +1,288 @@
+"""Perception models (onboard sensor, V2X, ego noise) and the tracker: their statistics, without
+SUMO (the SUMO-facing parts are in test_sensing_sumo.py)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from iwb.core.params import ConfigError
+from iwb.core.perception import Observation
+from iwb.core.sensing import (
+    EgoNoise,
+    EgoNoiseSpec,
+    Measurement,
+    OnboardSensor,
+    OnboardSpec,
+    SensedPerceive,
+    SensingSpec,
+    TrackBank,
+    TrackerSpec,
+    V2XChannel,
+    V2XSpec,
+    cv_transition,
+    load_sensing,
+    sensing_from_mapping,
+)
+from iwb.core.state import EgoState
+
+TS = 0.01
+EGO = EgoState(0.0, 0.0, 0.0, 10.0)
+POSE = (0.0, 0.0, 0.0)
+
+
+def _frames(
+    sensor: OnboardSensor,
+    xy: np.ndarray,
+    vel: np.ndarray,
+    steps: int,
+    blocked: np.ndarray | None = None,
+) -> list[tuple[int, list[Measurement]]]:
+    ids = [f"p{i}" for i in range(xy.shape[0])]
+    return [(k, sensor.frame(k, k * TS, POSE, ids, xy, vel, blocked)) for k in range(steps)]
+
+
+# ------------------------------------------------------------------------------------ specs
+def test_spec_from_toml_and_errors(tmp_path) -> None:
+    f = tmp_path / "radar.toml"
+    f.write_text("[onboard]\nrate_hz = 20\nlatency_s = 0.1\n[v2x]\nloss = 0.2\n")
+    spec = load_sensing(f)
+    assert spec.name == "radar" and spec.onboard is not None and spec.v2x is not None
+    assert spec.onboard.rate_hz == 20 and spec.v2x.loss == 0.2 and not spec.perfect
+    assert SensingSpec().perfect and not SensingSpec().tracked
+    with pytest.raises(ConfigError, match=r"unknown key 'onboard\.rate'"):
+        sensing_from_mapping({"onboard": {"rate": 20}})
+    with pytest.raises(ConfigError, match=r"key 'onboard\.p_detect' must be in"):
+        sensing_from_mapping({"onboard": {"p_detect": 1.5}})
+    with pytest.raises(ConfigError, match=r"key 'v2x\.loss'"):
+        sensing_from_mapping({"v2x": {"loss": 1.0}})
+    with pytest.raises(ConfigError, match="whole number"):
+        OnboardSensor(OnboardSpec(rate_hz=30), TS, 0)
+    assert SensingSpec(v2x=V2XSpec(latency_s=0.2)).timeout_s == pytest.approx(5.7)
+    assert SensingSpec(onboard=OnboardSpec()).timeout_s == 1.0
+
+
+# ---------------------------------------------------------------------------------- onboard
+def test_onboard_rate_latency_and_noise() -> None:
+    spec = OnboardSpec(
+        rate_hz=20,
+        latency_s=0.05,
+        jitter_s=0.02,
+        pos_sigma_m=0.3,
+        speed_sigma_mps=0.2,
+        heading_sigma_deg=5.0,
+    )
+    sensor = OnboardSensor(spec, TS, seed=3)
+    xy = np.array([[20.0 + 0.5 * i, 2.0] for i in range(40)])
+    vel = np.tile([1.5, 0.0], (40, 1))
+    frames = _frames(sensor, xy, vel, 1000)  # 10 s
+    with_meas = [k for k, ms in frames if ms]
+    assert len(with_meas) == 200 and all(k % 5 == 0 for k in with_meas)  # 20 Hz
+    ms = [m for _, f in frames for m in f]
+    delay = np.array([m.t_avail_s - m.t_meas_s for m in ms])
+    assert delay.min() >= 0.05 and delay.max() <= 0.07
+    assert delay.mean() == pytest.approx(0.06, abs=0.001)
+    z = np.array([m.z for m in ms])
+    truth = np.array([xy[int(m.pid[1:])] for m in ms])
+    err = z[:, :2] - truth
+    assert err.std(axis=0) == pytest.approx([0.3, 0.3], rel=0.05)
+    assert abs(err.mean()) < 0.02
+    speed = np.hypot(z[:, 2], z[:, 3])
+    assert (speed - 1.5).std() == pytest.approx(0.2, rel=0.05)
+    head = np.degrees(np.arctan2(z[:, 3], z[:, 2]))
+    assert head.std() == pytest.approx(5.0, rel=0.05)
+
+
+def test_onboard_detection_probability_and_dropout_streaks() -> None:
+    spec = OnboardSpec(rate_hz=100, p_detect=0.7, dropout_frames=4.0)
+    sensor = OnboardSensor(spec, TS, seed=11)
+    xy = np.array([[10.0, float(i)] for i in range(20)])
+    frames = _frames(sensor, xy, np.zeros((20, 2)), 5000)
+    hits = np.zeros((5000, 20), dtype=bool)
+    for k, ms in frames:
+        for m in ms:
+            hits[k, int(m.pid[1:])] = True
+    assert hits.mean() == pytest.approx(0.7, abs=0.02)
+    streaks = []
+    for col in hits.T:
+        run = 0
+        for h in col:
+            if not h:
+                run += 1
+            elif run:
+                streaks.append(run)
+                run = 0
+    assert np.mean(streaks) == pytest.approx(4.0, rel=0.08)
+
+
+def test_onboard_range_field_of_view_and_line_of_sight() -> None:
+    spec = OnboardSpec(range_m=50.0, fov_deg=120.0)
+    sensor = OnboardSensor(spec, TS, seed=0)
+
+    def polar(r: float, deg: float) -> tuple[float, float]:
+        return r * math.cos(math.radians(deg)), r * math.sin(math.radians(deg))
+
+    at = [(49.0, 0.0), (51.0, 0.0), polar(20, 55), polar(20, 65), (-5.0, 0.0), (30.0, 1.0)]
+    xy = np.array(at)
+    blocked = np.array([False, False, False, False, False, True])
+    ms = sensor.frame(0, 0.0, POSE, [f"p{i}" for i in range(6)], xy, np.zeros((6, 2)), blocked)
+    assert sorted(m.pid for m in ms) == ["p0", "p2"]  # in range and FOV, not blocked
+    # the boresight follows the mount yaw: a rear sensor sees only p4
+    rear = OnboardSensor(OnboardSpec(range_m=50.0, fov_deg=120.0, mount_yaw_deg=180.0), TS, 0)
+    pose = rear.mount(EGO, (0.0, 0.0))
+    ms = rear.frame(0, 0.0, pose, [f"p{i}" for i in range(6)], xy, np.zeros((6, 2)), None)
+    assert [m.pid for m in ms] == ["p4"]
+
+
+def test_same_seed_same_draws_whatever_else_is_seen() -> None:
+    """A pedestrian's noise and misses depend on (seed, id, frame), not on the others."""
+    spec = OnboardSpec(pos_sigma_m=0.5, p_detect=0.8)
+
+    def of_y(seed: int, others: bool) -> list[tuple[int, tuple[float, ...]]]:
+        ids = ["x", "y"] if others else ["y"]
+        xy = np.array([[5.0, 0.0], [6.0, 0.0]] if others else [[6.0, 0.0]])
+        sensor = OnboardSensor(spec, TS, seed)
+        vel = np.zeros((len(ids), 2))
+        frames = [(k, sensor.frame(k, k * TS, POSE, ids, xy, vel, None)) for k in range(100)]
+        return [(k, tuple(m.z[:2])) for k, ms in frames for m in ms if m.pid == "y"]
+
+    alone, crowd = of_y(5, False), of_y(5, True)
+    assert 60 <= len(alone) < 100 and alone == crowd
+    assert of_y(6, False) != alone
+
+
+# -------------------------------------------------------------------------------------- V2X
+def _v2x_run(spec: V2XSpec, traj, steps: int, seed: int = 1) -> list[Measurement]:
+    ch = V2XChannel(spec, TS, seed)
+    out = []
+    for k in range(steps):
+        xy, vel = traj(k * TS)
+        out += ch.messages(k, k * TS, (0.0, 0.0), ["p"], np.array([xy]), np.array([vel]))
+    return out
+
+
+def test_v2x_generation_rules() -> None:
+    spec = V2XSpec()
+    standing = _v2x_run(spec, lambda t: ((10.0, 0.0), (0.0, 0.0)), 2001)
+    assert [round(m.t_meas_s, 2) for m in standing] == [0.0, 5.0, 10.0, 15.0, 20.0]
+    walking = _v2x_run(spec, lambda t: ((10.0 + 1.4 * t, 0.0), (1.4, 0.0)), 1001)
+    gaps = np.diff([m.t_meas_s for m in walking])
+    assert gaps == pytest.approx(np.full(len(gaps), 2.9))  # first check with > 4 m: 4.06 m
+
+    # a turn at 7 deg/s -> a message every 0.6 s (4.2 deg > 4 deg; 3.5 deg after 0.5 s)
+    def turning(t: float):
+        h = math.radians(7.0 * t)
+        return (10.0, 0.0), (1.0 * math.cos(h), 1.0 * math.sin(h))
+
+    turns = _v2x_run(spec, turning, 301)
+    assert np.diff([m.t_meas_s for m in turns]) == pytest.approx(np.full(len(turns) - 1, 0.6))
+    # speed change > 0.5 m/s within one check
+    starts = _v2x_run(spec, lambda t: ((10.0, 0.0), (0.0 if t < 1.0 else 1.0, 0.0)), 150)
+    assert [round(m.t_meas_s, 2) for m in starts] == [0.0, 1.0]
+
+
+def test_v2x_loss_latency_and_positioning_error() -> None:
+    spec = V2XSpec(loss=0.3, latency_s=0.1, jitter_s=0.05, pos_sigma_m=0.8, t_gen_max_s=0.1)
+    ms = _v2x_run(spec, lambda t: ((20.0, 5.0), (0.0, 0.0)), 20_000, seed=2)
+    assert len(ms) / 2000 == pytest.approx(0.7, abs=0.03)
+    delay = np.array([m.t_avail_s - m.t_meas_s for m in ms])
+    assert delay.min() >= 0.1 and delay.max() <= 0.15
+    err = np.array([m.z[:2] for m in ms]) - [20.0, 5.0]
+    assert err.std(axis=0) == pytest.approx([0.8, 0.8], rel=0.06)
+    far = _v2x_run(V2XSpec(range_m=10.0), lambda t: ((20.0, 5.0), (0.0, 0.0)), 100)
+    assert far == []
+
+
+# ---------------------------------------------------------------------------------- tracker
+def test_tracker_matches_filterpy() -> None:
+    """The tracker's filter is the textbook CV Kalman filter: filterpy's KalmanFilter on the
+    same measurements gives the same means and covariances."""
+    filterpy = pytest.importorskip("filterpy.kalman")
+    rng = np.random.default_rng(0)
+    spec = TrackerSpec(accel_sigma_mps2=0.7)
+    bank = TrackBank(spec, vp_max_mps=4.0)
+    ref = filterpy.KalmanFilter(dim_x=4, dim_z=2)
+    t = t_prev = 0.0
+    for k in range(60):
+        z = np.array([1.2 * t + rng.normal(0, 0.3), 0.5 * t + rng.normal(0, 0.3)])
+        m = Measurement("p", t, t, np.array([z[0], z[1], math.nan, math.nan]), 0.3, 0.0, 0.0, 1)
+        if k == 0:
+            ref.x = np.array([z[0], z[1], 0.0, 0.0])
+            ref.P = np.diag([0.09, 0.09, 16.0, 16.0])
+        else:
+            f, q = cv_transition(t - t_prev)
+            ref.predict(F=f, Q=0.49 * q)
+            ref.update(z, R=np.eye(2) * 0.09, H=np.eye(4)[:2])
+        bank.update([m])
+        assert bank.x["p"] == pytest.approx(ref.x, abs=1e-9)
+        assert bank.p["p"] == pytest.approx(ref.P, abs=1e-9)
+        t_prev = t
+        t += 0.05 if k % 3 else 0.1  # uneven frame times
+    sd = np.sqrt(np.diag(bank.p["p"]))[2:]
+    assert np.all(np.abs(bank.x["p"][2:] - [1.2, 0.5]) < 3 * sd)  # consistent with its P
+
+
+def test_tracker_compensates_latency_and_drops_stale_and_old_tracks() -> None:
+    bank = TrackBank(TrackerSpec(), vp_max_mps=4.0, timeout_s=0.5)
+    lat = 0.2
+    for k in range(0, 200, 5):  # exact measurements of x = 1.5 t, 20 Hz, 200 ms late
+        t = k * TS
+        bank.update(
+            [Measurement("p", t, t + lat, np.array([1.5 * t, 0.0, 1.5, 0.0]), 0.0, 0.0, 0.0, 1)]
+        )
+    ids, x, p, age = bank.predict(1.95 + lat)  # now = last measurement + latency
+    assert ids == ["p"] and age[0] == pytest.approx(lat)
+    assert x[0, 0] == pytest.approx(1.5 * (1.95 + lat), abs=1e-3)  # not 1.5 * 1.95
+    assert p[0, 0, 0] > bank.p["p"][0, 0]  # uncertainty grows with the prediction
+    old = Measurement("p", 1.0, 2.5, np.array([0.0, 0.0, 0.0, 0.0]), 0.0, 0.0, 0.0, 2)
+    bank.update([old])
+    assert bank.stale == 1 and bank.x["p"][0] == pytest.approx(1.5 * 1.95, abs=1e-3)
+    bank.drop_older_than(1.95 + 0.6)
+    assert bank.predict(3.0)[0] == []
+
+
+def test_sensed_perceive_fuses_sources_and_never_exceeds_vp_max() -> None:
+    spec = SensingSpec(
+        onboard=OnboardSpec(rate_hz=10, pos_sigma_m=0.5, speed_sigma_mps=3.0),
+        v2x=V2XSpec(latency_s=0.3),
+    )
+    per = SensedPerceive(spec, TS, vp_max_mps=4.0, seed=1)
+    top = 0.0
+    for k in range(300):
+        t = k * TS
+        obs = Observation(
+            t,
+            EGO,
+            (1.0, 0.0),
+            ("p",),
+            np.array([[10.0, 1.5 * t]]),
+            np.array([0.3]),
+            lambda pid, t=t: (math.pi / 2, 1.5),
+            np.array([math.nan]),
+            np.array([math.nan]),
+        )
+        pc = per(obs)
+        if pc.ped_ids:
+            assert pc.cov is not None and pc.cov.shape == (1, 4, 4)
+            top = max(top, float(pc.peds[0, 3]))
+    assert top <= 4.0
+    assert per.delivered > 30 and per.v2x is not None and per.v2x.generated >= 2
+    assert pc.cov is not None
+    assert abs(pc.peds[0, 1] - 1.5 * 2.99) < 3 * math.sqrt(pc.cov[0, 1, 1])  # consistent
+
+
+# ---------------------------------------------------------------------------------- the ego
+def test_ego_noise_is_gauss_markov() -> None:
+    noise = EgoNoise(
+        EgoNoiseSpec(pos_sigma_m=0.4, heading_sigma_deg=2.0, correlation_s=0.5), TS, seed=4
+    )
+    e = np.array([[s.x, s.psi] for s in (noise(EGO) for _ in range(200_000))])
+    assert e[:, 0].std() == pytest.approx(0.4, rel=0.06)
+    assert np.degrees(e[:, 1]).std() == pytest.approx(2.0, rel=0.06)
+    x = e[:, 0] - e[:, 0].mean()
+    lag = 50  # 0.5 s: correlation e^-1
+    r = float(np.dot(x[:-lag], x[lag:]) / np.dot(x, x))
+    assert r == pytest.approx(math.exp(-1.0), abs=0.06)
+    assert all(noise(EgoState(0, 0, 0, 0.0)).v >= 0.0 for _ in range(100))

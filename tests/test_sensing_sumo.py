@@ -1,0 +1,148 @@
+"""Imperfect knowledge in real libsumo: a SUMO vehicle blocks the onboard sensor's line of sight,
+the brake-actuation delay, and byte-identity under perfect perception (docs/sensing.md)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+
+from iwb.cases import outcome_row, run_case
+from iwb.core.params import load_profile
+from iwb.core.pedestrians import Leg, PedestrianScript
+from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, TrackerSpec
+from iwb.scenario import load_scenario
+from iwb.sumo import nets
+from iwb.sumo.backend import Simulation, SumoRun
+from iwb.sumo.plugin import attach
+
+PROFILE = load_profile("sumo_ego")
+NCAP = Path(__file__).resolve().parent.parent / "scenarios" / "ncap"
+
+
+@pytest.fixture(scope="module", autouse=True)
+def built() -> None:
+    nets.build_all()
+
+
+def _routes(path: Path) -> Path:
+    """The ego eastbound on WM at 10 m/s; a van (5 x 2 m) stopped on the westbound lane MW_1
+    with its front at lane position 150 (x ~ -150 m, y ~ +1.6 m)."""
+    path.write_text(
+        """<routes>
+  <vType id="car" length="4.028" width="1.5" speedFactor="1" speedDev="0" maxSpeed="20"/>
+  <vType id="van" length="5" width="2" speedFactor="1" speedDev="0"/>
+  <vehicle id="van" type="van" depart="0" departPos="140" departSpeed="0" departLane="1">
+    <route edges="MW"/><stop lane="MW_1" endPos="150" duration="1000"/>
+  </vehicle>
+  <vehicle id="ego" type="car" depart="0" departPos="60" departSpeed="10" departLane="1">
+    <route edges="WM ME"/>
+  </vehicle>
+</routes>
+"""
+    )
+    return path
+
+
+def _drive_past_the_van(tmp_path: Path, occlusion: bool):
+    """Steps at which the pedestrian behind the van was perceived, and those at which the
+    segment from the ego's front bumper to it crosses the van's footprint (from SUMO)."""
+    spec = SensingSpec(
+        onboard=OnboardSpec(range_m=150.0, occlusion=occlusion),
+        tracker=TrackerSpec(timeout_s=0.005),  # no coasting: perceived = measured this step
+    )
+    ped = PedestrianScript("hidden", -143.0, 3.6, (Leg(100.0, 1.0, 0.0),))  # stands until 100 s
+    blocked_at, seen_at = [], []
+    with Simulation(
+        SumoRun(net=nets.net_path("straight"), routes=[_routes(tmp_path / "r.xml")])
+    ) as sim:
+        plugin = attach(
+            sim,
+            "ego",
+            controller="none",
+            profile=PROFILE,
+            scripted=[ped],
+            sensing=spec,
+            cruise_mps=10.0,
+        )
+        api = sim.api
+        while sim.time_s < 12.0 - 1e-9:
+            sim.step()
+            if "ego" not in api.vehicle.getIDList():
+                break
+            t = round(sim.time_s, 2)
+            fx, fy = api.vehicle.getPosition("ego")
+            vx, vy = api.vehicle.getPosition("van")
+            psi = math.radians(90.0 - api.vehicle.getAngle("van"))
+            c, s = math.cos(psi), math.sin(psi)
+            box = [
+                (vx + a * c - b * s, vy + a * s + b * c)
+                for a, b in ((0, 1), (0, -1), (-5, -1), (-5, 1))
+            ]
+            line = shapely.LineString([(fx, fy), (-143.0, 3.6)])
+            if line.intersects(shapely.Polygon(box)):
+                blocked_at.append(t)
+        seen_at = sorted(
+            {round(float(r[0]), 2) for r in plugin.log.pedestrians if r[1] == "hidden"}
+        )
+        steps = [round(float(r[0]), 2) for r in plugin.log.steps]
+    return seen_at, blocked_at, steps
+
+
+def test_a_sumo_vehicle_blocks_the_onboard_line_of_sight(tmp_path: Path) -> None:
+    seen, blocked, steps = _drive_past_the_van(tmp_path, occlusion=True)
+    assert len(blocked) >= 100  # the van hides the walker for at least a second
+    assert len(seen) >= 100
+    assert set(seen) == set(steps) - set(blocked)
+    seen_all, _, steps_all = _drive_past_the_van(tmp_path, occlusion=False)
+    assert seen_all == steps_all
+
+
+def test_brake_actuation_delay_in_sumo() -> None:
+    sc = load_scenario(NCAP / "cpna.toml")
+    case = next(c for c in sc.cases() if c.car_speed_kmh == 40 and c.impact_pct == 50)
+    logs = {}
+    for delay in (0.0, 0.2):
+        spec = SensingSpec(ego=EgoNoiseSpec(actuation_delay_s=delay))
+        res = run_case(sc, case, "iwb", 1, sensing=spec)
+        t = res.log.column("t_s")
+        onset = float(t[res.log.column("brake_onset") > 0][0])
+        first = float(t[res.log.column("decel_cmd_mps2") > 0][0])
+        logs[delay] = (onset, first, outcome_row(res))
+    (on0, first0, row0), (on2, first2, row2) = logs[0.0], logs[0.2]
+    assert on0 == on2  # same decision ...
+    assert first2 - first0 == pytest.approx(0.2, abs=1e-6)  # ... the brake 0.2 s later
+    assert row0["collision"] == 0 and row2["min_distance_run_m"] < row0["min_distance_run_m"] - 0.5
+
+
+def test_perfect_sensing_is_byte_identical() -> None:
+    sc = load_scenario(NCAP / "cpfa.toml")
+    case = next(c for c in sc.cases() if c.car_speed_kmh == 30 and c.impact_pct == 25)
+    base = run_case(sc, case, "iwb", 3, log_pedestrians=True)
+    for spec in (SensingSpec(), dataclasses.replace(SensingSpec(), seed=9)):
+        res = run_case(sc, case, "iwb", 3, log_pedestrians=True, sensing=spec)
+        assert outcome_row(res) == outcome_row(base)
+        assert res.log.steps == base.log.steps and res.log.pedestrians == base.log.pedestrians
+
+
+def test_noisy_sensing_is_reproducible_and_seeded() -> None:
+    sc = load_scenario(NCAP / "cpna.toml")
+    case = next(c for c in sc.cases() if c.car_speed_kmh == 40 and c.impact_pct == 50)
+    spec = SensingSpec(
+        onboard=OnboardSpec(rate_hz=20, latency_s=0.05, pos_sigma_m=0.3, p_detect=0.9),
+        ego=EgoNoiseSpec(pos_sigma_m=0.1),
+        seed=4,
+    )
+    a = run_case(sc, case, "iwb", 1, log_pedestrians=True, sensing=spec)
+    b = run_case(sc, case, "iwb", 1, log_pedestrians=True, sensing=spec)
+    c = run_case(
+        sc, case, "iwb", 1, log_pedestrians=True, sensing=dataclasses.replace(spec, seed=5)
+    )
+    assert a.log.pedestrians == b.log.pedestrians and a.log.steps == b.log.steps
+    xa = np.array([r[2] for r in a.log.pedestrians])
+    xc = np.array([r[2] for r in c.log.pedestrians])
+    assert xa.shape != xc.shape or not np.array_equal(xa, xc)
