@@ -203,11 +203,15 @@ def check_candidates(
 ) -> None:
     """For pedestrians ``peds[cand]`` walking straight at constant speed: whether distcarped
     drops below ``margin`` at a checked grid time, the first such time, and the minimum
-    distance with its time (as modules.check and geometry.distcarped)."""
+    distance with its time (as modules.check and geometry.distcarped). A fifth column of
+    ``peds``, when present, is each pedestrian's extra disc radius [m] (the robust IWB's
+    uncertainty inflation), added to ``r_p``."""
     half_len = 0.5 * (front + rear)
     centre = 0.5 * (front - rear)
+    extra = peds.shape[1] > 4
     for ci in range(cand.shape[0]):
         p = cand[ci]
+        r_extra = peds[p, 4] if extra else 0.0
         vx = peds[p, PED_V] * math.cos(peds[p, PED_PHI])
         vy = peds[p, PED_V] * math.sin(peds[p, PED_PHI])
         best = math.inf
@@ -227,6 +231,8 @@ def check_candidates(
             outside = math.hypot(max(ex, 0.0), max(ey, 0.0))
             inside = min(max(ex, ey), 0.0)
             d = outside + inside - r_p
+            if extra:
+                d -= r_extra  # as modules.check: (distcarped - r_p) - extra
             if d < best:
                 best = d
                 t_best = k

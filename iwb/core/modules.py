@@ -103,13 +103,16 @@ def check(
     margin_m: float,
 ) -> CheckResult:
     """Distance check of every pedestrian (rows of ``peds``, (N, 4)) against the prediction;
-    pedestrians walk straight at constant speed and direction (thesis eqs. 3.12-3.13)."""
+    pedestrians walk straight at constant speed and direction (thesis eqs. 3.12-3.13). A fifth
+    column, when present, is each pedestrian's extra disc radius [m] (the robust IWB)."""
     k = pred.k_s
     vx = peds[:, PED_V] * np.cos(peds[:, PED_PHI])
     vy = peds[:, PED_V] * np.sin(peds[:, PED_PHI])
     px = peds[:, PED_X, None] + vx[:, None] * k[None, :]
     py = peds[:, PED_Y, None] + vy[:, None] * k[None, :]
     dist = distcarped(pred.x, pred.y, pred.psi, px, py, geometry, r_p_m)  # (N, K)
+    if peds.shape[1] > 4:
+        dist = dist - peds[:, 4:5]
     below = dist < margin_m
     hit = np.asarray(below.any(axis=1), dtype=np.bool_)
     imin = np.argmin(dist, axis=1)

@@ -72,7 +72,8 @@ class Percept:
     pedestrian, in the observation's order (distances to the truth can be reused).
     With imperfect knowledge (:mod:`iwb.core.sensing`): ``cov`` (N, 4, 4), each track's
     covariance of [x m, y m, vx m/s, vy m/s]; ``age_s`` (N,), the time since its last
-    measurement; ``ego``, the ego state as the system knows it (None: the truth)."""
+    measurement; ``meas_xy`` (N, 2), its last measured position [m] (unfiltered, at
+    ``t - age_s``); ``ego``, the ego state as the system knows it (None: the truth)."""
 
     ped_ids: list[str]
     peds: FloatArray
@@ -81,6 +82,7 @@ class Percept:
     cov: FloatArray | None = None
     age_s: FloatArray | None = None
     ego: EgoState | None = None
+    meas_xy: FloatArray | None = None
 
 
 class Perception(Protocol):

@@ -518,6 +518,8 @@ class TrackBank:
         self.x: dict[str, FloatArray] = {}
         self.p: dict[str, FloatArray] = {}
         self.t: dict[str, float] = {}
+        self.z_xy: dict[str, tuple[float, float]] = {}
+        """Each track's last measured position [m] (unfiltered)."""
         self.stale = 0
         self._q = spec.accel_sigma_mps2**2
 
@@ -546,6 +548,7 @@ class TrackBank:
             else:
                 p[2, 2] = p[3, 3] = self.vp_max_mps**2
             self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
+            self.z_xy[m.pid] = (float(m.z[0]), float(m.z[1]))
             return
         if m.t_meas_s < t0 - TIME_EPS_S:
             self.stale += 1
@@ -562,11 +565,12 @@ class TrackBank:
         ikh = np.eye(4) - k @ h
         p = ikh @ p @ ikh.T + k @ r[idx, idx] @ k.T  # Joseph form: stays symmetric PSD
         self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
+        self.z_xy[m.pid] = (float(m.z[0]), float(m.z[1]))
 
     def drop_older_than(self, t_s: float) -> None:
         """Forget tracks whose last measurement is more than ``timeout_s`` before ``t_s``."""
         for pid in [p for p, t in self.t.items() if t_s - t > self.timeout_s + TIME_EPS_S]:
-            del self.x[pid], self.p[pid], self.t[pid]
+            del self.x[pid], self.p[pid], self.t[pid], self.z_xy[pid]
 
     def predict(self, t_s: float) -> tuple[list[str], FloatArray, FloatArray, FloatArray]:
         """(ids sorted, means (N, 4) [x, y, vx, vy], covariances (N, 4, 4), ages (N,) [s])
@@ -687,7 +691,8 @@ class SensedPerceive:
             self.delivered += len(ready)
         self.tracks.drop_older_than(obs.t_s)
         tids, means, covs, ages = self.tracks.predict(obs.t_s)
+        z_xy = np.array([self.tracks.z_xy[p] for p in tids], dtype=np.float64).reshape(-1, 2)
         radius = np.array([self._radius.get(p, 0.0) for p in tids], dtype=np.float64)
         ego = self.ego_noise(obs.ego) if self.ego_noise is not None else None
         peds = to_model_states(means, self.vp_max_mps)
-        return Percept(tids, peds, radius, False, cov=covs, age_s=ages, ego=ego)
+        return Percept(tids, peds, radius, False, cov=covs, age_s=ages, ego=ego, meas_xy=z_xy)

@@ -30,6 +30,7 @@ driver (default) or SUMO's pedestrian-blind one, which drives on after each stop
 from __future__ import annotations
 
 import copy
+import dataclasses
 import logging
 import math
 import zlib
@@ -48,6 +49,7 @@ from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
+from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import SensedPerceive, SensingSpec
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
@@ -338,6 +340,10 @@ class EquippedVehicle:
             else None
         )
         self._range_ctrl = controller if isinstance(controller, RangeLimited) else None
+        self.robust = controller if isinstance(controller, RobustIWBController) else None
+        """The controller when it takes the whole percept (tracks' covariances and ages)."""
+        if self.robust is not None and settings.sensing is not None:
+            self.robust.assume(settings.sensing)
         if settings.adaptive_range:
             self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
@@ -400,13 +406,13 @@ class EquippedVehicle:
         peds = percept.peds
         ego = obs.ego if percept.ego is None else percept.ego  # as the system knows it
         try:
-            dec = self._decide(api, ego, peds, percept.ped_ids)
+            dec = self._decide(api, ego, peds, percept.ped_ids, percept)
         except StateError:  # no cost on the hot path: only a rejected step pays
             clamped = self._clamped(percept, t_s)
             if clamped is None:
                 raise
             peds = clamped
-            dec = self._decide(api, ego, peds, percept.ped_ids)
+            dec = self._decide(api, ego, peds, percept.ped_ids, percept)
         driver = self.act.driver
         decel_cmd = driver.decel_cmd_mps2  # commanded for the step just ended
         hold = (
@@ -435,10 +441,17 @@ class EquippedVehicle:
             self.finish("ego stopped")
 
     def _decide(
-        self, api: ModuleType, ego: EgoState, peds: FloatArray, ids: Sequence[str]
+        self,
+        api: ModuleType,
+        ego: EgoState,
+        peds: FloatArray,
+        ids: Sequence[str],
+        percept: Percept | None = None,
     ) -> Decision:
         """The decide stage on the ego state the system knows; a route-predicting IWB also
         gets the path ahead from SUMO."""
+        if self.robust is not None and percept is not None:
+            return self.robust.step_percept(ego, dataclasses.replace(percept, peds=peds))
         if self.route_ctrl is None or self.path_ahead is None:
             return self.controller.step(ego, peds, ids)
         path = self.path_ahead(api, self.route_ctrl.reach_m(ego))

@@ -1,0 +1,299 @@
+"""The robust IWB (``iwb_robust``): IWB that stays safe when its knowledge is late, noisy and
+incomplete (docs/sensing.md section 3; the thesis's outlook, chapter 5).
+
+- **Information, sound under bounded uncertainty.** With the pedestrian's last measured
+  position ``z`` (error at most ``e_p``) taken ``age`` seconds ago, its true position now lies
+  within ``e_p + vp_max * age`` of ``z``; with the ego's position error at most ``e_x`` and yaw
+  error at most ``eps``, a pedestrian at ``q`` in the perceived ego frame is at most
+  ``delta = (e_p + vp_max age + e_x)(1 + eps) + eps |q|`` from where it truly is in the true
+  ego frame. The sound region is an intersection of half-planes, so testing
+  ``max_j (u_j . q - bound_kj) <= delta`` contains every admissible contact (proof in the
+  docs). The speed bin is widened by the speed error and t_f is the largest over the speed
+  interval. ``iwb.soundness`` checks it on delayed, noisy observations inside the bounds.
+- **Warning and Braking** on the latency-compensated track (its CV prediction to now), the
+  pedestrian disc inflated by ``warn_sigma`` standard deviations of the track's position
+  covariance propagated to the time the car reaches it, plus the ego's position bound; the
+  Braking prediction starts braking after the reaction time plus the actuation delay.
+- **Graded risk zones** (thesis outlook): the Information regions built from intervals of
+  1, 2 and 3 times the bounds around the current states; ``risk`` = how many of them hold the
+  pedestrian (3: even the tightest interval can collide).
+
+With perfect knowledge (no sensing, zero bounds) its decisions are IWB's.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from iwb.core import kernels
+from iwb.core.controller import IWBController
+from iwb.core.decision import Decision
+from iwb.core.derived import Derived, derive
+from iwb.core.information import InfoResult, SoundInformation, _SoundRegion
+from iwb.core.kinematics import grid_points
+from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.perception import Percept
+from iwb.core.sensing import SensingSpec
+from iwb.core.state import EgoState, FloatArray, check_step_inputs
+
+INFO_SIGMA = 3.5
+"""Bounds from Gaussian errors: this many standard deviations (a 2-D error exceeds 3.5 sigma
+per axis with probability exp(-3.5^2 / 2) = 0.2 %)."""
+WARN_SIGMA = 1.0
+"""Warning/Braking inflate the pedestrian disc by this many standard deviations."""
+RISK_LEVELS = (1.0, 2.0, 3.0)
+"""Interval widths (multiples of the bounds) of the graded risk zones."""
+
+
+@dataclass(frozen=True, slots=True)
+class UncertaintyBounds:
+    """Bounds on what the system does not know exactly (all >= 0)."""
+
+    ped_pos_m: float = 0.0
+    """A pedestrian measurement's position error [m] at most."""
+    ego_pos_m: float = 0.0
+    """The ego's localisation error [m] at most."""
+    ego_heading_rad: float = 0.0
+    """Its yaw error [rad] at most."""
+    ego_speed_mps: float = 0.0
+    """Its speed error [m/s] at most."""
+    actuation_delay_s: float = 0.0
+    """Delay [s] from the brake decision to the start of the brake's ramp."""
+    warn_sigma: float = WARN_SIGMA
+    """Warning/Braking inflation in standard deviations of the track."""
+
+    @classmethod
+    def from_sensing(cls, spec: SensingSpec, n_sigma: float = INFO_SIGMA) -> UncertaintyBounds:
+        """Bounds of ``n_sigma`` standard deviations of a sensing spec's Gaussian errors."""
+        sig = [s.pos_sigma_m for s in (spec.onboard, spec.v2x) if s is not None]
+        e = spec.ego
+        return cls(
+            ped_pos_m=n_sigma * max(sig, default=0.0),
+            ego_pos_m=n_sigma * e.pos_sigma_m,
+            ego_heading_rad=n_sigma * math.radians(e.heading_sigma_deg),
+            ego_speed_mps=n_sigma * e.speed_sigma_mps,
+            actuation_delay_s=e.actuation_delay_s,
+        )
+
+
+class RobustInformation:
+    """The sound Information region tested with a per-pedestrian inflation (module doc)."""
+
+    def __init__(self, sound: SoundInformation) -> None:
+        self.sound = sound
+        self._cache: dict[tuple[int, int], _SoundRegion] = {}
+
+    def region(self, v_lo: float, v_hi: float, n_k: int) -> _SoundRegion:
+        """A region valid for every start speed in [v_lo, v_hi] (the bins it spans)."""
+        w = self.sound.config.sound_speed_bin_mps
+        a, b = int(max(v_lo, 0.0) // w), int(v_hi // w) + 1
+        if b - a == 1:
+            return self.sound.region(v_lo, n_k)
+        reg = self._cache.get((a, b))
+        if reg is None or reg.n_k < n_k:
+            reg = self.sound._build(a * w, b * w, int(n_k * 1.25) + 1)
+            if len(self._cache) > 256:
+                self._cache.pop(next(iter(self._cache)))
+            self._cache[(a, b)] = reg
+        return reg
+
+    def need_m(
+        self, x: float, y: float, psi: float, v_lo: float, v_hi: float, xy: FloatArray,
+        t_f_s: float,
+    ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
+        """Per pedestrian at ``xy`` (N, 2): the smallest inflation [m] at which Information
+        turns ON (min over grid times of max over directions of u_j . q - bound_kj; <= 0: ON
+        without inflation), the grid time [s] where that minimum is reached, and ``|q|``."""
+        n_k = grid_points(t_f_s, self.sound.config.ts_s)
+        reg = self.region(v_lo, v_hi, n_k)
+        c, s = math.cos(psi), math.sin(psi)
+        rx, ry = xy[:, 0] - x, xy[:, 1] - y
+        qx, qy = rx * c + ry * s, ry * c - rx * s
+        dirs = self.sound.dirs
+        proj = qx[:, None] * dirs[:, 0] + qy[:, None] * dirs[:, 1]  # (N, M)
+        excess = (proj[:, None, :] - reg.bound[None, :n_k, :]).max(axis=2)  # (N, K)
+        return np.asarray(excess.min(axis=1)), np.asarray(np.hypot(qx, qy))
+
+    def evaluate(
+        self, x: float, y: float, psi: float, v_lo: float, v_hi: float, xy: FloatArray,
+        t_f_s: float, delta_m: FloatArray,
+    ) -> InfoResult:  # fmt: skip
+        """Information ON where the pedestrian is within ``delta_m`` (N,) of the region."""
+        need, _ = self.need_m(x, y, psi, v_lo, v_hi, xy, t_f_s)
+        on = need <= delta_m
+        return InfoResult(on, np.where(on, 0.0, math.inf))
+
+
+class RobustIWBController:
+    """``iwb_robust``: IWB under bounded uncertainty (module docstring).
+
+    ``step(ego, peds, ped_ids)`` as :class:`IWBController` (the truth: no age, no covariance);
+    the plug-in calls ``step_percept(ego, percept)`` with the tracker's covariances, ages and
+    last measured positions. ``assume(spec)`` sets the bounds from a sensing spec (the plug-in
+    does it at attach). After each step ``risk`` (N,) holds each pedestrian's risk level
+    0-3 and ``inflation_m`` (N,) its Warning/Braking disc inflation."""
+
+    def __init__(
+        self,
+        profile: VehicleProfile | None = None,
+        config: IWBConfig | None = None,
+        bounds: UncertaintyBounds | None = None,
+    ) -> None:
+        self.base = IWBController(profile, config)
+        self.profile, self.config = self.base.profile, self.base.config
+        sound = self.base.info_module
+        if not isinstance(sound, SoundInformation):
+            raise ValueError("iwb_robust needs the sound Information (information_mode 'sound')")
+        self.info = RobustInformation(sound)
+        self.bounds = UncertaintyBounds()
+        self._age_max_s = 0.0
+        self.assume_bounds(bounds if bounds is not None else UncertaintyBounds())
+        self.risk: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
+        self.inflation_m: FloatArray = np.zeros(0)
+        self._poses: FloatArray = np.zeros((0, 6))
+        self.reset()
+
+    def assume(self, spec: SensingSpec) -> None:
+        """Take the bounds of a sensing spec (:meth:`UncertaintyBounds.from_sensing`); its
+        tracker timeout plus the largest latency bound a track's age."""
+        self.assume_bounds(UncertaintyBounds.from_sensing(spec))
+        lat = max([s.latency_s + s.jitter_s for s in (spec.onboard, spec.v2x) if s], default=0.0)
+        self._age_max_s = spec.timeout_s + lat
+
+    def assume_bounds(self, bounds: UncertaintyBounds) -> None:
+        self.bounds = bounds
+        extra = round(bounds.actuation_delay_s / self.config.ts_s)
+        self._t_d = (self.config.reaction_steps + extra) * self.config.ts_s
+
+    def reset(self) -> None:
+        self.latched = False
+        self.steps = 0
+
+    def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] beyond which Information is OFF whatever the track's age: a point at
+        distance r is ON only if r - delta <= extent, with delta at most
+        (e_p + vp_max age_max + e_x)(1 + eps) + eps r (``adaptive_range``)."""
+        b, eps = self.bounds, min(self.bounds.ego_heading_rad, 0.5)
+        extent = self.info.sound.extent_m(ego.v + b.ego_speed_mps, self._t_f(ego))
+        e = b.ped_pos_m + self.config.vp_max_mps * self._age_max_s + b.ego_pos_m
+        return (extent + e * (1.0 + eps)) / (1.0 - eps)
+
+    def _t_f(self, ego: EgoState) -> float:
+        e = self.bounds.ego_speed_mps
+        speeds = (ego.v,) if e == 0 else np.linspace(max(ego.v - e, 0.0), ego.v + e, 5)
+        return max(derive(self.profile, self.config, float(v), ego.ay).t_f_s for v in speeds)
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> Decision:
+        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
+        radius = np.full(arr.shape[0], self.config.r_p_m)
+        names = [str(p) for p in ped_ids] if ped_ids is not None else []
+        return self._step(ego, Percept(names, arr, radius, True), ped_ids)
+
+    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
+        """One step on what the perceive stage knows (tracks with covariance and age)."""
+        return self._step(ego, percept, percept.ped_ids)
+
+    def _step(self, ego: EgoState, percept: Percept, ids: Sequence[Hashable] | None) -> Decision:
+        cfg, prof, b = self.config, self.profile, self.bounds
+        arr = check_step_inputs(
+            ego, percept.peds, ids, prof.limits.v_max_mps, self.base._vp_limit_mps
+        )  # fmt: skip
+        n = arr.shape[0]
+        d = derive(prof, cfg, ego.v, ego.ay)
+        if self.latched and ego.v <= cfg.standstill_mps:
+            self.latched = False
+        info_on = np.zeros(n, dtype=np.bool_)
+        warn_on = np.zeros(n, dtype=np.bool_)
+        brake_on = np.zeros(n, dtype=np.bool_)
+        self.risk = np.zeros(n, dtype=np.int64)
+        self.inflation_m = np.zeros(n)
+        min_d = t_min = brake_min = math.inf
+        trigger: int | None = None
+        if n:
+            age = percept.age_s if percept.age_s is not None else np.zeros(n)
+            z = percept.meas_xy if percept.meas_xy is not None else arr[:, :2]
+            t_f = self._t_f(ego)
+            v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
+            need, dist = self.info.need_m(ego.x, ego.y, ego.psi, v_lo, v_hi, z, t_f)
+            eps = b.ego_heading_rad
+            e_p = b.ped_pos_m + cfg.vp_max_mps * age
+            delta = (e_p + b.ego_pos_m) * (1.0 + eps) + eps * dist
+            info_on = need <= delta
+            base = (cfg.vp_max_mps * age) * (1.0 + eps)  # the part that is not uncertainty
+            spread = np.maximum(delta - base, 0.0)
+            zones = np.array([need <= base + spread * w for w in RISK_LEVELS])
+            self.risk = zones.sum(axis=0).astype(np.int64)
+            cand = np.flatnonzero(info_on)
+            if cand.size:
+                peds5 = np.empty((n, 5))
+                peds5[:, :4] = arr
+                peds5[:, 4] = self._inflation(ego, d.t_f_s, arr, percept.cov, dist)
+                self.inflation_m = peds5[:, 4].copy()
+                min_d, t_min, brake_min, trigger = self._warn_brake(ego, d, peds5, cand,
+                                                                    warn_on, brake_on)  # fmt: skip
+        onset = trigger is not None and not self.latched and ego.v > cfg.standstill_mps
+        if onset:
+            self.latched = True
+        self.steps += 1
+        return Decision(
+            information=bool(info_on.any()),
+            warning=bool(warn_on.any()),
+            braking=self.latched,
+            brake_onset=onset,
+            trigger=trigger if onset else None,
+            trigger_id=(trigger if ids is None else ids[trigger])
+            if onset and trigger is not None
+            else None,
+            t_f_s=d.t_f_s,
+            a_exp_mps2=d.a_exp_mps2,
+            min_distance_m=min_d,
+            t_min_s=t_min,
+            brake_min_distance_m=brake_min,
+            info=info_on,
+            warn=warn_on,
+            brake=brake_on,
+        )
+
+    def _inflation(
+        self, ego: EgoState, t_f_s: float, peds: FloatArray, cov: FloatArray | None,
+        dist: FloatArray,
+    ) -> FloatArray:  # fmt: skip
+        """Per-pedestrian disc inflation [m]: ``warn_sigma`` standard deviations (largest
+        eigenvalue) of the track's position covariance propagated to the time the car reaches
+        it (distance / speed, at most t_f), plus the ego's position and yaw bounds."""
+        b = self.bounds
+        out = np.asarray(np.full(peds.shape[0], b.ego_pos_m) + b.ego_heading_rad * dist)
+        if cov is None:
+            return out
+        t = np.minimum(dist / max(ego.v, 1.0), t_f_s)
+        pp = cov[:, :2, :2] + t[:, None, None] * (cov[:, :2, 2:] + cov[:, 2:, :2])
+        pp = pp + (t * t)[:, None, None] * cov[:, 2:, 2:]
+        tr = pp[:, 0, 0] + pp[:, 1, 1]
+        det = pp[:, 0, 0] * pp[:, 1, 1] - pp[:, 0, 1] * pp[:, 1, 0]
+        lam = 0.5 * tr + np.sqrt(np.maximum(0.25 * tr * tr - det, 0.0))
+        return np.asarray(out + b.warn_sigma * np.sqrt(lam), dtype=np.float64)
+
+    def _warn_brake(
+        self, ego: EgoState, d: Derived, peds5: FloatArray, cand: npt.NDArray[np.int64],
+        warn_on: npt.NDArray[np.bool_], brake_on: npt.NDArray[np.bool_],
+    ) -> tuple[float, float, float, int | None]:  # fmt: skip
+        """Warning then Braking with the compiled kernel (the Braking prediction brakes after
+        the reaction time plus the actuation delay)."""
+        cfg, g = self.config, self.profile.geometry
+        n_k = grid_points(d.t_f_s, cfg.ts_s)
+        if self._poses.shape[0] < n_k:
+            self._poses = np.empty((int(n_k * 1.5) + 1, 6))
+        min_d, t_min, brake_min, trig = kernels.warn_brake(
+            ego.x, ego.y, ego.psi, ego.v, ego.ax,
+            d.a_exp_mps2, self._t_d, d.radius_m, d.turn_sign,
+            cfg.ts_s, n_k, peds5, cand, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m,
+            d.margin_m, self._poses, warn_on, brake_on,
+        )  # fmt: skip
+        return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
