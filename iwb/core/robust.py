@@ -38,6 +38,7 @@ from iwb.core.information import InfoResult, SoundInformation, _SoundRegion
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.perception import Percept
+from iwb.core.risk import collision_probability
 from iwb.core.sensing import SensingSpec
 from iwb.core.state import EgoState, FloatArray, check_step_inputs
 
@@ -46,6 +47,8 @@ INFO_SIGMA = 3.5
 per axis with probability exp(-3.5^2 / 2) = 0.2 %)."""
 WARN_SIGMA = 1.0
 """Warning/Braking inflate the pedestrian disc by this many standard deviations."""
+WARNING_LEVELS = (0.1, 0.3, 0.6)
+"""Collision probabilities from which the graded warning is 1, 2 and 3."""
 RISK_LEVELS = (1.0, 2.0, 3.0)
 """Interval widths (multiples of the bounds) of the graded risk zones."""
 
@@ -103,9 +106,15 @@ class RobustInformation:
         return reg
 
     def need_m(
-        self, x: float, y: float, psi: float, v_lo: float, v_hi: float, xy: FloatArray,
+        self,
+        x: float,
+        y: float,
+        psi: float,
+        v_lo: float,
+        v_hi: float,
+        xy: FloatArray,
         t_f_s: float,
-    ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
+    ) -> tuple[FloatArray, FloatArray]:
         """Per pedestrian at ``xy`` (N, 2): the smallest inflation [m] at which Information
         turns ON (min over grid times of max over directions of u_j . q - bound_kj; <= 0: ON
         without inflation), the grid time [s] where that minimum is reached, and ``|q|``."""
@@ -120,9 +129,16 @@ class RobustInformation:
         return np.asarray(excess.min(axis=1)), np.asarray(np.hypot(qx, qy))
 
     def evaluate(
-        self, x: float, y: float, psi: float, v_lo: float, v_hi: float, xy: FloatArray,
-        t_f_s: float, delta_m: FloatArray,
-    ) -> InfoResult:  # fmt: skip
+        self,
+        x: float,
+        y: float,
+        psi: float,
+        v_lo: float,
+        v_hi: float,
+        xy: FloatArray,
+        t_f_s: float,
+        delta_m: FloatArray,
+    ) -> InfoResult:
         """Information ON where the pedestrian is within ``delta_m`` (N,) of the region."""
         need, _ = self.need_m(x, y, psi, v_lo, v_hi, xy, t_f_s)
         on = need <= delta_m
@@ -143,8 +159,24 @@ class RobustIWBController:
         profile: VehicleProfile | None = None,
         config: IWBConfig | None = None,
         bounds: UncertaintyBounds | None = None,
+        *,
+        probability: bool = True,
+        brakes: bool = True,
     ) -> None:
         self.base = IWBController(profile, config)
+        self.probability = probability
+        """Compute each pedestrian's collision probability every step (:mod:`iwb.core.risk`)."""
+        self.brakes = brakes
+        """False: decide and compute everything but never brake (an observer, e.g. for the
+        reliability diagram of the collision probability)."""
+        self.p_collision: FloatArray = np.zeros(0)
+        """Each pedestrian's collision probability at the last step (0 where Information is
+        off: no admissible motion within the bounds reaches the car)."""
+        self.warning_level = 0
+        """The last step's graded warning: 0 none, 1 p >= 0.1, 2 p >= 0.3, 3 p >= 0.6."""
+        self.p_history: list[float] = []
+        """The largest collision probability of every step so far."""
+        self._ppose: FloatArray = np.zeros((0, 6))
         self.profile, self.config = self.base.profile, self.base.config
         sound = self.base.info_module
         if not isinstance(sound, SoundInformation):
@@ -173,6 +205,7 @@ class RobustIWBController:
     def reset(self) -> None:
         self.latched = False
         self.steps = 0
+        self.p_history = []
 
     def observe_range_m(self, ego: EgoState) -> float:
         """Distance [m] beyond which Information is OFF whatever the track's age: a point at
@@ -204,7 +237,7 @@ class RobustIWBController:
         cfg, prof, b = self.config, self.profile, self.bounds
         arr = check_step_inputs(
             ego, percept.peds, ids, prof.limits.v_max_mps, self.base._vp_limit_mps
-        )  # fmt: skip
+        )
         n = arr.shape[0]
         d = derive(prof, cfg, ego.v, ego.ay)
         if self.latched and ego.v <= cfg.standstill_mps:
@@ -214,6 +247,7 @@ class RobustIWBController:
         brake_on = np.zeros(n, dtype=np.bool_)
         self.risk = np.zeros(n, dtype=np.int64)
         self.inflation_m = np.zeros(n)
+        self.p_collision = np.zeros(n)
         min_d = t_min = brake_min = math.inf
         trigger: int | None = None
         if n:
@@ -236,8 +270,16 @@ class RobustIWBController:
                 peds5[:, :4] = arr
                 peds5[:, 4] = self._inflation(ego, d.t_f_s, arr, percept.cov, dist)
                 self.inflation_m = peds5[:, 4].copy()
-                min_d, t_min, brake_min, trigger = self._warn_brake(ego, d, peds5, cand,
-                                                                    warn_on, brake_on)  # fmt: skip
+                if self.probability:
+                    self._probability(ego, d, arr, percept, cand)
+                min_d, t_min, brake_min, trigger = self._warn_brake(
+                    ego, d, peds5, cand, warn_on, brake_on
+                )
+        p_max = float(self.p_collision.max()) if self.p_collision.size else 0.0
+        self.p_history.append(p_max)
+        self.warning_level = sum(p_max >= lvl for lvl in WARNING_LEVELS)
+        if not self.brakes:
+            trigger = None
         onset = trigger is not None and not self.latched and ego.v > cfg.standstill_mps
         if onset:
             self.latched = True
@@ -261,10 +303,42 @@ class RobustIWBController:
             brake=brake_on,
         )
 
+    def _probability(
+        self,
+        ego: EgoState,
+        d: Derived,
+        arr: FloatArray,
+        percept: Percept,
+        cand: npt.NDArray[np.int64],
+    ) -> None:
+        """Collision probability of the Information candidates under the Warning prediction
+        (thesis 3.2.2: nobody changes), their track covariances and the ego's position error
+        (:func:`iwb.core.risk.collision_probability`)."""
+        cfg, g = self.config, self.profile.geometry
+        n_k = grid_points(d.t_f_s, cfg.ts_s)
+        if self._ppose.shape[0] < n_k:
+            self._ppose = np.empty((int(n_k * 1.5) + 1, 6))
+        n = kernels.predict_poses(
+            ego.x, ego.y, ego.psi, ego.v, ego.ax, False, d.a_exp_mps2, 0.0, d.radius_m,
+            d.turn_sign, cfg.ts_s, n_k, self._ppose,
+        )  # fmt: skip
+        sub = arr[cand]
+        vx, vy = sub[:, 3] * np.cos(sub[:, 2]), sub[:, 3] * np.sin(sub[:, 2])
+        means = np.column_stack([sub[:, 0], sub[:, 1], vx, vy])
+        covs = percept.cov[cand] if percept.cov is not None else np.zeros((cand.size, 4, 4))
+        ego_var = (self.bounds.ego_pos_m / INFO_SIGMA) ** 2
+        self.p_collision[cand] = collision_probability(
+            self._ppose, n, means, covs, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m, ego_var
+        )
+
     def _inflation(
-        self, ego: EgoState, t_f_s: float, peds: FloatArray, cov: FloatArray | None,
+        self,
+        ego: EgoState,
+        t_f_s: float,
+        peds: FloatArray,
+        cov: FloatArray | None,
         dist: FloatArray,
-    ) -> FloatArray:  # fmt: skip
+    ) -> FloatArray:
         """Per-pedestrian disc inflation [m]: ``warn_sigma`` standard deviations (largest
         eigenvalue) of the track's position covariance propagated to the time the car reaches
         it (distance / speed, at most t_f), plus the ego's position and yaw bounds."""
@@ -281,9 +355,14 @@ class RobustIWBController:
         return np.asarray(out + b.warn_sigma * np.sqrt(lam), dtype=np.float64)
 
     def _warn_brake(
-        self, ego: EgoState, d: Derived, peds5: FloatArray, cand: npt.NDArray[np.int64],
-        warn_on: npt.NDArray[np.bool_], brake_on: npt.NDArray[np.bool_],
-    ) -> tuple[float, float, float, int | None]:  # fmt: skip
+        self,
+        ego: EgoState,
+        d: Derived,
+        peds5: FloatArray,
+        cand: npt.NDArray[np.int64],
+        warn_on: npt.NDArray[np.bool_],
+        brake_on: npt.NDArray[np.bool_],
+    ) -> tuple[float, float, float, int | None]:
         """Warning then Braking with the compiled kernel (the Braking prediction brakes after
         the reaction time plus the actuation delay)."""
         cfg, g = self.config, self.profile.geometry
@@ -291,9 +370,26 @@ class RobustIWBController:
         if self._poses.shape[0] < n_k:
             self._poses = np.empty((int(n_k * 1.5) + 1, 6))
         min_d, t_min, brake_min, trig = kernels.warn_brake(
-            ego.x, ego.y, ego.psi, ego.v, ego.ax,
-            d.a_exp_mps2, self._t_d, d.radius_m, d.turn_sign,
-            cfg.ts_s, n_k, peds5, cand, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m,
-            d.margin_m, self._poses, warn_on, brake_on,
-        )  # fmt: skip
+            ego.x,
+            ego.y,
+            ego.psi,
+            ego.v,
+            ego.ax,
+            d.a_exp_mps2,
+            self._t_d,
+            d.radius_m,
+            d.turn_sign,
+            cfg.ts_s,
+            n_k,
+            peds5,
+            cand,
+            g.front_m,
+            g.rear_m,
+            g.half_width_m,
+            cfg.r_p_m,
+            d.margin_m,
+            self._poses,
+            warn_on,
+            brake_on,
+        )
         return min_d, t_min, brake_min, (None if trig < 0 else int(trig))

@@ -130,13 +130,22 @@ class V2XSpec:
 
     def __post_init__(self) -> None:
         _check(self.range_m > 0, "range_m", "> 0 m", self.range_m)
-        for key in ("latency_s", "jitter_s", "pos_sigma_m", "speed_sigma_mps",
-                    "heading_sigma_deg", "d_pos_m", "d_speed_mps", "d_heading_deg"):  # fmt: skip
+        for key in (
+            "latency_s",
+            "jitter_s",
+            "pos_sigma_m",
+            "speed_sigma_mps",
+            "heading_sigma_deg",
+            "d_pos_m",
+            "d_speed_mps",
+            "d_heading_deg",
+        ):
             _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
         _check(0 <= self.loss < 1, "loss", "in [0, 1)", self.loss)
         _check(self.t_gen_min_s > 0, "t_gen_min_s", "> 0 s", self.t_gen_min_s)
-        _check(self.t_gen_max_s >= self.t_gen_min_s, "t_gen_max_s", ">= t_gen_min_s",
-               self.t_gen_max_s)  # fmt: skip
+        _check(
+            self.t_gen_max_s >= self.t_gen_min_s, "t_gen_max_s", ">= t_gen_min_s", self.t_gen_max_s
+        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,8 +164,13 @@ class EgoNoiseSpec:
     """Delay [s] from the brake decision to the start of the brake's jerk ramp."""
 
     def __post_init__(self) -> None:
-        for key in ("pos_sigma_m", "heading_sigma_deg", "speed_sigma_mps", "correlation_s",
-                    "actuation_delay_s"):  # fmt: skip
+        for key in (
+            "pos_sigma_m",
+            "heading_sigma_deg",
+            "speed_sigma_mps",
+            "correlation_s",
+            "actuation_delay_s",
+        ):
             _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
 
     @property
@@ -217,8 +231,9 @@ class SensingSpec:
             return self.tracker.timeout_s
         if self.v2x is None:
             return TRACK_TIMEOUT_S
-        return max(TRACK_TIMEOUT_S,
-                   self.v2x.t_gen_max_s + self.v2x.latency_s + self.v2x.jitter_s + 0.5)  # fmt: skip
+        return max(
+            TRACK_TIMEOUT_S, self.v2x.t_gen_max_s + self.v2x.latency_s + self.v2x.jitter_s + 0.5
+        )
 
     @property
     def tracked(self) -> bool:
@@ -268,9 +283,16 @@ class Measurement:
 
 
 def _noisy(
-    rng_normals: FloatArray, x: float, y: float, vx: float, vy: float,
-    s_pos: float, s_speed: float, s_head: float, with_vel: bool,
-) -> FloatArray:  # fmt: skip
+    rng_normals: FloatArray,
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    s_pos: float,
+    s_speed: float,
+    s_head: float,
+    with_vel: bool,
+) -> FloatArray:
     """[x, y, vx, vy] with noise from four standard normals (position x/y, speed, heading):
     the speed error lies along the noisy heading, unclipped (no bias near standstill)."""
     n = rng_normals
@@ -353,11 +375,23 @@ class OnboardSensor:
             self._missing[pid] = missing
             if not seen[i] or missing:
                 continue
-            z = _noisy(n, float(xy[i, 0]), float(xy[i, 1]), float(vel[i, 0]), float(vel[i, 1]),
-                       s.pos_sigma_m, s.speed_sigma_mps, s_head, s.measures_velocity)  # fmt: skip
+            z = _noisy(
+                n,
+                float(xy[i, 0]),
+                float(xy[i, 1]),
+                float(vel[i, 0]),
+                float(vel[i, 1]),
+                s.pos_sigma_m,
+                s.speed_sigma_mps,
+                s_head,
+                s.measures_velocity,
+            )
             delay = s.latency_s + s.jitter_s * float(u[1])
-            out.append(Measurement(pid, t_s, t_s + delay, z, s.pos_sigma_m,
-                                   s.speed_sigma_mps, s_head, SRC_ONBOARD))  # fmt: skip
+            out.append(
+                Measurement(
+                    pid, t_s, t_s + delay, z, s.pos_sigma_m, s.speed_sigma_mps, s_head, SRC_ONBOARD
+                )
+            )
         return out
 
 
@@ -424,8 +458,11 @@ class V2XChannel:
                 continue
             z = _noisy(n, x, y, vx, vy, s.pos_sigma_m, s.speed_sigma_mps, s_head, True)
             delay = s.latency_s + s.jitter_s * float(u[1])
-            out.append(Measurement(pid, t_s, t_s + delay, z, s.pos_sigma_m,
-                                   s.speed_sigma_mps, s_head, SRC_V2X))  # fmt: skip
+            out.append(
+                Measurement(
+                    pid, t_s, t_s + delay, z, s.pos_sigma_m, s.speed_sigma_mps, s_head, SRC_V2X
+                )
+            )
         return out
 
 
@@ -450,8 +487,12 @@ class EgoNoise:
     speed; :class:`EgoNoiseSpec`), speed kept >= 0."""
 
     def __init__(self, spec: EgoNoiseSpec, ts_s: float, seed: int) -> None:
-        sig = (spec.pos_sigma_m, spec.pos_sigma_m, math.radians(spec.heading_sigma_deg),
-               spec.speed_sigma_mps)  # fmt: skip
+        sig = (
+            spec.pos_sigma_m,
+            spec.pos_sigma_m,
+            math.radians(spec.heading_sigma_deg),
+            spec.speed_sigma_mps,
+        )
         self.process = GaussMarkov(sig, spec.correlation_s, ts_s, _rng(seed, SRC_EGO, "ego"))
 
     def __call__(self, ego: EgoState) -> EgoState:
@@ -526,8 +567,9 @@ class TrackBank:
     def _r(self, m: Measurement) -> FloatArray:
         s = self.spec
         s_v = max(m.sigma_speed_mps, s.min_speed_sigma_mps)
-        return measurement_cov(m.z, max(m.sigma_pos_m, s.min_pos_sigma_m), s_v,
-                               m.sigma_heading_rad, s_v)  # fmt: skip
+        return measurement_cov(
+            m.z, max(m.sigma_pos_m, s.min_pos_sigma_m), s_v, m.sigma_heading_rad, s_v
+        )
 
     def update(self, measurements: Sequence[Measurement]) -> None:
         for m in sorted(measurements, key=lambda m: (m.t_meas_s, m.source, m.pid)):
