@@ -251,6 +251,102 @@ def run(
     return report
 
 
+@dataclass(frozen=True, slots=True)
+class ObservationBounds:
+    """What the robust sampler's observations may get wrong (docs/sensing.md section 3.1):
+    latency/age of the pedestrian measurement [s], its position error [m], the ego's position
+    error [m], yaw error [deg] and speed error [m/s]."""
+
+    latency_s: float = 0.3
+    ped_pos_m: float = 0.5
+    ego_pos_m: float = 0.3
+    ego_heading_deg: float = 2.0
+    ego_speed_mps: float = 0.3
+
+
+def _in_disc(rng: np.random.Generator, n: int, radius: FloatArray | float) -> FloatArray:
+    """n points in discs of ``radius`` (half of them on the boundary: the worst case)."""
+    ang = rng.uniform(-math.pi, math.pi, n)
+    rr = np.where(rng.random(n) < 0.5, 1.0, np.sqrt(rng.random(n))) * radius
+    return np.column_stack([rr * np.cos(ang), rr * np.sin(ang)])
+
+
+def run_robust(
+    n_pairs: int,
+    seed: int,
+    profile: VehicleProfile,
+    config: IWBConfig,
+    bounds: ObservationBounds = ObservationBounds(),
+    allowance: float = 1.0,
+) -> tuple[Report, Report]:
+    """The robust Information (``iwb_robust``) on delayed, noisy observations of colliding
+    pairs: each pair's pedestrian is observed ``age`` <= latency ago (it walked at most
+    vp_max * age since: its position then is sampled that far from where it starts), with a
+    position error <= ped_pos_m, and the ego with position, yaw and speed errors inside the
+    bounds. Returns (robust, plain): the robust test's escapes and k*-slice escapes (must be
+    0) and those of the plain sound region on the same observations (it has no allowance, so
+    its k* slices miss). ``allowance`` scales the robust test's inflation (< 1: a test that
+    must fail)."""
+    from iwb.core.robust import RobustInformation, UncertaintyBounds
+
+    rng = np.random.default_rng(seed)
+    sound = SoundInformation(profile, config)
+    robust = RobustInformation(sound)
+    eps = math.radians(bounds.ego_heading_deg)
+    ub = UncertaintyBounds(bounds.ped_pos_m, bounds.ego_pos_m, eps, bounds.ego_speed_mps)
+    rep_r, rep_p = Report("robust"), Report("sound_on_observations")
+    while rep_r.pairs < n_pairs:
+        m = min(5000, n_pairs - rep_r.pairs)
+        pairs = sample_pairs(rng, m + m // 20 + 10, profile, config)
+        take = min(m, pairs.v0.shape[0])
+        age = rng.uniform(0.0, bounds.latency_s, take)
+        age[rng.random(take) < 0.3] = bounds.latency_s
+        then = pairs.ped_start[:take] - _in_disc(rng, take, config.vp_max_mps * age)
+        z = then + _in_disc(rng, take, bounds.ped_pos_m)
+        ego_xy = _in_disc(rng, take, bounds.ego_pos_m)
+        ego_psi = rng.uniform(-eps, eps, take)
+        v_obs = np.maximum(pairs.v0[:take] + rng.uniform(-1, 1, take) * bounds.ego_speed_mps, 0)
+        for i in range(take):
+            x, y, psi, v = (
+                float(ego_xy[i, 0]),
+                float(ego_xy[i, 1]),
+                float(ego_psi[i]),
+                float(v_obs[i]),
+            )
+            v_lo, v_hi = max(v - ub.ego_speed_mps, 0.0), v + ub.ego_speed_mps
+            t_f = float(pairs.t_f[i])
+            need, dist = robust.need_m(x, y, psi, v_lo, v_hi, z[i : i + 1], t_f)
+            e_p = ub.ped_pos_m + config.vp_max_mps * age[i]
+            delta = allowance * ((e_p + ub.ego_pos_m) * (1.0 + eps) + eps * dist)
+            rep_r.pairs += 1
+            rep_p.pairs += 1
+            if not bool(need[0] <= delta[0]):
+                rep_r.escapes += 1
+                if len(rep_r.examples) < 5:
+                    rep_r.examples.append(
+                        {
+                            "v0_mps": float(pairs.v0[i]),
+                            "age_s": float(age[i]),
+                            "need_m": float(need[0]),
+                            "delta_m": float(delta[0]),
+                        }
+                    )
+            plain = sound.evaluate(x, y, psi, v, z[i : i + 1], t_f)
+            if not bool(plain.on[0]):
+                rep_p.escapes += 1
+            # The k* slice alone (the sensitive test, see Report): robust and plain.
+            i_k = round(float(pairs.k_star[i]) / config.ts_s)
+            c, sn = math.cos(psi), math.sin(psi)
+            rx, ry = float(z[i, 0]) - x, float(z[i, 1]) - y
+            q = np.array([rx * c + ry * sn, ry * c - rx * sn])
+            slice_r = robust.region(v_lo, v_hi, i_k + 1).bound[i_k]
+            if (sound.dirs @ q - slice_r).max() > delta[0]:
+                rep_r.slice_escapes += 1
+            if (sound.dirs @ q - sound.region(v, i_k + 1).bound[i_k]).max() > 0.0:
+                rep_p.slice_escapes += 1
+    return rep_r, rep_p
+
+
 def write_reports(reports: Sequence[Report], path: Path, seed: int, profile: str) -> None:
     """Write one CSV row per construction (``mode, pairs, escapes, slice_escapes, seed,
     profile``; counts, no timings, so the same seed gives the same bytes)."""
@@ -271,8 +367,28 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--modes", default="sound,thesis")
     ap.add_argument("--profile", default="carmaker_demo")
     ap.add_argument("--out", type=Path, default=Path("results/soundness/summary.csv"))
+    ap.add_argument(
+        "--robust-out",
+        type=Path,
+        default=None,
+        help="also run the robust Information on delayed, noisy observations "
+        "(ObservationBounds defaults) and write its counts here",
+    )
     args = ap.parse_args(argv)
     profile, config = load_profile(args.profile), IWBConfig()
+    if args.robust_out is not None:
+        t0 = time.perf_counter()
+        r_rob, r_plain = run_robust(args.pairs, args.seed, profile, config)
+        for rep in (r_rob, r_plain):
+            print(
+                f"{rep.mode:>21}: {rep.pairs} colliding pairs seen late and noisily "
+                f"({ObservationBounds()}), escapes {rep.escapes}, k*-slice escapes "
+                f"{rep.slice_escapes}  "
+                f"[{time.perf_counter() - t0:.1f} s]"
+            )
+        write_reports([r_rob, r_plain], args.robust_out, args.seed, args.profile)
+        if r_rob.escapes or r_rob.slice_escapes:
+            return 1
     reports = []
     for mode in args.modes.split(","):
         t0 = time.perf_counter()

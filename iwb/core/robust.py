@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -35,6 +36,7 @@ from iwb.core.controller import IWBController
 from iwb.core.decision import Decision
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, _SoundRegion
+from iwb.core.kernels import _jit
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.perception import Percept
@@ -84,6 +86,55 @@ class UncertaintyBounds:
         )
 
 
+@_jit
+def info_need(
+    x: float,
+    y: float,
+    c: float,
+    s: float,
+    xy: Any,
+    dirs: Any,
+    union: Any,
+    bound: Any,
+    n_k: int,
+    cap: Any,
+    out_need: Any,
+    out_dist: Any,
+) -> None:
+    """For pedestrians at ``xy`` (N, 2) around the car at (x, y) with heading cos/sin (c, s):
+    ``out_need[i]`` = min over grid times k < n_k of max over directions j of
+    (u_j . q - bound[k, j]), exact where it is at most ``cap[i]`` and otherwise some value
+    above ``cap[i]`` (early exits); ``out_dist[i]`` = |q|. As RobustInformation.need_m."""
+    m = dirs.shape[0]
+    proj = np.empty(m)
+    for i in range(xy.shape[0]):
+        rel_x = xy[i, 0] - x
+        rel_y = xy[i, 1] - y
+        qx = rel_x * c + rel_y * s
+        qy = rel_y * c - rel_x * s
+        out_dist[i] = math.hypot(qx, qy)
+        lower = -math.inf  # max_j (proj - union) <= need: the broad phase
+        for j in range(m):
+            p = qx * dirs[j, 0] + qy * dirs[j, 1]
+            proj[j] = p
+            lower = max(lower, p - union[j])
+        if lower > cap[i]:
+            out_need[i] = lower
+            continue
+        best = math.inf
+        for k in range(n_k):
+            worst = -math.inf
+            for j in range(m):
+                e = proj[j] - bound[k, j]
+                if e > worst:
+                    worst = e
+                    if worst >= best:
+                        break
+            if worst < best:
+                best = worst
+        out_need[i] = best
+
+
 class RobustInformation:
     """The sound Information region tested with a per-pedestrian inflation (module doc)."""
 
@@ -104,6 +155,38 @@ class RobustInformation:
                 self._cache.pop(next(iter(self._cache)))
             self._cache[(a, b)] = reg
         return reg
+
+    def need_fast(
+        self,
+        x: float,
+        y: float,
+        psi: float,
+        v_lo: float,
+        v_hi: float,
+        xy: FloatArray,
+        t_f_s: float,
+        cap: FloatArray,
+    ) -> tuple[FloatArray, FloatArray]:
+        """:meth:`need_m` with the compiled kernel, exact up to ``cap`` (N,) [m]."""
+        n_k = grid_points(t_f_s, self.sound.config.ts_s)
+        reg = self.region(v_lo, v_hi, n_k)
+        n = xy.shape[0]
+        need, dist = np.empty(n), np.empty(n)
+        info_need(
+            x,
+            y,
+            math.cos(psi),
+            math.sin(psi),
+            np.ascontiguousarray(xy),
+            self.sound.dirs,
+            reg.union,
+            reg.bound,
+            n_k,
+            cap,
+            need,
+            dist,
+        )
+        return need, dist
 
     def need_m(
         self,
@@ -255,12 +338,16 @@ class RobustIWBController:
             z = percept.meas_xy if percept.meas_xy is not None else arr[:, :2]
             t_f = self._t_f(ego)
             v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
-            need, dist = self.info.need_m(ego.x, ego.y, ego.psi, v_lo, v_hi, z, t_f)
             eps = b.ego_heading_rad
             e_p = b.ped_pos_m + cfg.vp_max_mps * age
+            # the inflation at the widest risk zone: an upper bound of every test below
+            rough = np.hypot(z[:, 0] - ego.x, z[:, 1] - ego.y)
+            base = (cfg.vp_max_mps * age) * (1.0 + eps)  # the part that is not uncertainty
+            cap_unc = (e_p + b.ego_pos_m) * (1.0 + eps) + eps * rough - base
+            cap = base + max(RISK_LEVELS) * np.maximum(cap_unc, 0.0) + 1e-9
+            need, dist = self.info.need_fast(ego.x, ego.y, ego.psi, v_lo, v_hi, z, t_f, cap)
             delta = (e_p + b.ego_pos_m) * (1.0 + eps) + eps * dist
             info_on = need <= delta
-            base = (cfg.vp_max_mps * age) * (1.0 + eps)  # the part that is not uncertainty
             spread = np.maximum(delta - base, 0.0)
             zones = np.array([need <= base + spread * w for w in RISK_LEVELS])
             self.risk = zones.sum(axis=0).astype(np.int64)
@@ -319,9 +406,20 @@ class RobustIWBController:
         if self._ppose.shape[0] < n_k:
             self._ppose = np.empty((int(n_k * 1.5) + 1, 6))
         n = kernels.predict_poses(
-            ego.x, ego.y, ego.psi, ego.v, ego.ax, False, d.a_exp_mps2, 0.0, d.radius_m,
-            d.turn_sign, cfg.ts_s, n_k, self._ppose,
-        )  # fmt: skip
+            ego.x,
+            ego.y,
+            ego.psi,
+            ego.v,
+            ego.ax,
+            False,
+            d.a_exp_mps2,
+            0.0,
+            d.radius_m,
+            d.turn_sign,
+            cfg.ts_s,
+            n_k,
+            self._ppose,
+        )
         sub = arr[cand]
         vx, vy = sub[:, 3] * np.cos(sub[:, 2]), sub[:, 3] * np.sin(sub[:, 2])
         means = np.column_stack([sub[:, 0], sub[:, 1], vx, vy])
