@@ -9,6 +9,10 @@
 4. Peak memory (max RSS) of a batch worker.
 5. Busy intersection: the 4-arm net with >= 100 SUMO walkers and the ego turning left through
    them, IWB on at 0.01 s: real-time factor (and without IWB).
+6. Imperfect knowledge: the robust IWB per step for 1 pedestrian (a tracked percept, bounds
+   of a 100 ms / 0.3 m sensor; collision probability off) beside IWB on the same state, and
+   the collision probability per pedestrian and step (512 draws) on a straight and a turning
+   prediction, with its largest difference to a 10^4-sample Monte Carlo.
 Writes ``results/bench/bench.csv`` (metric, value, unit). Not a test: figures vary by machine.
 """
 
@@ -195,6 +199,73 @@ def busy_intersection(period_s: float = 2.0, t_s: float = 20.0) -> list[Row]:
     return rows
 
 
+def robust(repeat: int = 3000) -> list[Row]:
+    from iwb.core import kernels
+    from iwb.core.perception import Percept
+    from iwb.core.risk import collision_probability, monte_carlo_probability
+    from iwb.core.robust import RobustIWBController
+    from iwb.core.sensing import OnboardSpec, SensingSpec
+
+    profile = load_profile("sumo_ego")
+    ego = EgoState(0.0, 0.0, 0.0, kmh_to_mps(50))
+    peds = realistic_pedestrians(1, np.random.default_rng(1))
+    cov = np.diag([0.09, 0.09, 0.09, 0.09])[None]
+    pc = Percept(
+        ["p"],
+        peds,
+        np.array([0.5]),
+        True,
+        cov=cov,
+        age_s=np.array([0.1]),
+        meas_xy=peds[:, :2].copy(),
+    )
+    iwb = IWBController(profile, IWBConfig())
+    rob = RobustIWBController(profile, IWBConfig(), probability=False)
+    rob.assume(SensingSpec(onboard=OnboardSpec(latency_s=0.1, pos_sigma_m=0.3)))
+    rows: list[Row] = []
+    def plain() -> None:
+        iwb.step(ego, peds, ["p"])
+        iwb.reset()
+
+    def robust_step() -> None:
+        rob.step_percept(ego, pc)
+        rob.reset()
+
+    for name, fn in (("iwb", plain), ("iwb_robust", robust_step)):
+        med, p95 = _time_us(fn, repeat)
+        rows += [(f"{name}_1ped_median", med, "us/step"), (f"{name}_1ped_p95", p95, "us/step")]
+    g = profile.geometry
+    poses = np.empty((400, 6))
+    for label, ay in (("straight", 0.0), ("turn", 2.0)):
+        v = kmh_to_mps(40)
+        radius = math.inf if ay == 0 else v * v / ay
+        n = kernels.predict_poses(
+            0.0, 0.0, 0.0, v, 0.0, False, -8.0, 0.0, radius, 1.0 if ay else 0.0, STEP_S, 250, poses
+        )
+        mean = np.array([16.0, -2.5, 0.0, 1.4])
+        if ay:
+            mean[:2] = poses[120, 1], poses[120, 2] - 2.5
+        c = np.diag([0.09, 0.09, 0.04, 0.04])
+
+        def prob(mean: np.ndarray = mean, c: np.ndarray = c, n: int = n) -> None:
+            collision_probability(
+                poses, n, mean[None], c[None], g.front_m, g.rear_m, g.half_width_m, 0.5
+            )
+
+        med, p95 = _time_us(prob, repeat // 3)
+        p = collision_probability(
+            poses, n, mean[None], c[None], g.front_m, g.rear_m, g.half_width_m, 0.5
+        )[0]
+        ref = monte_carlo_probability(poses, n, mean, c, g.front_m, g.rear_m, g.half_width_m, 0.5)
+        rows += [
+            (f"collision_probability_{label}_median", med, "us/pedestrian-step"),
+            (f"collision_probability_{label}_p95", p95, "us/pedestrian-step"),
+            (f"collision_probability_{label}_value", p, "p (512 draws)"),
+            (f"collision_probability_{label}_mc_diff", abs(p - ref), "vs 10^4-sample MC"),
+        ]
+    return rows
+
+
 def main(out: Path = Path("results/bench/bench.csv")) -> int:
     nets.build_all()
     rows: list[Row] = []
@@ -203,6 +274,7 @@ def main(out: Path = Path("results/bench/bench.csv")) -> int:
         ("closed loop", closed_loop),
         ("batch", batch),
         ("busy intersection", busy_intersection),
+        ("imperfect knowledge", robust),
     ):
         t0 = time.perf_counter()
         part = fn()

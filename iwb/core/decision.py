@@ -10,12 +10,16 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core.perception import Percept
 from iwb.core.state import EgoState
+
+if TYPE_CHECKING:
+    from iwb.core.sensing import SensingSpec
 
 BoolArray = npt.NDArray[np.bool_]
 
@@ -107,6 +111,20 @@ class RangeLimited(Protocol):
 
     def observe_range_m(self, ego: EgoState) -> float:
         """Distance [m] from the CoM beyond which no pedestrian can change its decision."""
+        ...
+
+
+@runtime_checkable
+class PerceptAware(Protocol):
+    """A controller that takes the whole percept (tracks with covariances and ages) and the
+    sensing spec's bounds (the robust IWB, or a probability observer around any controller)."""
+
+    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
+        """Decide for this step on what the perceive stage knows."""
+        ...
+
+    def assume(self, spec: SensingSpec) -> None:
+        """Take the bounds of the sensing spec the plug-in runs with."""
         ...
 
 

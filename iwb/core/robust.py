@@ -135,6 +135,90 @@ def info_need(
         out_need[i] = best
 
 
+@_jit
+def robust_terms(
+    x: float,
+    y: float,
+    c: float,
+    s: float,
+    z: Any,
+    age: Any,
+    peds: Any,
+    cov: Any,
+    has_cov: bool,
+    v: float,
+    t_f: float,
+    vp_max: float,
+    ped_pos: float,
+    ego_pos: float,
+    eps: float,
+    warn_sigma: float,
+    dirs: Any,
+    union: Any,
+    bound: Any,
+    n_k: int,
+    out: Any,
+) -> None:
+    """Per pedestrian, one pass (as RobustIWBController's numpy description in its docs):
+    the Information test with the inflation delta = (e_p + vp_max age + e_x)(1 + eps) +
+    eps |q| (``out[i, 0]`` = 1 if ON), the risk level 0-3 (``out[i, 1]``: how many of the
+    zones base + w (delta - base), w = 1, 2, 3, hold the pedestrian; base = vp_max age
+    (1 + eps) is the part that is not uncertainty) and the Warning/Braking disc inflation
+    (``out[i, 2]``: e_x + eps |q| + warn_sigma sqrt(largest eigenvalue of the track's position
+    covariance propagated to t = min(|q| / max(v, 1), t_f)))."""
+    m = dirs.shape[0]
+    proj = np.empty(m)
+    for i in range(z.shape[0]):
+        rel_x = z[i, 0] - x
+        rel_y = z[i, 1] - y
+        qx = rel_x * c + rel_y * s
+        qy = rel_y * c - rel_x * s
+        dist = math.hypot(qx, qy)
+        base = vp_max * age[i] * (1.0 + eps)
+        delta = (ped_pos + vp_max * age[i] + ego_pos) * (1.0 + eps) + eps * dist
+        spread = max(delta - base, 0.0)
+        cap = base + 3.0 * spread + 1e-9
+        lower = -math.inf
+        for j in range(m):
+            p = qx * dirs[j, 0] + qy * dirs[j, 1]
+            proj[j] = p
+            lower = max(lower, p - union[j])
+        need = lower
+        if lower <= cap:
+            best = math.inf
+            for k in range(n_k):
+                worst = -math.inf
+                for j in range(m):
+                    e = proj[j] - bound[k, j]
+                    if e > worst:
+                        worst = e
+                        if worst >= best:
+                            break
+                if worst < best:
+                    best = worst
+            need = best
+        out[i, 0] = 1.0 if need <= delta else 0.0
+        risk = 0.0
+        for w in (1.0, 2.0, 3.0):
+            if need <= base + w * spread:
+                risk += 1.0
+        out[i, 1] = risk
+        # Warning/Braking inflation at the track mean (peds[i, 0:2])
+        px, py = peds[i, 0] - x, peds[i, 1] - y
+        dm = math.hypot(px, py)
+        infl = ego_pos + eps * dm
+        if has_cov:
+            t = min(dm / max(v, 1.0), t_f)
+            a = cov[i, 0, 0] + 2.0 * t * cov[i, 0, 2] + t * t * cov[i, 2, 2]
+            d = cov[i, 1, 1] + 2.0 * t * cov[i, 1, 3] + t * t * cov[i, 3, 3]
+            b = cov[i, 0, 1] + t * (cov[i, 0, 3] + cov[i, 2, 1]) + t * t * cov[i, 2, 3]
+            tr = a + d
+            det = a * d - b * b
+            lam = 0.5 * tr + math.sqrt(max(0.25 * tr * tr - det, 0.0))
+            infl += warn_sigma * math.sqrt(max(lam, 0.0))
+        out[i, 2] = infl
+
+
 class RobustInformation:
     """The sound Information region tested with a per-pedestrian inflation (module doc)."""
 
@@ -260,6 +344,7 @@ class RobustIWBController:
         self.p_history: list[float] = []
         """The largest collision probability of every step so far."""
         self._ppose: FloatArray = np.zeros((0, 6))
+        self._no_cov: FloatArray = np.zeros((1, 4, 4))
         self.profile, self.config = self.base.profile, self.base.config
         sound = self.base.info_module
         if not isinstance(sound, SoundInformation):
@@ -336,27 +421,43 @@ class RobustIWBController:
         if n:
             age = percept.age_s if percept.age_s is not None else np.zeros(n)
             z = percept.meas_xy if percept.meas_xy is not None else arr[:, :2]
-            t_f = self._t_f(ego)
+            t_f = d.t_f_s if b.ego_speed_mps == 0 else self._t_f(ego)
             v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
-            eps = b.ego_heading_rad
-            e_p = b.ped_pos_m + cfg.vp_max_mps * age
-            # the inflation at the widest risk zone: an upper bound of every test below
-            rough = np.hypot(z[:, 0] - ego.x, z[:, 1] - ego.y)
-            base = (cfg.vp_max_mps * age) * (1.0 + eps)  # the part that is not uncertainty
-            cap_unc = (e_p + b.ego_pos_m) * (1.0 + eps) + eps * rough - base
-            cap = base + max(RISK_LEVELS) * np.maximum(cap_unc, 0.0) + 1e-9
-            need, dist = self.info.need_fast(ego.x, ego.y, ego.psi, v_lo, v_hi, z, t_f, cap)
-            delta = (e_p + b.ego_pos_m) * (1.0 + eps) + eps * dist
-            info_on = need <= delta
-            spread = np.maximum(delta - base, 0.0)
-            zones = np.array([need <= base + spread * w for w in RISK_LEVELS])
-            self.risk = zones.sum(axis=0).astype(np.int64)
+            n_k = grid_points(t_f, cfg.ts_s)
+            reg = self.info.region(v_lo, v_hi, n_k)
+            cov = percept.cov
+            terms = np.empty((n, 3))
+            robust_terms(
+                ego.x,
+                ego.y,
+                math.cos(ego.psi),
+                math.sin(ego.psi),
+                np.ascontiguousarray(z),
+                np.ascontiguousarray(age, dtype=np.float64),
+                arr,
+                cov if cov is not None else self._no_cov,
+                cov is not None,
+                ego.v,
+                d.t_f_s,
+                cfg.vp_max_mps,
+                b.ped_pos_m,
+                b.ego_pos_m,
+                b.ego_heading_rad,
+                b.warn_sigma,
+                self.info.sound.dirs,
+                reg.union,
+                reg.bound,
+                n_k,
+                terms,
+            )
+            info_on = terms[:, 0] > 0.5
+            self.risk = terms[:, 1].astype(np.int64)
             cand = np.flatnonzero(info_on)
             if cand.size:
                 peds5 = np.empty((n, 5))
                 peds5[:, :4] = arr
-                peds5[:, 4] = self._inflation(ego, d.t_f_s, arr, percept.cov, dist)
-                self.inflation_m = peds5[:, 4].copy()
+                peds5[:, 4] = terms[:, 2]
+                self.inflation_m = terms[:, 2]
                 if self.probability:
                     self._probability(ego, d, arr, percept, cand)
                 min_d, t_min, brake_min, trigger = self._warn_brake(
@@ -428,29 +529,6 @@ class RobustIWBController:
         self.p_collision[cand] = collision_probability(
             self._ppose, n, means, covs, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m, ego_var
         )
-
-    def _inflation(
-        self,
-        ego: EgoState,
-        t_f_s: float,
-        peds: FloatArray,
-        cov: FloatArray | None,
-        dist: FloatArray,
-    ) -> FloatArray:
-        """Per-pedestrian disc inflation [m]: ``warn_sigma`` standard deviations (largest
-        eigenvalue) of the track's position covariance propagated to the time the car reaches
-        it (distance / speed, at most t_f), plus the ego's position and yaw bounds."""
-        b = self.bounds
-        out = np.asarray(np.full(peds.shape[0], b.ego_pos_m) + b.ego_heading_rad * dist)
-        if cov is None:
-            return out
-        t = np.minimum(dist / max(ego.v, 1.0), t_f_s)
-        pp = cov[:, :2, :2] + t[:, None, None] * (cov[:, :2, 2:] + cov[:, 2:, :2])
-        pp = pp + (t * t)[:, None, None] * cov[:, 2:, 2:]
-        tr = pp[:, 0, 0] + pp[:, 1, 1]
-        det = pp[:, 0, 0] * pp[:, 1, 1] - pp[:, 0, 1] * pp[:, 1, 0]
-        lam = 0.5 * tr + np.sqrt(np.maximum(0.25 * tr * tr - det, 0.0))
-        return np.asarray(out + b.warn_sigma * np.sqrt(lam), dtype=np.float64)
 
     def _warn_brake(
         self,

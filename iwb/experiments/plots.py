@@ -196,3 +196,56 @@ def traffic_plot(summary_csv: Path, out: Path) -> None:
     axes[0].set_title("Phantom braking on real SUMO traffic")
     axes[1].set_title("Contacts (the unassisted twin is 'none')")
     _save(fig, out)
+
+
+def robustness_plot(summary: pd.DataFrame, out: Path) -> None:
+    """Collisions in the accident runs and activations on valid near misses, per controller,
+    against latency (sigma 0) and against position sigma (latency 0) (``make robustness``)."""
+    lat = summary[summary["cell"].str.startswith("latency_")]
+    sig = summary[summary["cell"].str.startswith("sigma_") | (summary["cell"] == "latency_0ms")]
+    ctrls = [c for c in dict.fromkeys(summary["controller"]) if c != "none"]
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharey="row")
+    for col, (df, x, xlabel) in enumerate(
+        (
+            (lat, "latency_ms", "latency [ms] (sigma 0)"),
+            (sig, "sigma_m", "position sigma [m] (latency 0)"),
+        )
+    ):
+        for c in ctrls:
+            g = df[df["controller"] == c].sort_values(x)
+            axes[0, col].plot(g[x], g["avoided_pct"], marker="o", label=c)
+            axes[1, col].plot(g[x], g["phantom_activations"], marker="o", label=c)
+        axes[0, col].set_ylabel("accident runs avoided [%]")
+        axes[1, col].set_ylabel("activations on valid near misses")
+        axes[1, col].set_xlabel(xlabel)
+        for r in (0, 1):
+            axes[r, col].grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    axes[0, 0].set_title("Late knowledge")
+    axes[0, 1].set_title("Noisy knowledge")
+    _save(fig, out)
+
+
+def reliability_plot(rel: pd.DataFrame, out: Path) -> None:
+    """Reliability diagram of the predicted collision probability (``make robustness``)."""
+    ok = rel.dropna(subset=["mean_p"])
+    fig, ax = plt.subplots(figsize=(5.5, 5))
+    ax.plot([0, 1], [0, 1], color="grey", lw=1, label="perfectly calibrated")
+    ax.fill_between([0, 1], [-0.05, 0.95], [0.05, 1.05], color="grey", alpha=0.15, label="+-0.05")
+    ax.plot(ok["mean_p"], ok["contact_fraction"], marker="o", label="unassisted runs, noisy cells")
+    for _, r in ok.iterrows():
+        ax.annotate(
+            str(int(r["steps"])),
+            (r["mean_p"], r["contact_fraction"]),
+            fontsize=6,
+            textcoords="offset points",
+            xytext=(3, -8),
+        )
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("predicted collision probability (bin mean)")
+    ax.set_ylabel("fraction of steps whose run ended in contact")
+    ax.set_title("Reliability of the collision probability")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
+    _save(fig, out)

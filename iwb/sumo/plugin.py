@@ -43,13 +43,12 @@ import numpy as np
 from traci.step import StepListener
 
 from iwb.core.controller import IWBController
-from iwb.core.decision import Controller, Decision, RangeLimited
+from iwb.core.decision import Controller, Decision, PerceptAware, RangeLimited
 from iwb.core.params import TIME_EPS_S, ConfigError, IWBConfig, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
-from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import SensedPerceive, SensingSpec
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
@@ -340,7 +339,7 @@ class EquippedVehicle:
             else None
         )
         self._range_ctrl = controller if isinstance(controller, RangeLimited) else None
-        self.robust = controller if isinstance(controller, RobustIWBController) else None
+        self.robust = controller if isinstance(controller, PerceptAware) else None
         """The controller when it takes the whole percept (tracks' covariances and ages)."""
         if self.robust is not None and settings.sensing is not None:
             self.robust.assume(settings.sensing)

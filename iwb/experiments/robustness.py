@@ -1,0 +1,483 @@
+"""Imperfect knowledge, measured (``make robustness``): IWB, the robust IWB and the baselines
+with late, noisy, incomplete perception on scenario 1, the Euro NCAP cases and the near misses.
+
+Every run is a real closed-loop SUMO run (the plug-in with a :class:`SensingSpec`); all
+controllers of a cell and noise seed see the same noise draws (they are keyed by pedestrian
+and frame; docs/sensing.md section 1). Cells: the onboard sensor (120 deg, 80 m, 20 Hz) with
+latency 0-300 ms at sigma 0, position sigma 0.1-0.5 m at latency 0, the corner (100 ms, 0.1 /
+0.3 m), frame rate 10 / 50 Hz, detection probability 0.9 / 0.7 (dropout streaks of 2 frames)
+and V2X alone or with the onboard sensor. Speed and heading noise scale with the position
+sigma (sigma m/s and 20 sigma deg). The unassisted car (``none``) runs in every cell too,
+with a probability observer (:class:`iwb.core.robust.RobustIWBController` that never brakes):
+its per-step collision probabilities against whether the car then hits the pedestrian give
+the reliability diagram.
+
+Writes ``results/robustness/runs.csv`` (one row per run), ``summary.csv`` (per cell and
+controller), ``breakdown.csv`` (the smallest latency and sigma with a collision),
+``reliability.csv``, ``SUMMARY.md``, ``robustness.png`` and ``reliability.png``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import math
+import multiprocessing
+import sys
+import time
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pandas as pd
+
+from iwb.cases import build_case, outcome_row, perception_model
+from iwb.core.decision import Controller, Decision, NullController
+from iwb.core.perception import Percept
+from iwb.core.registry import RunContext, make_controller
+from iwb.core.robust import RobustIWBController
+from iwb.core.sensing import OnboardSpec, SensingSpec, V2XSpec
+from iwb.core.state import EgoState
+from iwb.paths import project_dir
+from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
+from iwb.sumo.run import run_closed_loop
+
+OUT_DIR = project_dir("results") / "robustness"
+CONTROLLERS = ("iwb", "iwb_robust", "ttc1.0", "ttc1.5", "ttc2.0", "rss", "none")
+NEAR_MISS_CLEARANCE_M = 0.5
+"""A near miss is valid when the unassisted car passes at least this far [m] from it."""
+P_BINS = 10
+"""Reliability-diagram bins of the collision probability (deciles)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Cell:
+    """One perception setting."""
+
+    name: str
+    source: str = "onboard"
+    """``onboard``, ``v2x`` or ``both``."""
+    latency_s: float = 0.0
+    sigma_m: float = 0.0
+    rate_hz: float = 20.0
+    p_detect: float = 1.0
+
+    @property
+    def deterministic(self) -> bool:
+        """No random draw changes the run (one noise seed is enough)."""
+        return self.sigma_m == 0.0 and self.p_detect == 1.0
+
+
+CELLS = (
+    *(Cell(f"latency_{int(ms)}ms", latency_s=ms / 1000) for ms in (0, 50, 100, 200, 300)),
+    *(Cell(f"sigma_{s:g}m", sigma_m=s) for s in (0.1, 0.3, 0.5)),
+    Cell("l100_s0.1", latency_s=0.1, sigma_m=0.1),
+    Cell("l100_s0.3", latency_s=0.1, sigma_m=0.3),
+    Cell("rate_10hz", latency_s=0.1, sigma_m=0.3, rate_hz=10.0),
+    Cell("rate_50hz", latency_s=0.1, sigma_m=0.3, rate_hz=50.0),
+    Cell("pdet_0.9", latency_s=0.1, sigma_m=0.3, p_detect=0.9),
+    Cell("pdet_0.7", latency_s=0.1, sigma_m=0.3, p_detect=0.7),
+    Cell("v2x", source="v2x", latency_s=0.1, sigma_m=0.3),
+    Cell("both", source="both", latency_s=0.1, sigma_m=0.3),
+)
+"""The cells of ``make robustness`` (module docstring)."""
+TARGET_CELLS = (
+    "latency_0ms",
+    "latency_50ms",
+    "latency_100ms",
+    "sigma_0.1m",
+    "sigma_0.3m",
+    "l100_s0.1",
+    "l100_s0.3",
+)
+"""The cells inside the target envelope: latency <= 100 ms, sigma <= 0.3 m, 20 Hz."""
+
+CASES: tuple[tuple[str, dict[str, tuple[float | str, ...]]], ...] = (
+    ("scenario1", {"car_speed_kmh": (20, 40, 60), "ped_side": ("right",), "ped_speed_mps": (1.5,)}),
+    ("ncap/cpna", {"car_speed_kmh": (20, 40, 60), "impact_pct": (50,)}),
+    ("ncap/cpfa", {"car_speed_kmh": (20, 60), "impact_pct": (50,)}),
+    ("ncap/cpnco_onboard", {"car_speed_kmh": (20, 40), "impact_pct": (50,)}),
+    ("ncap/nearmiss_kerb", {"car_speed_kmh": (20, 60)}),
+    ("ncap/nearmiss_behind", {"car_speed_kmh": (40, 60), "ped_delay_s": (2,)}),
+    ("ncap/nearmiss_ahead", {"car_speed_kmh": (20, 60), "ped_delay_s": (-2.5,)}),
+)
+"""Scenario files (under scenarios/) and the case values run from each."""
+
+
+def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
+    """The sensing spec of a cell and noise seed (module docstring)."""
+    s = cell.sigma_m
+    onboard = OnboardSpec(
+        range_m=80.0,
+        fov_deg=120.0,
+        rate_hz=cell.rate_hz,
+        latency_s=cell.latency_s,
+        pos_sigma_m=s,
+        speed_sigma_mps=s,
+        heading_sigma_deg=20.0 * s,
+        p_detect=cell.p_detect,
+        dropout_frames=2.0 if cell.p_detect < 1 else 1.0,
+    )
+    v2x = V2XSpec(
+        latency_s=cell.latency_s, pos_sigma_m=s, speed_sigma_mps=s, heading_sigma_deg=20.0 * s
+    )
+    return SensingSpec(
+        name=cell.name,
+        onboard=onboard if cell.source in ("onboard", "both") else None,
+        v2x=v2x if cell.source in ("v2x", "both") else None,
+        seed=noise_seed,
+    )
+
+
+class Observed:
+    """A controller with a collision-probability observer beside it (a robust IWB that never
+    brakes, on the same percept): ``p`` per step for the reliability diagram and at the
+    controller's brake onset."""
+
+    def __init__(self, inner: Controller, observer: RobustIWBController) -> None:
+        self.inner = inner
+        self.observer = observer
+        self.p_at_onset = math.nan
+
+    def assume(self, spec: SensingSpec) -> None:
+        self.observer.assume(spec)
+        if isinstance(self.inner, RobustIWBController):
+            self.inner.assume(spec)
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.observer.reset()
+
+    def step(
+        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+    ) -> Decision:
+        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
+        ids = [str(p) for p in ped_ids] if ped_ids is not None else []
+        return self.step_percept(ego, Percept(ids, arr, np.full(arr.shape[0], 0.5), True))
+
+    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
+        self.observer.step_percept(ego, percept)
+        if isinstance(self.inner, RobustIWBController):
+            dec = self.inner.step_percept(ego, percept)
+        else:
+            dec = self.inner.step(ego, percept.peds, percept.ped_ids)
+        if dec.brake_onset and math.isnan(self.p_at_onset):
+            self.p_at_onset = self.observer.p_history[-1]
+        return dec
+
+
+@dataclass(frozen=True, slots=True)
+class RobustRun:
+    scenario: str
+    case_index: int
+    controller: str
+    cell: Cell
+    noise_seed: int
+
+
+@cache
+def _scenario(name: str) -> Scenario:
+    return load_scenario(SCENARIOS_DIR / f"{name}.toml")
+
+
+def _cases(name: str, values: dict[str, tuple[float | str, ...]]) -> list[int]:
+    """Indices of the scenario's cases with the given values."""
+    out = []
+    for i, c in enumerate(_scenario(name).cases()):
+        if all(getattr(c, k) in v for k, v in values.items()):
+            out.append(i)
+    if not out:
+        raise ValueError(f"no case of {name} matches {values}")
+    return out
+
+
+def suite(seeds: int = 2, cells: Sequence[Cell] = CELLS) -> list[RobustRun]:
+    """Every run, in a fixed order (cells, seeds, scenarios, cases, controllers)."""
+    runs: list[RobustRun] = []
+    for cell in cells:
+        for seed in range(1, (1 if cell.deterministic else seeds) + 1):
+            for name, values in CASES:
+                for i in _cases(name, values):
+                    runs.extend(RobustRun(name, i, c, cell, seed) for c in CONTROLLERS)
+    return runs
+
+
+def _case_id(sc: Scenario, case: Case) -> str:
+    return sc.case_id(case)
+
+
+def run_one(run: RobustRun) -> dict[str, Any]:
+    """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
+    sc = _scenario(run.scenario)
+    case = sc.cases()[run.case_index]
+    cell = run.cell
+    row: dict[str, Any] = {
+        "scenario": sc.name,
+        "case": _case_id(sc, case),
+        "car_speed_kmh": case.car_speed_kmh,
+        "controller": run.controller,
+        "cell": cell.name,
+        "source": cell.source,
+        "latency_ms": round(cell.latency_s * 1000),
+        "sigma_m": cell.sigma_m,
+        "rate_hz": cell.rate_hz,
+        "p_detect": cell.p_detect,
+        "noise_seed": run.noise_seed,
+    }
+    try:
+        profile = sc.vehicle_profile()
+        spec = sensing_for(cell, run.noise_seed * 1000 + run.case_index)
+        inner: Controller = (
+            NullController()
+            if run.controller == "none"
+            else make_controller(run.controller, profile, sc.config, RunContext(case.t_change_s))
+        )
+        observer = RobustIWBController(profile, sc.config, brakes=False)
+        ctrl = Observed(inner, observer)
+        net, ego, peds = build_case(sc, case)
+        res = run_closed_loop(
+            net,
+            ego,
+            peds,
+            controller=ctrl,
+            profile=profile,
+            config=sc.config,
+            t_end_s=sc.t_end_s,
+            log_pedestrians=False,
+            seed=sc.seed,
+            perception=perception_model(sc, case),
+            sensing=spec,
+        )
+        out = outcome_row(res)
+        row.update(status="ok", error="")
+        for key in (
+            "braked",
+            "t_brake_s",
+            "speed_at_brake_kmh",
+            "min_distance_run_m",
+            "contact",
+            "collision",
+            "impact_speed_kmh",
+            "end_reason",
+        ):
+            row[key] = out[key]
+        row["p_at_onset"] = round(ctrl.p_at_onset, 4) if math.isfinite(ctrl.p_at_onset) else None
+        hist = observer.p_history
+        row["p_max"] = round(max(hist, default=0.0), 4)
+        p = np.asarray(hist)
+        idx = np.minimum((p * P_BINS).astype(np.int64), P_BINS - 1)
+        for b in range(P_BINS):
+            sel = idx == b
+            row[f"n{b}"] = int(sel.sum())
+            row[f"s{b}"] = round(float(p[sel].sum()), 4)
+    except Exception as exc:  # one failed run must not stop the suite
+        row.update(status="failed", error=f"{type(exc).__name__}: {exc}".splitlines()[0])
+    return row
+
+
+def run_suite(runs: Sequence[RobustRun], workers: int = 2, progress: bool = True) -> pd.DataFrame:
+    """All runs on a local process pool; rows in run order."""
+    rows: list[dict[str, Any]] = [{} for _ in runs]
+    t0 = time.perf_counter()
+    ctx = multiprocessing.get_context("forkserver")
+    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        futs = {pool.submit(run_one, r): i for i, r in enumerate(runs)}
+        for done, fut in enumerate(cf.as_completed(futs), 1):
+            rows[futs[fut]] = fut.result()
+            if progress and (done % 200 == 0 or done == len(runs)):
+                rate = done / (time.perf_counter() - t0)
+                print(f"{done}/{len(runs)} runs, {rate:.1f}/s", file=sys.stderr)
+    return pd.DataFrame(rows)
+
+
+def _valid_near_misses(df: pd.DataFrame) -> pd.Series:
+    """Per row: whether its case is a near miss the unassisted car clears by 0.5 m."""
+    none = df[(df["controller"] == "none") & df["scenario"].str.startswith("nearmiss")]
+    clear = none.groupby("case")["min_distance_run_m"].min() >= NEAR_MISS_CLEARANCE_M
+    return df["case"].map(clear).fillna(False).astype(bool)
+
+
+def summarise(df: pd.DataFrame) -> pd.DataFrame:
+    """Per cell and controller: accident runs and collisions (avoided %), mean impact speed,
+    mean minimum distance, activations on valid near misses, mean p at brake onset."""
+    ok = df[df["status"] == "ok"].copy()
+    ok["near_miss"] = ok["scenario"].str.startswith("nearmiss")
+    ok["valid"] = _valid_near_misses(ok)
+    rows = []
+    cells = {c.name: c for c in CELLS}
+    for (cell, ctrl), g in ok.groupby(["cell", "controller"], sort=False):
+        acc = g[~g["near_miss"]]
+        nm = g[g["near_miss"] & g["valid"]]
+        c = cells.get(str(cell), Cell(str(cell)))
+        rows.append(
+            {
+                "cell": cell,
+                "source": c.source,
+                "latency_ms": round(c.latency_s * 1000),
+                "sigma_m": c.sigma_m,
+                "rate_hz": c.rate_hz,
+                "p_detect": c.p_detect,
+                "controller": ctrl,
+                "accident_runs": len(acc),
+                "collisions": int(acc["collision"].sum()),
+                "avoided_pct": round(100.0 * float((acc["collision"] == 0).mean()), 1),
+                "mean_impact_kmh": round(float(acc["impact_speed_kmh"].mean()), 2),
+                "mean_min_distance_m": round(float(acc["min_distance_run_m"].mean()), 3),
+                "near_miss_runs": len(nm),
+                "phantom_activations": int(nm["braked"].sum()),
+                "mean_p_at_onset": round(float(acc["p_at_onset"].dropna().mean()), 3)
+                if acc["p_at_onset"].notna().any()
+                else None,
+                "failed_runs": int(
+                    (df[(df["cell"] == cell) & (df["controller"] == ctrl)]["status"] != "ok").sum()
+                ),
+            }
+        )
+    order = {c.name: i for i, c in enumerate(CELLS)}
+    rank = {c: i for i, c in enumerate(CONTROLLERS)}
+    out = pd.DataFrame(rows)
+    return out.sort_values(
+        ["cell", "controller"], key=lambda s: s.map(order if s.name == "cell" else rank)
+    ).reset_index(drop=True)
+
+
+def breakdown(summary: pd.DataFrame) -> pd.DataFrame:
+    """Per controller: the smallest latency (sigma 0 sweep) and the smallest sigma (latency 0
+    sweep) with a collision (NaN: none in the sweep)."""
+    rows = []
+    lat = summary[summary["cell"].str.startswith("latency_")]
+    sig = summary[summary["cell"].str.startswith("sigma_") | (summary["cell"] == "latency_0ms")]
+    for ctrl in CONTROLLERS:
+        if ctrl == "none":
+            continue
+        lc = lat[(lat["controller"] == ctrl) & (lat["collisions"] > 0)]["latency_ms"]
+        sc = sig[(sig["controller"] == ctrl) & (sig["collisions"] > 0)]["sigma_m"]
+        rows.append(
+            {
+                "controller": ctrl,
+                "first_latency_with_collision_ms": lc.min() if len(lc) else None,
+                "first_sigma_with_collision_m": sc.min() if len(sc) else None,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def reliability(df: pd.DataFrame) -> pd.DataFrame:
+    """The reliability diagram: over the unassisted runs of every noisy cell, per decile of
+    the predicted collision probability, the steps, their mean p and the fraction whose run
+    ended in contact (the car never braked)."""
+    ok = df[(df["status"] == "ok") & (df["controller"] == "none") & (df["sigma_m"] > 0)]
+    rows = []
+    for b in range(P_BINS):
+        n = ok[f"n{b}"].astype(int)
+        steps = int(n.sum())
+        hits = int(n[ok["contact"] == 1].sum())
+        rows.append(
+            {
+                "bin": f"{b / P_BINS:.1f}-{(b + 1) / P_BINS:.1f}",
+                "steps": steps,
+                "runs": int((n > 0).sum()),
+                "mean_p": round(float(ok[f"s{b}"].sum()) / steps, 4) if steps else None,
+                "contact_fraction": round(hits / steps, 4) if steps else None,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _md(df: pd.DataFrame) -> list[str]:
+    """A markdown table (no extra dependency)."""
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for _, r in df.iterrows():
+        lines.append("| " + " | ".join("" if pd.isna(r[c]) else str(r[c]) for c in cols) + " |")
+    return lines
+
+
+def summary_markdown(
+    summary: pd.DataFrame, brk: pd.DataFrame, rel: pd.DataFrame, n_runs: int, wall_s: float | None
+) -> str:
+    head = ["# Imperfect knowledge: robustness suite", ""]
+    head.append(
+        f"{n_runs} closed-loop SUMO runs (`make robustness`), "
+        f"{summary['failed_runs'].sum()} failed."
+    )
+    tgt = summary[summary["cell"].isin(TARGET_CELLS) & (summary["controller"] == "iwb_robust")]
+    head += [
+        "",
+        "## Target: iwb_robust inside latency <= 100 ms, sigma <= 0.3 m, 20 Hz",
+        "",
+        f"- collisions in accident runs: {int(tgt['collisions'].sum())} of "
+        f"{int(tgt['accident_runs'].sum())}",
+        f"- activations on valid near misses: {int(tgt['phantom_activations'].sum())} of "
+        f"{int(tgt['near_miss_runs'].sum())}",
+        "",
+    ]
+    head += [
+        "## Per cell and controller",
+        "",
+        *_md(summary),
+        "",
+        "## Breakdown (smallest latency / sigma with a collision)",
+        "",
+        *_md(brk),
+        "",
+        "## Reliability of the collision probability",
+        "",
+        *_md(rel),
+        "",
+    ]
+    return "\n".join(head)
+
+
+def write_outputs(df: pd.DataFrame, out_dir: Path) -> None:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    df.to_csv(out_dir / "runs.csv", index=False, lineterminator="\n")
+    summary = summarise(df)
+    summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
+    brk = breakdown(summary)
+    brk.to_csv(out_dir / "breakdown.csv", index=False, lineterminator="\n")
+    rel = reliability(df)
+    rel.to_csv(out_dir / "reliability.csv", index=False, lineterminator="\n")
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary, brk, rel, len(df), None))
+    from iwb.experiments import plots
+
+    plots.robustness_plot(summary, out_dir / "robustness.png")
+    plots.reliability_plot(rel, out_dir / "reliability.png")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m iwb.experiments.robustness``: run the suite, write the tables and plots."""
+    ap = argparse.ArgumentParser(prog="python -m iwb.experiments.robustness")
+    ap.add_argument("--seeds", type=int, default=2, help="noise seeds per noisy cell")
+    ap.add_argument("--cells", default="", help="comma-separated cell names (default: all)")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", type=Path, default=OUT_DIR)
+    args = ap.parse_args(argv)
+    cells = CELLS
+    if args.cells:
+        names = args.cells.split(",")
+        known = {c.name: c for c in CELLS}
+        bad = [n for n in names if n not in known]
+        if bad:
+            print(f"error: unknown cell {bad[0]!r} (known: {', '.join(known)})", file=sys.stderr)
+            return 2
+        cells = tuple(known[n] for n in names)
+    runs = suite(args.seeds, cells)
+    print(f"{len(runs)} runs on {args.workers} workers", file=sys.stderr)
+    t0 = time.perf_counter()
+    df = run_suite(runs, args.workers)
+    write_outputs(df, args.out)
+    failed = int((df["status"] != "ok").sum())
+    print(
+        f"wrote {args.out} ({len(df)} runs, {failed} failed, {time.perf_counter() - t0:.0f} s)",
+        file=sys.stderr,
+    )
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
