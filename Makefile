@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness nets curve clean readme
 
 all: test
 
@@ -40,9 +40,11 @@ unit: $(STAMP) nets
 test: lint typecheck unit
 
 ## soundness: 1e5 trajectory pairs against the sound region, 1e5 against the thesis polygon
-## -> results/soundness/summary.csv
+## -> results/soundness/summary.csv; 1e5 late, noisy observations against the robust region
+## -> results/soundness/robust.csv
 soundness: $(STAMP)
-	$(PY) -m iwb.soundness --pairs 100000 --seed 1 --out results/soundness/summary.csv
+	$(PY) -m iwb.soundness --pairs 100000 --seed 1 --out results/soundness/summary.csv \
+		--robust-out results/soundness/robust.csv
 	$(PY) -m iwb.experiments.readme
 
 ## experiment: the main job, thesis chapter 4 in SUMO -> results/*.csv, *.png, SUMMARY.md
@@ -68,6 +70,13 @@ ncap: $(STAMP) nets
 ## results/traffic/SUMMARY.md)
 traffic: $(STAMP) nets
 	$(PY) -m iwb.experiments.traffic $(if $(FULL),--full) --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## robustness: imperfect knowledge (onboard sensor latency / noise / rate / detection, V2X),
+## IWB, iwb_robust and the baselines on scenario 1, Euro NCAP cases and near misses ->
+## results/robustness/ (about 3,000 SUMO runs, under 10 min on 2 cores)
+robustness: $(STAMP) nets
+	$(PY) -m iwb.experiments.robustness --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)

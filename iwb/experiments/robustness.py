@@ -195,13 +195,16 @@ def _cases(name: str, values: dict[str, tuple[float | str, ...]]) -> list[int]:
     return out
 
 
-def suite(seeds: int = 2, cells: Sequence[Cell] = CELLS) -> list[RobustRun]:
-    """Every run, in a fixed order (cells, seeds, scenarios, cases, controllers)."""
+def suite(
+    seeds: int = 2, cells: Sequence[Cell] = CELLS, max_cases: int | None = None
+) -> list[RobustRun]:
+    """Every run, in a fixed order (cells, seeds, scenarios, cases, controllers); at most
+    ``max_cases`` cases per scenario (None: all of :data:`CASES`)."""
     runs: list[RobustRun] = []
     for cell in cells:
         for seed in range(1, (1 if cell.deterministic else seeds) + 1):
             for name, values in CASES:
-                for i in _cases(name, values):
+                for i in _cases(name, values)[:max_cases]:
                     runs.extend(RobustRun(name, i, c, cell, seed) for c in CONTROLLERS)
     return runs
 
@@ -455,6 +458,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=2, help="noise seeds per noisy cell")
     ap.add_argument("--cells", default="", help="comma-separated cell names (default: all)")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--max-cases", type=int, default=None, help="cases per scenario (a quick look)")
     ap.add_argument("--out", type=Path, default=OUT_DIR)
     args = ap.parse_args(argv)
     cells = CELLS
@@ -466,7 +470,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"error: unknown cell {bad[0]!r} (known: {', '.join(known)})", file=sys.stderr)
             return 2
         cells = tuple(known[n] for n in names)
-    runs = suite(args.seeds, cells)
+    runs = suite(args.seeds, cells, args.max_cases)
     print(f"{len(runs)} runs on {args.workers} workers", file=sys.stderr)
     t0 = time.perf_counter()
     df = run_suite(runs, args.workers)
