@@ -223,6 +223,7 @@ def robust(repeat: int = 3000) -> list[Row]:
     rob = RobustIWBController(profile, IWBConfig(), probability=False)
     rob.assume(SensingSpec(onboard=OnboardSpec(latency_s=0.1, pos_sigma_m=0.3)))
     rows: list[Row] = []
+
     def plain() -> None:
         iwb.step(ego, peds, ["p"])
         iwb.reset()

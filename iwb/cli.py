@@ -229,6 +229,11 @@ def _run(args: argparse.Namespace) -> int:
     if not 0 <= args.case < len(cases):
         raise ConfigError(f"--case must be 0..{len(cases) - 1} for {scenario.name}")
     case = cases[args.case]
+    sensing = None
+    if args.sensing:
+        from iwb.core.sensing import load_sensing
+
+        sensing = load_sensing(args.sensing)
     res = run_case(
         scenario,
         case,
@@ -237,9 +242,11 @@ def _run(args: argparse.Namespace) -> int:
         log_pedestrians=True,
         backend="traci" if args.gui else "libsumo",
         gui=args.gui,
+        sensing=sensing,
     )
     row = outcome_row(res)
-    print(f"{scenario.name} | {scenario.case_id(case)} | {args.controller}")
+    how = f" | sensing {sensing.name}" if sensing is not None else ""
+    print(f"{scenario.name} | {scenario.case_id(case)} | {args.controller}{how}")
     for key, value in row.items():
         print(f"  {key:22s} {'' if value is None else value}")
     print(f"  {'real_time_factor':22s} {res.real_time_factor:.1f}")
@@ -305,6 +312,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--controller", default="iwb", help="iwb, none, oracle, rss, ttc1.5, ...")
     p.add_argument("--log", help="folder for steps.csv and pedestrians.csv")
     p.add_argument("--gui", action="store_true", help="show the run in sumo-gui (traci)")
+    p.add_argument("--sensing", help="a sensing spec (TOML; docs/sensing.md): imperfect knowledge")
     p.set_defaults(func=_run)
     p = sub.add_parser("experiment", help="thesis chapter 4 in SUMO: tables, plots, summary")
     p.add_argument("--out", help="results folder (default results/)")

@@ -286,3 +286,13 @@ def test_ego_noise_is_gauss_markov() -> None:
     r = float(np.dot(x[:-lag], x[lag:]) / np.dot(x, x))
     assert r == pytest.approx(math.exp(-1.0), abs=0.06)
     assert all(noise(EgoState(0, 0, 0, 0.0)).v >= 0.0 for _ in range(100))
+
+
+def test_shipped_sensing_specs_load() -> None:
+    from iwb.scenario import SCENARIOS_DIR
+
+    files = sorted((SCENARIOS_DIR / "sensing").glob("*.toml"))
+    assert len(files) >= 2
+    for f in files:
+        spec = load_sensing(f)
+        assert spec.name == f.stem and not spec.perfect

@@ -558,6 +558,21 @@ def _other(results_dir: Path) -> str:
                 f"{int(r.slice_escapes):,} k*-slice escapes",
             ]
         )
+    rob_path = results_dir / "soundness" / "robust.csv"
+    if rob_path.is_file():
+        rob = pd.read_csv(rob_path).set_index("mode")
+        for mode, label in (
+            ("robust", "robust region on late, noisy observations"),
+            ("sound_on_observations", "plain sound region, same observations"),
+        ):
+            r = rob.loc[mode]
+            rows.append(
+                [
+                    f"`make soundness`, {label}",
+                    f"{int(r.pairs):,} colliding pairs: **{int(r.escapes):,}** escapes, "
+                    f"{int(r.slice_escapes):,} k*-slice escapes",
+                ]
+            )
     rows.append(
         [
             "power of the soundness check",
@@ -579,12 +594,111 @@ def _other(results_dir: Path) -> str:
     return _table(["what", "figure"], rows)
 
 
+ROBUST_CALIBRATION_TOL = 0.05
+"""The collision probability's calibration target: |contact fraction - p| per bin."""
+ROBUST_MIN_BIN_STEPS = 200
+"""Reliability bins with fewer steps are shown but not judged."""
+
+
+def _robustness(results_dir: Path) -> str:
+    """``make robustness``: the targets (iwb_robust inside the envelope, the breakdown of
+    every controller, the calibration of the collision probability) and the headline table
+    (avoided % and phantom activations per perception cell and controller)."""
+    b = "robustness"
+    sm = _csv(results_dir, "robustness/summary.csv", b)
+    brk = _csv(results_dir, "robustness/breakdown.csv", b)
+    rel = _csv(results_dir, "robustness/reliability.csv", b)
+    runs = _csv(results_dir, "robustness/runs.csv", b)
+    from iwb.experiments.robustness import TARGET_CELLS
+
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    col, acc = int(tgt.collisions.sum()), int(tgt.accident_runs.sum())
+    ph, nm = int(tgt.phantom_activations.sum()), int(tgt.near_miss_runs.sum())
+
+    def verdict(ok: bool, miss: str) -> str:
+        return "met" if ok else f"missed: {miss}"
+
+    rows = [
+        [
+            "iwb_robust collisions, latency <= 100 ms, sigma <= 0.3 m, 20 Hz",
+            "0",
+            f"{col} of {acc} accident runs",
+            verdict(col == 0, f"{col} collisions"),
+        ],
+        [
+            "iwb_robust activations on valid near misses, same cells",
+            "0",
+            f"{ph} of {nm} runs",
+            verdict(ph == 0, f"{ph} activations"),
+        ],
+    ]
+    judged = rel[rel.steps >= ROBUST_MIN_BIN_STEPS].dropna(subset=["mean_p"])
+    gap = (judged.contact_fraction - judged.mean_p).abs()
+    worst = judged.loc[gap.idxmax()] if len(judged) else None
+    if worst is not None:
+        g = float(gap.max())
+        rows.append(
+            [
+                f"collision probability calibrated (bins with >= {ROBUST_MIN_BIN_STEPS} steps)",
+                f"+-{_g(ROBUST_CALIBRATION_TOL)}",
+                f"worst bin {worst.bin}: p {worst.mean_p:.3f}, contact fraction "
+                f"{worst.contact_fraction:.3f} ({int(worst.steps):,} steps)",
+                verdict(g <= ROBUST_CALIBRATION_TOL, f"{g:.3f} off"),
+            ]
+        )
+    for _, r in brk.iterrows():
+        lat = r.first_latency_with_collision_ms
+        sig = r.first_sigma_with_collision_m
+        rows.append(
+            [
+                f"{r.controller}: smallest latency / sigma with a collision",
+                "",
+                f"{'none up to 300 ms' if pd.isna(lat) else f'{_g(lat)} ms'} / "
+                f"{'none up to 0.5 m' if pd.isna(sig) else f'{_g(sig)} m'}",
+                "",
+            ]
+        )
+    out = [_table(["target", "goal", "measured", ""], rows), ""]
+    ctrls = [c for c in dict.fromkeys(sm.controller) if c != "none"]
+    head = ["cell", "source", "latency", "sigma", "rate", "p_det", *ctrls]
+    table = []
+    for cell, g in sm.groupby("cell", sort=False):
+        r0 = g.iloc[0]
+        by = g.set_index("controller")
+        cells = [
+            f"{by.avoided_pct[c]:g} % ({int(by.phantom_activations[c])})" if c in by.index else ""
+            for c in ctrls
+        ]
+        table.append(
+            [
+                str(cell),
+                str(r0.source),
+                f"{_g(r0.latency_ms)} ms",
+                f"{_g(r0.sigma_m)} m",
+                f"{_g(r0.rate_hz)} Hz",
+                _g(r0.p_detect),
+                *cells,
+            ]
+        )
+    seeds = int(runs.noise_seed.max())
+    n_acc = int(sm.accident_runs.max())
+    n_nm = int(sm.near_miss_runs.max())
+    out.append(
+        f"Accident runs avoided (activations on valid near misses), {len(runs):,} SUMO runs, "
+        f"up to {n_acc} accident and {n_nm} valid near-miss runs per cell and controller "
+        f"({seeds} noise seeds per noisy cell):"
+    )
+    out += ["", _table(head, table)]
+    return "\n".join(out)
+
+
 BLOCKS: dict[str, Callable[[Path], str]] = {
     "validation": _validation,
     "calibration": _calibration,
     "ncap": _ncap,
     "phantom": _phantom,
     "traffic": _traffic,
+    "robustness": _robustness,
     "bench": _bench,
     "other": _other,
 }
