@@ -18,7 +18,7 @@ def built() -> None:
 
 
 def test_small_suite_end_to_end_and_reproducible(tmp_path: Path) -> None:
-    argv = ["--cells", "l100_s0.3", "--seeds", "1", "--max-cases", "1", "--workers", "2"]  # fmt: skip
+    argv = ["--cells", "l100_s0.3", "--seeds", "1", "--max-cases", "1", "--workers", "2"]
     assert rb.main([*argv, "--out", str(tmp_path / "a")]) == 0
     runs = pd.read_csv(tmp_path / "a" / "runs.csv")
     assert len(runs) == len(rb.CASES) * len(rb.CONTROLLERS)
