@@ -21,17 +21,17 @@ def test_small_suite_end_to_end_and_reproducible(tmp_path: Path) -> None:
     argv = ["--cells", "l100_s0.3", "--seeds", "1", "--max-cases", "1", "--workers", "2"]
     assert rb.main([*argv, "--out", str(tmp_path / "a")]) == 0
     runs = pd.read_csv(tmp_path / "a" / "runs.csv")
-    assert len(runs) == len(rb.CASES) * len(rb.CONTROLLERS)
+    assert len(runs) == len(rb.CASES) * len(rb.CONTROLLERS) + 1  # + 1 calibration run
     assert (runs["status"] == "ok").all()
     # the unassisted car hits in every accident case, in every cell (same trajectory)
-    acc = runs[~runs["scenario"].str.startswith("nearmiss")]
+    acc = runs[~runs["scenario"].str.startswith("nearmiss") & (runs["population"] == "suite")]
     assert (acc[acc["controller"] == "none"]["contact"] == 1).all()
     summary = pd.read_csv(tmp_path / "a" / "summary.csv")
     robust = summary[summary["controller"] == "iwb_robust"]
     assert int(robust["collisions"].iloc[0]) == 0  # inside the target envelope
     assert int(robust["accident_runs"].iloc[0]) == 4
     rel = pd.read_csv(tmp_path / "a" / "reliability.csv")
-    assert rel["steps"].sum() > 0 and len(rel) == rb.P_BINS
+    assert rel["steps"].sum() > 0 and len(rel) == 2 * rb.P_BINS
     for f in ("SUMMARY.md", "robustness.png", "reliability.png", "breakdown.csv"):
         assert (tmp_path / "a" / f).exists()
     assert rb.main([*argv, "--out", str(tmp_path / "b")]) == 0

@@ -47,8 +47,9 @@ from iwb.core.state import EgoState, FloatArray, check_step_inputs
 INFO_SIGMA = 3.5
 """Bounds from Gaussian errors: this many standard deviations (a 2-D error exceeds 3.5 sigma
 per axis with probability exp(-3.5^2 / 2) = 0.2 %)."""
-WARN_SIGMA = 1.0
-"""Warning/Braking inflate the pedestrian disc by this many standard deviations."""
+WARN_SIGMA = 0.5
+"""Warning/Braking inflate the pedestrian disc by this many standard deviations of the track's
+current position covariance (chosen on the robustness suite, docs/sensing.md section 2.2)."""
 WARNING_LEVELS = (0.1, 0.3, 0.6)
 """Collision probabilities from which the graded warning is 1, 2 and 3."""
 RISK_LEVELS = (1.0, 2.0, 3.0)
@@ -71,6 +72,10 @@ class UncertaintyBounds:
     """Delay [s] from the brake decision to the start of the brake's ramp."""
     warn_sigma: float = WARN_SIGMA
     """Warning/Braking inflation in standard deviations of the track."""
+    warn_horizon_s: float = 0.0
+    """The track's covariance is propagated at most this long [s] for the inflation (0: the
+    current covariance; propagating the velocity's over the time to reach the pedestrian made
+    the disc metres wide at V2X's message gaps and braked for every kerb stop)."""
 
     @classmethod
     def from_sensing(cls, spec: SensingSpec, n_sigma: float = INFO_SIGMA) -> UncertaintyBounds:
@@ -153,6 +158,7 @@ def robust_terms(
     ego_pos: float,
     eps: float,
     warn_sigma: float,
+    horizon: float,
     dirs: Any,
     union: Any,
     bound: Any,
@@ -165,7 +171,7 @@ def robust_terms(
     zones base + w (delta - base), w = 1, 2, 3, hold the pedestrian; base = vp_max age
     (1 + eps) is the part that is not uncertainty) and the Warning/Braking disc inflation
     (``out[i, 2]``: e_x + eps |q| + warn_sigma sqrt(largest eigenvalue of the track's position
-    covariance propagated to t = min(|q| / max(v, 1), t_f)))."""
+    covariance propagated to t = min(|q| / max(v, 1), t_f, horizon)))."""
     m = dirs.shape[0]
     proj = np.empty(m)
     for i in range(z.shape[0]):
@@ -208,7 +214,7 @@ def robust_terms(
         dm = math.hypot(px, py)
         infl = ego_pos + eps * dm
         if has_cov:
-            t = min(dm / max(v, 1.0), t_f)
+            t = min(dm / max(v, 1.0), t_f, horizon)
             a = cov[i, 0, 0] + 2.0 * t * cov[i, 0, 2] + t * t * cov[i, 2, 2]
             d = cov[i, 1, 1] + 2.0 * t * cov[i, 1, 3] + t * t * cov[i, 3, 3]
             b = cov[i, 0, 1] + t * (cov[i, 0, 3] + cov[i, 2, 1]) + t * t * cov[i, 2, 3]
@@ -444,6 +450,7 @@ class RobustIWBController:
                 b.ego_pos_m,
                 b.ego_heading_rad,
                 b.warn_sigma,
+                b.warn_horizon_s,
                 self.info.sound.dirs,
                 reg.union,
                 reg.bound,

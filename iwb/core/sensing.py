@@ -335,6 +335,17 @@ class OnboardSensor:
         y = front_xy[1] + s.mount_x_m * sn + s.mount_y_m * c
         return x, y, ego.psi + math.radians(s.mount_yaw_deg)
 
+    def in_view(self, pose: tuple[float, float, float], xy: FloatArray) -> BoolArray:
+        """(N,) bool: points ``xy`` (N, 2) within range and field of view of the sensor at
+        ``pose`` (line of sight not considered)."""
+        s = self.spec
+        dx, dy = xy[:, 0] - pose[0], xy[:, 1] - pose[1]
+        seen = np.hypot(dx, dy) <= s.range_m
+        if s.fov_deg < 360:
+            rel = (np.arctan2(dy, dx) - pose[2] + math.pi) % (2 * math.pi) - math.pi
+            seen &= np.abs(rel) <= math.radians(s.fov_deg) / 2
+        return np.asarray(seen, dtype=np.bool_)
+
     def frame(
         self,
         step: int,
@@ -355,12 +366,7 @@ class OnboardSensor:
         out: list[Measurement] = []
         if not ids:
             return out
-        dx, dy = xy[:, 0] - pose[0], xy[:, 1] - pose[1]
-        dist = np.hypot(dx, dy)
-        rel = (np.arctan2(dy, dx) - pose[2] + math.pi) % (2 * math.pi) - math.pi
-        seen = dist <= s.range_m
-        if s.fov_deg < 360:
-            seen &= np.abs(rel) <= math.radians(s.fov_deg) / 2
+        seen = self.in_view(pose, xy)
         if blocked is not None and s.occlusion:
             seen &= ~blocked
         s_head = math.radians(s.heading_sigma_deg)
@@ -509,12 +515,14 @@ class EgoNoise:
 
 # ------------------------------------------------------------------------------ the tracker
 def cv_transition(dt_s: float) -> tuple[FloatArray, FloatArray]:
-    """F and Q/q of the constant-velocity model over ``dt_s`` (state [x, y, vx, vy]; white
-    acceleration of unit spectral density: Q = q [[dt^3/3, dt^2/2], [dt^2/2, dt]] per axis)."""
+    """F and Q / sigma_a^2 of the constant-velocity model over ``dt_s`` (state [x, y, vx, vy]):
+    the discrete white-noise acceleration model (an acceleration of standard deviation
+    sigma_a held over the interval): Q = sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per
+    axis, so the velocity's standard deviation grows by sigma_a dt."""
     f = np.eye(4)
     f[0, 2] = f[1, 3] = dt_s
     q = np.zeros((4, 4))
-    a, b, c = dt_s**3 / 3.0, dt_s**2 / 2.0, dt_s
+    a, b, c = dt_s**4 / 4.0, dt_s**3 / 2.0, dt_s**2
     q[0, 0] = q[1, 1] = a
     q[0, 2] = q[2, 0] = q[1, 3] = q[3, 1] = b
     q[2, 2] = q[3, 3] = c
@@ -608,6 +616,10 @@ class TrackBank:
         p = ikh @ p @ ikh.T + k @ r[idx, idx] @ k.T  # Joseph form: stays symmetric PSD
         self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
         self.z_xy[m.pid] = (float(m.z[0]), float(m.z[1]))
+
+    def drop(self, pid: str) -> None:
+        """Forget one track."""
+        del self.x[pid], self.p[pid], self.t[pid], self.z_xy[pid]
 
     def drop_older_than(self, t_s: float) -> None:
         """Forget tracks whose last measurement is more than ``timeout_s`` before ``t_s``."""
@@ -715,6 +727,7 @@ class SensedPerceive:
             self._radius[pid] = r
         vel = true_velocity(obs) if ids else np.zeros((0, 2))
         new: list[Measurement] = []
+        pose = (0.0, 0.0, 0.0)
         if self.onboard is not None:
             pose = self.onboard.mount(obs.ego, obs.sensor_xy)
             polys = list(self.obstacles)
@@ -733,6 +746,14 @@ class SensedPerceive:
             self.delivered += len(ready)
         self.tracks.drop_older_than(obs.t_s)
         tids, means, covs, ages = self.tracks.predict(obs.t_s)
+        if self.onboard is not None and self.v2x is None and tids:
+            # A track whose pedestrian has left the sensor's range or field of view is gone
+            # (an unseen pedestrian inside them, e.g. hidden by a parked car, is coasted).
+            out = ~self.onboard.in_view(pose, means[:, :2])
+            if out.any():
+                for i in np.flatnonzero(out).tolist():
+                    self.tracks.drop(tids[i])
+                tids, means, covs, ages = self.tracks.predict(obs.t_s)
         z_xy = np.array([self.tracks.z_xy[p] for p in tids], dtype=np.float64).reshape(-1, 2)
         radius = np.array([self._radius.get(p, 0.0) for p in tids], dtype=np.float64)
         ego = self.ego_noise(obs.ego) if self.ego_noise is not None else None

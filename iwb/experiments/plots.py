@@ -227,20 +227,25 @@ def robustness_plot(summary: pd.DataFrame, out: Path) -> None:
 
 
 def reliability_plot(rel: pd.DataFrame, out: Path) -> None:
-    """Reliability diagram of the predicted collision probability (``make robustness``)."""
-    ok = rel.dropna(subset=["mean_p"])
+    """Reliability diagram of the predicted collision probability, per population
+    (``make robustness``)."""
     fig, ax = plt.subplots(figsize=(5.5, 5))
     ax.plot([0, 1], [0, 1], color="grey", lw=1, label="perfectly calibrated")
     ax.fill_between([0, 1], [-0.05, 0.95], [0.05, 1.05], color="grey", alpha=0.15, label="+-0.05")
-    ax.plot(ok["mean_p"], ok["contact_fraction"], marker="o", label="unassisted runs, noisy cells")
-    for _, r in ok.iterrows():
-        ax.annotate(
-            str(int(r["steps"])),
-            (r["mean_p"], r["contact_fraction"]),
-            fontsize=6,
-            textcoords="offset points",
-            xytext=(3, -8),
-        )
+    labels = {
+        "calibration": "constant-velocity pedestrians, shifted timing",
+        "suite": "suite (pedestrians start, accelerate, stop)",
+    }
+    for pop, g in rel.dropna(subset=["mean_p"]).groupby("population", sort=False):
+        ax.plot(g["mean_p"], g["contact_fraction"], marker="o", label=labels.get(str(pop), pop))
+        for _, r in g.iterrows():
+            ax.annotate(
+                str(int(r["steps"])),
+                (r["mean_p"], r["contact_fraction"]),
+                fontsize=6,
+                textcoords="offset points",
+                xytext=(3, -8),
+            )
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_xlabel("predicted collision probability (bin mean)")

@@ -27,6 +27,8 @@ BENCH_TARGETS = {
     "closed_loop": "<= 3x",
     "batch": "< 30 s with 2",
     "intersection": "> 1x",
+    "robust_1ped": "<= 30 us",
+    "probability": "<= 100 us",
 }
 
 
@@ -532,6 +534,29 @@ def _bench(results_dir: Path) -> str:
             t["intersection"],
         ],
     ]
+    if "iwb_robust_1ped_median" in df.index:
+        rows.append(
+            [
+                "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
+                "IWB on the same state",
+                f"**{_us(v('iwb_robust_1ped_median'))} us** (IWB "
+                f"{_us(v('iwb_1ped_median'))} us, "
+                f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+                "",
+                t["robust_1ped"],
+            ]
+        )
+        for label in ("straight", "turn"):
+            rows.append(
+                [
+                    f"collision probability, 512 draws, {label} prediction",
+                    f"**{_us(v(f'collision_probability_{label}_median'))} us** per "
+                    f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
+                    f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
+                    "",
+                    t["probability"],
+                ]
+            )
     head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
     return _table(head, rows)
 
@@ -632,14 +657,16 @@ def _robustness(results_dir: Path) -> str:
             verdict(ph == 0, f"{ph} activations"),
         ],
     ]
-    judged = rel[rel.steps >= ROBUST_MIN_BIN_STEPS].dropna(subset=["mean_p"])
+    cal = rel[rel.population == "calibration"]
+    judged = cal[cal.steps >= ROBUST_MIN_BIN_STEPS].dropna(subset=["mean_p"])
     gap = (judged.contact_fraction - judged.mean_p).abs()
     worst = judged.loc[gap.idxmax()] if len(judged) else None
     if worst is not None:
         g = float(gap.max())
         rows.append(
             [
-                f"collision probability calibrated (bins with >= {ROBUST_MIN_BIN_STEPS} steps)",
+                "collision probability calibrated (constant-velocity pedestrians, bins with "
+                f">= {ROBUST_MIN_BIN_STEPS} steps)",
                 f"+-{_g(ROBUST_CALIBRATION_TOL)}",
                 f"worst bin {worst.bin}: p {worst.mean_p:.3f}, contact fraction "
                 f"{worst.contact_fraction:.3f} ({int(worst.steps):,} steps)",

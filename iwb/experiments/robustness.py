@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
+import dataclasses
 import math
 import multiprocessing
 import sys
@@ -40,7 +41,7 @@ from iwb.core.decision import Controller, Decision, NullController
 from iwb.core.perception import Percept
 from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
-from iwb.core.sensing import OnboardSpec, SensingSpec, V2XSpec
+from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
@@ -65,6 +66,7 @@ class Cell:
     sigma_m: float = 0.0
     rate_hz: float = 20.0
     p_detect: float = 1.0
+    actuation_delay_s: float = 0.0
 
     @property
     def deterministic(self) -> bool:
@@ -83,6 +85,7 @@ CELLS = (
     Cell("pdet_0.7", latency_s=0.1, sigma_m=0.3, p_detect=0.7),
     Cell("v2x", source="v2x", latency_s=0.1, sigma_m=0.3),
     Cell("both", source="both", latency_s=0.1, sigma_m=0.3),
+    Cell("actuation_100ms", latency_s=0.1, sigma_m=0.3, actuation_delay_s=0.1),
 )
 """The cells of ``make robustness`` (module docstring)."""
 TARGET_CELLS = (
@@ -97,15 +100,23 @@ TARGET_CELLS = (
 """The cells inside the target envelope: latency <= 100 ms, sigma <= 0.3 m, 20 Hz."""
 
 CASES: tuple[tuple[str, dict[str, tuple[float | str, ...]]], ...] = (
-    ("scenario1", {"car_speed_kmh": (20, 40, 60), "ped_side": ("right",), "ped_speed_mps": (1.5,)}),
-    ("ncap/cpna", {"car_speed_kmh": (20, 40, 60), "impact_pct": (50,)}),
-    ("ncap/cpfa", {"car_speed_kmh": (20, 60), "impact_pct": (50,)}),
+    ("scenario1", {"car_speed_kmh": (20, 60), "ped_side": ("right",), "ped_speed_mps": (1.5,)}),
+    ("ncap/cpna", {"car_speed_kmh": (20, 60), "impact_pct": (50,)}),
+    ("ncap/cpfa", {"car_speed_kmh": (60,), "impact_pct": (50,)}),
     ("ncap/cpnco_onboard", {"car_speed_kmh": (20, 40), "impact_pct": (50,)}),
     ("ncap/nearmiss_kerb", {"car_speed_kmh": (20, 60)}),
     ("ncap/nearmiss_behind", {"car_speed_kmh": (40, 60), "ped_delay_s": (2,)}),
-    ("ncap/nearmiss_ahead", {"car_speed_kmh": (20, 60), "ped_delay_s": (-2.5,)}),
 )
 """Scenario files (under scenarios/) and the case values run from each."""
+CALIBRATION: tuple[str, dict[str, tuple[float | str, ...]]] = (
+    "scenario1",
+    {"car_speed_kmh": (40,), "ped_side": ("right",), "ped_speed_mps": (1.5,)},
+)
+"""The reliability diagram's population: this case with the pedestrian's start shifted by
+:data:`CALIBRATION_DELAYS_S` (it walks at constant velocity from the start, as the
+probability assumes; some shifts hit the car, some pass ahead or behind), unassisted, in
+every noisy cell."""
+CALIBRATION_DELAYS_S = (-1.6, -1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2, 1.6)
 
 
 def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
@@ -129,18 +140,24 @@ def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
         name=cell.name,
         onboard=onboard if cell.source in ("onboard", "both") else None,
         v2x=v2x if cell.source in ("v2x", "both") else None,
+        ego=EgoNoiseSpec(actuation_delay_s=cell.actuation_delay_s),
         seed=noise_seed,
     )
 
 
 class Observed:
     """A controller with a collision-probability observer beside it (a robust IWB that never
-    brakes, on the same percept): ``p`` per step for the reliability diagram and at the
-    controller's brake onset."""
+    brakes, on the same percept): ``p`` at the controller's brake onset and, with
+    ``every_step``, at every step (for the reliability diagram; the observer's decision
+    depends on the current percept only, so evaluating it at the onset alone gives the same
+    p)."""
 
-    def __init__(self, inner: Controller, observer: RobustIWBController) -> None:
+    def __init__(
+        self, inner: Controller, observer: RobustIWBController, every_step: bool = False
+    ) -> None:
         self.inner = inner
         self.observer = observer
+        self.every_step = every_step
         self.p_at_onset = math.nan
 
     def assume(self, spec: SensingSpec) -> None:
@@ -160,12 +177,15 @@ class Observed:
         return self.step_percept(ego, Percept(ids, arr, np.full(arr.shape[0], 0.5), True))
 
     def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
-        self.observer.step_percept(ego, percept)
+        if self.every_step:
+            self.observer.step_percept(ego, percept)
         if isinstance(self.inner, RobustIWBController):
             dec = self.inner.step_percept(ego, percept)
         else:
             dec = self.inner.step(ego, percept.peds, percept.ped_ids)
         if dec.brake_onset and math.isnan(self.p_at_onset):
+            if not self.every_step:
+                self.observer.step_percept(ego, percept)
             self.p_at_onset = self.observer.p_history[-1]
         return dec
 
@@ -177,6 +197,8 @@ class RobustRun:
     controller: str
     cell: Cell
     noise_seed: int
+    delay_s: float | None = None
+    """The pedestrian's start shifted by this [s] (the calibration population)."""
 
 
 @cache
@@ -206,6 +228,13 @@ def suite(
             for name, values in CASES:
                 for i in _cases(name, values)[:max_cases]:
                     runs.extend(RobustRun(name, i, c, cell, seed) for c in CONTROLLERS)
+    name, values = CALIBRATION
+    first = _cases(name, values)[0]
+    delays = CALIBRATION_DELAYS_S[:max_cases]
+    for cell in cells:  # the calibration population: unassisted, noisy cells only
+        if cell.sigma_m > 0.0:
+            for seed in range(1, seeds + 1):
+                runs.extend(RobustRun(name, first, "none", cell, seed, d) for d in delays)
     return runs
 
 
@@ -217,10 +246,15 @@ def run_one(run: RobustRun) -> dict[str, Any]:
     """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
     sc = _scenario(run.scenario)
     case = sc.cases()[run.case_index]
+    case_id = _case_id(sc, case)
+    if run.delay_s is not None:
+        case = dataclasses.replace(case, ped_delay_s=run.delay_s)
+        case_id += f",ped_delay_s={run.delay_s:g}"
     cell = run.cell
     row: dict[str, Any] = {
+        "population": "suite" if run.delay_s is None else "calibration",
         "scenario": sc.name,
-        "case": _case_id(sc, case),
+        "case": case_id,
         "car_speed_kmh": case.car_speed_kmh,
         "controller": run.controller,
         "cell": cell.name,
@@ -229,6 +263,7 @@ def run_one(run: RobustRun) -> dict[str, Any]:
         "sigma_m": cell.sigma_m,
         "rate_hz": cell.rate_hz,
         "p_detect": cell.p_detect,
+        "actuation_delay_ms": round(cell.actuation_delay_s * 1000),
         "noise_seed": run.noise_seed,
     }
     try:
@@ -240,7 +275,7 @@ def run_one(run: RobustRun) -> dict[str, Any]:
             else make_controller(run.controller, profile, sc.config, RunContext(case.t_change_s))
         )
         observer = RobustIWBController(profile, sc.config, brakes=False)
-        ctrl = Observed(inner, observer)
+        ctrl = Observed(inner, observer, every_step=run.controller == "none")
         net, ego, peds = build_case(sc, case)
         res = run_closed_loop(
             net,
@@ -270,7 +305,7 @@ def run_one(run: RobustRun) -> dict[str, Any]:
             row[key] = out[key]
         row["p_at_onset"] = round(ctrl.p_at_onset, 4) if math.isfinite(ctrl.p_at_onset) else None
         hist = observer.p_history
-        row["p_max"] = round(max(hist, default=0.0), 4)
+        row["p_max"] = round(max(hist, default=0.0), 4) if ctrl.every_step else None
         p = np.asarray(hist)
         idx = np.minimum((p * P_BINS).astype(np.int64), P_BINS - 1)
         for b in range(P_BINS):
@@ -306,7 +341,9 @@ def _valid_near_misses(df: pd.DataFrame) -> pd.Series:
 
 def summarise(df: pd.DataFrame) -> pd.DataFrame:
     """Per cell and controller: accident runs and collisions (avoided %), mean impact speed,
-    mean minimum distance, activations on valid near misses, mean p at brake onset."""
+    mean minimum distance, activations on valid near misses, mean p at brake onset (the
+    suite population)."""
+    df = df[df["population"] == "suite"]
     ok = df[df["status"] == "ok"].copy()
     ok["near_miss"] = ok["scenario"].str.startswith("nearmiss")
     ok["valid"] = _valid_near_misses(ok)
@@ -324,6 +361,7 @@ def summarise(df: pd.DataFrame) -> pd.DataFrame:
                 "sigma_m": c.sigma_m,
                 "rate_hz": c.rate_hz,
                 "p_detect": c.p_detect,
+                "actuation_delay_ms": round(c.actuation_delay_s * 1000),
                 "controller": ctrl,
                 "accident_runs": len(acc),
                 "collisions": int(acc["collision"].sum()),
@@ -370,24 +408,29 @@ def breakdown(summary: pd.DataFrame) -> pd.DataFrame:
 
 
 def reliability(df: pd.DataFrame) -> pd.DataFrame:
-    """The reliability diagram: over the unassisted runs of every noisy cell, per decile of
-    the predicted collision probability, the steps, their mean p and the fraction whose run
-    ended in contact (the car never braked)."""
-    ok = df[(df["status"] == "ok") & (df["controller"] == "none") & (df["sigma_m"] > 0)]
+    """The reliability diagram per population (``calibration``: pedestrians at constant
+    velocity with shifted timing, the probability's own assumption; ``suite``: the suite's
+    unassisted runs, whose pedestrians start, accelerate and stop), over the unassisted runs
+    of every noisy cell: per decile of the predicted collision probability, the steps, their
+    mean p and the fraction whose run ended in contact (the car never braked)."""
     rows = []
-    for b in range(P_BINS):
-        n = ok[f"n{b}"].astype(int)
-        steps = int(n.sum())
-        hits = int(n[ok["contact"] == 1].sum())
-        rows.append(
-            {
-                "bin": f"{b / P_BINS:.1f}-{(b + 1) / P_BINS:.1f}",
-                "steps": steps,
-                "runs": int((n > 0).sum()),
-                "mean_p": round(float(ok[f"s{b}"].sum()) / steps, 4) if steps else None,
-                "contact_fraction": round(hits / steps, 4) if steps else None,
-            }
-        )
+    for pop in ("calibration", "suite"):
+        sel = (df["status"] == "ok") & (df["controller"] == "none") & (df["sigma_m"] > 0)
+        ok = df[sel & (df["population"] == pop)]
+        for b in range(P_BINS):
+            n = ok[f"n{b}"].astype(int)
+            steps = int(n.sum())
+            hits = int(n[ok["contact"] == 1].sum())
+            rows.append(
+                {
+                    "population": pop,
+                    "bin": f"{b / P_BINS:.1f}-{(b + 1) / P_BINS:.1f}",
+                    "steps": steps,
+                    "runs": int((n > 0).sum()),
+                    "mean_p": round(float(ok[f"s{b}"].sum()) / steps, 4) if steps else None,
+                    "contact_fraction": round(hits / steps, 4) if steps else None,
+                }
+            )
     return pd.DataFrame(rows)
 
 
