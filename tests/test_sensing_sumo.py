@@ -146,3 +146,28 @@ def test_noisy_sensing_is_reproducible_and_seeded() -> None:
     xa = np.array([r[2] for r in a.log.pedestrians])
     xc = np.array([r[2] for r in c.log.pedestrians])
     assert xa.shape != xc.shape or not np.array_equal(xa, xc)
+
+
+def test_robust_iwb_logs_risk_each_step_and_avoids_with_late_noisy_knowledge(
+    tmp_path: Path,
+) -> None:
+    sc = load_scenario(NCAP / "cpna.toml")
+    case = next(c for c in sc.cases() if c.car_speed_kmh == 40 and c.impact_pct == 50)
+    spec = SensingSpec(
+        onboard=OnboardSpec(rate_hz=20, latency_s=0.1, pos_sigma_m=0.3, speed_sigma_mps=0.3),
+        ego=EgoNoiseSpec(actuation_delay_s=0.1),
+        seed=2,
+    )
+    res = run_case(sc, case, "iwb_robust", 1, log_pedestrians=True, sensing=spec)
+    row = outcome_row(res)
+    assert row["braked"] == 1 and row["collision"] == 0
+    risk = res.log.risk
+    assert len(risk) > 50
+    p = np.array([r[2] for r in risk])
+    levels = {r[3] for r in risk}
+    assert ((p >= 0.0) & (p <= 1.0)).all() and p.max() > 0.5 and levels <= {1, 2, 3}
+    res.log.write_csv(tmp_path)
+    assert (tmp_path / "risk.csv").read_text().startswith("t_s,ped_id,p_collision,risk_level")
+    # the same case with plain IWB and the same knowledge: the delay costs it the margin
+    plain = outcome_row(run_case(sc, case, "iwb", 1, sensing=spec))
+    assert plain["min_distance_run_m"] < row["min_distance_run_m"]

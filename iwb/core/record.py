@@ -55,6 +55,9 @@ PED_COLUMNS = (
 )
 
 
+RISK_COLUMNS = ("t_s", "ped_id", "p_collision", "risk_level", "inflation_m", "warning_level")
+"""Columns of ``risk.csv`` (the robust IWB's per-pedestrian risk, docs/sensing.md)."""
+
 PER_PED_NEAR_M = 10.0
 """Per-pedestrian minimum distances are kept for pedestrians nearer than this [m] (the others
 cost a dictionary update per pedestrian and step and matter for no result)."""
@@ -88,20 +91,27 @@ class RunLog:
     pedestrians: list[tuple[object, ...]] = field(default_factory=list)
     collisions: list[tuple[float, str, str, float]] = field(default_factory=list)
     """Simulator collision records of the vehicle: (t s, other id, type, collider speed m/s)."""
+    risk: list[tuple[object, ...]] = field(default_factory=list)
+    """With the robust IWB: one row per pedestrian and step whose Information is on
+    (RISK_COLUMNS: collision probability, risk level 0-3, disc inflation, graded warning)."""
 
     def column(self, name: str) -> FloatArray:
         i = STEP_COLUMNS.index(name)
         return np.array([row[i] for row in self.steps], dtype=np.float64)
 
     def write_csv(self, directory: str | Path) -> tuple[Path, Path]:
-        """Write ``steps.csv`` and ``pedestrians.csv`` into ``directory``."""
+        """Write ``steps.csv`` and ``pedestrians.csv`` into ``directory`` (and ``risk.csv``
+        when the controller logged risk rows)."""
         out = Path(directory)
         out.mkdir(parents=True, exist_ok=True)
         paths = (out / "steps.csv", out / "pedestrians.csv")
-        for path, cols, rows in (
+        tables: list[tuple[Path, Sequence[str], list[tuple[object, ...]]]] = [
             (paths[0], STEP_COLUMNS, self.steps),
             (paths[1], PED_COLUMNS, self.pedestrians),
-        ):
+        ]
+        if self.risk:
+            tables.append((out / "risk.csv", RISK_COLUMNS, self.risk))
+        for path, cols, rows in tables:
             with path.open("w", newline="") as fh:
                 w = csv.writer(fh, lineterminator="\n")
                 w.writerow(cols)

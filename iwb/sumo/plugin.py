@@ -49,6 +49,7 @@ from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
+from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import SensedPerceive, SensingSpec
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
@@ -420,6 +421,8 @@ class EquippedVehicle:
             and not self._way_clear(api, ego, peds, percept.ped_ids)
         )
         stopped = self.act(api, dec, obs.ego.v, obs.ego.ay, hold)
+        if isinstance(self.controller, RobustIWBController) and self.settings.log_pedestrians:
+            self._log_risk(t_s, percept.ped_ids, self.controller)
         ts = self.settings.config.ts_s
         if isinstance(driver, PedestrianBlindDriver):  # runs on after a stop
             self.recorder.record(
@@ -438,6 +441,16 @@ class EquippedVehicle:
         t_stop = self.outcome.t_stop_s
         if math.isfinite(t_stop) and t_s >= t_stop + self.settings.hold_s:
             self.finish("ego stopped")
+
+    def _log_risk(self, t_s: float, ids: Sequence[str], ctrl: RobustIWBController) -> None:
+        """One ``risk.csv`` row per pedestrian whose Information is on (RunLog.risk)."""
+        p, risk, infl = ctrl.p_collision, ctrl.risk, ctrl.inflation_m
+        if p.shape[0] != len(ids):
+            return
+        for i in np.flatnonzero(risk > 0).tolist():
+            self.log.risk.append(
+                (t_s, ids[i], float(p[i]), int(risk[i]), float(infl[i]), ctrl.warning_level)
+            )
 
     def _decide(
         self,
