@@ -249,7 +249,7 @@ def reliability_plot(rel: pd.DataFrame, out: Path) -> None:
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_xlabel("predicted collision probability (bin mean)")
-    ax.set_ylabel("fraction of steps whose run ended in contact")
+    ax.set_ylabel("fraction of steps followed by a contact within t_f")
     ax.set_title("Reliability of the collision probability")
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)

@@ -38,6 +38,7 @@ import pandas as pd
 
 from iwb.cases import build_case, outcome_row, perception_model
 from iwb.core.decision import Controller, Decision, NullController
+from iwb.core.derived import derive
 from iwb.core.perception import Percept
 from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
@@ -306,11 +307,21 @@ def run_one(run: RobustRun) -> dict[str, Any]:
         row["p_at_onset"] = round(ctrl.p_at_onset, 4) if math.isfinite(ctrl.p_at_onset) else None
         hist = observer.p_history
         row["p_max"] = round(max(hist, default=0.0), 4) if ctrl.every_step else None
-        p = np.asarray(hist)
+        # Each step's p against whether the car touches the pedestrian within that step's
+        # t_f (the probability's horizon; the unassisted car keeps its speed, so t_f is
+        # constant); steps from the contact on are left out.
+        t = res.log.column("t_s")[: len(hist)]
+        p = np.asarray(hist)[: t.shape[0]]
+        t_f = derive(profile, sc.config, case.car_speed_mps, 0.0).t_f_s
+        t_c = res.outcome.t_contact_s
+        keep = t < t_c - 1e-9
+        hit = (t_c - t <= t_f + 1e-9) & keep
+        p, hit = p[keep], hit[keep]
         idx = np.minimum((p * P_BINS).astype(np.int64), P_BINS - 1)
         for b in range(P_BINS):
             sel = idx == b
             row[f"n{b}"] = int(sel.sum())
+            row[f"h{b}"] = int((sel & hit).sum())
             row[f"s{b}"] = round(float(p[sel].sum()), 4)
     except Exception as exc:  # one failed run must not stop the suite
         row.update(status="failed", error=f"{type(exc).__name__}: {exc}".splitlines()[0])
@@ -412,7 +423,8 @@ def reliability(df: pd.DataFrame) -> pd.DataFrame:
     velocity with shifted timing, the probability's own assumption; ``suite``: the suite's
     unassisted runs, whose pedestrians start, accelerate and stop), over the unassisted runs
     of every noisy cell: per decile of the predicted collision probability, the steps, their
-    mean p and the fraction whose run ended in contact (the car never braked)."""
+    mean p and the fraction followed by a contact within the step's t_f (the car never
+    braked)."""
     rows = []
     for pop in ("calibration", "suite"):
         sel = (df["status"] == "ok") & (df["controller"] == "none") & (df["sigma_m"] > 0)
@@ -420,7 +432,7 @@ def reliability(df: pd.DataFrame) -> pd.DataFrame:
         for b in range(P_BINS):
             n = ok[f"n{b}"].astype(int)
             steps = int(n.sum())
-            hits = int(n[ok["contact"] == 1].sum())
+            hits = int(ok[f"h{b}"].astype(int).sum())
             rows.append(
                 {
                     "population": pop,
