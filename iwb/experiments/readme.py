@@ -680,8 +680,8 @@ def _robustness(results_dir: Path) -> str:
             [
                 f"{r.controller}: smallest latency / sigma with a collision",
                 "",
-                f"{'none up to 300 ms' if pd.isna(lat) else f'{_g(lat)} ms'} / "
-                f"{'none up to 0.5 m' if pd.isna(sig) else f'{_g(sig)} m'}",
+                f"latency: {'none up to 300 ms' if pd.isna(lat) else f'{_g(lat)} ms'}; "
+                f"sigma: {'none up to 0.5 m' if pd.isna(sig) else f'{_g(sig)} m'}",
                 "",
             ]
         )
