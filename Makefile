@@ -74,7 +74,7 @@ traffic: $(STAMP) nets
 
 ## robustness: imperfect knowledge (onboard sensor latency / noise / rate / detection, V2X),
 ## IWB, iwb_robust and the baselines on scenario 1, Euro NCAP cases and near misses ->
-## results/robustness/ (about 3,000 SUMO runs, under 10 min on 2 cores)
+## results/robustness/ (2,641 SUMO runs, about 9 min on 2 cores)
 robustness: $(STAMP) nets
 	$(PY) -m iwb.experiments.robustness --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme

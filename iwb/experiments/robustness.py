@@ -113,11 +113,11 @@ CALIBRATION: tuple[str, dict[str, tuple[float | str, ...]]] = (
     "scenario1",
     {"car_speed_kmh": (40,), "ped_side": ("right",), "ped_speed_mps": (1.5,)},
 )
-"""The reliability diagram's population: this case with the pedestrian's start shifted by
-:data:`CALIBRATION_DELAYS_S` (it walks at constant velocity from the start, as the
-probability assumes; some shifts hit the car, some pass ahead or behind), unassisted, in
-every noisy cell."""
-CALIBRATION_DELAYS_S = (-1.6, -1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2, 1.6)
+"""The reliability diagram's population: this case with the conflict point moved across the
+car by :data:`CALIBRATION_OFFSETS_M` (``impact_offset_m``; the pedestrian walks at constant
+velocity from the start, as the probability assumes; near the centre it hits the car,
+further out it passes ahead or behind), unassisted, in every noisy cell."""
+CALIBRATION_OFFSETS_M = tuple(round(-3.2 + 0.4 * i, 1) for i in range(17))
 
 
 def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
@@ -198,8 +198,8 @@ class RobustRun:
     controller: str
     cell: Cell
     noise_seed: int
-    delay_s: float | None = None
-    """The pedestrian's start shifted by this [s] (the calibration population)."""
+    offset_m: float | None = None
+    """The conflict point moved across the car by this [m] (the calibration population)."""
 
 
 @cache
@@ -231,11 +231,11 @@ def suite(
                     runs.extend(RobustRun(name, i, c, cell, seed) for c in CONTROLLERS)
     name, values = CALIBRATION
     first = _cases(name, values)[0]
-    delays = CALIBRATION_DELAYS_S[:max_cases]
+    offsets = CALIBRATION_OFFSETS_M[:max_cases]
     for cell in cells:  # the calibration population: unassisted, noisy cells only
         if cell.sigma_m > 0.0:
             for seed in range(1, seeds + 1):
-                runs.extend(RobustRun(name, first, "none", cell, seed, d) for d in delays)
+                runs.extend(RobustRun(name, first, "none", cell, seed, o) for o in offsets)
     return runs
 
 
@@ -248,12 +248,12 @@ def run_one(run: RobustRun) -> dict[str, Any]:
     sc = _scenario(run.scenario)
     case = sc.cases()[run.case_index]
     case_id = _case_id(sc, case)
-    if run.delay_s is not None:
-        case = dataclasses.replace(case, ped_delay_s=run.delay_s)
-        case_id += f",ped_delay_s={run.delay_s:g}"
+    if run.offset_m is not None:
+        case = dataclasses.replace(case, impact_offset_m=run.offset_m)
+        case_id += f",impact_offset_m={run.offset_m:g}"
     cell = run.cell
     row: dict[str, Any] = {
-        "population": "suite" if run.delay_s is None else "calibration",
+        "population": "suite" if run.offset_m is None else "calibration",
         "scenario": sc.name,
         "case": case_id,
         "car_speed_kmh": case.car_speed_kmh,
