@@ -171,3 +171,49 @@ def test_robust_iwb_logs_risk_each_step_and_avoids_with_late_noisy_knowledge(
     # the same case with plain IWB and the same knowledge: the delay costs it the margin
     plain = outcome_row(run_case(sc, case, "iwb", 1, sensing=spec))
     assert plain["min_distance_run_m"] < row["min_distance_run_m"]
+
+
+def test_cpnco_parked_cars_as_sumo_vehicles_hide_the_child(tmp_path: Path) -> None:
+    """The CPNCO obstruction as two parked SUMO vehicles (parking areas with one space each)
+    hides the child from the onboard sensor as the polygons do: it is first seen (after the
+    vehicles have parked, within the first steps) at the same time, give or take a step."""
+    from iwb.cases import build_case, perception_model
+    from iwb.experiments import robustness as rb
+    from iwb.sumo.run import run_closed_loop
+
+    sc = load_scenario(NCAP / "cpnco_onboard.toml")
+    case = next(c for c in sc.cases() if c.car_speed_kmh == 40 and c.impact_pct == 50)
+    spec = SensingSpec(
+        onboard=OnboardSpec(range_m=80, fov_deg=120, rate_hz=100),
+        tracker=TrackerSpec(timeout_s=0.005),  # perceived = measured this step
+    )
+    net, ego, peds = build_case(sc, case)
+    perc = perception_model(sc, case)
+    assert perc is not None
+    seen = {}
+    for mode in ("polygons", "sumo"):
+        kw: dict[str, object] = {}
+        obstacles = perc
+        if mode == "sumo":
+            add, rou = rb.parked_cars(sc, case, perc.obstacles, tmp_path)
+            kw = {"routes": [rou], "additional": [add]}
+            obstacles = None
+        res = run_closed_loop(
+            net,
+            ego,
+            peds,
+            controller="none",
+            profile=sc.vehicle_profile(),
+            config=sc.config,
+            t_end_s=sc.t_end_s,
+            log_pedestrians=True,
+            seed=sc.seed,
+            perception=obstacles,
+            sensing=spec,
+            **kw,  # type: ignore[arg-type]
+        )
+        seen[mode] = [round(float(r[0]), 2) for r in res.log.pedestrians]
+    late = [t for t in seen["sumo"] if t > 0.05]
+    assert seen["polygons"][0] > 2.0  # hidden for the first 2 s
+    assert abs(late[0] - seen["polygons"][0]) <= 0.011
+    assert abs(len(late) - len(seen["polygons"])) <= 1

@@ -25,6 +25,7 @@ import dataclasses
 import math
 import multiprocessing
 import sys
+import tempfile
 import time
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
@@ -36,7 +37,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from iwb.cases import build_case, outcome_row, perception_model
+from iwb.cases import build_case, conflict, outcome_row, perception_model
 from iwb.core.decision import Controller, Decision, NullController
 from iwb.core.derived import derive
 from iwb.core.perception import Percept
@@ -44,6 +45,7 @@ from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
+from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
 from iwb.sumo.run import run_closed_loop
@@ -243,6 +245,22 @@ def _case_id(sc: Scenario, case: Case) -> str:
     return sc.case_id(case)
 
 
+def parked_cars(
+    sc: Scenario, case: Case, obstacles: Sequence[Sequence[tuple[float, float]]], tmp: Path
+) -> tuple[Path, Path]:
+    """The scenario's occluders (CPNCO's parked cars) as parked SUMO vehicles
+    (:func:`iwb.experiments.parked.write_parked_cars`) beside the ego's lane."""
+    c = conflict(sc, case)
+    lanes, positions = [], []
+    for s0, _, s1, _ in sc.occluders:
+        edge_index, pos = c.path.locate(c.s_m + 0.5 * (s0 + s1))
+        lanes.append(f"{(sc.route * sc.laps)[edge_index]}_{sc.lane}")
+        positions.append(pos)
+    if len(set(lanes)) != 1:
+        raise ValueError("parked cars on more than one lane")
+    return write_parked_cars(tmp, obstacles, lanes[0], positions)
+
+
 def run_one(run: RobustRun) -> dict[str, Any]:
     """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
     sc = _scenario(run.scenario)
@@ -278,19 +296,29 @@ def run_one(run: RobustRun) -> dict[str, Any]:
         observer = RobustIWBController(profile, sc.config, brakes=False)
         ctrl = Observed(inner, observer, every_step=run.controller == "none")
         net, ego, peds = build_case(sc, case)
-        res = run_closed_loop(
-            net,
-            ego,
-            peds,
-            controller=ctrl,
-            profile=profile,
-            config=sc.config,
-            t_end_s=sc.t_end_s,
-            log_pedestrians=False,
-            seed=sc.seed,
-            perception=perception_model(sc, case),
-            sensing=spec,
-        )
+        with tempfile.TemporaryDirectory(prefix="iwb-parked-") as tmp:
+            perception = perception_model(sc, case)
+            routes: list[Path] = []
+            additional: list[Path] = []
+            if perception is not None and spec.onboard is not None:
+                # the parked cars as real SUMO vehicles: they, not polygons, block the sensor
+                add, rou = parked_cars(sc, case, perception.obstacles, Path(tmp))
+                routes, additional, perception = [rou], [add], None
+            res = run_closed_loop(
+                net,
+                ego,
+                peds,
+                controller=ctrl,
+                profile=profile,
+                config=sc.config,
+                t_end_s=sc.t_end_s,
+                log_pedestrians=False,
+                seed=sc.seed,
+                perception=perception,
+                sensing=spec,
+                routes=routes,
+                additional=additional,
+            )
         out = outcome_row(res)
         row.update(status="ok", error="")
         for key in (
