@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -89,7 +90,10 @@ def test_cli_check_reports_stale(results_copy: Path, tmp_path: Path) -> None:
     readme = tmp_path / "README.md"
     shutil.copy(README, readme)
     bench = results_copy / "bench" / "bench.csv"
-    bench.write_text(bench.read_text().replace("closed_loop_ratio,1.888", "closed_loop_ratio,2.5"))
+    text = bench.read_text()
+    stale = re.sub(r"^closed_loop_ratio,[^,]+,", "closed_loop_ratio,9.75,", text, flags=re.M)
+    assert stale != text
+    bench.write_text(stale)
     args = ["--readme", str(readme), "--results", str(results_copy)]
     assert main([*args, "--check"]) == 1
     assert main(args) == 0
