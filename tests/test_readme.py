@@ -97,4 +97,4 @@ def test_cli_check_reports_stale(results_copy: Path, tmp_path: Path) -> None:
     args = ["--readme", str(readme), "--results", str(results_copy)]
     assert main([*args, "--check"]) == 1
     assert main(args) == 0
-    assert "**2.50x**" in readme.read_text()
+    assert "**9.75x**" in readme.read_text()
