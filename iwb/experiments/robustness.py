@@ -27,6 +27,7 @@ import multiprocessing
 import sys
 import tempfile
 import time
+import zlib
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from functools import cache
@@ -116,10 +117,20 @@ CALIBRATION: tuple[str, dict[str, tuple[float | str, ...]]] = (
     {"car_speed_kmh": (40,), "ped_side": ("right",), "ped_speed_mps": (1.5,)},
 )
 """The reliability diagram's population: this case with the conflict point moved across the
-car by :data:`CALIBRATION_OFFSETS_M` (``impact_offset_m``; the pedestrian walks at constant
-velocity from the start, as the probability assumes; near the centre it hits the car,
-further out it passes ahead or behind), unassisted, in every noisy cell."""
-CALIBRATION_OFFSETS_M = tuple(round(-3.2 + 0.4 * i, 1) for i in range(17))
+car (``impact_offset_m``) by :data:`CALIBRATION_RUNS` offsets drawn uniformly from
+:data:`CALIBRATION_RANGE_M` per cell and seed (the pedestrian walks at constant velocity from
+the start, as the probability assumes; near the centre it hits the car, further out it passes
+ahead or behind). Drawn, not on a grid: a probability is calibrated over truths spread like
+its own uncertainty, and a 0.4 m grid put every grazing case on one side of the car's edge."""
+CALIBRATION_RUNS = 17
+CALIBRATION_RANGE_M = (-3.2, 3.2)
+
+
+def calibration_offsets(cell: Cell, seed: int) -> list[float]:
+    """The calibration population's offsets [m] of a cell and seed (reproducible)."""
+    rng = np.random.default_rng([seed, zlib.crc32(cell.name.encode())])
+    lo, hi = CALIBRATION_RANGE_M
+    return [round(float(o), 4) for o in rng.uniform(lo, hi, CALIBRATION_RUNS)]
 
 
 def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
@@ -233,10 +244,10 @@ def suite(
                     runs.extend(RobustRun(name, i, c, cell, seed) for c in CONTROLLERS)
     name, values = CALIBRATION
     first = _cases(name, values)[0]
-    offsets = CALIBRATION_OFFSETS_M[:max_cases]
     for cell in cells:  # the calibration population: unassisted, noisy cells only
         if cell.sigma_m > 0.0:
             for seed in range(1, seeds + 1):
+                offsets = calibration_offsets(cell, seed)[:max_cases]
                 runs.extend(RobustRun(name, first, "none", cell, seed, o) for o in offsets)
     return runs
 
