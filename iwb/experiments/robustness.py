@@ -6,11 +6,13 @@ controllers of a cell and noise seed see the same noise draws (they are keyed by
 and frame; docs/sensing.md section 1). Cells: the onboard sensor (120 deg, 80 m, 20 Hz) with
 latency 0-300 ms at sigma 0, position sigma 0.1-0.5 m at latency 0, the corner (100 ms, 0.1 /
 0.3 m), frame rate 10 / 50 Hz, detection probability 0.9 / 0.7 (dropout streaks of 2 frames)
-and V2X alone or with the onboard sensor. Speed and heading noise scale with the position
-sigma (sigma m/s and 20 sigma deg). The unassisted car (``none``) runs in every cell too,
-with a probability observer (:class:`iwb.core.robust.RobustIWBController` that never brakes):
-its per-step collision probabilities against whether the car then hits the pedestrian give
-the reliability diagram.
+V2X alone or with the onboard sensor, and a 100 ms brake-actuation delay. Speed and heading
+noise scale with the position sigma (sigma m/s and 20 sigma deg). With an onboard sensor the
+CPNCO parked cars are real parked SUMO vehicles (:mod:`iwb.experiments.parked`). A
+probability observer (:class:`iwb.core.robust.RobustIWBController` that never brakes) gives
+each run's collision probability at the brake onset and, beside the unassisted car of the
+calibration population (:data:`CALIBRATION`), at every step against whether the car then
+touches the pedestrian within t_f: the reliability diagram (docs/sensing.md section 4).
 
 Writes ``results/robustness/runs.csv`` (one row per run), ``summary.csv`` (per cell and
 controller), ``breakdown.csv`` (the smallest latency and sigma with a collision),
