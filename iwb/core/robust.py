@@ -35,7 +35,7 @@ from iwb.core import kernels
 from iwb.core.controller import IWBController
 from iwb.core.decision import Decision
 from iwb.core.derived import Derived, derive
-from iwb.core.information import InfoResult, SoundInformation, _SoundRegion
+from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.kernels import _jit
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
@@ -92,6 +92,36 @@ class UncertaintyBounds:
 
 
 @_jit
+def _need(
+    qx: float, qy: float, dirs: Any, union: Any, bound: Any, n_k: int, cap: float, proj: Any
+) -> float:
+    """min over grid times k < n_k of max over directions j of (u_j . q - bound[k, j]) for
+    the ego-frame point (qx, qy): exact where it is at most ``cap``, otherwise some value
+    above ``cap`` (the broad phase max_j (u_j . q - union_j) is a lower bound; early exits).
+    ``proj``: scratch of len(dirs)."""
+    m = dirs.shape[0]
+    lower = -math.inf
+    for j in range(m):
+        p = qx * dirs[j, 0] + qy * dirs[j, 1]
+        proj[j] = p
+        lower = max(lower, p - union[j])
+    if lower > cap:
+        return lower
+    best = math.inf
+    for k in range(n_k):
+        worst = -math.inf
+        for j in range(m):
+            e = proj[j] - bound[k, j]
+            if e > worst:
+                worst = e
+                if worst >= best:
+                    break
+        if worst < best:
+            best = worst
+    return best
+
+
+@_jit
 def info_need(
     x: float,
     y: float,
@@ -110,34 +140,14 @@ def info_need(
     ``out_need[i]`` = min over grid times k < n_k of max over directions j of
     (u_j . q - bound[k, j]), exact where it is at most ``cap[i]`` and otherwise some value
     above ``cap[i]`` (early exits); ``out_dist[i]`` = |q|. As RobustInformation.need_m."""
-    m = dirs.shape[0]
-    proj = np.empty(m)
+    proj = np.empty(dirs.shape[0])
     for i in range(xy.shape[0]):
         rel_x = xy[i, 0] - x
         rel_y = xy[i, 1] - y
         qx = rel_x * c + rel_y * s
         qy = rel_y * c - rel_x * s
         out_dist[i] = math.hypot(qx, qy)
-        lower = -math.inf  # max_j (proj - union) <= need: the broad phase
-        for j in range(m):
-            p = qx * dirs[j, 0] + qy * dirs[j, 1]
-            proj[j] = p
-            lower = max(lower, p - union[j])
-        if lower > cap[i]:
-            out_need[i] = lower
-            continue
-        best = math.inf
-        for k in range(n_k):
-            worst = -math.inf
-            for j in range(m):
-                e = proj[j] - bound[k, j]
-                if e > worst:
-                    worst = e
-                    if worst >= best:
-                        break
-            if worst < best:
-                best = worst
-        out_need[i] = best
+        out_need[i] = _need(qx, qy, dirs, union, bound, n_k, cap[i], proj)
 
 
 @_jit
@@ -172,8 +182,7 @@ def robust_terms(
     (1 + eps) is the part that is not uncertainty) and the Warning/Braking disc inflation
     (``out[i, 2]``: e_x + eps |q| + warn_sigma sqrt(largest eigenvalue of the track's position
     covariance propagated to t = min(|q| / max(v, 1), t_f, horizon)))."""
-    m = dirs.shape[0]
-    proj = np.empty(m)
+    proj = np.empty(dirs.shape[0])
     for i in range(z.shape[0]):
         rel_x = z[i, 0] - x
         rel_y = z[i, 1] - y
@@ -183,29 +192,11 @@ def robust_terms(
         base = vp_max * age[i] * (1.0 + eps)
         delta = (ped_pos + vp_max * age[i] + ego_pos) * (1.0 + eps) + eps * dist
         spread = max(delta - base, 0.0)
-        cap = base + 3.0 * spread + 1e-9
-        lower = -math.inf
-        for j in range(m):
-            p = qx * dirs[j, 0] + qy * dirs[j, 1]
-            proj[j] = p
-            lower = max(lower, p - union[j])
-        need = lower
-        if lower <= cap:
-            best = math.inf
-            for k in range(n_k):
-                worst = -math.inf
-                for j in range(m):
-                    e = proj[j] - bound[k, j]
-                    if e > worst:
-                        worst = e
-                        if worst >= best:
-                            break
-                if worst < best:
-                    best = worst
-            need = best
+        cap = base + RISK_LEVELS[-1] * spread + 1e-9
+        need = _need(qx, qy, dirs, union, bound, n_k, cap, proj)
         out[i, 0] = 1.0 if need <= delta else 0.0
         risk = 0.0
-        for w in (1.0, 2.0, 3.0):
+        for w in RISK_LEVELS:
             if need <= base + w * spread:
                 risk += 1.0
         out[i, 1] = risk
@@ -300,22 +291,6 @@ class RobustInformation:
         proj = qx[:, None] * dirs[:, 0] + qy[:, None] * dirs[:, 1]  # (N, M)
         excess = (proj[:, None, :] - reg.bound[None, :n_k, :]).max(axis=2)  # (N, K)
         return np.asarray(excess.min(axis=1)), np.asarray(np.hypot(qx, qy))
-
-    def evaluate(
-        self,
-        x: float,
-        y: float,
-        psi: float,
-        v_lo: float,
-        v_hi: float,
-        xy: FloatArray,
-        t_f_s: float,
-        delta_m: FloatArray,
-    ) -> InfoResult:
-        """Information ON where the pedestrian is within ``delta_m`` (N,) of the region."""
-        need, _ = self.need_m(x, y, psi, v_lo, v_hi, xy, t_f_s)
-        on = need <= delta_m
-        return InfoResult(on, np.where(on, 0.0, math.inf))
 
 
 class RobustIWBController:

@@ -716,6 +716,11 @@ class SensedPerceive:
         self.truth = None if spec.tracked else Perceive(vp_max_mps=vp_max_mps)
         """Pedestrians as without sensing when only the ego is imperfect."""
 
+    def frame_due(self, t_s: float) -> bool:
+        """Whether the onboard sensor takes a frame at ``t_s`` (the observe stage reads the
+        other vehicles' footprints only then)."""
+        return self.onboard is not None and round(t_s / self.ts_s) % self.onboard.period_steps == 0
+
     def __call__(self, obs: Observation) -> Percept:
         if self.truth is not None:
             p = self.truth(obs)
@@ -725,18 +730,22 @@ class SensedPerceive:
         ids = list(obs.ped_ids)
         for pid, r in zip(ids, obs.ped_radius_m.tolist(), strict=True):
             self._radius[pid] = r
-        vel = true_velocity(obs) if ids else np.zeros((0, 2))
+        frame = self.onboard is not None and step % self.onboard.period_steps == 0
+        vam = self.v2x is not None and step % self.v2x.check_steps == 0
         new: list[Measurement] = []
         pose = (0.0, 0.0, 0.0)
         if self.onboard is not None:
             pose = self.onboard.mount(obs.ego, obs.sensor_xy)
-            polys = list(self.obstacles)
-            if obs.vehicles is not None:
-                polys.extend(obs.vehicles)
-            blocked = blocked_lines((pose[0], pose[1]), obs.ped_xy, polys) if ids else None
-            new += self.onboard.frame(step, obs.t_s, pose, ids, obs.ped_xy, vel, blocked)
-        if self.v2x is not None:
-            new += self.v2x.messages(step, obs.t_s, obs.sensor_xy, ids, obs.ped_xy, vel)
+        if ids and (frame or vam):  # the truth's velocity, only when a source samples it
+            vel = true_velocity(obs)
+            if frame and self.onboard is not None:
+                polys = list(self.obstacles)
+                if obs.vehicles is not None:
+                    polys.extend(obs.vehicles)
+                blocked = blocked_lines((pose[0], pose[1]), obs.ped_xy, polys)
+                new += self.onboard.frame(step, obs.t_s, pose, ids, obs.ped_xy, vel, blocked)
+            if vam and self.v2x is not None:
+                new += self.v2x.messages(step, obs.t_s, obs.sensor_xy, ids, obs.ped_xy, vel)
         self._pending += new
         now = obs.t_s + TIME_EPS_S
         ready = [m for m in self._pending if m.t_avail_s <= now]

@@ -74,6 +74,17 @@ class Cell:
     p_detect: float = 1.0
     actuation_delay_s: float = 0.0
 
+    def columns(self) -> dict[str, Any]:
+        """The cell's perception settings as table columns."""
+        return {
+            "source": self.source,
+            "latency_ms": round(self.latency_s * 1000),
+            "sigma_m": self.sigma_m,
+            "rate_hz": self.rate_hz,
+            "p_detect": self.p_detect,
+            "actuation_delay_ms": round(self.actuation_delay_s * 1000),
+        }
+
     @property
     def deterministic(self) -> bool:
         """No random draw changes the run (one noise seed is enough)."""
@@ -190,7 +201,8 @@ class Observed:
     ) -> Decision:
         arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
         ids = [str(p) for p in ped_ids] if ped_ids is not None else []
-        return self.step_percept(ego, Percept(ids, arr, np.full(arr.shape[0], 0.5), True))
+        radius = np.full(arr.shape[0], self.observer.config.r_p_m)
+        return self.step_percept(ego, Percept(ids, arr, radius, True))
 
     def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
         if self.every_step:
@@ -254,10 +266,6 @@ def suite(
     return runs
 
 
-def _case_id(sc: Scenario, case: Case) -> str:
-    return sc.case_id(case)
-
-
 def parked_cars(
     sc: Scenario, case: Case, obstacles: Sequence[Sequence[tuple[float, float]]], tmp: Path
 ) -> tuple[Path, Path]:
@@ -278,7 +286,7 @@ def run_one(run: RobustRun) -> dict[str, Any]:
     """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
     sc = _scenario(run.scenario)
     case = sc.cases()[run.case_index]
-    case_id = _case_id(sc, case)
+    case_id = sc.case_id(case)
     if run.offset_m is not None:
         case = dataclasses.replace(case, impact_offset_m=run.offset_m)
         case_id += f",impact_offset_m={run.offset_m:g}"
@@ -290,12 +298,7 @@ def run_one(run: RobustRun) -> dict[str, Any]:
         "car_speed_kmh": case.car_speed_kmh,
         "controller": run.controller,
         "cell": cell.name,
-        "source": cell.source,
-        "latency_ms": round(cell.latency_s * 1000),
-        "sigma_m": cell.sigma_m,
-        "rate_hz": cell.rate_hz,
-        "p_detect": cell.p_detect,
-        "actuation_delay_ms": round(cell.actuation_delay_s * 1000),
+        **cell.columns(),
         "noise_seed": run.noise_seed,
     }
     try:
@@ -408,12 +411,7 @@ def summarise(df: pd.DataFrame) -> pd.DataFrame:
         rows.append(
             {
                 "cell": cell,
-                "source": c.source,
-                "latency_ms": round(c.latency_s * 1000),
-                "sigma_m": c.sigma_m,
-                "rate_hz": c.rate_hz,
-                "p_detect": c.p_detect,
-                "actuation_delay_ms": round(c.actuation_delay_s * 1000),
+                **c.columns(),
                 "controller": ctrl,
                 "accident_runs": len(acc),
                 "collisions": int(acc["collision"].sum()),

@@ -129,6 +129,8 @@ class Observe:
         self.vehicles_range_m = 0.0
         """Radius [m] of the other vehicles whose footprints the observation carries (0:
         none; an onboard sensor with occlusion sets it to its range)."""
+        self.vehicles_due: Callable[[float], bool] = lambda t_s: True
+        """Whether the footprints are needed at ``t_s`` (the sensor's frame times)."""
 
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
         ego = self.sensor.read(api, t_s)
@@ -163,7 +165,8 @@ class Observe:
             i = ids.index(pid)  # only at a first sighting
             return yaw_from_sumo(float(ang[i])), float(speed[i])
 
-        vehicles = self._vehicles(api, t_s) if self.vehicles_range_m > 0 else None
+        need = self.vehicles_range_m > 0 and self.vehicles_due(t_s)
+        vehicles = self._vehicles(api, t_s) if need else None
         return Observation(
             t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading,
             vehicles,
@@ -344,6 +347,10 @@ class EquippedVehicle:
         """The controller when it takes the whole percept (tracks' covariances and ages)."""
         if self.robust is not None and settings.sensing is not None:
             self.robust.assume(settings.sensing)
+        self._risk_ctrl: RobustIWBController | None = None
+        if isinstance(controller, RobustIWBController) and settings.log_pedestrians:
+            self._risk_ctrl = controller
+        """The robust IWB whose per-pedestrian risk is logged each step (RunLog.risk)."""
         if settings.adaptive_range:
             self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
@@ -358,6 +365,7 @@ class EquippedVehicle:
             )
             if sensing.onboard is not None and sensing.onboard.occlusion:
                 self.observe.vehicles_range_m = sensing.onboard.range_m
+                self.observe.vehicles_due = self.perceive.frame_due
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
         self.probe = (
             copy.deepcopy(controller)
@@ -421,8 +429,8 @@ class EquippedVehicle:
             and not self._way_clear(api, ego, peds, percept.ped_ids)
         )
         stopped = self.act(api, dec, obs.ego.v, obs.ego.ay, hold)
-        if isinstance(self.controller, RobustIWBController) and self.settings.log_pedestrians:
-            self._log_risk(t_s, percept.ped_ids, self.controller)
+        if self._risk_ctrl is not None:
+            self._log_risk(t_s, percept.ped_ids, self._risk_ctrl)
         ts = self.settings.config.ts_s
         if isinstance(driver, PedestrianBlindDriver):  # runs on after a stop
             self.recorder.record(
