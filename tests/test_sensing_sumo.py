@@ -14,7 +14,7 @@ import shapely
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import load_profile
 from iwb.core.pedestrians import Leg, PedestrianScript
-from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, TrackerSpec
+from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, TrackerSpec, V2XSpec
 from iwb.scenario import load_scenario
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
@@ -217,3 +217,59 @@ def test_cpnco_parked_cars_as_sumo_vehicles_hide_the_child(tmp_path: Path) -> No
     assert seen["polygons"][0] > 2.0  # hidden for the first 2 s
     assert abs(late[0] - seen["polygons"][0]) <= 0.011
     assert abs(len(late) - len(seen["polygons"])) <= 1
+
+
+def test_sensing_on_sumo_walkers_at_the_busy_intersection() -> None:
+    """SUMO's own walkers (the intersection with a walker every 2 s per flow), an onboard
+    sensor at 20 Hz with 100 ms latency and no noise, and V2X: the tracker follows the walkers
+    (latency compensated from SUMO's speed and heading), never reports one above vp_max, and
+    the robust IWB logs their risk."""
+    import tempfile
+
+    from iwb.core.perception import Observation, Percept
+    from iwb.sumo.demand import write_intersection_walkers
+
+    spec = SensingSpec(
+        onboard=OnboardSpec(range_m=60.0, fov_deg=120.0, rate_hz=20.0, latency_s=0.1),
+        v2x=V2XSpec(latency_s=0.1),
+        seed=3,
+    )
+    errors: list[float] = []
+    top = [0.0]
+    with tempfile.TemporaryDirectory() as tmp:
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=2.0)
+        with Simulation(SumoRun(net=nets.net_path("intersection"), routes=[walkers])) as sim:
+            while sim.time_s < 20.0:
+                sim.step()
+            sim.api.route.add("ego_route", ["WC", "CN"])
+            sim.api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+            plugin = attach(
+                sim,
+                "ego",
+                controller="iwb_robust",
+                profile=PROFILE,
+                sensing=spec,
+                driver="pedestrian_blind",
+            )
+            vehicle = plugin.ego
+            inner = vehicle.perceive
+
+            def spy(obs: Observation) -> Percept:
+                pc = inner(obs)
+                truth = dict(zip(obs.ped_ids, obs.ped_xy.tolist(), strict=True))
+                for pid, row, age in zip(pc.ped_ids, pc.peds, pc.age_s, strict=True):  # type: ignore[arg-type]
+                    if pid in truth and age <= 0.16:  # seen by the sensor within the last frames
+                        errors.append(math.dist(truth[pid], row[:2]))
+                if pc.peds.shape[0]:
+                    top[0] = max(top[0], float(pc.peds[:, 3].max()))
+                return pc
+
+            vehicle.perceive = spy  # type: ignore[assignment]
+            while sim.time_s < 30.0 and not plugin.finished:
+                sim.step()
+            risk = list(plugin.log.risk)
+    assert len(errors) > 1000
+    err = np.array(errors)
+    assert float(np.median(err)) < 0.1  # 100 ms late, predicted to now from SUMO's kinematics
+    assert top[0] <= 4.0
+    assert risk and all(0.0 <= r[2] <= 1.0 for r in risk)
