@@ -41,6 +41,7 @@ import re
 import signal
 import tempfile
 import time
+import uuid
 import zlib
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
@@ -49,11 +50,12 @@ from functools import lru_cache
 from importlib import resources
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario
 
+T = TypeVar("T")
 DASK_CONNECT_TIMEOUT_S = 10
 DASK_WORKER_TIMEOUT_S = 60.0
 """How long [s] a Dask batch waits without any worker before it gives up."""
@@ -511,7 +513,10 @@ def _executor(n: int) -> cf.ProcessPoolExecutor:
 
 
 def _pool(
-    todo: Iterable[RunSpec], workers: int, runner: Callable[[RunSpec], dict[str, Any]]
+    todo: Iterable[T],
+    workers: int,
+    runner: Callable[[T], dict[str, Any]],
+    crashed_of: Callable[[T, str], dict[str, Any]] = crashed_row,  # type: ignore[assignment]
 ) -> Iterator[dict[str, Any]]:
     """Yield rows as runs finish, at most ``workers`` in flight (runs are taken from ``todo``
     only when a slot is free); isolate worker crashes."""
@@ -520,10 +525,10 @@ def _pool(
     broken = True
     while broken:
         broken = False
-        crashed: list[RunSpec] = []
+        crashed: list[T] = []
         ex = _executor(n)
         try:
-            inflight: dict[cf.Future[dict[str, Any]], RunSpec] = {}
+            inflight: dict[cf.Future[dict[str, Any]], T] = {}
             while not broken:
                 while len(inflight) < n and (spec := next(pending, None)) is not None:
                     try:
@@ -548,22 +553,27 @@ def _pool(
             raise
         ex.shutdown(wait=True)
         for spec in crashed:  # one at a time, to find the run that kills its worker
-            yield _isolated(spec, runner)
+            yield _isolated(spec, runner, crashed_of)
 
 
-def _isolated(spec: RunSpec, runner: Callable[[RunSpec], dict[str, Any]]) -> dict[str, Any]:
+def _isolated(
+    spec: T,
+    runner: Callable[[T], dict[str, Any]],
+    crashed_of: Callable[[T, str], dict[str, Any]],
+) -> dict[str, Any]:
     with _executor(1) as ex:
         try:
             return ex.submit(runner, spec).result()
         except BrokenProcessPool:
-            return crashed_row(spec, "worker crashed (SUMO killed the process)")
+            return crashed_of(spec, "worker crashed (SUMO killed the process)")
 
 
 def _dask(
-    todo: Iterable[RunSpec],
+    todo: Iterable[T],
     address: str,
-    runner: Callable[[RunSpec], dict[str, Any]],
+    runner: Callable[[T], dict[str, Any]],
     worker_timeout_s: float,
+    crashed_of: Callable[[T, str], dict[str, Any]] = crashed_row,  # type: ignore[assignment]
 ) -> Iterator[dict[str, Any]]:
     try:
         from dask.distributed import Client, wait
@@ -581,7 +591,7 @@ def _dask(
                 "start workers with --nthreads 1"
             )
         futures = {
-            client.submit(runner, spec, key=f"iwb-run-{i}-{spec.seed}", pure=False): spec
+            client.submit(runner, spec, key=f"iwb-run-{i}-{uuid.uuid4().hex[:8]}", pure=False): spec
             for i, spec in enumerate(todo)
         }
         pending = set(futures)
@@ -598,7 +608,7 @@ def _dask(
                 try:
                     yield fut.result()
                 except Exception as exc:  # KilledWorker and friends
-                    yield crashed_row(spec, f"dask: {_one_line(exc)}")
+                    yield crashed_of(spec, f"dask: {_one_line(exc)}")
             if done or client.nthreads():  # type: ignore[no-untyped-call]
                 no_worker_since = None
             elif no_worker_since is None:
@@ -608,3 +618,22 @@ def _dask(
                     f"no Dask worker for {worker_timeout_s:g} s at {address}; {len(pending)} "
                     "runs not done (finished ones are kept: run again to resume)"
                 )
+
+
+def run_tasks(
+    tasks: Iterable[T],
+    runner: Callable[[T], dict[str, Any]],
+    crashed_of: Callable[[T, str], dict[str, Any]],
+    *,
+    workers: int = 2,
+    scheduler: str | None = None,
+    worker_timeout_s: float = DASK_WORKER_TIMEOUT_S,
+) -> Iterator[dict[str, Any]]:
+    """Run any picklable ``tasks`` with ``runner`` (which should record its own failures as
+    a row) on the local pool or, with ``scheduler``, on a Dask cluster; yields rows as runs
+    finish. A task that kills its worker (or is lost by Dask) yields ``crashed_of(task,
+    why)``. The same machinery as :func:`run_batch`, for experiments whose runs are not
+    scenario cases (e.g. whole traffic simulations)."""
+    if scheduler:
+        return _dask(tasks, scheduler, runner, worker_timeout_s, crashed_of)
+    return _pool(tasks, workers, runner, crashed_of)

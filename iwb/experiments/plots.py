@@ -254,3 +254,28 @@ def reliability_plot(rel: pd.DataFrame, out: Path) -> None:
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)
     _save(fig, out)
+
+
+def fleet_plot(sims_csv: Path, out: Path) -> None:
+    """Each measure of the penetration study against the share of equipped cars: one line per
+    network (mean over seeds), each seed as a dot (``make fleet``)."""
+    df = pd.read_csv(sims_csv)
+    panels = (
+        ("contacts_per_1000vkm", "contacts while moving / 1000 vehicle-km"),
+        ("conflicts_per_1000vkm", "conflicts / 1000 vehicle-km"),
+        ("activations_per_eq_h", "activations / equipped vehicle-h"),
+        ("unwarranted_per_eq_h", "unwarranted activations / equipped vehicle-h"),
+        ("mean_time_loss_s", "time loss per vehicle [s]"),
+    )
+    fig, axes = plt.subplots(1, len(panels), figsize=(18, 4))
+    for ax, (col, label) in zip(axes, panels, strict=True):
+        for i, (net, g) in enumerate(df.groupby("network", sort=True)):
+            x = 100.0 * g["penetration"]
+            ax.scatter(x, g[col], s=12, alpha=0.5, color=f"C{i}")
+            mean = g.groupby("penetration")[col].mean()
+            ax.plot(100.0 * mean.index, mean.values, marker="o", color=f"C{i}", label=net)
+        ax.set_xlabel("equipped cars [%]")
+        ax.set_title(label, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    _save(fig, out)

@@ -48,3 +48,48 @@ def write_intersection_walkers(
     ET.indent(root)
     path.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return path
+
+
+def write_intersection_vehicles(
+    path: Path,
+    period_s: float,
+    begin_s: float = 0.0,
+    end_s: float = 3600.0,
+    length_m: float = 4.5,
+    width_m: float = 1.8,
+) -> Path:
+    """A route file with one vehicle flow for each ordered pair of different arms (12 flows:
+    straight, left and right turns), each inserting a passenger car (``length_m`` x
+    ``width_m``, SUMO's car-following and junction model) every ``period_s`` on the best
+    lane at the best speed. About 12 / period_s vehicles enter per second."""
+    root = ET.Element("routes")
+    ET.SubElement(
+        root,
+        "vType",
+        id="iwb_car",
+        vClass="passenger",
+        length=repr(length_m),
+        width=repr(width_m),
+    )
+    for src in ARMS:
+        for dst in ARMS:
+            if src == dst:
+                continue
+            ET.SubElement(
+                root,
+                "flow",
+                {
+                    "id": f"car_{src}{dst}",
+                    "type": "iwb_car",
+                    "begin": repr(begin_s),
+                    "end": repr(end_s),
+                    "period": repr(period_s),
+                    "from": f"{src}C",
+                    "to": f"C{dst}",
+                    "departLane": "best",
+                    "departSpeed": "max",
+                },
+            )
+    ET.indent(root)
+    path.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return path

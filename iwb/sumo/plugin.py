@@ -292,6 +292,9 @@ class Settings:
     ``sense_range_m``. Decisions are unchanged, since Information is off beyond that; a
     pedestrian entering the range is first seen with its simulator velocity. Slow cars in
     dense walker traffic then cost a fraction (the traffic suite; default off)."""
+    skip_standstill: bool = False
+    """Do not run IWB while its vehicle stands and it is not braking (it cannot trigger; the
+    fleet's default, which saves the predictor for cars queuing at signals)."""
     sensing: SensingSpec | None = None
     """Imperfect knowledge (onboard sensor, V2X, ego noise, actuation delay;
     :mod:`iwb.core.sensing`); None or a perfect spec: the truth, as without it."""
@@ -367,6 +370,10 @@ class EquippedVehicle:
                 self.observe.vehicles_range_m = sensing.onboard.range_m
                 self.observe.vehicles_due = self.perceive.frame_due
         self.vp_limit_mps = ped_speed_limit(ctrl_cfg.vp_max_mps)
+        self._skip_iwb = (
+            controller if settings.skip_standstill and type(controller) is IWBController else None
+        )
+        """The IWB not run at standstill (:attr:`Settings.skip_standstill`)."""
         self.probe = (
             copy.deepcopy(controller)
             if isinstance(self.act.driver, PedestrianBlindDriver)
@@ -398,6 +405,12 @@ class EquippedVehicle:
 
     def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
         """One step after SUMO's, the vehicle being in the simulation."""
+        self.first_sight(api)
+        obs = self.observe(api, t_s)
+        self.step_percept(api, t_s, obs, self.perceive(obs), collisions)
+
+    def first_sight(self, api: ModuleType) -> None:
+        """Take the vehicle over at its first step (driver, footprint; notices)."""
         if not self.seen:
             self.seen = True
             raised = self.act.driver.take_over(api, float(api.vehicle.getSpeed(self.vehicle_id)))
@@ -409,8 +422,17 @@ class EquippedVehicle:
             self.recorder.geometry = footprint  # contact with SUMO's footprint
             if mismatch:
                 self.notice(mismatch)
-        obs = self.observe(api, t_s)
-        percept: Percept = self.perceive(obs)
+
+    def step_percept(
+        self,
+        api: ModuleType,
+        t_s: float,
+        obs: Observation,
+        percept: Percept,
+        collisions: Sequence[Collision],
+    ) -> None:
+        """Decide, act and record on this step's observation and percept (the stages after
+        perceive; a fleet observes and perceives all its vehicles at once)."""
         peds = percept.peds
         ego = obs.ego if percept.ego is None else percept.ego  # as the system knows it
         try:
@@ -469,7 +491,16 @@ class EquippedVehicle:
         percept: Percept | None = None,
     ) -> Decision:
         """The decide stage on the ego state the system knows; a route-predicting IWB also
-        gets the path ahead from SUMO."""
+        gets the path ahead from SUMO. With ``Settings.skip_standstill`` an IWB that is not
+        braking is not run while its vehicle stands and its driver is not held by it: it
+        cannot trigger then (no onset at standstill, thesis 3.3), so the outcome is the same."""
+        if (
+            self._skip_iwb is not None
+            and ego.v <= self._skip_iwb.config.standstill_mps
+            and not self._skip_iwb.latched
+            and not self.act.driver.stopped
+        ):
+            return Decision.flags(len(ids))
         if self.robust is not None and percept is not None:
             return self.robust.step_percept(ego, dataclasses.replace(percept, peds=peds))
         if self.route_ctrl is None or self.path_ahead is None:

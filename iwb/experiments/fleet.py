@@ -1,0 +1,490 @@
+"""Penetration-rate study (``make fleet``): what IWB does for a whole network when 0, 10, 25,
+50 or 100 % of the cars have it (docs/fleet.md).
+
+Two networks: the project's ``intersection`` with walker flows (12 person flows, 12 vehicle
+flows: every movement) and SUMO's Braunschweig research intersection
+(``tools/game/fokr_bs_demo.sumocfg`` from the installed SUMO package, real-data demand). In every
+simulation :data:`BLIND_SHARE` of all passenger cars have pedestrian-blind drivers (drawn from
+the seed, the same cars at every penetration), so there are conflicts to avoid; the equipped
+cars are drawn independently and nested (those equipped at 10 % are equipped at 25 %, ...).
+Every vehicle-person encounter of every car is measured (:mod:`iwb.core.ssm`).
+
+Per simulation and per level: contacts while moving and conflicts (min TTC < 1.5 s or min
+distance < 0.5 m) per 1000 vehicle-km, brake activations and unwarranted ones (the same car in
+the 0 % run of the same seed never came within :data:`WARRANTED_M` of the trigger) per equipped
+vehicle-hour, mean time loss per vehicle (SUMO's tripinfo ``timeLoss``). Writes
+``results/fleet/{sims,levels}.csv``, ``SUMMARY.md``, ``fleet.png`` and per simulation
+``runs/<sim>/{trips,equipped,encounters}.csv`` plus the SUMO-SSM-style ``ssm.xml``.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import tempfile
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from iwb.batch import run_tasks
+from iwb.core.params import STANDSTILL_MPS, load_profile
+from iwb.core.ssm import SSMSpec
+from iwb.paths import project_dir
+from iwb.sumo import nets
+from iwb.sumo.backend import Simulation, SumoRun
+from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
+from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+
+OUT_DIR = project_dir("results") / "fleet"
+LEVELS = (0.0, 0.10, 0.25, 0.50, 1.0)
+"""Penetration rates (share of passenger cars equipped)."""
+BLIND_SHARE = 0.25
+"""Share of all passenger cars whose drivers are pedestrian-blind (equipped or not)."""
+WARRANTED_M = 0.5
+"""An activation is warranted when the car, in the 0 % run, came this close [m] to the trigger."""
+CONFLICT_TTC_S = 1.5
+CONFLICT_DISTANCE_M = 0.5
+KEEP_ENCOUNTER_M = 3.0
+"""Encounters written per simulation: conflicts of the SSM's thresholds, or nearer than this."""
+WALKER_PERIOD_S = 5.0
+"""Intersection: one walker per person flow every 5 s (2.4 walkers/s; about 300 walkers on
+the network after 2 min)."""
+VEHICLE_PERIOD_S = 40.0
+"""Intersection: one car per vehicle flow every 40 s (1,080 cars/h in all)."""
+NETWORKS = ("intersection", "braunschweig")
+
+
+@dataclass(frozen=True, slots=True)
+class FleetRun:
+    """One simulation of the study."""
+
+    network: str
+    seed: int
+    penetration: float
+    t_begin_s: float
+    t_end_s: float
+    blind_share: float = BLIND_SHARE
+    controller: str = "iwb"
+
+    @property
+    def key(self) -> str:
+        return (
+            f"{self.network}_s{self.seed}_p{round(100 * self.penetration):03d}_"
+            f"{self.controller}_{self.t_begin_s:.0f}-{self.t_end_s:.0f}"
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class StudySize:
+    """Seeds and simulated windows [s] per network."""
+
+    int_seeds: int = 3
+    int_end_s: float = 300.0
+    bs_seeds: int = 2
+    bs_begin_s: float = 54000.0
+    bs_end_s: float = 54600.0
+    levels: tuple[float, ...] = LEVELS
+
+    def label(self) -> str:
+        return (
+            f"--int-seeds {self.int_seeds} --int-end {self.int_end_s:g} --bs-seeds "
+            f"{self.bs_seeds} --bs-window {self.bs_begin_s:g} {self.bs_end_s:g}"
+        )
+
+
+DEFAULT = StudySize()
+"""``make fleet``: about 15 min on 2 cores."""
+FULL = StudySize(int_seeds=5, int_end_s=900.0, bs_seeds=3, bs_end_s=57600.0)
+"""``make fleet FULL=1``: the Braunschweig hour (several hours on 2 cores)."""
+
+
+def study(size: StudySize = DEFAULT) -> list[FleetRun]:
+    """Every simulation of ``size``: Braunschweig (the slowest) first."""
+    runs = [
+        FleetRun("braunschweig", s, p, size.bs_begin_s, size.bs_end_s)
+        for s in range(1, size.bs_seeds + 1)
+        for p in size.levels
+    ]
+    runs += [
+        FleetRun("intersection", s, p, 0.0, size.int_end_s)
+        for s in range(1, size.int_seeds + 1)
+        for p in size.levels
+    ]
+    return runs
+
+
+def _sumo_run(fr: FleetRun, tmp: Path, tripinfo: Path) -> SumoRun:
+    extra = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
+    if fr.network == "intersection":
+        g = load_profile("sumo_ego").geometry
+        walkers = write_intersection_walkers(
+            tmp / "walkers.rou.xml", WALKER_PERIOD_S, 0.0, fr.t_end_s
+        )
+        cars = write_intersection_vehicles(
+            tmp / "cars.rou.xml",
+            VEHICLE_PERIOD_S,
+            0.0,
+            fr.t_end_s,
+            g.front_m + g.rear_m,
+            2.0 * g.half_width_m,
+        )
+        return SumoRun(
+            net=nets.net_path("intersection"),
+            routes=(walkers, cars),
+            seed=fr.seed,
+            extra_options=tuple(extra),
+        )
+    if fr.network == "braunschweig":
+        from iwb.experiments.traffic import braunschweig_config
+
+        extra += ["--begin", repr(fr.t_begin_s)]
+        return SumoRun(sumocfg=braunschweig_config(), seed=fr.seed, extra_options=tuple(extra))
+    raise ValueError(f"unknown fleet network {fr.network!r}: one of {', '.join(NETWORKS)}")
+
+
+def _trips(path: Path, fleet: FleetPlugin) -> pd.DataFrame:
+    """SUMO's tripinfo of every vehicle (unfinished ones included), with the fleet's draws."""
+    rows = []
+    for t in ET.parse(path).getroot().iter("tripinfo"):
+        vid = t.get("id", "")
+        d = fleet.departures.get(vid)
+        rows.append(
+            {
+                "vehicle": vid,
+                "vtype": t.get("vType", ""),
+                "vclass": d.vclass if d is not None else "",
+                "equipped": bool(d and d.equipped),
+                "blind": bool(d and d.blind),
+                "depart_s": float(t.get("depart", "nan")),
+                "arrived": float(t.get("arrival", "-1")) >= 0.0,
+                "route_m": float(t.get("routeLength", "0")),
+                "duration_s": float(t.get("duration", "0")),
+                "time_loss_s": float(t.get("timeLoss", "0")),
+            }
+        )
+    return pd.DataFrame(rows).sort_values("vehicle", kind="stable").reset_index(drop=True)
+
+
+def run_simulation(fr: FleetRun, out: Path) -> dict[str, Any]:
+    """One simulation; writes ``out/{trips,equipped,encounters}.csv`` and ``ssm.xml``;
+    returns its summary row (without the unwarranted count, which needs the 0 % run)."""
+    logging.getLogger("iwb").setLevel(logging.ERROR)  # one notice per car would flood
+    policy = EquipPolicy(
+        share=fr.penetration, seed=fr.seed, controller=fr.controller, blind_share=fr.blind_share
+    )
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="iwb-fleet-") as tmp_name:
+        tmp = Path(tmp_name)
+        tripinfo = tmp / "tripinfo.xml"
+        with Simulation(_sumo_run(fr, tmp, tripinfo)) as sim:
+            fleet = FleetPlugin(sim.api, policy)
+            fleet.begin()
+            sim.add_step_listener(fleet)
+            while sim.time_s < fr.t_end_s - 1e-9:
+                sim.step()
+            fleet.close()
+        trips = _trips(tripinfo, fleet)
+    equipped = pd.DataFrame(fleet.retired)
+    if not equipped.empty:
+        equipped = equipped.sort_values("vehicle", kind="stable")
+    enc = fleet.ssm.table()
+    spec = fleet.ssm.spec
+    keep = enc[enc["conflict"] | (enc["min_distance_m"] < KEEP_ENCOUNTER_M)]
+    trips.to_csv(out / "trips.csv", index=False, lineterminator="\n")
+    equipped.to_csv(out / "equipped.csv", index=False, lineterminator="\n")
+    keep.to_csv(out / "encounters.csv", index=False, lineterminator="\n", float_format="%.4f")
+    fleet.ssm.write_xml(out / "ssm.xml")
+    return sim_row(fr, trips, equipped, enc, spec)
+
+
+def sim_row(
+    fr: FleetRun, trips: pd.DataFrame, equipped: pd.DataFrame, enc: pd.DataFrame, spec: SSMSpec
+) -> dict[str, Any]:
+    """The measures of one simulation (docs/fleet.md)."""
+    cars = trips[trips.vclass == "passenger"]
+    vkm = float(trips.route_m.sum()) / 1000.0
+    moving = enc[enc["contact"] & (enc["impact_speed_mps"] > STANDSTILL_MPS)]
+    conflict = (enc["min_ttc_s"] < CONFLICT_TTC_S) | (enc["min_distance_m"] < CONFLICT_DISTANCE_M)
+    sumo = enc[enc["sumo_contact"]]
+    eq_h = float(equipped.equipped_s.sum()) / 3600.0 if not equipped.empty else 0.0
+    acts = int(equipped.activations.sum()) if not equipped.empty else 0
+    return {
+        **{k: v for k, v in asdict(fr).items() if k != "blind_share"},
+        "blind_share": fr.blind_share,
+        "vehicles": len(trips),
+        "cars": len(cars),
+        "equipped": len(equipped),
+        "vehicle_km": round(vkm, 3),
+        "equipped_h": round(eq_h, 4),
+        "encounters": len(enc),
+        "ssm_conflicts": int(sum(e for e in enc["conflict"])),
+        "contacts_moving": len(moving),
+        "max_impact_kmh": round(float(moving.impact_speed_mps.max()) * 3.6, 1)
+        if len(moving)
+        else 0.0,
+        "conflicts": int(conflict.sum()),
+        "sumo_contacts": len(sumo),
+        "sumo_contacts_found": int(sumo["contact"].sum()),
+        "activations": acts,
+        "mean_time_loss_s": round(float(trips.time_loss_s.mean()), 3) if len(trips) else math.nan,
+        "mean_time_loss_equipped_s": round(float(trips[trips.equipped].time_loss_s.mean()), 3)
+        if trips.equipped.any()
+        else math.nan,
+        "ttc_threshold_s": spec.ttc_threshold_s,
+    }
+
+
+def _run_one(args: tuple[FleetRun, Path]) -> dict[str, Any]:
+    fr, out = args
+    try:
+        row = run_simulation(fr, out)
+        row.update(status="ok", error="")
+    except Exception as exc:  # one failed simulation must not stop the study
+        row = {
+            **asdict(fr),
+            "status": "error",
+            "error": f"{type(exc).__name__}: {exc}".splitlines()[0],
+        }
+    return row
+
+
+def _crashed(args: tuple[FleetRun, Path], why: str) -> dict[str, Any]:
+    return {**asdict(args[0]), "status": "error", "error": why}
+
+
+def unwarranted(sims: pd.DataFrame, runs_dir: Path) -> pd.DataFrame:
+    """Add ``unwarranted``: activations whose trigger the same car never came within
+    :data:`WARRANTED_M` of in the 0 % run of the same network and seed."""
+    out = []
+    for _, r in sims.iterrows():
+        fr = _from_row(r)
+        eq = _read(runs_dir / fr.key / "equipped.csv")
+        twin = FleetRun(
+            fr.network, fr.seed, 0.0, fr.t_begin_s, fr.t_end_s, fr.blind_share, fr.controller
+        )
+        enc0 = _read(runs_dir / twin.key / "encounters.csv")
+        near = set()
+        if not enc0.empty:
+            close = enc0[enc0.min_distance_m.astype(float) <= WARRANTED_M]
+            near = set(zip(close.ego.astype(str), close.foe.astype(str), strict=True))
+        n = 0
+        for _, e in eq.iterrows() if not eq.empty else ():
+            for trig in str(e.get("triggers", "")).split():
+                n += (str(e.vehicle), trig) not in near
+        out.append(n if (runs_dir / twin.key / "encounters.csv").exists() else math.nan)
+    return sims.assign(unwarranted=out)
+
+
+def _read(path: Path) -> pd.DataFrame:
+    if not path.exists() or path.stat().st_size == 0:
+        return pd.DataFrame()
+    try:
+        return pd.read_csv(
+            path, keep_default_na=False, dtype={"vehicle": str, "ego": str, "foe": str}
+        )
+    except pd.errors.EmptyDataError:
+        return pd.DataFrame()
+
+
+def _from_row(r: pd.Series) -> FleetRun:
+    return FleetRun(
+        str(r.network), int(r.seed), float(r.penetration), float(r.t_begin_s), float(r.t_end_s),
+        float(r.blind_share), str(r.controller),
+    )  # fmt: skip
+
+
+def rates(sims: pd.DataFrame) -> pd.DataFrame:
+    """Per-simulation rates: per 1000 vehicle-km and per equipped vehicle-hour."""
+    vkm = sims.vehicle_km.where(sims.vehicle_km > 0)
+    eqh = sims.equipped_h.where(sims.equipped_h > 0)
+    return sims.assign(
+        contacts_per_1000vkm=(1000.0 * sims.contacts_moving / vkm).round(2),
+        conflicts_per_1000vkm=(1000.0 * sims.conflicts / vkm).round(2),
+        activations_per_eq_h=(sims.activations / eqh).round(2),
+        unwarranted_per_eq_h=(sims.unwarranted / eqh).round(2),
+    )
+
+
+MEASURES = (
+    "contacts_per_1000vkm",
+    "conflicts_per_1000vkm",
+    "activations_per_eq_h",
+    "unwarranted_per_eq_h",
+    "mean_time_loss_s",
+)
+
+
+def levels(sims: pd.DataFrame) -> pd.DataFrame:
+    """One row per (network, penetration): mean, min and max over seeds of each measure, and
+    totals."""
+    rows = []
+    for (net, p), g in sims.groupby(["network", "penetration"], sort=True):
+        row: dict[str, Any] = {"network": net, "penetration": p, "seeds": len(g)}
+        row["vehicle_km"] = round(float(g.vehicle_km.sum()), 2)
+        row["equipped_h"] = round(float(g.equipped_h.sum()), 3)
+        for col in ("contacts_moving", "conflicts", "activations", "unwarranted", "sumo_contacts"):
+            row[col] = int(g[col].sum()) if g[col].notna().all() else math.nan
+        for m in MEASURES:
+            v = g[m].dropna()
+            row[f"{m}_mean"] = round(float(v.mean()), 2) if len(v) else math.nan
+            row[f"{m}_min"] = round(float(v.min()), 2) if len(v) else math.nan
+            row[f"{m}_max"] = round(float(v.max()), 2) if len(v) else math.nan
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def run_study(
+    out_dir: Path = OUT_DIR,
+    *,
+    size: StudySize = DEFAULT,
+    workers: int = 2,
+    scheduler: str | None = None,
+) -> pd.DataFrame:
+    """Run the study (resumable: a simulation whose ``runs/<sim>/`` has its row is not run
+    again; failed ones are reported, kept out of the tables, tried again next time) and write
+    the tables, the summary and the plot; returns the per-level table."""
+    runs_dir = out_dir / "runs"
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    sims = study(size)
+    todo = [(fr, runs_dir / fr.key) for fr in sims if not (runs_dir / fr.key / "row.csv").exists()]
+    failed: list[str] = []
+    for row in run_tasks(todo, _run_one, _crashed, workers=workers, scheduler=scheduler):
+        key = FleetRun(**{k: row[k] for k in FleetRun.__dataclass_fields__}).key
+        if row.get("status") != "ok":
+            failed.append(f"{key}: {row.get('error')}")
+            print(f"FAILED {key}: {row.get('error')}", flush=True)
+            continue
+        row.pop("status")
+        row.pop("error")
+        pd.DataFrame([row]).to_csv(runs_dir / key / "row.csv", index=False, lineterminator="\n")
+        print(f"done {key}", flush=True)
+    frames = [
+        pd.read_csv(runs_dir / fr.key / "row.csv")
+        for fr in sims
+        if (runs_dir / fr.key / "row.csv").exists()
+    ]
+    table = pd.concat(frames, ignore_index=True)
+    table = rates(unwarranted(table, runs_dir))
+    table = table.sort_values(["network", "penetration", "seed"], kind="stable")
+    table.to_csv(out_dir / "sims.csv", index=False, lineterminator="\n")
+    lv = levels(table)
+    lv.to_csv(out_dir / "levels.csv", index=False, lineterminator="\n")
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(lv, size, failed))
+    from iwb.experiments import plots
+
+    plots.fleet_plot(out_dir / "sims.csv", out_dir / "fleet.png")
+    return lv
+
+
+LEVEL_COLUMNS = (
+    "network",
+    "penetration",
+    "seeds",
+    "vehicle_km",
+    "contacts_moving",
+    "contacts_per_1000vkm_mean",
+    "conflicts_per_1000vkm_mean",
+    "activations_per_eq_h_mean",
+    "unwarranted_per_eq_h_mean",
+    "mean_time_loss_s_mean",
+)
+
+
+def level_table_markdown(lv: pd.DataFrame) -> list[str]:
+    """The per-level table as markdown lines (mean over seeds, [min, max] for the rates)."""
+    head = [
+        "network",
+        "equipped",
+        "seeds",
+        "vehicle-km",
+        "contacts",
+        "contacts / 1000 vkm",
+        "conflicts / 1000 vkm",
+        "activations / eq. h",
+        "unwarranted / eq. h",
+        "time loss / vehicle [s]",
+    ]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+
+    def cell(r: pd.Series, m: str) -> str:
+        mean, lo, hi = r[f"{m}_mean"], r[f"{m}_min"], r[f"{m}_max"]
+        if not math.isfinite(mean):
+            return "-"
+        return f"{mean:g} [{lo:g}, {hi:g}]"
+
+    for _, r in lv.iterrows():
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    str(r.network),
+                    f"{100 * r.penetration:.0f} %",
+                    str(r.seeds),
+                    f"{r.vehicle_km:g}",
+                    str(r.contacts_moving),
+                    *(cell(r, m) for m in MEASURES),
+                ]
+            )
+            + " |"
+        )
+    return lines
+
+
+def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = ()) -> str:
+    lines = [
+        "# Fleets: IWB at 0-100 % penetration",
+        "",
+        f"Study: `python -m iwb.experiments.fleet {size.label()}`; "
+        f"{100 * BLIND_SHARE:.0f} % of the passenger cars have pedestrian-blind drivers.",
+        "",
+        *level_table_markdown(lv),
+        "",
+        "Mean over seeds [min, max]. Contacts: vehicle-person contacts with the vehicle moving "
+        "(SSM footprint distance <= 0); conflicts: encounters with min TTC < "
+        f"{CONFLICT_TTC_S:g} s or min distance < {CONFLICT_DISTANCE_M:g} m (contacts included); "
+        "activations: automatic brake onsets of the equipped cars; unwarranted: the same car in "
+        f"the 0 % run of the seed never came within {WARRANTED_M:g} m of the trigger; time "
+        "loss: SUMO's tripinfo timeLoss, mean over all vehicles (unfinished ones included).",
+        "",
+    ]
+    if failed:
+        lines += ["Failed simulations (left out):", ""] + [f"- {f}" for f in failed] + [""]
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m iwb.experiments.fleet [--full] [--int-seeds N] [--int-end S]
+    [--bs-seeds N] [--bs-window BEGIN END] [--workers N] [--scheduler ADDRESS] [--out DIR]``."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="iwb-fleet", description=__doc__)
+    parser.add_argument("--full", action="store_true", help="the Braunschweig hour")
+    parser.add_argument("--int-seeds", type=int, default=None)
+    parser.add_argument("--int-end", type=float, default=None)
+    parser.add_argument("--bs-seeds", type=int, default=None)
+    parser.add_argument("--bs-window", type=float, nargs=2, default=None)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--scheduler", default=None, help="Dask scheduler address")
+    parser.add_argument("--out", type=Path, default=None)
+    args = parser.parse_args(argv)
+    base = FULL if args.full else DEFAULT
+    bs = args.bs_window or (base.bs_begin_s, base.bs_end_s)
+    size = StudySize(
+        base.int_seeds if args.int_seeds is None else args.int_seeds,
+        base.int_end_s if args.int_end is None else args.int_end,
+        base.bs_seeds if args.bs_seeds is None else args.bs_seeds,
+        bs[0],
+        bs[1],
+    )
+    out = args.out if args.out is not None else (OUT_DIR if size == DEFAULT else OUT_DIR / "custom")
+    lv = run_study(out, size=size, workers=args.workers, scheduler=args.scheduler)
+    print(summary_markdown(lv, size))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,554 @@
+"""Fleets: IWB on any share of a simulation's vehicles, and pedestrian surrogate safety
+measures for every vehicle-person encounter (docs/fleet.md).
+
+    import libsumo as traci
+    from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+    traci.start(["sumo", "-c", "city.sumocfg", "--step-length", "0.01"])
+    fleet = FleetPlugin(traci, EquipPolicy(share=0.25, seed=1)); traci.addStepListener(fleet)
+    while traci.simulation.getMinExpectedNumber() > 0: traci.simulationStep()
+    fleet.close(); fleet.ssm.write_xml("ssm.xml"); traci.close()
+
+:class:`EquipPolicy` says which vehicles get IWB: listed ids, vehicle types, and a share of the
+eligible vehicles (vehicle classes, default passenger cars) drawn from a seed, as SUMO's
+``--device.<name>.probability`` (``deterministic``: exactly every 1/share-th eligible vehicle in
+departure order, as ``.deterministic``). Each draw is a hash of (seed, vehicle id), so it does not
+depend on departure order, and the vehicles equipped at a share are among those equipped at any
+larger share (penetration studies compare nested fleets). ``blind_share`` makes a share of all
+eligible vehicles' drivers pedestrian-blind (SUMO's driver towards vehicles and signals, blind
+to persons; docs/sumo.md section 1.2), drawn independently of the equipment, so that there are
+conflicts to avoid. Vehicles are equipped as they depart; each has its own controller, driver
+and outcome; an equipped vehicle that leaves is summarised in :attr:`FleetPlugin.retired` and
+its stages are dropped (memory stays flat over an hour).
+
+:class:`SSMObserver` measures every vehicle-person encounter within ``SSMSpec.range_m`` of any
+vehicle (equipped or not) every ``SSMSpec.period_s`` (:mod:`iwb.core.ssm`), takes SUMO's own
+person collisions every step and the equipped vehicles' brake activations.
+"""
+
+from __future__ import annotations
+
+import bisect
+import hashlib
+import logging
+import math
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Any, Unpack
+
+import numpy as np
+import numpy.typing as npt
+
+from iwb.core.params import ConfigError
+from iwb.core.perception import (
+    Observation,
+    Perceive,
+    Percept,
+    PerfectPerception,
+    WalkerTracker,
+)
+from iwb.core.record import Collision
+from iwb.core.ssm import PedestrianSSM, PersonSample, SSMSpec, VehicleSample
+from iwb.core.state import FloatArray, StateError
+from iwb.core.units import mps_to_kmh
+from iwb.sumo.adapter import (
+    VAR_POSITION,
+    PedestrianBlind,
+    ScriptedPedestrians,
+    person_types,
+    yaw_from_sumo_array,
+)
+from iwb.sumo.backend import SumoError
+from iwb.sumo.plugin import EquippedVehicle, IWBPlugin, PluginOptions
+
+LOG = logging.getLogger("iwb")
+DEFAULT_SSM = SSMSpec()
+"""The fleet's default pedestrian SSM settings (SUMO's device.ssm thresholds)."""
+SUMO_LANE_CHANGE_MODE = 1621
+"""SUMO's default lane-change mode: equipped vehicles change lanes as the others do."""
+VAR_SPEED, VAR_ANGLE, VAR_LENGTH, VAR_WIDTH, VAR_VCLASS = 0x40, 0x43, 0x44, 0x4D, 0x49
+"""TraCI variable ids (traci.constants)."""
+
+
+def draw(seed: int, stream: str, vehicle_id: str) -> float:
+    """A uniform number in [0, 1) for ``vehicle_id``, fixed by (seed, stream, id) alone."""
+    key = f"{seed}\x00{stream}\x00{vehicle_id}".encode()
+    return int.from_bytes(hashlib.blake2b(key, digest_size=8).digest(), "big") / 2.0**64
+
+
+@dataclass(frozen=True, slots=True)
+class EquipPolicy:
+    """Which vehicles get IWB (module docstring): ``ids``, any vehicle of ``vtypes``, and a
+    ``share`` (0..1) of the vehicles whose vehicle class is in ``vclasses`` (None: any
+    class), drawn from ``seed`` (``deterministic``: every 1/share-th in departure order).
+    ``controller``: a registry name (:mod:`iwb.core.registry`). ``blind_share``: the share
+    of the ``vclasses`` vehicles (equipped or not) whose drivers are pedestrian-blind."""
+
+    ids: tuple[str, ...] = ()
+    vtypes: tuple[str, ...] = ()
+    share: float = 0.0
+    vclasses: tuple[str, ...] | None = ("passenger",)
+    seed: int = 0
+    deterministic: bool = False
+    controller: str = "iwb"
+    blind_share: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("share", "blind_share"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and 0.0 <= value <= 1.0):
+                raise ConfigError(f"EquipPolicy.{name} must be a share in [0, 1], got {value!r}")
+        given: tuple[object, object] = (self.ids, self.vtypes)
+        if any(isinstance(g, str) for g in given):
+            raise ConfigError("EquipPolicy.ids and .vtypes are tuples of ids, not one string")
+
+    def eligible(self, vclass: str) -> bool:
+        """Whether a vehicle of ``vclass`` counts for ``share`` and ``blind_share``."""
+        return self.vclasses is None or vclass in self.vclasses
+
+    def blind(self, vehicle_id: str, vclass: str) -> bool:
+        """Whether the vehicle's driver is pedestrian-blind."""
+        return self.eligible(vclass) and draw(self.seed, "blind", vehicle_id) < self.blind_share
+
+
+@dataclass(frozen=True, slots=True)
+class Departure:
+    """What :class:`FleetPlugin` decided for one departing vehicle."""
+
+    vehicle_id: str
+    vtype: str
+    vclass: str
+    t_depart_s: float
+    equipped: bool
+    blind: bool
+
+
+class PersonField:
+    """Every person of the simulation, read once per step for all vehicles (the fleet's
+    observe and perceive): a lasting variable subscription per person (position, speed,
+    angle) made as it departs, one ``getAllSubscriptionResults`` per step, one
+    :class:`iwb.core.perception.WalkerTracker` for all (states bounded by ``vp_max_mps``).
+    Scripted pedestrians are placed at their scripted (true) positions with their radius, as
+    in the plug-in's observe stage. Each vehicle then takes the persons within its range
+    (:meth:`near`). Persons removed through TraCI by the user between steps are not
+    supported (a lasting subscription, docs/sumo.md section 4, item 23)."""
+
+    def __init__(self, scripted: ScriptedPedestrians, r_p_m: float, vp_max_mps: float) -> None:
+        self.scripts = scripted.scripts
+        self.r_p_m = r_p_m
+        self.tracker = WalkerTracker(vp_max_mps)
+        self.t_s = -math.inf
+        self.ids: tuple[str, ...] = ()
+        self.xy: FloatArray = np.zeros((0, 2))
+        self.speed: FloatArray = np.zeros(0)
+        self.heading: FloatArray = np.zeros(0)
+        self.radius: FloatArray = np.zeros(0)
+        self.states: FloatArray = np.zeros((0, 4))
+        self._width: dict[str, float] = {}
+        self._started = False
+
+    def subscribe_new(self, api: ModuleType) -> None:
+        """Subscribe the persons that departed in this step (all present ones at the first)."""
+        person = api.person
+        new = list(api.simulation.getDepartedPersonIDList())
+        if not self._started:
+            self._started = True
+            new = sorted(set(person.getIDList()) | set(new))
+        for pid in new:
+            person.subscribe(pid, [VAR_POSITION, VAR_SPEED, VAR_ANGLE])
+
+    def update(self, api: ModuleType, t_s: float) -> None:
+        """Read and track every person at ``t_s`` (once per step at most)."""
+        if t_s <= self.t_s:
+            return
+        self.t_s = t_s
+        res = api.person.getAllSubscriptionResults()
+        ids = sorted(p for p in res if VAR_POSITION in res[p])
+        rows = [res[p] for p in ids]
+        n = len(ids)
+        xy = np.array([r[VAR_POSITION] for r in rows], dtype=np.float64).reshape(-1, 2)
+        speed = np.fromiter((r[VAR_SPEED] for r in rows), dtype=np.float64, count=n)
+        ang = np.fromiter((r[VAR_ANGLE] for r in rows), dtype=np.float64, count=n)
+        heading = yaw_from_sumo_array(ang)
+        radius = np.full(n, self.r_p_m)
+        if self.scripts:
+            for i, pid in enumerate(ids):
+                script = self.scripts.get(pid)
+                if script is not None:
+                    st = script.state(t_s)
+                    xy[i] = st[0], st[1]
+                    speed[i] = heading[i] = math.nan
+                    if script.radius_m is not None:
+                        radius[i] = script.radius_m
+        self.ids, self.xy, self.speed, self.heading, self.radius = (
+            tuple(ids),
+            xy,
+            speed,
+            heading,
+            radius,
+        )
+        self.states = self.tracker.track(t_s, self.ids, xy, heading, speed, self.motion)
+
+    def motion(self, pid: str) -> tuple[float, float]:
+        """(heading rad, speed m/s) of ``pid`` at its first sighting (script or SUMO)."""
+        script = self.scripts.get(pid)
+        if script is not None:
+            return script.state(self.t_s)[2:]
+        i = bisect.bisect_left(self.ids, pid)
+        return float(self.heading[i]), float(self.speed[i])
+
+    def near(self, x_m: float, y_m: float, r_m: float) -> npt.NDArray[np.int64]:
+        """Rows of the persons within ``r_m`` of (x, y) (a context subscription's circle)."""
+        if not self.ids:
+            return np.zeros(0, dtype=np.int64)
+        d2 = (self.xy[:, 0] - x_m) ** 2 + (self.xy[:, 1] - y_m) ** 2
+        return np.flatnonzero(d2 <= r_m * r_m)
+
+    def sumo_radius(self, api: ModuleType, rows: npt.NDArray[np.int64]) -> FloatArray:
+        """Half the SUMO width [m] of the persons ``rows`` (their footprint for the SSM)."""
+        out = np.empty(rows.shape[0])
+        for k, i in enumerate(rows.tolist()):
+            pid = self.ids[i]
+            w = self._width.get(pid)
+            if w is None:
+                w = self._width[pid] = float(api.person.getWidth(pid))
+            out[k] = 0.5 * w
+        return out
+
+
+class SSMObserver:
+    """The SUMO side of the pedestrian SSM (:mod:`iwb.core.ssm`): at every multiple of
+    ``spec.period_s`` each tracked vehicle's pose (front bumper, navigational angle, speed)
+    and every person within ``spec.range_m`` of it (from the fleet's :class:`PersonField`;
+    the person's disc is half its SUMO width), every step SUMO's collisions with persons.
+    Vehicles of ``exclude_vclasses`` are not tracked (default bicycles)."""
+
+    def __init__(
+        self,
+        spec: SSMSpec,
+        ts_s: float,
+        exclude_vclasses: Collection[str] = ("bicycle",),
+    ) -> None:
+        self.spec = spec
+        self.ssm = PedestrianSSM(spec)
+        self.ts_s = ts_s
+        self.period_steps = max(1, round(spec.period_s / ts_s))
+        if abs(self.period_steps * ts_s - spec.period_s) > 1e-9:
+            raise ConfigError(
+                f"SSM period {spec.period_s:g} s is not a whole number of {ts_s:g} s steps"
+            )
+        self.exclude = frozenset(exclude_vclasses)
+        self.dims: dict[str, tuple[float, float]] = {}
+        """Tracked vehicles: id -> (length m, width m)."""
+        self._reported: set[tuple[str, str]] = set()
+        self.samples = 0
+
+    def depart(self, api: ModuleType, vehicle_id: str, vclass: str) -> None:
+        """Track ``vehicle_id`` from now on (unless its class is excluded)."""
+        if vclass in self.exclude:
+            return
+        veh = api.vehicle
+        self.dims[vehicle_id] = (float(veh.getLength(vehicle_id)), float(veh.getWidth(vehicle_id)))
+
+    def collisions(self, t_s: float, collisions: Sequence[Any], persons: set[str]) -> None:
+        """SUMO's collisions of this step: each vehicle-person pair's first one."""
+        for c in collisions:
+            veh, per = str(c.collider), str(c.victim)
+            if per not in persons:
+                veh, per = per, veh
+                if per not in persons:
+                    continue
+            if veh in self.dims and (veh, per) not in self._reported:
+                self._reported.add((veh, per))
+                speed = c.colliderSpeed if str(c.collider) == veh else c.victimSpeed
+                self.ssm.contact_reported(t_s, veh, per, float(speed))
+
+    def due(self, t_s: float) -> bool:
+        """Whether ``t_s`` is a sample time."""
+        return round(t_s / self.ts_s) % self.period_steps == 0
+
+    def sample(
+        self,
+        api: ModuleType,
+        t_s: float,
+        present: Sequence[str],
+        field: PersonField,
+        equipped: Collection[str],
+    ) -> None:
+        """One sample: every tracked vehicle in ``present`` with the persons near it."""
+        self.samples += 1
+        veh = api.vehicle
+        vids = [v for v in present if v in self.dims]
+        n = len(vids)
+        front = np.empty((n, 2))
+        ang = np.empty(n)
+        speed = np.empty(n)
+        dims = np.array([self.dims[v] for v in vids], dtype=np.float64).reshape(-1, 2)
+        for i, vid in enumerate(vids):
+            front[i] = veh.getPosition(vid)
+            ang[i] = veh.getAngle(vid)
+            speed[i] = veh.getSpeed(vid)
+        r_m = self.spec.range_m
+        if n and field.ids:
+            dx = field.xy[None, :, 0] - front[:, None, 0]
+            dy = field.xy[None, :, 1] - front[:, None, 1]
+            pv, pp = np.nonzero(dx * dx + dy * dy <= r_m * r_m)
+        else:
+            pv = pp = np.zeros(0, dtype=np.int64)
+        used = np.unique(pp)
+        remap = np.full(len(field.ids), -1, dtype=np.int64)
+        remap[used] = np.arange(used.shape[0])
+        vs = VehicleSample(
+            tuple(vids), front, yaw_from_sumo_array(ang), speed, dims[:, 0], dims[:, 1]
+        )
+        kin = field.speed[used]
+        walking = kin == kin  # SUMO walkers; scripted persons move on their script
+        heading = np.where(walking, field.heading[used], field.states[used, 2])
+        ps = PersonSample(
+            tuple(field.ids[i] for i in used.tolist()),
+            field.xy[used],
+            heading,
+            np.where(walking, kin, field.states[used, 3]),
+            field.sumo_radius(api, used),
+        )
+        self.ssm.sample(t_s, vs, ps, pv.astype(np.int64), remap[pp].astype(np.int64), equipped)
+
+
+class FleetPlugin(IWBPlugin):
+    """IWB on the vehicles an :class:`EquipPolicy` selects, equipped as they depart, plus the
+    pedestrian SSM of all vehicles (``ssm``; None: off). ``options`` are the plug-in's
+    (:class:`iwb.sumo.plugin.IWBPlugin`); defaults differ for a fleet: SUMO's driver
+    (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's lane
+    changes, no colours, no per-pedestrian log, ``adaptive_range`` on. Register it as a
+    StepListener (or call :meth:`step` after every SUMO step); it never finishes by itself.
+    :meth:`close` ends open encounters and summarises the vehicles still equipped.
+
+    ``batched`` (default): the persons are read and tracked once per step for all vehicles
+    (:class:`PersonField`) and each equipped vehicle with perfect knowledge takes those in its
+    range, instead of a context subscription and a tracker per vehicle (vehicles with a
+    ``perception`` or ``sensing`` model keep their own stages). ``skip_standstill``
+    (:attr:`iwb.sumo.plugin.Settings.skip_standstill`): IWB is not run for a vehicle that
+    stands (queuing at a signal) and is not braking."""
+
+    def __init__(
+        self,
+        api: ModuleType,
+        policy: EquipPolicy,
+        *,
+        ssm: SSMSpec | None = DEFAULT_SSM,
+        ssm_exclude_vclasses: Collection[str] = ("bicycle",),
+        batched: bool = True,
+        skip_standstill: bool = True,
+        **options: Unpack[PluginOptions],
+    ) -> None:
+        options.setdefault("colour", False)
+        options.setdefault("log_pedestrians", False)
+        options.setdefault("per_pedestrian", False)
+        options.setdefault("adaptive_range", True)
+        options.setdefault("wait_s", math.inf)
+        super().__init__(api, None, **options)
+        self.policy = policy
+        self.observer = (
+            SSMObserver(ssm, self.ts_s, ssm_exclude_vclasses) if ssm is not None else None
+        )
+        self.departures: dict[str, Departure] = {}
+        self.retired: list[dict[str, Any]] = []
+        """One summary per equipped vehicle that has left (:meth:`summary`)."""
+        self._n_eligible = 0
+        self._n_equipped = 0
+        self._person_types = ""
+        self._n_vtypes = -1
+        self._activations: dict[str, int] = {}
+        self._collisions_now: list[Any] = []
+        self._started = False
+        self.closed = False
+        self.settings.skip_standstill = skip_standstill
+        self.batched = batched
+        cfg = self.settings.config
+        self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
+
+    @property
+    def ssm(self) -> PedestrianSSM:
+        """The encounters measured so far (RuntimeError without ``ssm``)."""
+        if self.observer is None:
+            raise RuntimeError("this fleet was created with ssm=None")
+        return self.observer.ssm
+
+    @property
+    def finished(self) -> bool:
+        """Never: vehicles may depart at any time (run the simulation to its end)."""
+        return self.closed
+
+    def equipped_ids(self) -> list[str]:
+        """Every vehicle equipped so far (in the simulation or left)."""
+        return sorted(d.vehicle_id for d in self.departures.values() if d.equipped)
+
+    # ------------------------------------------------------------------ departures
+    def _selects(self, vid: str, vtype: str, vclass: str) -> bool:
+        p = self.policy
+        if vid in p.ids or vtype in p.vtypes:
+            return True
+        if not p.eligible(vclass) or p.share <= 0.0:
+            return False
+        if p.deterministic:  # SUMO's .deterministic: equipped / eligible follows the share
+            self._n_eligible += 1
+            want = math.floor(self._n_eligible * p.share + 1e-9)
+            if want > self._n_equipped:
+                self._n_equipped += 1
+                return True
+            return False
+        return draw(p.seed, "equip", vid) < p.share
+
+    def _person_type_list(self) -> str:
+        n = int(self.api.vehicletype.getIDCount())
+        if n != self._n_vtypes:
+            self._n_vtypes = n
+            self._person_types = " ".join(person_types(self.api))
+        return self._person_types
+
+    def _depart(self, vid: str, t_s: float) -> None:
+        api = self.api
+        vtype = str(api.vehicle.getTypeID(vid))
+        vclass = str(api.vehicle.getVehicleClass(vid))
+        equip = self._selects(vid, vtype, vclass)
+        blind = self.policy.blind(vid, vclass)
+        self.departures[vid] = Departure(vid, vtype, vclass, t_s, equip, blind)
+        if equip:
+            driver = PedestrianBlind(None if blind else (), SUMO_LANE_CHANGE_MODE)
+            self.equip(vid, controller=self.policy.controller, driver=driver)
+            self._activations[vid] = 0
+        elif blind:
+            api.vehicle.setParameter(vid, "junctionModel.ignoreTypes", self._person_type_list())
+        if self.observer is not None:
+            self.observer.depart(api, vid, vclass)
+
+    # ------------------------------------------------------------------ stepping
+    def _collisions(self) -> Mapping[str, list[Collision]]:
+        self._collisions_now = list(self.api.simulation.getCollisions())
+        out: dict[str, list[Collision]] = {}
+        for c in self._collisions_now:
+            for vid, other in ((c.collider, c.victim), (c.victim, c.collider)):
+                if vid in self.vehicles:
+                    out.setdefault(vid, []).append(
+                        Collision(str(other), str(c.type), float(c.colliderSpeed))
+                    )
+        return out
+
+    def _step(self) -> None:
+        api = self.api
+        t = float(api.simulation.getTime())
+        if self._t_attach is None:
+            self._check_step_length()
+            self._t_attach = t - self.ts_s
+        if not self._started:  # vehicles already in the network when the fleet attaches
+            self._started = True
+            new = sorted(set(api.vehicle.getIDList()) | set(api.simulation.getDepartedIDList()))
+        else:
+            new = sorted(api.simulation.getDepartedIDList())
+        for vid in new:
+            if vid not in self.departures:
+                self._depart(vid, t)
+        field = self.field
+        field.subscribe_new(api)
+        present_list = list(api.vehicle.getIDList())
+        present = set(present_list)
+        collisions = self._collisions()
+        arrived: set[str] | None = None
+        for vid, vehicle in list(self.vehicles.items()):
+            if vid not in present:
+                if arrived is None:
+                    arrived = set(api.simulation.getArrivedIDList())
+                vehicle.finish("ego left the simulation" if vid in arrived else "ego removed")
+            else:
+                try:
+                    if self.batched and self._fast(vehicle):
+                        field.update(api, t)
+                        self._step_batched(vehicle, t, collisions.get(vid, ()))
+                    else:
+                        vehicle.step(api, t, collisions.get(vid, ()))
+                except self.errors as exc:
+                    raise SumoError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
+                except StateError as exc:
+                    raise StateError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
+            self._after(vid, vehicle)
+        self.scripted.check_and_place(api, t, t + self.ts_s)
+        obs = self.observer
+        if obs is not None:
+            if self._collisions_now:
+                obs.collisions(t, self._collisions_now, set(api.person.getIDList()))
+            if obs.due(t):
+                field.update(api, t)
+                obs.sample(api, t, present_list, field, self.vehicles.keys())
+
+    @staticmethod
+    def _fast(vehicle: EquippedVehicle) -> bool:
+        """Whether the vehicle's knowledge is the truth (it can take the shared field)."""
+        p = vehicle.perceive
+        return isinstance(p, Perceive) and isinstance(p.perception, PerfectPerception)
+
+    def _step_batched(
+        self, vehicle: EquippedVehicle, t_s: float, collisions: Sequence[Collision]
+    ) -> None:
+        """One vehicle's step on the shared person field (as :meth:`EquippedVehicle.step`
+        with its own observe and perceive stages)."""
+        api, field = self.api, self.field
+        vehicle.first_sight(api)
+        obs_stage = vehicle.observe
+        ego = obs_stage.sensor.read(api, t_s)
+        r_m = obs_stage.sense_range_m if obs_stage.range_m is None else obs_stage.range_m(ego)
+        fx, fy = obs_stage.sensor.front_xy
+        rows = field.near(fx, fy, r_m)
+        ids = tuple(field.ids[i] for i in rows.tolist())
+        radius = field.radius[rows]
+        obs = Observation(
+            t_s, ego, (fx, fy), ids, field.xy[rows], radius, field.motion,
+            field.speed[rows], field.heading[rows],
+        )  # fmt: skip
+        percept = Percept(list(ids), field.states[rows], radius, True)
+        vehicle.step_percept(api, t_s, obs, percept, collisions)
+
+    def _after(self, vid: str, vehicle: EquippedVehicle) -> None:
+        """Pass new brake activations to the SSM; retire a vehicle whose run ended."""
+        acts = vehicle.outcome.activations
+        if self.observer is not None and len(acts) > self._activations[vid]:
+            for a in acts[self._activations[vid] :]:
+                if a.trigger_id is not None:
+                    self.observer.ssm.activation(a.t_onset_s, vid, a.trigger_id)
+        self._activations[vid] = len(acts)
+        if vehicle.finished:
+            self.retired.append(self.summary(vehicle))
+            del self.vehicles[vid]
+
+    def summary(self, vehicle: EquippedVehicle) -> dict[str, Any]:
+        """One equipped vehicle's row: driver, time equipped, activations (time and trigger),
+        contacts while moving (time, person, speed km/h), how its run ended."""
+        o = vehicle.outcome
+        d = self.departures[vehicle.vehicle_id]
+        t = vehicle.log.column("t_s")
+        return {
+            "vehicle": vehicle.vehicle_id,
+            "vtype": d.vtype,
+            "blind": d.blind,
+            "t_depart_s": d.t_depart_s,
+            "equipped_s": round(float(t[-1] - t[0]), 2) if t.size else 0.0,
+            "end_reason": o.end_reason or "end time",
+            "activations": len(o.activations),
+            "activation_times_s": " ".join(f"{a.t_onset_s:.2f}" for a in o.activations),
+            "triggers": " ".join(a.trigger_id or "?" for a in o.activations),
+            "contacts": len(o.contacts),
+            "contact_speeds_kmh": " ".join(f"{mps_to_kmh(c[2]):.1f}" for c in o.contacts),
+            "clamped_steps": vehicle.clamped,
+            "notices": len(vehicle.notices),
+        }
+
+    def close(self) -> None:
+        """End the fleet: summarise the vehicles still equipped, close open encounters."""
+        if self.closed:
+            return
+        for vehicle in self.vehicles.values():
+            vehicle.finish(vehicle.outcome.end_reason or "end time")
+            self.retired.append(self.summary(vehicle))
+        self.vehicles.clear()
+        if self.observer is not None:
+            self.observer.ssm.close(float(self.api.simulation.getTime()))
+        self.closed = True
