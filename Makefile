@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet nets curve clean readme
 
 all: test
 
@@ -70,6 +70,14 @@ ncap: $(STAMP) nets
 ## results/traffic/SUMMARY.md)
 traffic: $(STAMP) nets
 	$(PY) -m iwb.experiments.traffic $(if $(FULL),--full) --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## fleet: penetration study, 0/10/25/50/100 % of the cars equipped on the intersection and
+## SUMO's Braunschweig scenario, pedestrian SSM of every vehicle -> results/fleet/ (25
+## simulations, about 16 min on 2 cores; resumable); FULL=1: the Braunschweig hour ->
+## results/fleet/full/ (many hours)
+fleet: $(STAMP) nets
+	$(PY) -m iwb.experiments.fleet $(if $(FULL),--full) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## robustness: imperfect knowledge (onboard sensor latency / noise / rate / detection, V2X),

@@ -13,6 +13,10 @@
    of a 100 ms / 0.3 m sensor; collision probability off) beside IWB on the same state, and
    the collision probability per pedestrian and step (512 draws) on a straight and a turning
    prediction, with its largest difference to a 10^4-sample Monte Carlo.
+7. Fleets: wall time per SUMO step of the same simulation bare (no plug-in), with IWB on the
+   equipped cars (fleet, SSM off) and with the pedestrian SSM too: the intersection with its
+   walker and car flows (about 300 walkers) and every car equipped, and Braunschweig
+   (15:02:30-15:05) with 25 % equipped (``--only fleet`` updates these rows alone).
 Writes ``results/bench/bench.csv`` (metric, value, unit). Not a test: figures vary by machine.
 """
 
@@ -267,27 +271,104 @@ def robust(repeat: int = 3000) -> list[Row]:
     return rows
 
 
-def main(out: Path = Path("results/bench/bench.csv")) -> int:
+def _fleet_window(network: str, share: float, mode: str) -> tuple[float, float, float]:
+    """(ms per step, mean equipped cars, mean persons) over the measured window of one
+    simulation: ``mode`` "bare" (no plug-in), "iwb" (fleet, SSM off) or "ssm" (both)."""
+    from iwb.core.ssm import SSMSpec
+    from iwb.experiments import fleet as study
+    from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+
+    if network == "intersection":
+        fr = study.FleetRun("intersection", 1, share, 0.0, 150.0)
+        t_measure = 100.0
+    else:
+        fr = study.FleetRun("braunschweig", 1, share, 54000.0, 54300.0)
+        t_measure = 54150.0
+    with tempfile.TemporaryDirectory() as tmp:
+        run = study._sumo_run(fr, Path(tmp), Path(tmp) / "trips.xml")
+        with Simulation(run) as sim:
+            fleet = None
+            if mode != "bare":
+                policy = EquipPolicy(share=share, seed=1, blind_share=study.BLIND_SHARE)
+                ssm = SSMSpec() if mode == "ssm" else None
+                fleet = FleetPlugin(sim.api, policy, ssm=ssm)
+                fleet.begin()
+                sim.add_step_listener(fleet)
+            while sim.time_s < t_measure - 1e-9:
+                sim.step()
+            eq: list[int] = []
+            persons: list[int] = []
+            wall = 0.0
+            steps = 0
+            while sim.time_s < fr.t_end_s - 1e-9:
+                t0 = time.perf_counter()
+                sim.step()
+                wall += time.perf_counter() - t0
+                steps += 1
+                if steps % 100 == 0:
+                    eq.append(len(fleet.vehicles) if fleet is not None else 0)
+                    persons.append(int(sim.api.person.getIDCount()))
+    return 1e3 * wall / steps, float(np.mean(eq)), float(np.mean(persons))
+
+
+def fleet_scale() -> list[Row]:
+    rows: list[Row] = []
+    for network, share in (("intersection", 1.0), ("braunschweig", 0.25)):
+        pct = f"{round(100 * share)}pct"
+        bare, _, persons = _fleet_window(network, share, "bare")
+        iwb, n_eq, _ = _fleet_window(network, share, "iwb")
+        ssm, _, _ = _fleet_window(network, share, "ssm")
+        rows += [
+            (f"fleet_{network}_bare_step", bare, "ms per SUMO step, no plug-in"),
+            (f"fleet_{network}_{pct}_iwb_step", iwb, "ms per SUMO step, fleet without SSM"),
+            (f"fleet_{network}_{pct}_ssm_step", ssm, "ms per SUMO step, fleet with SSM"),
+            (f"fleet_{network}_{pct}_equipped", n_eq, "equipped cars in the network (mean)"),
+            (f"fleet_{network}_persons", persons, "persons in the simulation (mean)"),
+            (f"fleet_{network}_{pct}_overhead", 100.0 * (iwb / bare - 1.0), "% over bare SUMO"),
+        ]
+    return rows
+
+
+PARTS: dict[str, Callable[[], list[Row]]] = {
+    "predictor": lambda: predictor(),
+    "closed loop": lambda: closed_loop(),
+    "batch": batch,
+    "busy intersection": lambda: busy_intersection(),
+    "imperfect knowledge": lambda: robust(),
+    "fleet": fleet_scale,
+}
+
+
+def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.csv")) -> int:
+    """``python -m iwb.bench [--only PART]``: all parts, or one part whose rows replace its
+    old rows in ``out``."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m iwb.bench")
+    ap.add_argument("--only", choices=sorted(PARTS), default=None)
+    args = ap.parse_args(argv)
     nets.build_all()
     rows: list[Row] = []
-    for name, fn in (
-        ("predictor", predictor),
-        ("closed loop", closed_loop),
-        ("batch", batch),
-        ("busy intersection", busy_intersection),
-        ("imperfect knowledge", robust),
-    ):
+    for name, fn in PARTS.items():
+        if args.only is not None and name != args.only:
+            continue
         t0 = time.perf_counter()
         part = fn()
         print(f"-- {name} ({time.perf_counter() - t0:.0f} s)")
         for metric, value, unit in part:
             print(f"{metric:42s} {value:12.2f}  {unit}")
         rows += part
+    table = [(m, f"{v:.4g}", u) for m, v, u in rows]
+    if args.only is not None and out.exists():
+        with out.open(newline="") as fh:
+            old = list(csv.reader(fh))[1:]
+        new = {m for m, _, _ in table}
+        table = [(m, v, u) for m, v, u in old if m not in new] + table
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(["metric", "value", "unit"])
-        w.writerows([(m, f"{v:.4g}", u) for m, v, u in rows])
+        w.writerows(table)
     print(f"wrote {out}")
     return 0
 

@@ -83,10 +83,10 @@ class StudySize:
     """Seeds and simulated windows [s] per network."""
 
     int_seeds: int = 3
-    int_end_s: float = 300.0
+    int_end_s: float = 120.0
     bs_seeds: int = 2
     bs_begin_s: float = 54000.0
-    bs_end_s: float = 54600.0
+    bs_end_s: float = 54240.0
     levels: tuple[float, ...] = LEVELS
 
     def label(self) -> str:
@@ -97,9 +97,11 @@ class StudySize:
 
 
 DEFAULT = StudySize()
-"""``make fleet``: about 15 min on 2 cores."""
+"""``make fleet``: 25 simulations, about 16 min on 2 cores (the intersection's first 120 s,
+walkers building up to about 300; Braunschweig 15:00-15:04, walkers from 15:02:19)."""
 FULL = StudySize(int_seeds=5, int_end_s=900.0, bs_seeds=3, bs_end_s=57600.0)
-"""``make fleet FULL=1``: the Braunschweig hour (several hours on 2 cores)."""
+"""``make fleet FULL=1``: the Braunschweig hour, 15 intersection minutes (many hours on 2
+cores: SUMO alone needs about 40 min for the Braunschweig hour at 0.01 s on this machine)."""
 
 
 def study(size: StudySize = DEFAULT) -> list[FleetRun]:
@@ -480,7 +482,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         bs[0],
         bs[1],
     )
-    out = args.out if args.out is not None else (OUT_DIR if size == DEFAULT else OUT_DIR / "custom")
+    named = {DEFAULT: OUT_DIR, FULL: OUT_DIR / "full"}
+    out = args.out if args.out is not None else named.get(size, OUT_DIR / "custom")
     lv = run_study(out, size=size, workers=args.workers, scheduler=args.scheduler)
     print(summary_markdown(lv, size))
     return 0

@@ -11,8 +11,9 @@ impact speed); CPTA counts only full avoidance (reduction = test speed if avoide
 Per scenario and controller: the fraction avoided and the mean speed reduction, and the mean
 of the minimum distance over the run (negative where the car hit). Near misses count brake
 activations and the speed lost to them, on the cases where the unassisted car passes at least
-0.5 m from the pedestrian (others are reported as invalid). Euro NCAP's colour bands are not
-public as text, so only raw figures are reported.
+0.5 m from the pedestrian (others are reported as invalid). Euro NCAP 2026 colours and points
+per cell, scenario and controller: :mod:`iwb.experiments.ncap_points` (``cells.csv``,
+``points.csv``, ``ncap_colours.png``, ``noise_layer.csv``).
 """
 
 from __future__ import annotations
@@ -29,6 +30,8 @@ from iwb.scenario import SCENARIOS_DIR, load_scenario
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
 NEAR_MISSES = ("nearmiss_kerb", "nearmiss_ahead", "nearmiss_behind")
+FCW = ("cpla_fcw",)
+"""IWB's Warning as an FCW (:mod:`iwb.experiments.fcw`)."""
 FULL_AVOIDANCE_ONLY = ("cpta_far", "cpta_near")
 NEAR_MISS_CLEARANCE_M = 0.5
 CONTROLLER_ORDER = ("iwb", "none", "ttc1.0", "ttc1.5", "ttc2.0", "rss")
@@ -41,7 +44,7 @@ def run_ncap(
     scheduler: str | None = None,
     progress: bool = True,
     scenarios_dir: Path = NCAP_DIR,
-    names: tuple[str, ...] = TESTS + NEAR_MISSES,
+    names: tuple[str, ...] = TESTS + NEAR_MISSES + FCW,
 ) -> dict[str, BatchReport]:
     """Run the suite and write ``<name>.csv`` per scenario, ``summary.csv``, ``SUMMARY.md``
     and ``ncap.png``."""
@@ -56,7 +59,7 @@ def run_ncap(
             scheduler=scheduler,
             progress=progress,
         )
-    summary = summarise(out_dir, names)
+    summary = summarise(out_dir, tuple(n for n in names if n not in FCW))
     summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
     manifest = {
         "model_sha256": model_version(),
@@ -68,9 +71,11 @@ def run_ncap(
     }
     (out_dir / "summary.manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
     (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))
-    from iwb.experiments import plots
+    from iwb.experiments import fcw, ncap_points, plots
 
     plots.ncap_plot(out_dir / "summary.csv", out_dir / "ncap.png")
+    ncap_points.score_dir(out_dir, out_dir.parent / "robustness" / "runs.csv")
+    fcw.write(out_dir)
     return reports
 
 
@@ -140,8 +145,8 @@ def summary_markdown(summary: pd.DataFrame) -> str:
     lines = [
         "# Euro NCAP pedestrian AEB suite in SUMO",
         "",
-        "Raw figures (the protocol's colour bands are not public as text). Impact speed 0 = "
-        "avoided; CPTA counts only full avoidance. Versions: `summary.manifest.json`.",
+        "Raw figures (Euro NCAP 2026 colours and points: `points.csv`, `cells.csv`). Impact "
+        "speed 0 = avoided; CPTA counts only full avoidance. Versions: `summary.manifest.json`.",
         "",
         "## Avoided % / mean speed reduction [km/h] / mean minimum distance [m]",
         "",

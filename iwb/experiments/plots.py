@@ -279,3 +279,54 @@ def fleet_plot(sims_csv: Path, out: Path) -> None:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
     _save(fig, out)
+
+
+_NCAP_RGB = {
+    "green": "#2e9d43",
+    "yellow": "#f2d024",
+    "orange": "#f08a24",
+    "brown": "#8b5a2b",
+    "red": "#d0312d",
+}
+
+
+def ncap_colour_plot(cells_csv: Path, out: Path) -> None:
+    """The Euro NCAP colour matrix: one panel per scenario (car speed x impact location) and
+    controller, each cell in its protocol colour, standard-range cells framed (``make ncap``)."""
+    from matplotlib.patches import Rectangle
+
+    df = pd.read_csv(cells_csv)
+    scens = list(dict.fromkeys(df["scenario"]))
+    ctrls = list(dict.fromkeys(df["controller"]))
+    fig, axes = plt.subplots(
+        len(ctrls), len(scens), figsize=(2.0 * len(scens), 1.7 * len(ctrls)), squeeze=False
+    )
+    for j, scen in enumerate(scens):
+        for i, ctrl in enumerate(ctrls):
+            ax = axes[i, j]
+            g = df[(df["scenario"] == scen) & (df["controller"] == ctrl)]
+            speeds = sorted(df[df["scenario"] == scen]["car_speed_kmh"].unique())
+            pcts = sorted(df[df["scenario"] == scen]["impact_pct"].unique())
+            for _, r in g.iterrows():
+                x, y = pcts.index(r["impact_pct"]), speeds.index(r["car_speed_kmh"])
+                std = r["range"] == "standard"
+                ax.add_patch(
+                    Rectangle(
+                        (x, y), 1, 1, facecolor=_NCAP_RGB[r["colour"]],
+                        edgecolor="black" if std else "white", linewidth=1.2 if std else 0.5,
+                    )
+                )  # fmt: skip
+            ax.set_xlim(0, len(pcts))
+            ax.set_ylim(0, len(speeds))
+            ax.set_xticks([k + 0.5 for k in range(len(pcts))], [f"{p:g}" for p in pcts], fontsize=6)
+            ax.set_yticks(
+                [k + 0.5 for k in range(len(speeds))], [f"{s:g}" for s in speeds], fontsize=6
+            )
+            if i == 0:
+                ax.set_title(scen, fontsize=8)
+            if j == 0:
+                ax.set_ylabel(f"{ctrl}\nkm/h", fontsize=8)
+    fig.suptitle(
+        "Euro NCAP 2026 colours (x: impact location %, framed: standard range)", fontsize=9
+    )
+    _save(fig, out)

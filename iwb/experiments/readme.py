@@ -30,6 +30,8 @@ BENCH_TARGETS = {
     "robust_1ped": "<= 30 us",
     "probability": "<= 100 us",
 }
+FLEET_OVERHEAD_PCT = 50.0
+"""Target: IWB on the fleet adds at most this much [%] to SUMO's own step time."""
 
 
 class ReadmeError(Exception):
@@ -324,14 +326,86 @@ def _ncap(results_dir: Path) -> str:
         rows.append([f"{scen} ({int(g.tests.iloc[0])})", *cells])
     runs = (
         f"{man['runs']} runs, {man['failed']} failed; `results/ncap/<scenario>.csv`, "
-        "`summary.csv`, `SUMMARY.md`, `ncap.png`. Raw figures only (the protocol's colour bands "
-        "are not public as text); CPTA counts only full avoidance."
+        "`summary.csv`, `SUMMARY.md`, `ncap.png`; Euro NCAP 2026 colours and points below. "
+        "CPTA counts only full avoidance."
     )
     caption = (
         "Avoided % / mean impact-speed reduction [km/h] / mean minimum distance [m] "
         "(negative: hit):"
     )
     return _blocks(runs, caption, _table(["scenario", *ctrls], rows))
+
+
+def _ncap_points(results_dir: Path) -> str:
+    """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv) and the
+    sensing-noise layer (ncap/noise_layer.csv)."""
+    b = "ncap-points"
+    pts = _csv(results_dir, "ncap/points.csv", b)
+    ctrls = list(dict.fromkeys(pts.controller))
+    rows = []
+    for mat, g in pts.groupby("matrix", sort=False):
+        r = g.set_index("controller")
+        cells = [
+            f"{r.standard_points[c]:.3g} + {r.extended_points[c]:.3g}" if c in r.index else ""
+            for c in ctrls
+        ]
+        r0 = g.iloc[0]
+        bold = "**" if mat == "total" else ""
+        rows.append(
+            [
+                f"{bold}{mat}{bold}" + ("" if r0.in_total else " (not counted)"),
+                f"{_g(r0.standard_max)} + {_g(r0.extended_max)}",
+                *cells,
+            ]
+        )
+    out = [
+        _table(["matrix", "available", *ctrls], rows),
+        "",
+        "Standard + extended range points (colour bands, cell scores and available points of "
+        "Euro NCAP's rating calculator 2026; the simulated colour is the prediction and every "
+        "verification passes; `results/ncap/points.csv`, each cell in `cells.csv`). What the "
+        "suite does not cover of the protocol's matrices: `iwb/experiments/ncap_points.py`.",
+    ]
+    layer_path = results_dir / "ncap" / "noise_layer.csv"
+    if layer_path.exists():
+        layer = pd.read_csv(layer_path)
+        lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
+        lrows = []
+        for cell, g in layer.groupby("cell", sort=False):
+            r = g.set_index("controller")
+            lrows.append(
+                [str(cell), str(int(r.runs.iloc[0]))]
+                + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
+            )
+        out += [
+            "",
+            "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
+            "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
+            "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
+            "",
+            _table(["perception cell", "runs", *lc], lrows),
+        ]
+    fcw_path = results_dir / "ncap" / "fcw.csv"
+    if fcw_path.exists():
+        fc = pd.read_csv(fcw_path)
+        frows = [
+            [
+                f"{_g(r.car_speed_kmh)} km/h, {_g(r.impact_pct)} %",
+                f"{r.ttc_at_warning_s:.2f} s",
+                str(r.fcw_colour),
+                "avoids" if r.driver_avoids else f"hits at {_g(r.driver_impact_rel_kmh)} km/h",
+            ]
+            for r in fc.itertuples()
+        ]
+        out += [
+            "",
+            "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
+            "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
+            "brakes at 4 m/s^2):",
+            "",
+            _table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
+        ]
+    return "\n".join(out)
 
 
 def _phantom(results_dir: Path) -> str:
@@ -719,13 +793,81 @@ def _robustness(results_dir: Path) -> str:
     return "\n".join(out)
 
 
+def _fleet(results_dir: Path) -> str:
+    """The penetration study (``make fleet``, results/fleet/levels.csv and sims.csv): the
+    contact targets and the per-level table; the scale figures from bench/bench.csv when
+    ``make bench`` measured them."""
+    from iwb.experiments import fleet as study
+
+    b = "fleet"
+    lv = _csv(results_dir, "fleet/levels.csv", b)
+    sims = _csv(results_dir, "fleet/sims.csv", b)
+    md = _path(results_dir, "fleet/SUMMARY.md", b).read_text()
+    head_line = next((ln for ln in md.splitlines() if ln.startswith("Study:")), "")
+    rows = []
+    for net, g in lv.groupby("network", sort=True):
+        g = g.sort_values("penetration")
+        m = g.contacts_per_1000vkm_mean.to_numpy()
+        hi = g.contacts_per_1000vkm_max.to_numpy()
+        rises = [
+            f"{100 * a:g} -> {100 * c:g} %"
+            for a, c, x, y, top in zip(
+                g.penetration[:-1], g.penetration[1:], m[:-1], m[1:], hi[:-1], strict=True
+            )
+            if y > x and y > top
+        ]
+        zero = g[g.penetration == 0.0].iloc[0]
+        full = g.iloc[-1]
+        rows.append(
+            [
+                f"contacts while moving fall with penetration, {net}",
+                "monotonic within the seed spread",
+                f"{_g(zero.contacts_per_1000vkm_mean)} -> {_g(full.contacts_per_1000vkm_mean)} "
+                f"per 1000 vkm ({int(zero.contacts_moving)} -> {int(full.contacts_moving)} "
+                f"contacts, 0 -> {100 * full.penetration:g} %)",
+                "met" if not rises else "missed: rises " + ", ".join(rises),
+            ]
+        )
+    bench = results_dir / "bench" / "bench.csv"
+    if bench.exists():
+        bf = pd.read_csv(bench).set_index("metric")
+        for net, pct in (("intersection", "100pct"), ("braunschweig", "25pct")):
+            key = f"fleet_{net}_{pct}_overhead"
+            if key in bf.index:
+                over = float(bf.value[key])
+                bare = float(bf.value[f"fleet_{net}_bare_step"])
+                iwb = float(bf.value[f"fleet_{net}_{pct}_iwb_step"])
+                ssm = float(bf.value[f"fleet_{net}_{pct}_ssm_step"])
+                n_eq = float(bf.value[f"fleet_{net}_{pct}_equipped"])
+                n_p = float(bf.value[f"fleet_{net}_persons"])
+                rows.append(
+                    [
+                        f"IWB's cost over bare SUMO, {net}, {pct[:-3]} % equipped "
+                        f"({n_eq:.0f} equipped cars, {n_p:.0f} persons on average; make bench)",
+                        f"<= +{_g(FLEET_OVERHEAD_PCT)} %",
+                        f"+{over:.0f} % ({bare:.2f} -> {iwb:.2f} ms per step; with the SSM "
+                        f"{ssm:.2f} ms)",
+                        "met" if over <= FLEET_OVERHEAD_PCT else "missed",
+                    ]
+                )
+    n_fail = md.count("\n- ")
+    return _blocks(
+        f"{head_line} {len(sims)} simulations ({n_fail} failed). Targets:",
+        _table(["target", "goal", "measured", ""], rows),
+        "Per level (`results/fleet/levels.csv`; per simulation in `sims.csv`):",
+        "\n".join(study.level_table_markdown(lv)),
+    )
+
+
 BLOCKS: dict[str, Callable[[Path], str]] = {
     "validation": _validation,
     "calibration": _calibration,
     "ncap": _ncap,
+    "ncap-points": _ncap_points,
     "phantom": _phantom,
     "traffic": _traffic,
     "robustness": _robustness,
+    "fleet": _fleet,
     "bench": _bench,
     "other": _other,
 }

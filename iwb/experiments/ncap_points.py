@@ -1,0 +1,299 @@
+"""Euro NCAP 2026 points for the pedestrian AEB suite (``make ncap``).
+
+Euro NCAP "Crash Avoidance - Frontal Collisions" (2026 protocol, as implemented in Euro NCAP's
+own rating calculator, PyPI ``euroncap-rating-2026`` 5.4.9): each test cell gets a colour from
+its impact speed relative to the pedestrian and the car's test speed (a value on a band's
+boundary belongs to the worse band):
+
+| car speed | green | yellow | orange | brown | red |
+|---|---|---|---|---|---|
+| 10, 20 km/h | 0 | | | | > 0 |
+| 30 km/h | 0 | | | < 10 | >= 10 |
+| 40 km/h | 0 | | < 10 | < 20 | >= 20 |
+| >= 50 km/h | 0 | < 10 | < 20 | < 30 | >= 30 |
+
+and turning cells (CPTA) are green only when avoided. Standard-range cells score green 1,
+yellow 0.75, orange 0.5, brown 0.25, red 0; a scenario's standard points are the mean cell
+score times its available points. Extended-range cells count 1 unless red; the share of them
+not red, rounded down to 0, 50, 75 or 100 %, times the available extended points.
+
+The calculator itself scores the manufacturer's *predicted* colour per cell and uses measured
+results only to verify a few randomly drawn cells; here every cell is simulated, so the
+simulated colour is the prediction and every verification passes (the calculator's result for
+such a table). It is not a dependency: it requires pandas < 3 (this project runs pandas 3), and
+its input is its xlsx template. Cells, grids and available points below are the calculator's
+(``MATRIX_INDICES``, ``EXTENDED_RANGE_CELLS``, ``TOTAL_SCORES``); the scenarios map onto its
+matrices as in :data:`MATRICES`, which also says what this suite does not cover (CPLA 75/10 %,
+the 50-80 km/h CPLA rows, the second CPTA direction, night tests, robustness layers).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+COLOURS = ("green", "yellow", "orange", "brown", "red")
+STANDARD_SCORE = {"green": 1.0, "yellow": 0.75, "orange": 0.5, "brown": 0.25, "red": 0.0}
+EXTENDED_BANDS = (0.0, 0.5, 0.75, 1.0)
+"""The extended-range share is rounded down to one of these."""
+PED_WALK_KMH = 5.0
+"""The adult pedestrian target's speed [km/h]; in CPLA it walks ahead in the car's direction, so
+the relative impact speed is the car's minus this."""
+
+
+def colour(car_kmh: float, impact_rel_kmh: float, turning: bool = False) -> str:
+    """The protocol's colour of one cell (module docstring): green only when avoided at 10-20
+    km/h and in turning tests; else by the relative impact speed [km/h] at the car's test
+    speed [km/h] (the 50 km/h bands from 50 km/h up)."""
+    if not (math.isfinite(car_kmh) and math.isfinite(impact_rel_kmh)):
+        raise ValueError(f"NCAP cell needs finite speeds, got {car_kmh!r}, {impact_rel_kmh!r}")
+    v = max(impact_rel_kmh, 0.0)
+    if v == 0.0:
+        return "green"
+    if turning or car_kmh < 25.0:
+        return "red"
+    if car_kmh < 35.0:
+        return "brown" if v < 10.0 else "red"
+    if car_kmh < 45.0:
+        return "orange" if v < 10.0 else "brown" if v < 20.0 else "red"
+    return "yellow" if v < 10.0 else "orange" if v < 20.0 else "brown" if v < 30.0 else "red"
+
+
+def standard_points(colours: list[str], available: float) -> float:
+    """Mean standard-range cell score times the available points (0 without cells)."""
+    if not colours:
+        return 0.0
+    return available * sum(STANDARD_SCORE[c] for c in colours) / len(colours)
+
+
+def extended_points(colours: list[str], available: float) -> float:
+    """The share of extended-range cells not red, rounded down to 0/50/75/100 %, times the
+    available points."""
+    if not colours:
+        return 0.0
+    share = sum(c != "red" for c in colours) / len(colours)
+    band = max(b for b in EXTENDED_BANDS if b <= share + 1e-12)
+    return available * band
+
+
+@dataclass(frozen=True, slots=True)
+class Matrix:
+    """How one of our scenarios maps onto a protocol matrix: its standard-range cells
+    ((car km/h, impact %) pairs, or a car speed alone for turning), the available standard and
+    extended points, and whether it is a turning test or a longitudinal one (relative impact
+    speed = car - pedestrian)."""
+
+    protocol: str
+    standard: frozenset[tuple[float, float]]
+    available_standard: float
+    available_extended: float
+    turning: bool = False
+    longitudinal: bool = False
+    note: str = ""
+
+
+SPEEDS = (10.0, 20.0, 30.0, 40.0, 50.0, 60.0)
+MATRICES: dict[str, Matrix] = {
+    "cpna": Matrix(
+        "CPNA day",
+        frozenset((v, p) for v in SPEEDS for p in (25.0, 50.0, 75.0)),
+        0.5,
+        0.0625,
+        note="10-60 km/h x 10..90 %: the whole day matrix",
+    ),
+    "cpfa": Matrix(
+        "CPFA day",
+        frozenset((v, 50.0) for v in SPEEDS),
+        0.5,
+        0.0625,
+        note="10-60 km/h x 10..90 %: the whole day matrix",
+    ),
+    "cpnco_onboard": Matrix(
+        "CPNCO day",
+        frozenset((v, 50.0) for v in SPEEDS),
+        1.0,
+        0.125,
+        note="onboard line of sight (the protocol's test)",
+    ),
+    "cpla": Matrix(
+        "CPLA day",
+        frozenset((v, 50.0) for v in SPEEDS),
+        1.0,
+        0.125,
+        longitudinal=True,
+        note="10-60 km/h x 25/50 % only (no 75/10 % cells, no 50-80 km/h FCW/AEB rows)",
+    ),
+    "cpta_far": Matrix(
+        "CPTA (one direction)",
+        frozenset((v, 50.0) for v in (10.0, 15.0, 20.0)),
+        0.5,
+        0.0625,
+        turning=True,
+        note="farside 10/15/20 km/h standard, 25 km/h extended, 50 % only",
+    ),
+    "cpta_near": Matrix(
+        "CPTA (one direction)",
+        frozenset({(10.0, 50.0)}),
+        0.5,
+        0.0625,
+        turning=True,
+        note="nearside 10 km/h (pooled with cpta_far into one matrix: 1 / 0.125 points)",
+    ),
+}
+"""Our scenarios on the protocol's day matrices. CPNCO with V2X is not a protocol test
+(``cpnco_v2x`` is scored like ``cpnco_onboard`` for comparison, not counted in the total).
+Scenarios of one protocol matrix are pooled: CPTA farside and nearside make the calculator's
+matrix of one turning direction (1 / 0.125 points, its standard cells 10/15/20 km/h farside and
+10 km/h nearside); the opposite direction is not simulated."""
+EXTRA = {"cpnco_v2x": "cpnco_onboard"}
+"""Scored like another scenario's matrix but left out of the total."""
+
+
+def cells(table: pd.DataFrame, scenario: str) -> pd.DataFrame:
+    """One row per (controller, cell) of a scenario's result table: car speed, impact %,
+    relative impact speed, colour and range."""
+    m = MATRICES[EXTRA.get(scenario, scenario)]
+    ok = table[table["status"] == "ok"]
+    rows = []
+    for _, r in ok.iterrows():
+        car = float(r["car_speed_kmh"])
+        pct = float(r["impact_pct"]) if pd.notna(r.get("impact_pct")) else 50.0
+        hit = int(r["collision"]) == 1
+        impact = float(r["impact_speed_kmh"]) if hit else 0.0
+        rel = impact - PED_WALK_KMH if (m.longitudinal and hit) else impact
+        rel = max(rel, 0.0) if not hit else max(rel, 1e-9)  # a contact is never "avoided"
+        key = (car, pct)
+        rows.append(
+            {
+                "scenario": scenario,
+                "controller": str(r["controller"]),
+                "car_speed_kmh": car,
+                "impact_pct": pct,
+                "impact_rel_kmh": round(rel, 3) if hit else 0.0,
+                "colour": colour(car, rel, m.turning),
+                "range": "standard" if key in m.standard else "extended",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def points(all_cells: pd.DataFrame) -> pd.DataFrame:
+    """Per protocol matrix and controller (scenarios of one matrix pooled, e.g. CPTA's farside
+    and nearside): cells, colours counted, standard and extended points with their maxima;
+    plus a ``total`` row per controller (protocol matrices only)."""
+    df = all_cells.assign(
+        matrix=all_cells["scenario"].map(lambda s: MATRICES[EXTRA.get(str(s), str(s))].protocol)
+        + all_cells["scenario"].map(lambda s: " (V2X)" if s in EXTRA else "")
+    )
+    rows = []
+    for (mat, ctrl), g in df.groupby(["matrix", "controller"], sort=True):
+        names = [str(s) for s in dict.fromkeys(g["scenario"])]
+        ms = [MATRICES[EXTRA.get(s, s)] for s in names]
+        avail_std = sum(m.available_standard for m in ms)
+        avail_ext = sum(m.available_extended for m in ms)
+        std = g[g["range"] == "standard"]["colour"].tolist()
+        ext = g[g["range"] == "extended"]["colour"].tolist()
+        rows.append(
+            {
+                "matrix": mat,
+                "scenarios": " ".join(names),
+                "controller": ctrl,
+                "cells": len(g),
+                **{c: int((g["colour"] == c).sum()) for c in COLOURS},
+                "standard_points": round(standard_points(std, avail_std), 6),
+                "standard_max": avail_std,
+                "extended_points": round(extended_points(ext, avail_ext), 6),
+                "extended_max": avail_ext if ext else 0.0,
+                "in_total": not str(mat).endswith("(V2X)"),
+            }
+        )
+    out = pd.DataFrame(rows)
+    totals = []
+    for ctrl, g in out[out["in_total"]].groupby("controller", sort=True):
+        totals.append(
+            {
+                "matrix": "total",
+                "scenarios": "",
+                "controller": ctrl,
+                "cells": int(g["cells"].sum()),
+                **{c: int(g[c].sum()) for c in COLOURS},
+                "standard_points": round(float(g["standard_points"].sum()), 6),
+                "standard_max": float(g["standard_max"].sum()),
+                "extended_points": round(float(g["extended_points"].sum()), 6),
+                "extended_max": float(g["extended_max"].sum()),
+                "in_total": True,
+            }
+        )
+    return pd.concat([out, pd.DataFrame(totals)], ignore_index=True)
+
+
+def noise_layer(robust_runs: pd.DataFrame) -> pd.DataFrame:
+    """The sensing-noise layer: the Euro NCAP cells the robustness suite runs under every
+    perception cell (``results/robustness/runs.csv``, population ``suite``; standard-range
+    cells only), coloured as above; per perception cell and controller the mean standard cell
+    score over cells and noise seeds (1 = every cell green) and the colours counted."""
+    df = robust_runs[
+        (robust_runs["population"] == "suite")
+        & robust_runs["scenario"].isin(list(MATRICES))
+        & (robust_runs["status"] == "ok")
+    ]
+    rows = []
+    for (cell, ctrl), g in df.groupby(["cell", "controller"], sort=False):
+        cols = []
+        for _, r in g.iterrows():
+            m = MATRICES[str(r["scenario"])]
+            hit = int(r["collision"]) == 1
+            rel = float(r["impact_speed_kmh"]) if hit else 0.0
+            if m.longitudinal and hit:
+                rel -= PED_WALK_KMH
+            cols.append(
+                colour(float(r["car_speed_kmh"]), max(rel, 1e-9) if hit else 0.0, m.turning)
+            )
+        rows.append(
+            {
+                "cell": cell,
+                "controller": ctrl,
+                "runs": len(cols),
+                **{c: cols.count(c) for c in COLOURS},
+                "score_share": round(sum(STANDARD_SCORE[c] for c in cols) / len(cols), 4),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
+    """Colour every cell of the suite's tables in ``out_dir`` -> ``cells.csv``, ``points.csv``
+    and ``ncap_colours.png`` (and ``noise_layer.csv`` from ``robust_runs``, the robustness
+    suite's runs, when given and present); returns the points table."""
+    frames = []
+    for scen in (*MATRICES, *EXTRA):
+        path = out_dir / f"{scen}.csv"
+        if path.exists():
+            frames.append(cells(pd.read_csv(path), scen))
+    all_cells = pd.concat(frames, ignore_index=True)
+    all_cells.to_csv(out_dir / "cells.csv", index=False, lineterminator="\n")
+    if robust_runs is not None and robust_runs.exists():
+        layer = noise_layer(pd.read_csv(robust_runs))
+        layer.to_csv(out_dir / "noise_layer.csv", index=False, lineterminator="\n")
+    pts = points(all_cells)
+    pts.to_csv(out_dir / "points.csv", index=False, lineterminator="\n")
+    from iwb.experiments import plots
+
+    plots.ncap_colour_plot(out_dir / "cells.csv", out_dir / "ncap_colours.png")
+    return pts
+
+
+def main() -> int:
+    """``python -m iwb.experiments.ncap_points``: score the committed suite tables."""
+    from iwb.experiments.validation import RESULTS_DIR
+
+    pts = score_dir(RESULTS_DIR / "ncap", RESULTS_DIR / "robustness" / "runs.csv")
+    print(pts[pts["matrix"] == "total"].to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

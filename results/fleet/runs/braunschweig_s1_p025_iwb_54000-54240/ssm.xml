@@ -1,0 +1,234 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<SSMLog>
+    <conflict begin="54145.50" end="54208.90" ego="1695567745137750" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54147.10" position="297.93,183.07" value="2.02" speed="8.96" />
+        <maxDRAC time="54146.00" position="298.49,181.22" value="2.73" speed="12.34" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54204.00" position="272.82,198.04" value="8.46" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54146.20" end="54160.50" ego="1695567743487001" foe="1695568738601786.0" equipped="0">
+        <minTTC time="54151.00" position="267.32,249.49" value="2.51" speed="2.08" />
+        <maxDRAC time="54151.10" position="267.21,249.46" value="0.27" speed="1.63" />
+        <PET time="54156.90" position="263.69,248.32" value="2.50" />
+        <minDistance time="54156.80" position="261.13,247.49" value="2.64" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54147.20" end="54213.00" ego="1695567746790102" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54148.20" position="297.38,184.92" value="1.43" speed="13.88" />
+        <maxDRAC time="54148.20" position="297.38,184.92" value="4.85" speed="13.88" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54157.40" position="292.17,200.21" value="2.94" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54156.00" end="54170.60" ego="1695567673539933" foe="1695568738601786.1" equipped="0">
+        <minTTC time="54165.40" position="271.43,251.35" value="2.63" speed="6.66" />
+        <maxDRAC time="54165.40" position="271.43,251.35" value="1.27" speed="6.66" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54168.20" position="271.43,251.35" value="6.14" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54165.60" end="54173.20" ego="1695567723937503" foe="1695568738601786.1" equipped="1">
+        <minTTC time="54167.60" position="271.43,251.35" value="2.59" speed="6.70" />
+        <maxDRAC time="54167.60" position="271.43,251.35" value="1.30" speed="6.70" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54170.60" position="271.43,251.35" value="6.14" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54192.60" end="54201.40" ego="1695567783364856" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54193.30" position="272.83,198.02" value="1.99" speed="10.80" />
+        <maxDRAC time="54193.30" position="272.83,198.02" value="2.71" speed="10.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54198.60" position="272.82,198.04" value="0.67" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54214.70" end="54222.20" ego="1695567734140662" foe="1695569525266753.0" equipped="1">
+        <minTTC time="54218.00" position="272.82,198.04" value="1.41" speed="7.02" />
+        <maxDRAC time="54218.00" position="272.82,198.04" value="2.49" speed="7.02" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54219.60" position="272.82,198.04" value="4.16" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54215.00" end="54223.10" ego="1695567740239157" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54219.30" position="272.82,198.04" value="0.57" speed="6.80" />
+        <maxDRAC time="54219.30" position="272.82,198.04" value="5.95" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54220.50" position="272.82,198.04" value="0.70" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54216.00" end="54222.80" ego="1695567816964576" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54217.90" position="300.06,176.00" value="0.57" speed="13.88" />
+        <maxDRAC time="54217.90" position="300.06,176.00" value="12.15" speed="13.88" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54218.39" position="299.81,176.83" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54217.30" end="54224.60" ego="1695567740788824" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54220.30" position="272.82,198.04" value="1.51" speed="6.79" />
+        <maxDRAC time="54220.30" position="272.82,198.04" value="2.24" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54222.00" position="272.82,198.04" value="4.16" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54217.50" end="54224.80" ego="1695567768563931" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54221.60" position="272.82,198.04" value="0.48" speed="7.69" />
+        <maxDRAC time="54221.60" position="272.82,198.04" value="8.09" speed="7.69" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54222.03" position="272.82,198.04" value="0.71" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54218.20" end="54227.80" ego="1695567814865479" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54220.20" position="298.89,179.87" value="0.75" speed="12.61" />
+        <maxDRAC time="54220.20" position="298.89,179.87" value="8.40" speed="12.61" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54221.54" position="298.22,182.12" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54219.90" end="54227.70" ego="1695567808713489" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54224.20" position="272.82,198.04" value="0.34" speed="6.79" />
+        <maxDRAC time="54224.20" position="272.82,198.04" value="9.92" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54225.40" position="272.82,198.04" value="0.52" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54220.40" end="54228.10" ego="1695567766014506" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54223.60" position="272.82,198.04" value="1.30" speed="6.80" />
+        <maxDRAC time="54223.60" position="272.82,198.04" value="2.62" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54225.10" position="272.82,198.04" value="3.87" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54220.40" end="54231.00" ego="1695567819763981" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54222.20" position="297.88,183.24" value="1.21" speed="10.87" />
+        <maxDRAC time="54222.20" position="297.88,183.24" value="4.49" speed="10.87" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.20" position="296.85,186.60" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54220.50" end="54229.20" ego="1695567814865479" foe="1695569525266753.4" equipped="0">
+        <minTTC time="54221.30" position="292.83,204.60" value="2.57" speed="10.16" />
+        <maxDRAC time="NA" position="NA" value="NA" speed="NA" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.40" position="292.71,204.66" value="3.72" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54222.50" end="54230.30" ego="1695567815663813" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54226.60" position="272.82,198.04" value="0.47" speed="6.80" />
+        <maxDRAC time="54226.60" position="272.82,198.04" value="7.23" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54227.70" position="272.82,198.04" value="0.70" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54223.40" end="54230.40" ego="1695567819312302" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54226.20" position="272.82,198.04" value="1.43" speed="7.13" />
+        <maxDRAC time="54226.20" position="272.82,198.04" value="2.48" speed="7.13" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54227.80" position="272.82,198.04" value="4.16" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54224.90" end="54233.10" ego="1695567809612117" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54229.20" position="272.82,198.04" value="0.32" speed="6.80" />
+        <maxDRAC time="54229.20" position="272.82,198.04" value="10.65" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54230.50" position="272.82,198.04" value="0.41" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54226.10" end="54240.00" ego="1695567825462201" foe="1695569525266753.5" equipped="1">
+        <minTTC time="54226.60" position="295.53,190.60" value="1.83" speed="13.88" />
+        <maxDRAC time="54226.60" position="295.53,190.60" value="3.79" speed="13.88" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54240.00" position="285.73,201.97" value="7.58" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54227.00" end="54233.10" ego="1695567820764770" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54229.40" position="272.82,198.04" value="1.27" speed="8.27" />
+        <maxDRAC time="54229.40" position="272.82,198.04" value="3.26" speed="8.27" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54230.80" position="272.82,198.04" value="4.15" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54229.10" end="54240.00" ego="1695567828364385" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54229.30" position="294.06,195.10" value="2.54" speed="12.00" />
+        <maxDRAC time="54229.30" position="294.06,195.10" value="2.36" speed="12.00" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54240.00" position="285.73,201.97" value="10.15" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.00" end="54240.00" ego="1695567829360747" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54230.40" position="293.45,196.94" value="1.94" speed="14.24" />
+        <maxDRAC time="54230.40" position="293.45,196.94" value="3.66" speed="14.24" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54238.50" position="288.23,202.75" value="4.38" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.50" end="54240.00" ego="1695567829360747" foe="1695569525266753.2" equipped="0">
+        <minTTC time="54232.50" position="288.85,202.36" value="1.31" speed="6.09" />
+        <maxDRAC time="54230.70" position="291.85,203.30" value="3.83" speed="14.19" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54233.89" position="286.52,201.64" value="3.86" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.50" end="54240.00" ego="1695567829360747" foe="1695569525266753.3" equipped="0">
+        <minTTC time="54232.60" position="288.85,201.79" value="1.21" speed="5.64" />
+        <maxDRAC time="54230.70" position="292.01,202.77" value="3.91" speed="14.19" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54233.88" position="286.71,201.12" value="3.31" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.60" end="54240.00" ego="1695567829360747" foe="1695569525266753.1" equipped="0">
+        <minTTC time="54232.40" position="288.85,202.94" value="1.40" speed="6.54" />
+        <maxDRAC time="54230.70" position="291.69,203.82" value="3.75" speed="14.19" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54233.90" position="286.35,202.17" value="4.41" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.60" end="54240.00" ego="1695567829360747" foe="1695569525266753.4" equipped="0">
+        <minTTC time="54232.40" position="288.69,203.47" value="1.49" speed="6.54" />
+        <maxDRAC time="54230.70" position="291.52,204.35" value="3.68" speed="14.19" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54233.90" position="286.19,202.69" value="4.96" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.00" end="54240.00" ego="1695567829463229" foe="1695569525266753.2" equipped="0">
+        <minTTC time="54234.90" position="284.85,201.12" value="2.62" speed="7.71" />
+        <maxDRAC time="54234.90" position="284.85,201.12" value="1.47" speed="7.71" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="280.01,199.62" value="11.32" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.00" end="54240.00" ego="1695567829463229" foe="1695569525266753.3" equipped="0">
+        <minTTC time="54235.00" position="284.84,200.55" value="2.57" speed="7.35" />
+        <maxDRAC time="54235.00" position="284.84,200.55" value="1.43" speed="7.35" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="280.17,199.09" value="10.77" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.10" end="54240.00" ego="1695567829463229" foe="1695569525266753.1" equipped="0">
+        <minTTC time="54234.90" position="284.68,201.65" value="2.69" speed="7.71" />
+        <maxDRAC time="54234.90" position="284.68,201.65" value="1.43" speed="7.71" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="279.85,200.15" value="11.87" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.10" end="54240.00" ego="1695567829463229" foe="1695569525266753.4" equipped="0">
+        <minTTC time="54234.80" position="284.69,202.22" value="2.74" speed="8.06" />
+        <maxDRAC time="54234.80" position="284.69,202.22" value="1.47" speed="8.06" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="279.68,200.67" value="12.42" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54235.90" end="54240.00" ego="1695567833262247" foe="1695569525266753.6" equipped="1">
+        <minTTC time="54237.40" position="297.78,183.57" value="0.95" speed="13.52" />
+        <maxDRAC time="54237.40" position="297.78,183.57" value="7.14" speed="13.52" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54238.50" position="297.22,185.42" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54237.90" end="54240.00" ego="1695567837264401" foe="1695569525266753.6" equipped="0">
+        <minTTC time="54239.40" position="296.74,186.93" value="1.86" speed="9.57" />
+        <maxDRAC time="54238.90" position="297.01,186.09" value="2.86" speed="11.24" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54240.00" position="296.41,187.93" value="10.13" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+</SSMLog>

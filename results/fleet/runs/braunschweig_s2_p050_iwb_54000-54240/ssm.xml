@@ -1,0 +1,248 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<SSMLog>
+    <conflict begin="54145.50" end="54209.90" ego="1695567745137750" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54147.00" position="297.98,182.90" value="2.24" speed="8.81" />
+        <maxDRAC time="54146.00" position="298.49,181.22" value="2.55" speed="11.98" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54205.00" position="272.82,198.04" value="8.48" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54146.30" end="54160.50" ego="1695567743487001" foe="1695568738601786.0" equipped="0">
+        <minTTC time="54151.00" position="267.32,249.49" value="2.52" speed="2.29" />
+        <maxDRAC time="54151.10" position="267.21,249.46" value="0.35" speed="1.84" />
+        <PET time="54156.90" position="263.69,248.32" value="2.50" />
+        <minDistance time="54156.80" position="261.13,247.49" value="2.64" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54147.20" end="54213.00" ego="1695567746790102" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54148.60" position="297.17,185.59" value="1.25" speed="13.88" />
+        <maxDRAC time="54148.20" position="297.38,184.92" value="4.81" speed="13.89" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54157.40" position="292.17,200.21" value="2.94" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54156.00" end="54170.50" ego="1695567673539933" foe="1695568738601786.1" equipped="1">
+        <minTTC time="54165.40" position="271.43,251.35" value="2.67" speed="6.56" />
+        <maxDRAC time="54165.40" position="271.43,251.35" value="1.23" speed="6.56" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54168.10" position="271.43,251.35" value="6.14" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54165.60" end="54173.20" ego="1695567723937503" foe="1695568738601786.1" equipped="1">
+        <minTTC time="54167.60" position="271.43,251.35" value="2.60" speed="6.70" />
+        <maxDRAC time="54167.60" position="271.43,251.35" value="1.29" speed="6.70" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54170.60" position="271.43,251.35" value="6.14" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54192.70" end="54201.50" ego="1695567783364856" foe="1695569525266753.0" equipped="1">
+        <minTTC time="54193.30" position="272.83,198.02" value="1.87" speed="11.43" />
+        <maxDRAC time="54193.30" position="272.83,198.02" value="3.06" speed="11.43" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54198.70" position="272.82,198.04" value="0.67" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54198.10" end="54216.30" ego="1695567797568421" foe="1695569525266753.3" equipped="1">
+        <minTTC time="54198.30" position="294.60,193.44" value="2.19" speed="13.88" />
+        <maxDRAC time="54198.30" position="294.60,193.44" value="3.17" speed="13.88" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54202.50" position="292.11,200.38" value="5.82" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54200.00" end="54217.60" ego="1695567799666351" foe="1695569525266753.4" equipped="1">
+        <minTTC time="54200.00" position="301.52,171.13" value="1.24" speed="13.60" />
+        <maxDRAC time="NA" position="NA" value="NA" speed="NA" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54200.86" position="301.09,172.58" value="2.98" />
+        <brakeActivations value="1" times="54200.41" />
+    </conflict>
+    <conflict begin="54200.50" end="54217.90" ego="1695567799666351" foe="1695569525266753.3" equipped="1">
+        <minTTC time="54201.00" position="293.13,197.94" value="2.66" speed="11.07" />
+        <maxDRAC time="54201.00" position="293.13,197.94" value="2.08" speed="11.07" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54212.90" position="293.20,203.09" value="3.94" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54214.10" end="54220.90" ego="1695567738888850" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54216.70" position="272.82,198.04" value="1.85" speed="6.80" />
+        <maxDRAC time="54216.70" position="272.82,198.04" value="1.83" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54218.22" position="272.82,198.04" value="4.63" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54215.10" end="54223.10" ego="1695567727338724" foe="1695569525266753.0" equipped="1">
+        <minTTC time="54219.40" position="272.82,198.04" value="0.48" speed="6.79" />
+        <maxDRAC time="54219.40" position="272.82,198.04" value="7.14" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54220.50" position="272.82,198.04" value="0.71" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54216.00" end="54222.80" ego="1695567816964576" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54217.90" position="300.06,176.00" value="0.57" speed="13.89" />
+        <maxDRAC time="54217.90" position="300.06,176.00" value="12.17" speed="13.89" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54218.39" position="299.81,176.83" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54216.20" end="54223.50" ego="1695567740239157" foe="1695569525266753.0" equipped="1">
+        <minTTC time="54219.20" position="272.82,198.04" value="1.47" speed="6.79" />
+        <maxDRAC time="54219.20" position="272.82,198.04" value="2.31" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54220.80" position="272.82,198.04" value="4.13" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54217.50" end="54225.30" ego="1695567740788824" foe="1695569525266753.0" equipped="1">
+        <minTTC time="54221.60" position="272.82,198.04" value="0.55" speed="6.79" />
+        <maxDRAC time="54221.60" position="272.82,198.04" value="6.19" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54222.80" position="272.82,198.04" value="0.70" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54218.20" end="54227.80" ego="1695567814865479" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54220.20" position="298.89,179.87" value="0.77" speed="12.69" />
+        <maxDRAC time="54220.20" position="298.89,179.87" value="8.26" speed="12.69" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54221.55" position="298.21,182.15" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54219.50" end="54227.30" ego="1695567766014506" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54222.80" position="272.82,198.04" value="1.27" speed="6.80" />
+        <maxDRAC time="54222.80" position="272.82,198.04" value="2.68" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.20" position="272.82,198.04" value="3.86" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54219.90" end="54227.00" ego="1695567768563931" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54223.90" position="272.82,198.04" value="0.45" speed="7.71" />
+        <maxDRAC time="54223.90" position="272.82,198.04" value="8.61" speed="7.71" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.31" position="272.82,198.04" value="0.72" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54220.40" end="54231.00" ego="1695567819763981" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54222.20" position="297.88,183.24" value="1.23" speed="10.90" />
+        <maxDRAC time="54222.20" position="297.88,183.24" value="4.42" speed="10.90" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.20" position="296.85,186.60" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54220.50" end="54229.20" ego="1695567814865479" foe="1695569525266753.4" equipped="0">
+        <minTTC time="54221.30" position="292.83,204.60" value="2.57" speed="10.22" />
+        <maxDRAC time="NA" position="NA" value="NA" speed="NA" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54224.30" position="292.71,204.66" value="3.72" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54222.20" end="54229.50" ego="1695567808713489" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54225.30" position="272.82,198.04" value="1.41" speed="6.79" />
+        <maxDRAC time="54225.30" position="272.82,198.04" value="2.41" speed="6.79" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54226.90" position="272.82,198.04" value="3.98" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54222.20" end="54230.00" ego="1695567815663813" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54226.30" position="272.82,198.04" value="0.50" speed="6.80" />
+        <maxDRAC time="54226.30" position="272.82,198.04" value="6.84" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54227.49" position="272.82,198.04" value="0.72" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54224.70" end="54232.80" ego="1695567809612117" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54228.90" position="272.82,198.04" value="0.36" speed="6.80" />
+        <maxDRAC time="54228.90" position="272.82,198.04" value="9.52" speed="6.80" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54230.20" position="272.82,198.04" value="0.41" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54224.80" end="54231.90" ego="1695567819312302" foe="1695569525266753.0" equipped="0">
+        <minTTC time="54227.70" position="272.82,198.04" value="1.44" speed="7.13" />
+        <maxDRAC time="54227.70" position="272.82,198.04" value="2.48" speed="7.13" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54229.30" position="272.82,198.04" value="4.15" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54226.10" end="54240.00" ego="1695567825462201" foe="1695569525266753.5" equipped="0">
+        <minTTC time="54226.60" position="295.53,190.60" value="1.83" speed="13.88" />
+        <maxDRAC time="54226.60" position="295.53,190.60" value="3.78" speed="13.88" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54240.00" position="285.73,201.97" value="7.58" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.00" end="54240.00" ego="1695567829360747" foe="1695569525266753.5" equipped="1">
+        <minTTC time="54236.40" position="291.73,203.84" value="2.02" speed="2.29" />
+        <maxDRAC time="54236.40" position="291.73,203.84" value="0.57" speed="2.29" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54238.50" position="288.23,202.75" value="4.38" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.50" end="54240.00" ego="1695567829360747" foe="1695569525266753.3" equipped="1">
+        <minTTC time="54230.50" position="292.35,202.88" value="2.19" speed="13.20" />
+        <maxDRAC time="54230.50" position="292.35,202.88" value="3.02" speed="13.20" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54236.40" position="282.51,199.82" value="5.68" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.60" end="54240.00" ego="1695567829360747" foe="1695569525266753.1" equipped="1">
+        <minTTC time="54230.60" position="291.85,203.87" value="2.28" speed="12.60" />
+        <maxDRAC time="54230.60" position="291.85,203.87" value="2.77" speed="12.60" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54236.50" position="282.02,200.82" value="6.43" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.60" end="54240.00" ego="1695567829360747" foe="1695569525266753.2" equipped="1">
+        <minTTC time="54230.60" position="292.02,203.35" value="2.23" speed="12.60" />
+        <maxDRAC time="54230.60" position="292.02,203.35" value="2.82" speed="12.60" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54236.40" position="282.35,200.35" value="6.05" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54230.60" end="54240.00" ego="1695567829360747" foe="1695569525266753.4" equipped="1">
+        <minTTC time="54230.60" position="291.69,204.40" value="2.32" speed="12.60" />
+        <maxDRAC time="54230.60" position="291.69,204.40" value="2.72" speed="12.60" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54236.50" position="281.85,201.34" value="6.83" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.00" end="54240.00" ego="1695567829463229" foe="1695569525266753.2" equipped="0">
+        <minTTC time="54234.90" position="284.85,201.12" value="2.61" speed="7.77" />
+        <maxDRAC time="54235.00" position="284.68,201.07" value="1.41" speed="7.40" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="280.01,199.62" value="11.32" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.00" end="54240.00" ego="1695567829463229" foe="1695569525266753.3" equipped="0">
+        <minTTC time="54235.00" position="284.84,200.55" value="2.54" speed="7.40" />
+        <maxDRAC time="54235.00" position="284.84,200.55" value="1.46" speed="7.40" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="280.17,199.09" value="10.77" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.10" end="54240.00" ego="1695567829463229" foe="1695569525266753.1" equipped="0">
+        <minTTC time="54234.90" position="284.68,201.65" value="2.66" speed="7.77" />
+        <maxDRAC time="54234.90" position="284.68,201.65" value="1.46" speed="7.77" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="279.85,200.15" value="11.87" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54234.10" end="54240.00" ego="1695567829463229" foe="1695569525266753.4" equipped="0">
+        <minTTC time="54234.80" position="284.69,202.22" value="2.71" speed="8.12" />
+        <maxDRAC time="54234.80" position="284.69,202.22" value="1.50" speed="8.12" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54237.80" position="279.68,200.67" value="12.42" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54235.90" end="54240.00" ego="1695567833262247" foe="1695569525266753.6" equipped="0">
+        <minTTC time="54237.10" position="297.93,183.07" value="1.40" speed="12.50" />
+        <maxDRAC time="54237.10" position="297.93,183.07" value="4.46" speed="12.50" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54238.98" position="296.97,186.23" value="2.99" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+    <conflict begin="54237.70" end="54240.00" ego="1695567837264401" foe="1695569525266753.6" equipped="1">
+        <minTTC time="54239.40" position="296.74,186.93" value="2.10" speed="8.71" />
+        <maxDRAC time="54239.40" position="296.74,186.93" value="2.08" speed="8.71" />
+        <PET time="NA" position="NA" value="NA" />
+        <minDistance time="54240.00" position="296.41,187.93" value="10.72" />
+        <brakeActivations value="0" times="" />
+    </conflict>
+</SSMLog>
