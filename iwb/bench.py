@@ -274,9 +274,13 @@ def robust(repeat: int = 3000) -> list[Row]:
 def _fleet_window(network: str, share: float, mode: str) -> tuple[float, float, float]:
     """(ms per step, mean equipped cars, mean persons) over the measured window of one
     simulation: ``mode`` "bare" (no plug-in), "iwb" (fleet, SSM off) or "ssm" (both)."""
+    import logging
+
     from iwb.core.ssm import SSMSpec
     from iwb.experiments import fleet as study
     from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+
+    logging.getLogger("iwb").setLevel(logging.ERROR)  # a decel notice per equipped car
 
     if network == "intersection":
         fr = study.FleetRun("intersection", 1, share, 0.0, 150.0)
@@ -307,7 +311,7 @@ def _fleet_window(network: str, share: float, mode: str) -> tuple[float, float, 
                 steps += 1
                 if steps % 100 == 0:
                     eq.append(len(fleet.vehicles) if fleet is not None else 0)
-                    persons.append(int(sim.api.person.getIDCount()))
+                    persons.append(len(sim.api.person.getIDList()))  # IDCount counts loaded ones
     return 1e3 * wall / steps, float(np.mean(eq)), float(np.mean(persons))
 
 

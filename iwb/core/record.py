@@ -58,6 +58,7 @@ PED_COLUMNS = (
 RISK_COLUMNS = ("t_s", "ped_id", "p_collision", "risk_level", "inflation_m", "warning_level")
 """Columns of ``risk.csv`` (the robust IWB's per-pedestrian risk, docs/sensing.md)."""
 
+_EMPTY: FloatArray = np.zeros(0)
 PER_PED_NEAR_M = 10.0
 """Per-pedestrian minimum distances are kept for pedestrians nearer than this [m] (the others
 cost a dictionary update per pedestrian and step and matter for no result)."""
@@ -200,8 +201,12 @@ class Recorder:
         step's command handed it back to its driver (None: it did not)."""
         out, ego, t, g = self.outcome, obs.ego, obs.t_s, self.geometry
         xy = obs.ped_xy
-        d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0) - obs.ped_radius_m
-        d_min = float(d_all.min()) if d_all.size else math.inf
+        if xy.shape[0]:
+            d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0)
+            d_all -= obs.ped_radius_m
+            d_min = float(d_all.min())
+        else:  # nobody in range: no array work
+            d_all, d_min = _EMPTY, math.inf
         contact = d_min <= 0.0
         if contact and not out.contact:
             out.t_contact_s, out.impact_speed_mps = t, ego.v

@@ -354,6 +354,8 @@ class EquippedVehicle:
         if isinstance(controller, RobustIWBController) and settings.log_pedestrians:
             self._risk_ctrl = controller
         """The robust IWB whose per-pedestrian risk is logged each step (RunLog.risk)."""
+        self._range_key: tuple[float, float, int] | None = None
+        self._range_m = math.inf
         if settings.adaptive_range:
             self.observe.range_m = self._observe_range
         ctrl_cfg = _config_of(controller) or cfg  # whose speed bounds apply
@@ -509,7 +511,16 @@ class EquippedVehicle:
         return self.route_ctrl.step(ego, peds, ids, path=path)
 
     def _observe_range(self, ego: EgoState) -> float:
-        """The observed radius with ``adaptive_range`` (:attr:`Settings.adaptive_range`)."""
+        """The observed radius with ``adaptive_range`` (:attr:`Settings.adaptive_range`); the
+        last value is reused while the speed and lateral acceleration it depends on repeat
+        (a car standing in a queue)."""
+        key = (ego.v, ego.ay, id(self.recorder.geometry))
+        if key == self._range_key:
+            return self._range_m
+        self._range_key, self._range_m = key, self._observe_range_of(ego)
+        return self._range_m
+
+    def _observe_range_of(self, ego: EgoState) -> float:
         s, g = self.settings, self.recorder.geometry
         front = self.settings.profile.geometry.front_m  # CoM -> front bumper (SUMO's position)
         r_car = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
