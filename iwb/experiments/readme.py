@@ -825,7 +825,11 @@ def _fleet(results_dir: Path) -> str:
                 f"{_g(zero.contacts_per_1000vkm_mean)} -> {_g(full.contacts_per_1000vkm_mean)} "
                 f"per 1000 vkm ({int(zero.contacts_moving)} -> {int(full.contacts_moving)} "
                 f"contacts, 0 -> {100 * full.penetration:g} %)",
-                "met" if not rises else "missed: rises " + ", ".join(rises),
+                "no contacts at any level in this window (nothing to fall)"
+                if not g.contacts_moving.any()
+                else "met"
+                if not rises
+                else "missed: rises " + ", ".join(rises),
             ]
         )
     bench = results_dir / "bench" / "bench.csv"
