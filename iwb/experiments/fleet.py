@@ -223,7 +223,7 @@ def sim_row(
         "vehicle_km": round(vkm, 3),
         "equipped_h": round(eq_h, 4),
         "encounters": len(enc),
-        "ssm_conflicts": int(sum(e for e in enc["conflict"])),
+        "ssm_conflicts": int(enc["conflict"].sum()),
         "contacts_moving": len(moving),
         "max_impact_kmh": round(float(moving.impact_speed_mps.max()) * 3.6, 1)
         if len(moving)
@@ -380,20 +380,6 @@ def run_study(
 
     plots.fleet_plot(out_dir / "sims.csv", out_dir / "fleet.png")
     return lv
-
-
-LEVEL_COLUMNS = (
-    "network",
-    "penetration",
-    "seeds",
-    "vehicle_km",
-    "contacts_moving",
-    "contacts_per_1000vkm_mean",
-    "conflicts_per_1000vkm_mean",
-    "activations_per_eq_h_mean",
-    "unwarranted_per_eq_h_mean",
-    "mean_time_loss_s_mean",
-)
 
 
 def level_table_markdown(lv: pd.DataFrame) -> list[str]:

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import bisect
 import hashlib
-import logging
 import math
 from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
@@ -61,12 +60,11 @@ from iwb.sumo.adapter import (
 from iwb.sumo.backend import SumoError
 from iwb.sumo.plugin import EquippedVehicle, IWBPlugin, PluginOptions
 
-LOG = logging.getLogger("iwb")
 DEFAULT_SSM = SSMSpec()
 """The fleet's default pedestrian SSM settings (SUMO's device.ssm thresholds)."""
 SUMO_LANE_CHANGE_MODE = 1621
 """SUMO's default lane-change mode: equipped vehicles change lanes as the others do."""
-VAR_SPEED, VAR_ANGLE, VAR_LENGTH, VAR_WIDTH, VAR_VCLASS = 0x40, 0x43, 0x44, 0x4D, 0x49
+VAR_SPEED, VAR_ANGLE = 0x40, 0x43
 """TraCI variable ids (traci.constants)."""
 
 
