@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet doe falsify nets curve clean readme
 
 all: test
 
@@ -85,6 +85,19 @@ fleet: $(STAMP) nets
 ## results/robustness/ (2,641 SUMO runs, about 9 min on 2 cores)
 robustness: $(STAMP) nets
 	$(PY) -m iwb.experiments.robustness --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## doe: design of experiments over scenario 1's space (LHS + Saltelli/Sobol, SALib indices)
+## -> results/doe/quick/ (512 + 576 runs, a few minutes); FULL=1: the 10^4-run LHS study on a
+## local Dask cluster of $(WORKERS) workers -> results/doe/ (about 35 min on 2 cores; resumable)
+doe: $(STAMP) nets
+	$(PY) -m iwb.experiments.doe $(if $(FULL),--full --dask) --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## falsify: search for IWB's worst cases (optuna TPE) vs random sampling, 2,000 runs each ->
+## results/falsify/ (each found case as a scenario file for `iwb run`; about 12 min on 2 cores)
+falsify: $(STAMP) nets
+	$(PY) -m iwb.experiments.falsify --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)

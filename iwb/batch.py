@@ -590,11 +590,22 @@ def _dask(
                 "every Dask worker must run one thread (libsumo: one simulation per process); "
                 "start workers with --nthreads 1"
             )
-        futures = {
-            client.submit(runner, spec, key=f"iwb-run-{i}-{uuid.uuid4().hex[:8]}", pure=False): spec
-            for i, spec in enumerate(todo)
-        }
-        pending = set(futures)
+        # A window of runs in flight (a few per worker thread): the client's bookkeeping stays
+        # small however long the batch (10^4 futures at once cost the client a core).
+        window = max(4, 4 * sum(threads.values()))
+        it = enumerate(todo)
+        futures: dict[Any, T] = {}
+        pending: set[Any] = set()
+
+        def refill() -> None:
+            while len(pending) < window and (nxt := next(it, None)) is not None:
+                i, spec = nxt
+                key = f"iwb-run-{i}-{uuid.uuid4().hex[:8]}"
+                fut = client.submit(runner, spec, key=key, pure=False)
+                futures[fut] = spec
+                pending.add(fut)
+
+        refill()
         no_worker_since: float | None = None
         while pending:
             try:
@@ -604,11 +615,13 @@ def _dask(
             except TimeoutError:
                 done = set()
             for fut in done:
-                spec = futures[fut]
+                spec = futures.pop(fut)
                 try:
                     yield fut.result()
                 except Exception as exc:  # KilledWorker and friends
                     yield crashed_of(spec, f"dask: {_one_line(exc)}")
+                fut.release()
+            refill()
             if done or client.nthreads():  # type: ignore[no-untyped-call]
                 no_worker_since = None
             elif no_worker_since is None:

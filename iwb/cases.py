@@ -106,13 +106,19 @@ def _pedestrian(
     offset = case.impact_offset_m + (case.impact_pct / 100.0 - 0.5) * 2.0 * half_width_m
     px, py = x + offset * nx, y + offset * ny
     vp = case.ped_speed_mps
+    turn = math.radians(case.ped_heading_deg)
     if case.ped_walk == "along":
         heading = psi
+        along_path = 1.0
+    elif case.ped_side == "right":
+        heading = psi + (math.pi / 2 - turn)
+        along_path = 1.0 / math.cos(turn)  # path length per metre of lateral distance
     else:
-        heading = psi + (math.pi / 2 if case.ped_side == "right" else -math.pi / 2)
+        heading = psi + (turn - math.pi / 2)
+        along_path = 1.0 / math.cos(turn)
     side_offset = offset if case.ped_side == "right" else -offset
     lateral = case.ped_lateral_start_m > 0 and case.ped_walk == "cross"
-    dist = case.ped_lateral_start_m + side_offset if lateral else vp * case.ttc_s
+    dist = (case.ped_lateral_start_m + side_offset) * along_path if lateral else vp * case.ttc_s
     d_acc = min(case.ped_accel_m, dist)
     t_acc = 2.0 * d_acc / vp if vp > 0 and d_acc > 0 else 0.0
     t_ped = t_acc + (dist - d_acc) / vp if vp > 0 else 0.0
@@ -123,7 +129,7 @@ def _pedestrian(
         legs.append(Leg(t0, 0.0, heading, vp * vp / (2.0 * d_acc)))
     legs.append(Leg(t0 + t_acc, vp, heading))
     if case.ped_stop_lateral_m > 0 and case.ped_walk == "cross" and vp > 0:
-        stop_at = dist - case.ped_stop_lateral_m - side_offset
+        stop_at = dist - (case.ped_stop_lateral_m + side_offset) * along_path
         if stop_at < d_acc:
             raise ConfigError(f"{scenario.source}: ped_stop_lateral_m inside the acceleration")
         legs.append(Leg(t0 + t_acc + (stop_at - d_acc) / vp, 0.0, heading))

@@ -64,6 +64,12 @@ class Case:
     ped_walk: Literal["cross", "along"] = "cross"
     """``cross``: perpendicular to the lane; ``along``: in the ego's direction (Euro NCAP
     CPLA), caught up from behind."""
+    ped_heading_deg: float = 0.0
+    """Crossing only: the walking direction turned this far [deg] from perpendicular, > 0
+    towards the car's direction of travel (a component along the lane, walking with the car),
+    < 0 towards the oncoming car; the path still passes the conflict point at the same time,
+    and lateral distances (``ped_lateral_start_m``, ``ped_stop_lateral_m``) stay lateral
+    (Euro NCAP's heading robustness layer)."""
     ped_lateral_start_m: float = 0.0
     """> 0 (crossing only): the pedestrian starts this far from the ego path's centre line and
     waits, so that it still arrives with the car; the car then starts at a TTC of at least
@@ -92,6 +98,7 @@ class Case:
             ("radius_m", self.radius_m >= 0.0, ">= 0 m"),
             ("conflict_angle_deg", 0.0 <= self.conflict_angle_deg < 360.0, "in [0, 360) deg"),
             ("impact_pct", 0.0 <= self.impact_pct <= 100.0, "in [0, 100] %"),
+            ("ped_heading_deg", -60.0 <= self.ped_heading_deg <= 60.0, "in [-60, 60] deg"),
             ("ped_lateral_start_m", self.ped_lateral_start_m >= 0.0, ">= 0 m"),
             ("ped_accel_m", self.ped_accel_m >= 0.0, ">= 0 m"),
             ("ped_stop_lateral_m", self.ped_stop_lateral_m >= 0.0, ">= 0 m"),

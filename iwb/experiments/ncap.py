@@ -32,6 +32,8 @@ TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta
 NEAR_MISSES = ("nearmiss_kerb", "nearmiss_ahead", "nearmiss_behind")
 FCW = ("cpla_fcw",)
 """IWB's Warning as an FCW (:mod:`iwb.experiments.fcw`)."""
+LAYER_SCENARIOS = ("cpna", "cpfa", "cpnco_onboard")
+"""Scenarios with Euro NCAP robustness layers (:mod:`iwb.experiments.ncap_layers`)."""
 FULL_AVOIDANCE_ONLY = ("cpta_far", "cpta_near")
 NEAR_MISS_CLEARANCE_M = 0.5
 CONTROLLER_ORDER = ("iwb", "none", "ttc1.0", "ttc1.5", "ttc2.0", "rss")
@@ -59,6 +61,13 @@ def run_ncap(
             scheduler=scheduler,
             progress=progress,
         )
+    if all(s in names for s in LAYER_SCENARIOS):
+        from iwb.experiments import ncap_layers
+
+        layer_reports = ncap_layers.run_layers(
+            scenarios_dir, out_dir, workers=workers, scheduler=scheduler, progress=progress
+        )
+        reports.update({f"layers/{k}": v for k, v in layer_reports.items()})
     summary = summarise(out_dir, tuple(n for n in names if n not in FCW))
     summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
     manifest = {
@@ -74,7 +83,9 @@ def run_ncap(
     from iwb.experiments import fcw, ncap_points, plots
 
     plots.ncap_plot(out_dir / "summary.csv", out_dir / "ncap.png")
-    ncap_points.score_dir(out_dir, out_dir.parent / "robustness" / "runs.csv")
+    pts = ncap_points.score_dir(out_dir, out_dir.parent / "robustness" / "runs.csv")
+    with (out_dir / "SUMMARY.md").open("a") as fh:
+        fh.write("\n" + ncap_points.points_markdown(pts))
     fcw.write(out_dir)
     return reports
 

@@ -264,6 +264,53 @@ def noise_layer(robust_runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def with_robustness(pts: pd.DataFrame, rob: pd.DataFrame) -> pd.DataFrame:
+    """``points`` with the robustness-layer columns (:mod:`iwb.experiments.ncap_layers`):
+    points earned, the most the simulated layers can earn, the matrix's maximum; 0 for
+    matrices without simulated layers; the totals summed."""
+    cols = ("robustness_points", "robustness_simulable_max", "robustness_max")
+    out = pts.merge(rob[["matrix", "controller", *cols]], on=["matrix", "controller"], how="left")
+    for c in cols:
+        out[c] = out[c].fillna(0.0)
+    for ctrl in out["controller"].unique():
+        inside = (out["controller"] == ctrl) & out["in_total"] & (out["matrix"] != "total")
+        tot = (out["controller"] == ctrl) & (out["matrix"] == "total")
+        for c in cols:
+            out.loc[tot, c] = round(float(out.loc[inside, c].sum()), 6)
+    return out
+
+
+def points_markdown(pts: pd.DataFrame) -> str:
+    """Points per protocol matrix and controller, standard + extended + robustness (of the
+    simulated maxima), and the totals (SUMMARY.md section)."""
+    ctrls = list(dict.fromkeys(pts["controller"]))
+    rob = "robustness_points" in pts.columns
+    lines = [
+        "## Euro NCAP 2026 points: standard + extended"
+        + (" + robustness layers" if rob else "")
+        + " (of the maximum)",
+        "",
+        "| matrix | " + " | ".join(ctrls) + " |",
+        "|---" * (len(ctrls) + 1) + "|",
+    ]
+    for mat, g in pts.groupby("matrix", sort=False):
+        by = g.set_index("controller")
+        cells = []
+        for c in ctrls:
+            if c not in by.index:
+                cells.append("")
+                continue
+            r = by.loc[c]
+            parts = [f"{r['standard_points']:.3g}", f"{r['extended_points']:.3g}"]
+            maxima = [f"{r['standard_max']:.3g}", f"{r['extended_max']:.3g}"]
+            if rob:
+                parts.append(f"{r['robustness_points']:.3g}")
+                maxima.append(f"{r['robustness_simulable_max']:.3g}")
+            cells.append(" + ".join(parts) + f" (of {' + '.join(maxima)})")
+        lines.append(f"| {mat} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
     """Colour every cell of the suite's tables in ``out_dir`` -> ``cells.csv``, ``points.csv``
     and ``ncap_colours.png`` (and ``noise_layer.csv`` from ``robust_runs``, the robustness
@@ -279,6 +326,13 @@ def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
         layer = noise_layer(pd.read_csv(robust_runs))
         layer.to_csv(out_dir / "noise_layer.csv", index=False, lineterminator="\n")
     pts = points(all_cells)
+    if (out_dir / "layers").is_dir():
+        from iwb.experiments import ncap_layers
+
+        judged = ncap_layers.layer_table(out_dir)
+        judged.to_csv(out_dir / "layers.csv", index=False, lineterminator="\n")
+        rob = ncap_layers.robustness_points(judged, pts)
+        pts = with_robustness(pts, rob)
     pts.to_csv(out_dir / "points.csv", index=False, lineterminator="\n")
     from iwb.experiments import plots
 

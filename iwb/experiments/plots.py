@@ -330,3 +330,72 @@ def ncap_colour_plot(cells_csv: Path, out: Path) -> None:
         "Euro NCAP 2026 colours (x: impact location %, framed: standard range)", fontsize=9
     )
     _save(fig, out)
+
+
+def doe_plot(lhs_csv: Path, indices_csv: Path, out: Path) -> None:
+    """Design of experiments (``make doe``): min distance and impact speed of every LHS run
+    against each factor, and the sensitivity indices per output (RBD-FAST S1, delta, Sobol S1
+    and ST)."""
+    df = pd.read_csv(lhs_csv)
+    df = df[df["status"] == "ok"]
+    idx = pd.read_csv(indices_csv)
+    factors = list(dict.fromkeys(idx["factor"]))
+    fig, axes = plt.subplots(3, len(factors), figsize=(3.0 * len(factors), 9))
+    hit = df["collision"] == 1
+    for j, f in enumerate(factors):
+        x = (df[f] == "left").astype(float) if f == "ped_side" else df[f]
+        jitter = 0.0
+        if f == "ped_side":
+            jitter = 0.3 * ((df.index.to_series() * 0.618) % 1.0 - 0.5)
+        ax = axes[0, j]
+        ax.scatter(x + jitter, df["min_distance_run_m"], s=2, alpha=0.3, color="C0")
+        ax.set_xlabel(f + (" (0 right, 1 left)" if f == "ped_side" else ""), fontsize=8)
+        if j == 0:
+            ax.set_ylabel("min distance [m]")
+        ax = axes[1, j]
+        ax.scatter((x + jitter)[hit], df.loc[hit, "impact_speed_kmh"], s=2, alpha=0.3, color="C3")
+        ax.set_xlabel(f, fontsize=8)
+        if j == 0:
+            ax.set_ylabel("impact speed [km/h] (collisions)")
+    for k, out_name in enumerate(dict.fromkeys(idx["output"])):
+        ax = axes[2, k] if k < len(factors) else None
+        if ax is None:
+            break
+        a = idx[idx["output"] == out_name]
+        fast = a[a["method"] == "rbd_fast"].set_index("factor").reindex(factors)
+        sob = a[a["method"] == "sobol"].set_index("factor").reindex(factors)
+        pos = range(len(factors))
+        w = 0.2
+        ax.bar([p - 1.5 * w for p in pos], fast["S1"], w, label="RBD-FAST S1")
+        ax.bar([p - 0.5 * w for p in pos], fast["delta"], w, label="delta")
+        ax.bar([p + 0.5 * w for p in pos], sob["S1"], w, label="Sobol S1")
+        ax.bar([p + 1.5 * w for p in pos], sob["ST"], w, label="Sobol ST")
+        ax.set_xticks(list(pos), [f.replace("_", " ") for f in factors], rotation=60, fontsize=6)
+        ax.set_title(f"indices: {out_name}", fontsize=8)
+        ax.grid(alpha=0.3, axis="y")
+    axes[2, 0].legend(fontsize=6)
+    for ax in axes[2, 2:]:
+        ax.axis("off")
+    _save(fig, out)
+
+
+def falsify_plot(tpe_csv: Path, random_csv: Path, out: Path) -> None:
+    """Falsification (``make falsify``): the worst badness found so far against the runs spent,
+    optuna TPE vs random sampling, and each run's badness (impact speed km/h if it collided,
+    else minus the min distance m)."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    for i, (name, path) in enumerate((("optuna TPE", tpe_csv), ("random", random_csv))):
+        df = pd.read_csv(path)
+        y = df["badness"].fillna(-1e9).cummax()
+        a.plot(range(1, len(y) + 1), y, color=f"C{i}", label=name)
+        b.scatter(range(1, len(df) + 1), df["badness"], s=3, alpha=0.4, color=f"C{i}", label=name)
+    a.set_xlabel("runs")
+    a.set_ylabel("worst badness so far")
+    a.set_title("impact km/h if hit, else -min distance m", fontsize=9)
+    b.set_xlabel("run")
+    b.set_ylabel("badness")
+    b.set_ylim(bottom=-3.0)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    _save(fig, out)

@@ -1,0 +1,430 @@
+"""Design of experiments over scenario 1's continuous space (``make doe``; thesis chapter 5,
+"Design of Experiment" techniques, "given that there are too many combinations of variables to
+be tested").
+
+Scenario 1 (thesis 4.2.1) crosses a pedestrian perpendicularly in front of a car on a straight
+road; here its parameters become continuous factors (:data:`FACTORS`): car speed, pedestrian
+speed and side, heading away from perpendicular, where on the car's front the path meets it,
+the pedestrian's start offset in time (early: crosses ahead, late: behind) and the time to
+collision. Two designs run IWB on real SUMO runs through the batch runner (local processes or
+Dask, resumable):
+
+- a Latin hypercube (``scipy.stats.qmc.LatinHypercube``, scrambled, seeded): the table of min
+  distance and impact speed over the space, first-order indices by RBD-FAST and the
+  moment-independent delta of Borgonovo (SALib; both work on any sample, LHS included);
+- a Saltelli design on a scrambled Sobol sequence (SALib ``sample.sobol``, N (D + 2) runs):
+  Sobol first-order and total indices with bootstrap confidence intervals.
+
+Radius is not a factor: scenario 1 is straight and every radius needs its own SUMO net (the
+curve scenarios sweep radii). Outputs (``results/doe/`` for the 10^4-run study ``--full``,
+``results/doe/quick/`` for the default): ``lhs.csv`` and ``sobol.csv`` (batch tables, one row
+per run, every case column), ``indices.csv`` (factor x output x method), ``doe.png`` and
+``SUMMARY.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import io
+import json
+import sys
+import time
+import zlib
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pandas as pd
+
+from iwb.batch import (
+    BatchReport,
+    RunSpec,
+    make_run_id,
+    model_version,
+    run_batch,
+    run_key,
+    sumo_version,
+)
+from iwb.paths import project_dir
+from iwb.scenario import SCENARIOS_DIR, id_value, load_scenario
+
+OUT_DIR = project_dir("results") / "doe"
+T_END_S = 10.0
+"""Run length [s]: longer than the longest time to the conflict (ttc 6 s + 1 s late)."""
+OUTPUTS = ("min_distance_run_m", "impact_speed_kmh")
+"""Responses: the smallest car-pedestrian distance over the run [m] (< 0 never: contact is
+0) and the impact speed [km/h] (0 when avoided)."""
+MIN_LHS_RUNS = 64
+"""RBD-FAST (10 harmonics, bootstrap) needs at least this many LHS runs."""
+SIG_DIGITS = 6
+"""Design values are rounded to this many significant digits, so that the case id (which
+writes values with ``%g``) is the value itself and a row can be re-run from its id."""
+
+
+@dataclass(frozen=True, slots=True)
+class Factor:
+    """One continuous factor: a Case field and its range (``side`` maps [0, 1) onto right /
+    left at 0.5)."""
+
+    name: str
+    low: float
+    high: float
+    unit: str
+
+
+FACTORS = (
+    Factor("car_speed_kmh", 10.0, 60.0, "km/h"),
+    Factor("ped_speed_mps", 0.5, 4.0, "m/s"),
+    Factor("ped_heading_deg", -20.0, 20.0, "deg"),
+    Factor("impact_pct", 0.0, 100.0, "%"),
+    Factor("ped_delay_s", -1.0, 1.0, "s"),
+    Factor("ttc_s", 1.0, 6.0, "s"),
+    Factor("ped_side", 0.0, 1.0, "< 0.5 right"),
+)
+"""Scenario 1's space (thesis 4.2.1: 10-60 km/h, 0.5-4 m/s, both sides, TTC 4 s), widened by
+heading +-20 deg (Euro NCAP's heading layer), impact location 0-100 %, start offset +-1 s and
+TTC 1-6 s."""
+
+
+@dataclass(frozen=True, slots=True)
+class Size:
+    """A study's size: LHS runs and the Saltelli base sample N (a power of 2)."""
+
+    lhs_runs: int
+    sobol_n: int
+    seed: int = 1
+
+
+QUICK = Size(lhs_runs=512, sobol_n=64)
+FULL = Size(lhs_runs=10_000, sobol_n=256)
+
+
+def problem() -> dict[str, Any]:
+    """The SALib problem of :data:`FACTORS`."""
+    return {
+        "num_vars": len(FACTORS),
+        "names": [f.name for f in FACTORS],
+        "bounds": [[f.low, f.high] for f in FACTORS],
+    }
+
+
+def lhs_unit(n: int, seed: int) -> npt.NDArray[np.float64]:
+    """n points of a scrambled Latin hypercube in [0, 1)^D (one point per 1/n stratum of
+    every factor)."""
+    from scipy.stats import qmc
+
+    return np.asarray(qmc.LatinHypercube(d=len(FACTORS), seed=seed).random(n), dtype=np.float64)
+
+
+def saltelli(n: int, seed: int) -> npt.NDArray[np.float64]:
+    """SALib's Saltelli design on a scrambled Sobol sequence: n (D + 2) points in factor
+    units (first-order and total indices, no second order)."""
+    from SALib.sample import sobol
+
+    return np.asarray(sobol.sample(problem(), n, calc_second_order=False, seed=seed))
+
+
+def scale(
+    unit: npt.NDArray[np.float64], factors: tuple[Factor, ...] = FACTORS
+) -> npt.NDArray[np.float64]:
+    """Unit-cube points -> factor units."""
+    lo = np.array([f.low for f in factors])
+    hi = np.array([f.high for f in factors])
+    return np.asarray(lo + unit * (hi - lo), dtype=np.float64)
+
+
+def _round(v: float) -> float:
+    return float(f"{v:.{SIG_DIGITS}g}")
+
+
+def point_key(p: npt.NDArray[np.float64], factors: tuple[Factor, ...] = FACTORS) -> tuple[Any, ...]:
+    """A design point (factor units) as the case values it runs with: rounded to
+    :data:`SIG_DIGITS`, the side as ``right`` / ``left``."""
+    return tuple(
+        ("right" if v < 0.5 else "left") if f.name == "ped_side" else _round(float(v))
+        for f, v in zip(factors, p, strict=True)
+    )
+
+
+def row_key(row: Any, factors: tuple[Factor, ...] = FACTORS) -> tuple[Any, ...]:
+    """A table row's :func:`point_key`."""
+    return tuple(str(row[f.name]) if f.name == "ped_side" else float(row[f.name]) for f in factors)
+
+
+def design_specs(
+    points: npt.NDArray[np.float64], name: str, factors: tuple[Factor, ...] = FACTORS
+) -> list[RunSpec]:
+    """One IWB run of scenario 1 per distinct design point (factor units; a Saltelli design
+    can repeat points, each runs once), ``t_end_s`` = :data:`T_END_S`. Each run carries a
+    scenario of its own case (no grid), its id names the factor values."""
+    base = load_scenario(SCENARIOS_DIR / "scenario1.toml")
+    base = dataclasses.replace(
+        base,
+        name=name,
+        description=f"scenario 1's space, {len(points)} design points",
+        controllers=("iwb",),
+        t_end_s=T_END_S,
+        grid=(),
+        source=base.source.resolve(),
+    )
+    specs = []
+    for key in dict.fromkeys(point_key(p, factors) for p in points):
+        values = dict(zip([f.name for f in factors], key, strict=True))
+        sc = dataclasses.replace(base, case=dataclasses.replace(base.case, **values))
+        cid = ",".join(f"{k}={id_value(v)}" for k, v in values.items())
+        seed = zlib.crc32(f"{sc.seed}|{cid}".encode()) % 2_000_000_000
+        specs.append(
+            RunSpec(
+                make_run_id(name, cid, "iwb"),
+                sc,
+                sc.case,
+                "iwb",
+                seed,
+                run_key(sc, sc.case, "iwb", seed),
+            )
+        )
+    return specs
+
+
+def design_values(table: pd.DataFrame) -> npt.NDArray[np.float64]:
+    """The factor values of a table's rows (side back to 0 right / 1 left) in factor units."""
+    cols = []
+    for f in FACTORS:
+        if f.name == "ped_side":
+            cols.append((table[f.name] == "left").to_numpy(dtype=float))
+        else:
+            cols.append(table[f.name].to_numpy(dtype=float))
+    return np.column_stack(cols)
+
+
+def responses(table: pd.DataFrame, output: str) -> npt.NDArray[np.float64]:
+    """One response column (impact speed 0 where nothing was hit)."""
+    y = table[output].to_numpy(dtype=float)
+    if output == "impact_speed_kmh":
+        y = np.where(table["collision"].to_numpy(dtype=float) == 1, np.nan_to_num(y), 0.0)
+    return np.asarray(y, dtype=np.float64)
+
+
+def indices_lhs(table: pd.DataFrame, seed: int) -> pd.DataFrame:
+    """RBD-FAST first-order indices and Borgonovo's delta of every output from an LHS table
+    (rows of failed runs dropped)."""
+    from SALib.analyze import delta, rbd_fast
+
+    ok = table[table["status"] == "ok"]
+    x = design_values(ok)
+    rows = []
+    for out in OUTPUTS:
+        y = responses(ok, out)
+        fast = rbd_fast.analyze(problem(), x, y, seed=seed)
+        nan = np.full(len(FACTORS), np.nan)
+        dl: dict[str, Any] = {"delta": nan, "delta_conf": nan}
+        try:  # the KDE of a response that is mostly 0 (impact speed) can be singular
+            with (
+                contextlib.redirect_stdout(io.StringIO()),
+                contextlib.redirect_stderr(io.StringIO()),
+            ):  # SALib prints binning notices
+                dl = dict(delta.analyze(problem(), x, y, num_resamples=20, seed=seed))
+        except (ValueError, np.linalg.LinAlgError) as exc:
+            print(f"doe: no delta for {out}: {exc}", file=sys.stderr)
+        d = "delta" if "delta" in dl else "delta_raw"  # SALib 1.6: the classic delta is _raw
+        for i, f in enumerate(FACTORS):
+            rows.append(
+                {
+                    "output": out,
+                    "factor": f.name,
+                    "method": "rbd_fast",
+                    "S1": fast["S1"][i],
+                    "S1_conf": fast["S1_conf"][i],
+                    "ST": np.nan,
+                    "ST_conf": np.nan,
+                    "delta": dl[d][i],
+                    "delta_conf": dl[f"{d}_conf"][i],
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def indices_sobol(table: pd.DataFrame, design: npt.NDArray[np.float64], seed: int) -> pd.DataFrame:
+    """Sobol first-order and total indices from a Saltelli design (factor units, in SALib's
+    order) and its table (needs every run: a failed run breaks the design's structure)."""
+    from SALib.analyze import sobol
+
+    if (table["status"] != "ok").any():
+        raise RuntimeError("Sobol indices need every run of the Saltelli design; some failed")
+    where = {row_key(r): i for i, r in table.iterrows()}
+    order = [where[point_key(p)] for p in design]
+    rows = []
+    for out in OUTPUTS:
+        y = responses(table, out)[order]
+        si = sobol.analyze(problem(), y, calc_second_order=False, seed=seed)
+        for i, f in enumerate(FACTORS):
+            rows.append(
+                {
+                    "output": out,
+                    "factor": f.name,
+                    "method": "sobol",
+                    "S1": si["S1"][i],
+                    "S1_conf": si["S1_conf"][i],
+                    "ST": si["ST"][i],
+                    "ST_conf": si["ST_conf"][i],
+                    "delta": np.nan,
+                    "delta_conf": np.nan,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+@contextmanager
+def dask_cluster(workers: int) -> Iterator[str]:
+    """A local Dask cluster of ``workers`` single-threaded worker processes; yields its
+    scheduler address."""
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(  # type: ignore[no-untyped-call]
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        yield str(cluster.scheduler_address)
+
+
+def _run(
+    specs: list[RunSpec], table: Path, workers: int, scheduler: str | None, progress: bool
+) -> tuple[pd.DataFrame, BatchReport]:
+    report = run_batch(specs, table, workers=workers, scheduler=scheduler, progress=progress)
+    return pd.read_csv(table, keep_default_na=False, na_values=[""]), report
+
+
+def summary_markdown(
+    size: Size, lhs: pd.DataFrame, sob: pd.DataFrame, idx: pd.DataFrame, how: str
+) -> str:
+    """SUMMARY.md: the design, what the runs show and the indices."""
+    ok = lhs[lhs["status"] == "ok"]
+    hit = ok[ok["collision"] == 1]
+    lines = [
+        "# Design of experiments: scenario 1's space (IWB)",
+        "",
+        f"Latin hypercube: {len(lhs):,} runs; Saltelli/Sobol: N = {size.sobol_n} -> "
+        f"{len(sob):,} runs; seed {size.seed}; {how}.",
+        "",
+        "| factor | range |",
+        "|---|---|",
+        *[f"| {f.name} | {f.low:g} .. {f.high:g} {f.unit} |" for f in FACTORS],
+        "",
+        f"LHS: {len(ok):,} runs ok, {len(lhs) - len(ok)} failed; collisions {len(hit):,} "
+        f"({len(hit) / max(len(ok), 1):.1%}), contacts {int(ok['contact'].sum()):,}; impact "
+        f"speed of the collisions: median {hit['impact_speed_kmh'].median():.1f}, max "
+        f"{hit['impact_speed_kmh'].max():.1f} km/h; min distance of the rest: median "
+        f"{ok[ok['collision'] == 0]['min_distance_run_m'].median():.2f} m.",
+        "",
+        "Sensitivity indices (first order S1, total ST; delta: moment-independent):",
+        "",
+        "| output | factor | RBD-FAST S1 | delta | Sobol S1 | Sobol ST |",
+        "|---|---|---|---|---|---|",
+    ]
+    for out in OUTPUTS:
+        for f in FACTORS:
+            a = idx[(idx["output"] == out) & (idx["factor"] == f.name)]
+            fast = a[a["method"] == "rbd_fast"].iloc[0]
+            sb = a[a["method"] == "sobol"].iloc[0]
+            lines.append(
+                f"| {out} | {f.name} | {fast['S1']:.3f} | {fast['delta']:.3f} | "
+                f"{sb['S1']:.3f} +- {sb['S1_conf']:.3f} | {sb['ST']:.3f} +- {sb['ST_conf']:.3f} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def run_doe(
+    out_dir: Path,
+    size: Size,
+    *,
+    workers: int = 2,
+    scheduler: str | None = None,
+    dask: bool = False,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Run both designs (resumable) and write the tables, indices, plot and summary; returns
+    the indices."""
+    if size.lhs_runs < MIN_LHS_RUNS:
+        raise ValueError(f"the LHS needs >= {MIN_LHS_RUNS} runs for RBD-FAST, got {size.lhs_runs}")
+    if size.sobol_n < 2 or size.sobol_n & (size.sobol_n - 1):
+        raise ValueError(f"the Saltelli base sample N must be a power of 2, got {size.sobol_n}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lhs_sc = design_specs(scale(lhs_unit(size.lhs_runs, size.seed)), "doe_lhs")
+    sob_design = saltelli(size.sobol_n, size.seed)
+    sob_sc = design_specs(sob_design, "doe_sobol")
+    how = "local processes"
+    t0 = time.monotonic()
+    if dask and scheduler is None:
+        with dask_cluster(workers) as address:
+            how = f"Dask, {workers} single-threaded workers (LocalCluster)"
+            lhs, _ = _run(lhs_sc, out_dir / "lhs.csv", workers, address, progress)
+            sob, _ = _run(sob_sc, out_dir / "sobol.csv", workers, address, progress)
+    else:
+        if scheduler:
+            how = f"Dask scheduler {scheduler}"
+        lhs, _ = _run(lhs_sc, out_dir / "lhs.csv", workers, scheduler, progress)
+        sob, _ = _run(sob_sc, out_dir / "sobol.csv", workers, scheduler, progress)
+    print(f"doe: {len(lhs) + len(sob):,} runs in the tables ({time.monotonic() - t0:.0f} s now)")
+    idx = pd.concat([indices_lhs(lhs, size.seed), indices_sobol(sob, sob_design, size.seed)])
+    idx = idx.round(6)
+    idx.to_csv(out_dir / "indices.csv", index=False, lineterminator="\n")
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(size, lhs, sob, idx, how))
+    manifest = {
+        "model_sha256": model_version(),
+        "sumo_version": sumo_version(),
+        "lhs_runs": len(lhs),
+        "sobol_n": size.sobol_n,
+        "sobol_runs": len(sob),
+        "seed": size.seed,
+        "factors": [dataclasses.asdict(f) for f in FACTORS],
+    }
+    (out_dir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    from iwb.experiments import plots
+
+    plots.doe_plot(out_dir / "lhs.csv", out_dir / "indices.csv", out_dir / "doe.png")
+    return idx
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m iwb.experiments.doe", description=__doc__)
+    p.add_argument("--full", action="store_true", help="the 10^4-run LHS study (results/doe/)")
+    p.add_argument("--out", help="output folder (default results/doe/quick or results/doe)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--dask", action="store_true", help="run on a local Dask cluster")
+    p.add_argument("--scheduler", help="an existing Dask scheduler's address")
+    p.add_argument("--lhs", type=int, help="LHS runs (overrides the size)")
+    p.add_argument("--sobol-n", type=int, help="Saltelli base sample N (a power of 2)")
+    p.add_argument("--quiet", action="store_true")
+    a = p.parse_args(argv)
+    size = FULL if a.full else QUICK
+    if a.lhs:
+        size = dataclasses.replace(size, lhs_runs=a.lhs)
+    if a.sobol_n:
+        size = dataclasses.replace(size, sobol_n=a.sobol_n)
+    out = Path(a.out) if a.out else (OUT_DIR if a.full else OUT_DIR / "quick")
+    try:
+        idx = run_doe(
+            out,
+            size,
+            workers=a.workers,
+            scheduler=a.scheduler,
+            dask=a.dask,
+            progress=not a.quiet,
+        )
+    except Exception as exc:
+        print(f"doe: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    print((out / "SUMMARY.md").read_text())
+    del idx
+    return 0
+
+
+__all__ = ["FACTORS", "id_value", "run_doe"]
+
+if __name__ == "__main__":
+    raise SystemExit(main())

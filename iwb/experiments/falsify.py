@@ -1,0 +1,482 @@
+"""Falsification (``make falsify``): search scenario 1's space, widened by the thesis's sudden
+changes (thesis 4.2, "Sudden Changes in Pedestrian Speed and Direction"), for the cases where
+IWB collides or comes closest, and compare the search with random sampling at the same budget.
+
+- **Search**: optuna's TPE sampler (multivariate, seeded, ``constant_liar`` for batches of
+  :data:`BATCH` trials run in parallel) maximising the *badness* of a run: its impact speed
+  [km/h] when the car hits the pedestrian while moving, else minus its smallest
+  car-pedestrian distance [m] (so any collision is worse than any miss).
+- **Random**: the same number of runs, uniform over the same box (numpy, seeded), through the
+  batch runner.
+
+Every run is a real closed-loop SUMO run of IWB (perfect information). The worst
+:data:`TOP_K` distinct cases of each method are written as scenario files
+(``results/falsify/cases/<method>_<rank>.toml``) that reproduce them with ``iwb run``, and are
+explained by re-running each with full braking from every onset of a :data:`ONSET_STEP_S` grid
+up to IWB's contact (the same brake model), with the ``oracle`` and with no system: no onset
+avoids it (unavoidable for this brake), only onsets before the pedestrian's sudden change do
+(IWB would have had to foresee it), or one at or after the change does (IWB braked later than
+it could have: a flaw candidate; docs/doe.md section 3).
+
+Outputs in ``results/falsify/``: ``tpe.csv`` and ``random.csv`` (one row per run, in order),
+``worst.csv`` (the explained worst cases), ``cases/*.toml``, ``falsify.png`` and
+``SUMMARY.md``. Runs are journalled: an interrupted search resumes with the same trials.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from iwb.batch import (
+    COLUMNS,
+    RunSpec,
+    _executor,
+    _Journal,
+    execute,
+    journal_path,
+    make_run_id,
+    model_version,
+    read_journal,
+    run_batch,
+    run_key,
+    sumo_version,
+)
+from iwb.experiments.doe import Factor, design_specs, point_key, scale
+from iwb.paths import project_dir
+from iwb.scenario import CASE_FIELDS, SCENARIOS_DIR, Case, Scenario, load_scenario
+
+OUT_DIR = project_dir("results") / "falsify"
+BUDGET = 2000
+"""Runs per method."""
+BATCH = 8
+"""TPE trials asked, run in parallel and told together (independent of the worker count, so
+the search is the same on any machine)."""
+STARTUP_TRIALS = 100
+"""TPE's random start-up trials."""
+TOP_K = 10
+"""Worst cases per method written as scenario files and explained."""
+T_END_S = 10.0
+FACTORS = (
+    Factor("car_speed_kmh", 10.0, 60.0, "km/h"),
+    Factor("ped_speed_mps", 0.5, 4.0, "m/s"),
+    Factor("ped_side", 0.0, 1.0, "< 0.5 right"),
+    Factor("ped_heading_deg", -20.0, 20.0, "deg"),
+    Factor("impact_pct", 0.0, 100.0, "%"),
+    Factor("ped_delay_s", -1.0, 1.0, "s"),
+    Factor("ttc_s", 1.5, 6.0, "s"),
+    Factor("change_ttc_s", 0.0, 1.4, "s"),
+    Factor("change_speed_mps", 0.0, 4.0, "m/s"),
+    Factor("change_angle_deg", -90.0, 90.0, "deg"),
+)
+"""The searched box: scenario 1 (thesis 4.2.1) with heading, impact location, start offset and
+TTC free (as in :mod:`iwb.experiments.doe`), plus a sudden change (thesis 4.2.3) up to 1.4 s
+before the pedestrian would reach the conflict point (0: none), to any speed up to 4 m/s and
+any turn within +-90 deg."""
+
+
+def badness(row: dict[str, Any]) -> float:
+    """A run's badness: impact speed [km/h] if it collided (a contact while moving), else
+    minus its smallest distance [m]; NaN for a failed run."""
+    if row.get("status") != "ok":
+        return math.nan
+    if int(row["collision"]) == 1:
+        return float(row["impact_speed_kmh"])
+    return -float(row["min_distance_run_m"])
+
+
+def base_scenario() -> Scenario:
+    """Scenario 1 with IWB only and a run long enough for every case of the box."""
+    base = load_scenario(SCENARIOS_DIR / "scenario1.toml")
+    return dataclasses.replace(base, controllers=("iwb",), t_end_s=T_END_S, grid=(), grid_zip=())
+
+
+def case_scenario(values: tuple[Any, ...], name: str, controllers: tuple[str, ...]) -> Scenario:
+    """The base scenario whose default case has these factor values."""
+    base = base_scenario()
+    case = dataclasses.replace(
+        base.case, **dict(zip([f.name for f in FACTORS], values, strict=True))
+    )
+    return dataclasses.replace(base, name=name, case=case, controllers=controllers)
+
+
+def spec_of(values: tuple[Any, ...], trial: int, controller: str = "iwb") -> RunSpec:
+    """One run of a trial's case."""
+    sc = case_scenario(values, "falsify_tpe", (controller,))
+    sc = dataclasses.replace(sc, source=sc.source.resolve())
+    return RunSpec(
+        run_id=make_run_id(sc.name, f"trial={trial}", controller),
+        scenario=sc,
+        case=sc.case,
+        controller=controller,
+        seed=sc.seed,
+        key=run_key(sc, sc.case, controller, sc.seed),
+    )
+
+
+def _suggest(trial: Any) -> tuple[Any, ...]:
+    out: list[Any] = []
+    for f in FACTORS:
+        if f.name == "ped_side":
+            out.append(trial.suggest_categorical("ped_side", ["right", "left"]))
+        else:
+            out.append(float(f"{trial.suggest_float(f.name, f.low, f.high):.6g}"))
+    return tuple(out)
+
+
+def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
+    """The optuna TPE search: ``budget`` runs in batches of :data:`BATCH`; rows in trial order
+    (``tpe.csv``). Finished runs are journalled and re-used when the same search runs again."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    table = out_dir / "tpe.csv"
+    journal = journal_path(table)
+    cache = {str(r["key"]): r for r in read_journal(journal) if r.get("status") == "ok"}
+    sampler = optuna.samplers.TPESampler(
+        seed=seed, multivariate=True, constant_liar=True, n_startup_trials=STARTUP_TRIALS
+    )
+    study = optuna.create_study(direction="maximize", sampler=sampler)
+    rows: list[dict[str, Any]] = []
+    log = _Journal(journal)
+    ex = _executor(max(1, workers))
+    try:
+        while len(rows) < budget:
+            trials = [study.ask() for _ in range(min(BATCH, budget - len(rows)))]
+            specs = [spec_of(_suggest(t), t.number) for t in trials]
+            todo = [s for s in specs if s.key not in cache]
+            for row in ex.map(execute, todo):
+                log.write(row)
+                if row.get("status") == "ok":
+                    cache[str(row["key"])] = row
+            for t, s in zip(trials, specs, strict=True):
+                row = cache.get(s.key) or {
+                    **{k: getattr(s.case, k) for k in CASE_FIELDS},
+                    "run_id": s.run_id,
+                    "status": "error",
+                    "error": "run failed (see the journal)",
+                }
+                row = {**row, "run_id": s.run_id, "trial": t.number}
+                b = badness(row)
+                if math.isnan(b):
+                    study.tell(t, state=optuna.trial.TrialState.FAIL)
+                else:
+                    study.tell(t, b)
+                rows.append({**row, "badness": b})
+    finally:
+        ex.shutdown(wait=True)
+        log.close()
+    df = pd.DataFrame(rows)
+    cols = ["trial", *[c for c in COLUMNS if c in df.columns], "badness"]
+    df = df[cols]
+    df.to_csv(table, index=False, lineterminator="\n")
+    return df
+
+
+def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
+    """``budget`` uniform random points of the box through the batch runner (``random.csv``,
+    rows in draw order)."""
+    rng = np.random.default_rng(seed)
+    points = scale(rng.random((budget, len(FACTORS))), FACTORS)
+    specs = design_specs(points, "falsify_random", FACTORS)
+    run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
+    df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
+    keys = [point_key(p, FACTORS) for p in points]
+    first = {k: i for i, k in reversed(list(enumerate(keys)))}
+    df = df.assign(draw=[first[_row_key(r)] for _, r in df.iterrows()])
+    df = df.assign(badness=[badness(r.to_dict()) for _, r in df.iterrows()])
+    df = df.sort_values("draw", kind="stable")
+    df.to_csv(out_dir / "random.csv", index=False, lineterminator="\n")
+    return df
+
+
+def _row_key(row: Any) -> tuple[Any, ...]:
+    return tuple(str(row[f.name]) if f.name == "ped_side" else float(row[f.name]) for f in FACTORS)
+
+
+def values_of(row: Any) -> tuple[Any, ...]:
+    """The factor values of a table row, as the case takes them."""
+    return _row_key(row)
+
+
+def case_toml(values: tuple[Any, ...], header: list[str]) -> str:
+    """A scenario file (TOML) of one found case: scenario 1's net, route and profile, IWB,
+    the oracle and no system, every case parameter written out."""
+    base = base_scenario()
+    case = case_scenario(values, "x", ("iwb",)).case
+    lines = [*(f"# {h}" for h in header)]
+    lines += [
+        f'name = "{header[0].split()[0]}"',
+        'description = "A case found by iwb.experiments.falsify (header above)."',
+        f'net = "{base.net}"',
+        f"route = {json.dumps(list(base.route))}",
+        f'profile = "{base.profile}"',
+        'controllers = ["iwb", "oracle", "none"]',
+        f"t_end_s = {base.t_end_s!r}",
+        "",
+        "[case]",
+    ]
+    for k in CASE_FIELDS:
+        v = getattr(case, k)
+        lines.append(f'{k} = "{v}"' if isinstance(v, str) else f"{k} = {float(v)!r}")
+    return "\n".join(lines) + "\n"
+
+
+ONSET_STEP_S = 0.2
+"""Grid of full-brake onsets [s] tried on each worst case (from the first step to the
+contact)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Variant:
+    """One re-run of a found case: ``controller`` (``none``, ``oracle``) or, with ``onset_s``,
+    full braking from that simulation time on."""
+
+    case: str
+    values: tuple[Any, ...]
+    controller: str = "brake"
+    onset_s: float = math.nan
+
+
+def run_variant(v: Variant) -> dict[str, Any]:
+    """Run one :class:`Variant` (in a worker); never raises for a failing run."""
+    from iwb.cases import build_case, outcome_row, run_case
+    from iwb.core.baselines import BrakeFromTime
+    from iwb.sumo.run import run_closed_loop
+
+    row: dict[str, Any] = {"case": v.case, "controller": v.controller, "onset_s": v.onset_s}
+    try:
+        sc = case_scenario(v.values, v.case, ("iwb",))
+        if v.controller != "brake":
+            res = run_case(sc, sc.case, v.controller, sc.seed)
+        else:
+            net, ego, peds = build_case(sc, sc.case)
+            prof = sc.vehicle_profile()
+            res = run_closed_loop(
+                net,
+                ego,
+                peds,
+                controller=BrakeFromTime(v.onset_s, sc.config.ts_s),
+                profile=prof,
+                config=sc.config,
+                t_end_s=sc.t_end_s,
+                log_pedestrians=False,
+                seed=sc.seed,
+            )
+        row.update(outcome_row(res, sc.config.standstill_mps), status="ok", error="")
+    except Exception as exc:  # recorded, the explanation goes on
+        row.update(status="error", error=f"{type(exc).__name__}: {exc}"[:300])
+    return row
+
+
+def verdict(iwb_hit: bool, t_change_s: float, sweep: list[dict[str, Any]]) -> str:
+    """Why a found case is bad, from full-brake onsets (``sweep``: rows with ``onset_s`` and
+    ``collision``): unavoidable when no onset avoids it; else whether an onset at or after the
+    pedestrian's sudden change avoids it (a system could have reacted: a flaw candidate) or
+    only one before it (IWB would have had to foresee the change)."""
+    if not iwb_hit:
+        return "no collision"
+    ok = [r for r in sweep if r.get("status") == "ok"]
+    avoid = [float(r["onset_s"]) for r in ok if int(r["collision"]) == 0]
+    if not avoid:
+        return "unavoidable: no full-brake onset avoids it"
+    if max(avoid) >= t_change_s - 1e-9:
+        return f"avoidable after the change (onset {max(avoid):.2f} s): a flaw candidate"
+    return f"avoidable only by braking before the sudden change (by {max(avoid):.2f} s)"
+
+
+def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.DataFrame:
+    """Write the worst :data:`TOP_K` distinct cases of each method as scenario files and
+    explain each: re-run with the oracle, without a system and with full braking from every
+    onset of a :data:`ONSET_STEP_S` grid up to IWB's contact (``worst.csv``)."""
+    cases_dir = out_dir / "cases"
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    picked: list[tuple[str, int, pd.Series]] = []
+    for method, df in runs.items():
+        ok = df[df["status"] == "ok"].sort_values("badness", ascending=False, kind="stable")
+        seen: set[tuple[Any, ...]] = set()
+        for _, r in ok.iterrows():
+            v = values_of(r)
+            if v in seen:
+                continue
+            seen.add(v)
+            picked.append((method, len(seen), r))
+            if len(seen) == TOP_K:
+                break
+    ts = base_scenario().config.ts_s
+    variants = []
+    for method, rank, r in picked:
+        name, vals = f"{method}_{rank:02d}", values_of(r)
+        variants += [Variant(name, vals, "oracle"), Variant(name, vals, "none")]
+        if int(r["collision"]) == 1:
+            n_onsets = math.floor(float(r["t_contact_s"]) / ONSET_STEP_S)
+            variants += [
+                Variant(name, vals, onset_s=round(max(k * ONSET_STEP_S, ts), 2))
+                for k in range(n_onsets + 1)
+            ]
+    with _executor(max(1, workers)) as ex:
+        results = list(ex.map(run_variant, variants, chunksize=4))
+    rows = []
+    for method, rank, r in picked:
+        name = f"{method}_{rank:02d}"
+        mine = [x for x in results if x["case"] == name]
+        o = next(x for x in mine if x["controller"] == "oracle")
+        n = next(x for x in mine if x["controller"] == "none")
+        sweep = [x for x in mine if x["controller"] == "brake"]
+        hit = int(r["collision"]) == 1
+        case = case_scenario(values_of(r), name, ("iwb",)).case
+        why = verdict(hit, case.t_change_s, sweep)
+        best = min(
+            (
+                float(x["impact_speed_kmh"]) if int(x["collision"]) else 0.0
+                for x in sweep
+                if x.get("status") == "ok"
+            ),
+            default=math.nan,
+        )
+        rows.append(
+            {
+                "case": name,
+                "method": method,
+                "rank": rank,
+                "index": int(r["trial"] if method == "tpe" else r["draw"]),
+                **{f.name: r[f.name] for f in FACTORS},
+                "badness": r["badness"],
+                "collision": int(r["collision"]),
+                "impact_speed_kmh": r["impact_speed_kmh"] if hit else 0.0,
+                "min_distance_run_m": r["min_distance_run_m"],
+                "t_brake_s": r["t_brake_s"],
+                "t_contact_s": r["t_contact_s"],
+                "t_change_s": case.t_change_s if math.isfinite(case.t_change_s) else None,
+                "oracle_collision": int(o.get("collision") or 0),
+                "oracle_impact_speed_kmh": o.get("impact_speed_kmh")
+                if int(o.get("collision") or 0)
+                else 0.0,
+                "none_collision": int(n.get("collision") or 0),
+                "none_impact_speed_kmh": n.get("impact_speed_kmh")
+                if int(n.get("collision") or 0)
+                else 0.0,
+                "onsets_tried": len(sweep),
+                "onsets_avoiding": sum(
+                    1 for x in sweep if x.get("status") == "ok" and int(x["collision"]) == 0
+                ),
+                "best_onset_impact_kmh": best,
+                "verdict": why,
+            }
+        )
+        w = rows[-1]
+        header = [
+            f"{name}: found by {method} ({'trial' if method == 'tpe' else 'draw'} "
+            f"{w['index']}) in iwb.experiments.falsify; reproduce with",
+            f"  iwb run results/falsify/cases/{name}.toml --controller iwb",
+            f"IWB: collision {w['collision']}, impact speed {w['impact_speed_kmh']} km/h, "
+            f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
+            f"verdict: {why}",
+        ]
+        (cases_dir / f"{name}.toml").write_text(case_toml(values_of(r), header))
+    return pd.DataFrame(rows)
+
+
+def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, seconds: float) -> str:
+    """SUMMARY.md: budget, each method's worst, collisions found, the explained cases."""
+    lines = [
+        "# Falsification: IWB's worst cases in scenario 1's space with sudden changes",
+        "",
+        f"Budget {BUDGET:,} runs per method; optuna TPE (multivariate, batches of {BATCH}, "
+        f"{STARTUP_TRIALS} random start-up trials) vs uniform random sampling; "
+        f"{seconds / 60:.1f} min.",
+        "",
+        "| method | runs ok | collisions | worst badness | worst: impact km/h | found at run |",
+        "|---|---|---|---|---|---|",
+    ]
+    for method, df in runs.items():
+        ok = df[df["status"] == "ok"]
+        i = int(np.argmax(ok["badness"].to_numpy()))
+        best = ok.iloc[i]
+        at = int(np.argmax(ok["badness"].cummax().to_numpy() >= best["badness"])) + 1
+        lines.append(
+            f"| {method} | {len(ok):,} | {int(ok['collision'].sum()):,} | {best['badness']:.3f} "
+            f"| {best['impact_speed_kmh'] if int(best['collision']) else 0.0:.2f} | {at:,} |"
+        )
+    t, r = (float(runs[m]["badness"].max()) for m in ("tpe", "random"))
+    lines += [
+        "",
+        f"Target (the search finds a case at least as bad as the worst of the random runs): "
+        f"{'met' if t >= r else 'MISSED'} ({t:.3f} vs {r:.3f}).",
+        "",
+        "Worst cases (scenario files in cases/; best onset: the lowest impact speed of full "
+        f"braking from any onset on a {ONSET_STEP_S:g} s grid, 0 = some onset avoids it):",
+        "",
+        "| case | car km/h | ped m/s | side | change before P s | to m/s | turn deg | IWB impact "
+        "km/h | best onset impact km/h | verdict |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for _, w in worst.iterrows():
+        lines.append(
+            f"| {w['case']} | {w['car_speed_kmh']:g} | {w['ped_speed_mps']:g} | {w['ped_side']} "
+            f"| {w['change_ttc_s']:g} | {w['change_speed_mps']:g} | {w['change_angle_deg']:g} "
+            f"| {w['impact_speed_kmh']:.2f} | {w['best_onset_impact_kmh']:.2f} "
+            f"| {w['verdict']} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def run_falsify(
+    out_dir: Path = OUT_DIR, *, budget: int = BUDGET, seed: int = 1, workers: int = 2
+) -> pd.DataFrame:
+    """Both methods, the explained worst cases, the plot and the summary; returns worst."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.monotonic()
+    runs = {
+        "tpe": run_tpe(out_dir, budget, seed, workers),
+        "random": run_random(out_dir, budget, seed, workers),
+    }
+    worst = explain(out_dir, runs, workers)
+    worst.to_csv(out_dir / "worst.csv", index=False, lineterminator="\n")
+    seconds = time.monotonic() - t0
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(runs, worst, seconds))
+    manifest = {
+        "model_sha256": model_version(),
+        "sumo_version": sumo_version(),
+        "budget": budget,
+        "seed": seed,
+        "batch": BATCH,
+        "factors": [dataclasses.asdict(f) for f in FACTORS],
+    }
+    (out_dir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    from iwb.experiments import plots
+
+    plots.falsify_plot(out_dir / "tpe.csv", out_dir / "random.csv", out_dir / "falsify.png")
+    return worst
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m iwb.experiments.falsify", description=__doc__)
+    p.add_argument("--out", default=str(OUT_DIR))
+    p.add_argument("--budget", type=int, default=BUDGET, help="runs per method")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--workers", type=int, default=2)
+    a = p.parse_args(argv)
+    try:
+        run_falsify(Path(a.out), budget=a.budget, seed=a.seed, workers=a.workers)
+    except Exception as exc:
+        print(f"falsify: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    print((Path(a.out) / "SUMMARY.md").read_text())
+    return 0
+
+
+__all__ = ["FACTORS", "Case", "badness", "run_falsify"]
+
+if __name__ == "__main__":
+    raise SystemExit(main())
