@@ -211,5 +211,6 @@ def test_points_table_gets_the_robustness_columns_and_totals() -> None:
     out = npts.with_robustness(pts, rob).set_index("matrix")
     assert out.loc["CPLA day", "robustness_points"] == 0.0
     assert out.loc["total", "robustness_points"] == pytest.approx(0.025)
-    assert out.loc["total", "robustness_max"] == pytest.approx(0.125)
+    assert out.loc["CPLA day", "robustness_max"] == pytest.approx(0.25)  # not simulated
+    assert out.loc["total", "robustness_max"] == pytest.approx(0.375)
     assert "robustness" in npts.points_markdown(out.reset_index())

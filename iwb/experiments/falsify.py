@@ -26,11 +26,13 @@ Outputs in ``results/falsify/``: ``tpe.csv`` and ``random.csv`` (one row per run
 from __future__ import annotations
 
 import argparse
+import concurrent.futures as cf
 import dataclasses
 import json
 import math
 import sys
 import time
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -150,16 +152,36 @@ def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame
     rows: list[dict[str, Any]] = []
     log = _Journal(journal)
     ex = _executor(max(1, workers))
+    asked = 0
+
+    def ask() -> list[tuple[Any, RunSpec]]:
+        nonlocal asked
+        n = min(BATCH, budget - asked)
+        asked += n
+        trials = [study.ask() for _ in range(n)]
+        return [(t, spec_of(_suggest(t), t.number)) for t in trials]
+
+    def submit(batch: list[tuple[Any, RunSpec]]) -> dict[str, cf.Future[dict[str, Any]]]:
+        return {s.key: ex.submit(execute, s) for _, s in batch if s.key not in cache}
+
     try:
-        while len(rows) < budget:
-            trials = [study.ask() for _ in range(min(BATCH, budget - len(rows)))]
-            specs = [spec_of(_suggest(t), t.number) for t in trials]
-            todo = [s for s in specs if s.key not in cache]
-            for row in ex.map(execute, todo):
+        # Pipelined: the next batch is asked (TPE's cost grows with the trials) while the
+        # current one runs; the order of asks and tells is fixed, so the search is too.
+        batch = ask()
+        running = submit(batch)
+        while batch:
+            nxt = ask() if asked < budget else []
+            for key, fut in running.items():
+                try:
+                    row = fut.result()
+                except BrokenProcessPool:  # SUMO killed the worker: a failed run, go on
+                    ex.shutdown(wait=False, cancel_futures=True)
+                    ex = _executor(max(1, workers))
+                    continue
                 log.write(row)
                 if row.get("status") == "ok":
-                    cache[str(row["key"])] = row
-            for t, s in zip(trials, specs, strict=True):
+                    cache[key] = row
+            for t, s in batch:
                 row = cache.get(s.key) or {
                     **{k: getattr(s.case, k) for k in CASE_FIELDS},
                     "run_id": s.run_id,
@@ -173,6 +195,8 @@ def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame
                 else:
                     study.tell(t, b)
                 rows.append({**row, "badness": b})
+            batch = nxt
+            running = submit(batch)
     finally:
         ex.shutdown(wait=True)
         log.close()

@@ -43,13 +43,15 @@ import pandas as pd
 
 from iwb.batch import BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
-from iwb.experiments.ncap_points import COLOURS, MATRICES, PED_WALK_KMH, colour
+from iwb.experiments.ncap_points import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 
 SAME_OR_BETTER_TOL_KMH = 2.0
 """The calculator's tolerance on the relative impact speed for "same or better"."""
-ROBUSTNESS_POINTS = {"cpna": 0.125, "cpfa": 0.125, "cpnco_onboard": 0.25}
-"""Available robustness points per day matrix (calculator ``TOTAL_SCORES``)."""
+ROBUSTNESS_POINTS = {
+    s: ROBUSTNESS_MAX[MATRICES[s].protocol] for s in ("cpna", "cpfa", "cpnco_onboard")
+}
+"""Available robustness points of the layered day matrices (calculator ``TOTAL_SCORES``)."""
 APPLICABLE_LAYERS = 10
 """Layers applicable to CPNA, CPFA and CPNCO in the calculator's template."""
 MIN_STANDARD_SHARE = 0.5

@@ -148,6 +148,15 @@ MATRICES: dict[str, Matrix] = {
 Scenarios of one protocol matrix are pooled: CPTA farside and nearside make the calculator's
 matrix of one turning direction (1 / 0.125 points, its standard cells 10/15/20 km/h farside and
 10 km/h nearside); the opposite direction is not simulated."""
+ROBUSTNESS_MAX = {
+    "CPNA day": 0.125,
+    "CPFA day": 0.125,
+    "CPNCO day": 0.25,
+    "CPLA day": 0.25,
+    "CPTA (one direction)": 0.125,
+}
+"""Robustness points per day matrix in the calculator (``TOTAL_SCORES``; CPTA: per turning
+direction); the layers simulated here: :mod:`iwb.experiments.ncap_layers`."""
 EXTRA = {"cpnco_v2x": "cpnco_onboard"}
 """Scored like another scenario's matrix but left out of the total."""
 
@@ -272,6 +281,12 @@ def with_robustness(pts: pd.DataFrame, rob: pd.DataFrame) -> pd.DataFrame:
     out = pts.merge(rob[["matrix", "controller", *cols]], on=["matrix", "controller"], how="left")
     for c in cols:
         out[c] = out[c].fillna(0.0)
+    # Matrices without simulated layers still have robustness points in the protocol.
+    unsimulated = out["robustness_max"] == 0.0
+    out.loc[unsimulated, "robustness_max"] = (
+        out.loc[unsimulated, "matrix"].map(ROBUSTNESS_MAX).fillna(0.0).astype(float)
+    )
+    out.loc[~out["in_total"], "robustness_max"] = 0.0
     for ctrl in out["controller"].unique():
         inside = (out["controller"] == ctrl) & out["in_total"] & (out["matrix"] != "total")
         tot = (out["controller"] == ctrl) & (out["matrix"] == "total")
@@ -308,6 +323,14 @@ def points_markdown(pts: pd.DataFrame) -> str:
                 maxima.append(f"{r['robustness_simulable_max']:.3g}")
             cells.append(" + ".join(parts) + f" (of {' + '.join(maxima)})")
         lines.append(f"| {mat} | " + " | ".join(cells) + " |")
+    if rob:
+        tot = pts[pts["matrix"] == "total"].iloc[0]
+        lines += [
+            "",
+            f"Robustness: the simulated layers (speed, start position, heading of CPNA, CPFA "
+            f"and CPNCO) can earn {tot['robustness_simulable_max']:.3g} of the protocol's "
+            f"{tot['robustness_max']:.3g} robustness points (`layers.csv`).",
+        ]
     return "\n".join(lines) + "\n"
 
 

@@ -345,16 +345,23 @@ def _ncap_points(results_dir: Path) -> str:
     rows = []
     for mat, g in pts.groupby("matrix", sort=False):
         r = g.set_index("controller")
+        rob = "robustness_points" in g.columns
         cells = [
-            f"{r.standard_points[c]:.3g} + {r.extended_points[c]:.3g}" if c in r.index else ""
+            f"{r.standard_points[c]:.3g} + {r.extended_points[c]:.3g}"
+            + (f" + {r.robustness_points[c]:.3g}" if rob else "")
+            if c in r.index
+            else ""
             for c in ctrls
         ]
         r0 = g.iloc[0]
         bold = "**" if mat == "total" else ""
+        avail = f"{_g(r0.standard_max)} + {_g(r0.extended_max)}"
+        if rob:
+            avail += f" + {r0.robustness_simulable_max:.3g} (of {r0.robustness_max:.3g})"
         rows.append(
             [
                 f"{bold}{mat}{bold}" + ("" if r0.in_total else " (not counted)"),
-                f"{_g(r0.standard_max)} + {_g(r0.extended_max)}",
+                avail,
                 *cells,
             ]
         )
@@ -366,6 +373,30 @@ def _ncap_points(results_dir: Path) -> str:
         "verification passes; `results/ncap/points.csv`, each cell in `cells.csv`). What the "
         "suite does not cover of the protocol's matrices: `iwb/experiments/ncap_points.py`.",
     ]
+    judged_path = results_dir / "ncap" / "layers.csv"
+    if judged_path.exists():
+        from iwb.experiments.ncap_layers import summary as layer_summary
+
+        ls = layer_summary(pd.read_csv(judged_path))
+        lc = [c for c in ctrls if c in set(ls.controller)]
+        lrows = []
+        for (scen, var), g in ls.groupby(["scenario", "variant"], sort=False):
+            r = g.set_index("controller")
+            tag = "" if bool(g["counts"].iloc[0]) else " (mirror)"
+            lrows.append(
+                [f"{scen}: {var}{tag}", str(int(r.cells.iloc[0]))]
+                + [f"{int(r.passed[c])}" if c in r.index else "" for c in lc]
+            )
+        out += [
+            "",
+            "Robustness layers (`results/ncap/layers.csv`; every standard-range cell with each "
+            "perturbation; cells passing the calculator's criterion: +3 km/h and start -25 % not "
+            "red, -2 km/h and heading same or better than the standard cell within 2 km/h; a "
+            "layer earns 1/10 of the matrix's robustness points when all its cells pass, only "
+            "with >= 50 % of the standard points; mirrored headings outside the points):",
+            "",
+            _table(["scenario: variant", "cells", *lc], lrows),
+        ]
     layer_path = results_dir / "ncap" / "noise_layer.csv"
     if layer_path.exists():
         layer = pd.read_csv(layer_path)
@@ -863,6 +894,108 @@ def _fleet(results_dir: Path) -> str:
     )
 
 
+def _doe(results_dir: Path) -> str:
+    """The design-of-experiments study (doe/): sizes, outcome and sensitivity indices."""
+    b = "doe"
+    man = _json(results_dir, "doe/manifest.json", b)
+    lhs = _csv(results_dir, "doe/lhs.csv", b)
+    idx = _csv(results_dir, "doe/indices.csv", b)
+    ok = lhs[lhs.status == "ok"]
+    hit = ok[ok.collision == 1]
+    head = (
+        f"Latin hypercube of {man['lhs_runs']:,} runs and a Saltelli design of N = "
+        f"{man['sobol_n']} ({man['sobol_runs']:,} distinct runs), seed {man['seed']} "
+        f"(`results/doe/`). LHS: {len(ok):,} runs ok, {len(lhs) - len(ok)} failed; IWB "
+        f"collides in {len(hit):,} ({len(hit) / max(len(ok), 1):.1%}; impact speed median "
+        f"{hit.impact_speed_kmh.median():.1f}, max {hit.impact_speed_kmh.max():.1f} km/h), "
+        f"contacts {int(ok.contact.sum()):,}. Indices (RBD-FAST S1 and delta from the LHS, "
+        "Sobol S1 / ST +- 95 % from the Saltelli design):"
+    )
+    rows = []
+    for (out, f), g in idx.groupby(["output", "factor"], sort=False):
+        fast = g[g.method == "rbd_fast"].iloc[0]
+        sob = g[g.method == "sobol"].iloc[0]
+        rows.append(
+            [
+                str(out),
+                str(f),
+                f"{fast.S1:.3f}",
+                "" if pd.isna(fast.delta) else f"{fast.delta:.3f}",
+                f"{sob.S1:.3f} +- {sob.S1_conf:.3f}",
+                f"{sob.ST:.3f} +- {sob.ST_conf:.3f}",
+            ]
+        )
+    return _blocks(
+        head, _table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows)
+    )
+
+
+def _falsify(results_dir: Path) -> str:
+    """The falsification study (falsify/): both methods' worst and the explained cases."""
+    b = "falsify"
+    man = _json(results_dir, "falsify/manifest.json", b)
+    worst = _csv(results_dir, "falsify/worst.csv", b)
+    rows = []
+    best = {}
+    for method in ("tpe", "random"):
+        t = _csv(results_dir, f"falsify/{method}.csv", b)
+        ok = t[t.status == "ok"]
+        top = float(ok.badness.max())
+        best[method] = top
+        at = int((ok.badness.cummax() >= top).to_numpy().argmax()) + 1
+        w = worst[(worst.method == method) & (worst["rank"] == 1)].iloc[0]
+        rows.append(
+            [
+                "optuna TPE" if method == "tpe" else "random",
+                f"{len(ok):,}",
+                f"{int(ok.collision.sum()):,}",
+                f"{top:.2f}",
+                f"{at:,}",
+                str(w.verdict),
+            ]
+        )
+    met = best["tpe"] >= best["random"]
+    verdicts = worst[worst.collision == 1].verdict.map(
+        lambda v: str(v).split(":")[0].split(" (")[0]
+    )
+    counts = ", ".join(f"{n} {v}" for v, n in verdicts.value_counts().sort_index().items())
+    wrows = [
+        [
+            f"[{r.case}](results/falsify/cases/{r.case}.toml)",
+            f"{_g(r.car_speed_kmh)} km/h, {_g(r.ped_speed_mps)} m/s {r.ped_side}",
+            f"{_g(r.change_ttc_s)} s before: {_g(r.change_speed_mps)} m/s, "
+            f"{_g(r.change_angle_deg)} deg",
+            f"{r.impact_speed_kmh:.1f}" if r.collision else f"miss {r.min_distance_run_m:.2f} m",
+            f"{r.best_onset_impact_kmh:.1f}" if pd.notna(r.best_onset_impact_kmh) else "",
+            str(r.verdict),
+        ]
+        for r in worst[worst["rank"] <= 3].itertuples()
+    ]
+    return _blocks(
+        f"Budget {man['budget']:,} runs per method, seed {man['seed']} (`results/falsify/`). "
+        f"Target (the search finds a case at least as bad as the worst of the random runs): "
+        f"**{'met' if met else 'missed'}** ({best['tpe']:.2f} vs {best['random']:.2f}; badness = "
+        "impact speed km/h if hit, else minus the min distance m):",
+        _table(
+            ["method", "runs ok", "collisions", "worst badness", "found at run", "verdict"], rows
+        ),
+        f"The three worst per method (all {len(worst)} in `worst.csv`; of its collisions: "
+        f"{counts}). Best onset: the lowest impact speed of full braking from any onset on a "
+        "0.2 s grid (0: some onset avoids it):",
+        _table(
+            [
+                "case",
+                "car, pedestrian",
+                "sudden change",
+                "IWB impact km/h",
+                "best onset km/h",
+                "verdict",
+            ],
+            wrows,
+        ),
+    )
+
+
 BLOCKS: dict[str, Callable[[Path], str]] = {
     "validation": _validation,
     "calibration": _calibration,
@@ -872,6 +1005,8 @@ BLOCKS: dict[str, Callable[[Path], str]] = {
     "traffic": _traffic,
     "robustness": _robustness,
     "fleet": _fleet,
+    "doe": _doe,
+    "falsify": _falsify,
     "bench": _bench,
     "other": _other,
 }
