@@ -133,3 +133,22 @@ def test_badness_orders_any_collision_above_any_miss() -> None:
     miss = {"status": "ok", "collision": 0, "impact_speed_kmh": 0.0, "min_distance_run_m": 0.01}
     assert falsify.badness(hit) > falsify.badness(miss)
     assert np.isnan(falsify.badness({"status": "error"}))
+
+
+def test_verdict_from_the_full_brake_onsets() -> None:
+    def sweep(*avoiding: float) -> list[dict[str, object]]:
+        return [
+            {"status": "ok", "onset_s": t, "collision": int(round(t, 2) not in avoiding)}
+            for t in (0.01, 0.2, 0.4, 0.6, 0.8, 1.0)
+        ]
+
+    assert falsify.verdict(False, 0.5, sweep()) == "no collision"
+    assert falsify.verdict(True, 0.5, sweep()).startswith("unavoidable")
+    assert falsify.verdict(True, 0.5, sweep(0.2, 0.4)).startswith("avoidable only by braking")
+    flaw = falsify.verdict(True, 0.5, sweep(0.2, 0.6))
+    assert flaw.startswith("avoidable after the change (onset 0.60 s)")
+    assert "flaw" in flaw
+    # Without a sudden change any avoiding onset makes it a flaw candidate.
+    assert falsify.verdict(True, float("inf"), sweep(0.2)) == (
+        "avoidable (onset 0.20 s): a flaw candidate"
+    )

@@ -314,6 +314,8 @@ def verdict(iwb_hit: bool, t_change_s: float, sweep: list[dict[str, Any]]) -> st
     avoid = [float(r["onset_s"]) for r in ok if int(r["collision"]) == 0]
     if not avoid:
         return "unavoidable: no full-brake onset avoids it"
+    if not math.isfinite(t_change_s):  # no sudden change: the constant-velocity truth
+        return f"avoidable (onset {max(avoid):.2f} s): a flaw candidate"
     if max(avoid) >= t_change_s - 1e-9:
         return f"avoidable after the change (onset {max(avoid):.2f} s): a flaw candidate"
     return f"avoidable only by braking before the sudden change (by {max(avoid):.2f} s)"
