@@ -318,7 +318,9 @@ def summary_markdown(
         f"LHS: {len(ok):,} runs ok, {len(lhs) - len(ok)} failed; collisions {len(hit):,} "
         f"({len(hit) / max(len(ok), 1):.1%}), contacts {int(ok['contact'].sum()):,}; impact "
         f"speed of the collisions: median {hit['impact_speed_kmh'].median():.1f}, max "
-        f"{hit['impact_speed_kmh'].max():.1f} km/h; min distance of the rest: median "
+        f"{hit['impact_speed_kmh'].max():.1f} km/h, "
+        f"{int((hit['min_distance_run_m'] > -0.01).sum())} of them grazes (overlap < 1 cm); "
+        "min distance of the rest: median "
         f"{ok[ok['collision'] == 0]['min_distance_run_m'].median():.2f} m.",
         "",
         "Sensitivity indices (first order S1, total ST; delta: moment-independent):",

@@ -54,7 +54,7 @@ from iwb.batch import (
     run_key,
     sumo_version,
 )
-from iwb.experiments.doe import Factor, design_specs, point_key, scale
+from iwb.experiments.doe import Factor, design_specs, point_key, row_key, scale
 from iwb.paths import project_dir
 from iwb.scenario import CASE_FIELDS, SCENARIOS_DIR, Case, Scenario, load_scenario
 
@@ -217,20 +217,16 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
     keys = [point_key(p, FACTORS) for p in points]
     first = {k: i for i, k in reversed(list(enumerate(keys)))}
-    df = df.assign(draw=[first[_row_key(r)] for _, r in df.iterrows()])
+    df = df.assign(draw=[first[values_of(r)] for _, r in df.iterrows()])
     df = df.assign(badness=[badness(r.to_dict()) for _, r in df.iterrows()])
     df = df.sort_values("draw", kind="stable")
     df.to_csv(out_dir / "random.csv", index=False, lineterminator="\n")
     return df
 
 
-def _row_key(row: Any) -> tuple[Any, ...]:
-    return tuple(str(row[f.name]) if f.name == "ped_side" else float(row[f.name]) for f in FACTORS)
-
-
 def values_of(row: Any) -> tuple[Any, ...]:
     """The factor values of a table row, as the case takes them."""
-    return _row_key(row)
+    return row_key(row, FACTORS)
 
 
 def case_toml(values: tuple[Any, ...], header: list[str]) -> str:

@@ -907,7 +907,8 @@ def _doe(results_dir: Path) -> str:
         f"{man['sobol_n']} ({man['sobol_runs']:,} distinct runs), seed {man['seed']} "
         f"(`results/doe/`). LHS: {len(ok):,} runs ok, {len(lhs) - len(ok)} failed; IWB "
         f"collides in {len(hit):,} ({len(hit) / max(len(ok), 1):.1%}; impact speed median "
-        f"{hit.impact_speed_kmh.median():.1f}, max {hit.impact_speed_kmh.max():.1f} km/h), "
+        f"{hit.impact_speed_kmh.median():.1f}, max {hit.impact_speed_kmh.max():.1f} km/h; "
+        f"{int((hit.min_distance_run_m > -0.01).sum()):,} of them grazes, overlap < 1 cm), "
         f"contacts {int(ok.contact.sum()):,}. Indices (RBD-FAST S1 and delta from the LHS, "
         "Sobol S1 / ST +- 95 % from the Saltelli design):"
     )
