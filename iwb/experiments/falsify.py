@@ -69,6 +69,10 @@ STARTUP_TRIALS = 100
 TOP_K = 10
 """Worst cases per method written as scenario files and explained."""
 T_END_S = 10.0
+AFTER_CONFLICT_S = 3.0
+"""A run lasts this long [s] after the pedestrian reaches the conflict point: longer than the
+slowest car (10 km/h) needs to pass it (1.7 s) plus the second a run goes on after a contact;
+a braking car stops before (the run ends at standstill)."""
 FACTORS = (
     Factor("car_speed_kmh", 10.0, 60.0, "km/h"),
     Factor("ped_speed_mps", 0.5, 4.0, "m/s"),
@@ -104,12 +108,15 @@ def base_scenario() -> Scenario:
 
 
 def case_scenario(values: tuple[Any, ...], name: str, controllers: tuple[str, ...]) -> Scenario:
-    """The base scenario whose default case has these factor values."""
+    """The base scenario whose default case has these factor values; the run ends
+    :data:`AFTER_CONFLICT_S` after the pedestrian's arrival at the conflict point (at most
+    :data:`T_END_S`)."""
     base = base_scenario()
     case = dataclasses.replace(
         base.case, **dict(zip([f.name for f in FACTORS], values, strict=True))
     )
-    return dataclasses.replace(base, name=name, case=case, controllers=controllers)
+    t_end = min(T_END_S, round(case.ttc_s + max(case.ped_delay_s, 0.0) + AFTER_CONFLICT_S, 2))
+    return dataclasses.replace(base, name=name, case=case, controllers=controllers, t_end_s=t_end)
 
 
 def spec_of(values: tuple[Any, ...], trial: int, controller: str = "iwb") -> RunSpec:
@@ -212,7 +219,22 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     rows in draw order)."""
     rng = np.random.default_rng(seed)
     points = scale(rng.random((budget, len(FACTORS))), FACTORS)
-    specs = design_specs(points, "falsify_random", FACTORS)
+    specs = [
+        dataclasses.replace(
+            s,
+            scenario=(
+                sc := dataclasses.replace(
+                    s.scenario, t_end_s=case_scenario(point, "x", ("iwb",)).t_end_s
+                )
+            ),
+            key=run_key(sc, s.case, s.controller, s.seed),
+        )
+        for s, point in zip(
+            design_specs(points, "falsify_random", FACTORS),
+            dict.fromkeys(point_key(p, FACTORS) for p in points),
+            strict=True,
+        )
+    ]
     run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
     df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
     keys = [point_key(p, FACTORS) for p in points]
@@ -242,7 +264,7 @@ def case_toml(values: tuple[Any, ...], header: list[str]) -> str:
         f"route = {json.dumps(list(base.route))}",
         f'profile = "{base.profile}"',
         'controllers = ["iwb", "oracle", "none"]',
-        f"t_end_s = {base.t_end_s!r}",
+        f"t_end_s = {case_scenario(values, 'x', ('iwb',)).t_end_s!r}",
         "",
         "[case]",
     ]

@@ -926,8 +926,20 @@ def _doe(results_dir: Path) -> str:
                 f"{sob.ST:.3f} +- {sob.ST_conf:.3f}",
             ]
         )
+    sob = idx[idx.method == "sobol"]
+    loose = sob[(sob.ST_conf > sob.ST.abs()) | (sob.S1_conf > sob.S1.abs())]
+    loose_outputs = sorted(set(loose.output))
+    tail = (
+        "Sobol estimates whose 95 % interval is wider than the estimate itself are not resolved "
+        f"at N = {man['sobol_n']}: {len(loose)} of {len(sob)}"
+        + (f" (outputs: {', '.join(loose_outputs)})" if loose_outputs else "")
+        + ". An output that is 0 in most runs (the impact speed) needs the moment-independent "
+        "delta, or a much larger N."
+    )
     return _blocks(
-        head, _table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows)
+        head,
+        _table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows),
+        tail,
     )
 
 
