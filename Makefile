@@ -88,14 +88,14 @@ robustness: $(STAMP) nets
 	$(PY) -m iwb.experiments.readme
 
 ## doe: design of experiments over scenario 1's space (LHS + Saltelli/Sobol, SALib indices)
-## -> results/doe/quick/ (512 + 576 runs, a few minutes); FULL=1: the 10^4-run LHS study on a
-## local Dask cluster of $(WORKERS) workers -> results/doe/ (about 35 min on 2 cores; resumable)
+## -> results/doe/quick/ (512 + 576 runs, about 3 min); FULL=1: the 10^4-run LHS study on a
+## local Dask cluster of $(WORKERS) workers -> results/doe/ (12,176 runs, 50 min on 2 cores; resumable)
 doe: $(STAMP) nets
 	$(PY) -m iwb.experiments.doe $(if $(FULL),--full --dask) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## falsify: search for IWB's worst cases (optuna TPE) vs random sampling, 2,000 runs each ->
-## results/falsify/ (each found case as a scenario file for `iwb run`; about 12 min on 2 cores)
+## results/falsify/ (each found case as a scenario file for `iwb run`; about 13 min on 2 cores)
 falsify: $(STAMP) nets
 	$(PY) -m iwb.experiments.falsify --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
