@@ -214,3 +214,26 @@ def test_points_table_gets_the_robustness_columns_and_totals() -> None:
     assert out.loc["CPLA day", "robustness_max"] == pytest.approx(0.25)  # not simulated
     assert out.loc["total", "robustness_max"] == pytest.approx(0.375)
     assert "robustness" in npts.points_markdown(out.reset_index())
+
+
+def test_layer_scenario_holds_the_standard_cells_perturbed_and_runs_in_sumo() -> None:
+    from iwb.cases import outcome_row, run_case
+
+    base = load_scenario(SCENARIOS_DIR / "ncap" / "cpna.toml")
+    half = base.vehicle_profile().geometry.half_width_m
+    sc = nl.layer_scenario(base, "cpna", nl.SPEED_UP)
+    cases = sc.cases()
+    assert {(c.car_speed_kmh, c.impact_pct) for c in cases} == set(npts.MATRICES["cpna"].standard)
+    assert {c.ped_speed_mps for c in cases} == {round(base.case.ped_speed_mps + 3 / 3.6, 4)}
+    start = nl.layer_scenario(base, "cpna", nl.START)
+    by = {(c.car_speed_kmh, c.impact_pct): c for c in start.cases()}
+    c75 = by[(60.0, 75.0)]
+    assert c75 == nl.perturb(
+        dataclasses.replace(base.case, car_speed_kmh=60.0, impact_pct=75.0), nl.START, half
+    )
+    # One perturbed cell in SUMO: IWB avoids the faster pedestrian at 60 km/h, the unassisted
+    # car hits it (the committed layer table says the same).
+    fast = next(c for c in cases if (c.car_speed_kmh, c.impact_pct) == (60.0, 50.0))
+    iwb = outcome_row(run_case(sc, fast, "iwb", sc.seed))
+    none = outcome_row(run_case(sc, fast, "none", sc.seed))
+    assert iwb["collision"] == 0 and none["collision"] == 1
