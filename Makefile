@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet doe falsify nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet doe falsify margin nets curve clean readme
 
 all: test
 
@@ -98,6 +98,13 @@ doe: $(STAMP) nets
 ## results/falsify/ (each found case as a scenario file for `iwb run`; about 13 min on 2 cores)
 falsify: $(STAMP) nets
 	$(PY) -m iwb.experiments.falsify --workers $(WORKERS)
+	$(PY) -m iwb.experiments.readme
+
+## margin: the falsifier's worst cases, the DOE's IWB collisions and the near misses again
+## with a straight-road margin m_straight_m of 0 / 0.1 / 0.2 / 0.3 m -> results/falsify/margin.csv
+## (needs results/falsify and results/doe; a few minutes)
+margin: $(STAMP) nets
+	$(PY) -m iwb.experiments.margin --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)

@@ -152,3 +152,41 @@ def test_verdict_from_the_full_brake_onsets() -> None:
     assert falsify.verdict(True, float("inf"), sweep(0.2)) == (
         "avoidable (onset 0.20 s): a flaw candidate"
     )
+
+
+def test_straight_margin_is_optional_zero_and_brakes_for_the_graze(tmp_path: Path) -> None:
+    import dataclasses
+
+    from iwb.cases import outcome_row, run_case
+    from iwb.core.derived import derive
+    from iwb.core.params import ConfigError, IWBConfig, load_profile
+    from iwb.experiments import margin
+    from iwb.scenario import SCENARIOS_DIR, load_scenario
+
+    base = load_profile("sumo_ego")  # its file has no m_straight_m: optional, 0
+    assert base.m_straight_m == 0.0
+    prof = load_profile(margin._profile_with(0.2, tmp_path))
+    assert prof.m_straight_m == 0.2
+    assert derive(prof, IWBConfig(), 15.0, 0.0).margin_m == 0.2
+    assert derive(prof, IWBConfig(), 10.0, 2.0).margin_m == prof.m_curve_m  # cornering
+    with pytest.raises(ConfigError, match="m_straight_m"):
+        dataclasses.replace(base, m_straight_m=-0.1)
+    # The DOE's worst graze (58 km/h, pedestrian 0.71 s early, heading -15 deg): hit at 51.8
+    # km/h by the thesis's IWB; with a 0.2 m straight-road margin IWB brakes in time.
+    sc = load_scenario(SCENARIOS_DIR / "scenario1.toml")
+    case = dataclasses.replace(
+        sc.case,
+        car_speed_kmh=58.0901,
+        ped_speed_mps=1.39393,
+        ped_side="right",
+        ttc_s=5.32069,
+        ped_delay_s=-0.705323,
+        ped_heading_deg=-15.269,
+        impact_pct=70.6711,
+    )
+    sc = dataclasses.replace(sc, grid=(), t_end_s=10.0)
+    hit = outcome_row(run_case(sc, case, "iwb", sc.seed))
+    assert hit["collision"] == 1 and hit["impact_speed_kmh"] > 50.0
+    safe = dataclasses.replace(sc, profile=str(tmp_path / "sumo_ego_m0.2.toml"))
+    avoided = outcome_row(run_case(safe, case, "iwb", safe.seed))
+    assert avoided["collision"] == 0 and avoided["contact"] == 0

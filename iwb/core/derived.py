@@ -71,5 +71,5 @@ def derive(profile: VehicleProfile, config: IWBConfig, v_mps: float, ay_mps2: fl
     a_cc = a_b / gamma_c
     a_exp = a_cc / profile.braking.gamma_s
     t_b = -v_mps / a_exp
-    margin = 0.0 if math.isinf(radius) else profile.m_curve_m
+    margin = profile.m_straight_m if math.isinf(radius) else profile.m_curve_m
     return Derived(radius, turn_sign, delta, a_b, a_cc, a_exp, t_b, t_b + profile.t_warn_s, margin)

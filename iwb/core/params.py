@@ -101,6 +101,10 @@ class VehicleProfile:
     brake_model: BrakeModel = field(default_factory=BrakeModel)
     m_curve_m: float = 0.2
     t_warn_s: float = 2.0
+    m_straight_m: float = 0.0
+    """Distance margin [m] of Warning and Braking when driving straight: 0 as in the thesis
+    (4.2.2: a margin "only in case of cornering"); > 0 counts a predicted miss by less than
+    this as a collision (docs/doe.md section 3: near misses by millimetres)."""
 
     def __post_init__(self) -> None:
         _check_profile(self)
@@ -200,7 +204,12 @@ def _check_profile(p: VehicleProfile) -> None:
         raise ConfigError("geometry.com_to_rear_axle_m must lie in [0, limits.r_min_m)")
     if not 0 < b.fit_v_min_kmh < b.fit_v_max_kmh:
         raise ConfigError("braking needs 0 < fit_v_min_kmh < fit_v_max_kmh")
-    for name, value in (("m_curve_m", p.m_curve_m), ("t_warn_s", p.t_warn_s)):
+    checked = (
+        ("m_curve_m", p.m_curve_m),
+        ("t_warn_s", p.t_warn_s),
+        ("m_straight_m", p.m_straight_m),
+    )
+    for name, value in checked:
         if not (math.isfinite(value) and value >= 0):
             raise ConfigError(f"{name} must be a finite number >= 0, got {value!r}")
 
@@ -322,8 +331,9 @@ def read_toml(path: Path) -> dict[str, Any]:
 
 BUILTIN_PROFILES = ("carmaker_demo", "sumo_ego")
 """Shipped profiles: the thesis's CarMaker car, and the SUMO ego calibrated by `make calibrate`."""
-PROFILE_OPTIONAL_KEYS = frozenset({"description"})
-"""Top-level profile keys a file without a ``base`` may leave out (every other key is required)."""
+PROFILE_OPTIONAL_KEYS = frozenset({"description", "m_straight_m"})
+"""Top-level profile keys a file without a ``base`` may leave out (every other key is required):
+the description, and the straight-road margin the thesis does not have (default 0)."""
 
 
 def profile_file(ref: str | Path, relative_to: Path | None = None) -> Path:

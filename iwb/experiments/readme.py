@@ -1009,6 +1009,32 @@ def _falsify(results_dir: Path) -> str:
     )
 
 
+def _margin(results_dir: Path) -> str:
+    """The straight-road margin study (falsify/margin.csv)."""
+    m = _csv(results_dir, "falsify/margin.csv", "margin")
+    groups = list(dict.fromkeys(m.group))
+    margins = sorted(set(m.margin_m))
+    rows = []
+    for g in groups:
+        by = m[m.group == g].set_index("margin_m")
+        n = int(by.runs.iloc[0])
+        if g == "near misses":
+            cells = [f"{int(by.activations[x])} activations" for x in margins]
+        else:
+            cells = [
+                f"{int(by.collisions[x])} hit ({by.mean_impact_kmh[x]:.1f} km/h)" for x in margins
+            ]
+        rows.append([f"{g} ({n})", *cells])
+    return _blocks(
+        _table(["runs", *[f"m_straight_m = {_g(x)} m" for x in margins]], rows),
+        "`make margin`, `results/falsify/margin.csv`: the same cases with IWB and the profile's "
+        "straight-road margin (0: the thesis's model, the committed results); collisions and "
+        "their mean impact speed, and brake activations on all Euro NCAP near-miss cases "
+        "(valid or not: the phantom-braking table counts only those the unassisted car passes "
+        "at >= 0.5 m).",
+    )
+
+
 BLOCKS: dict[str, Callable[[Path], str]] = {
     "validation": _validation,
     "calibration": _calibration,
@@ -1020,6 +1046,7 @@ BLOCKS: dict[str, Callable[[Path], str]] = {
     "fleet": _fleet,
     "doe": _doe,
     "falsify": _falsify,
+    "margin": _margin,
     "bench": _bench,
     "other": _other,
 }

@@ -1,0 +1,131 @@
+"""What a straight-road clearance margin does (``make margin``): the falsifier's and the
+DOE's IWB collisions, and the near misses, re-run with ``m_straight_m`` > 0.
+
+The thesis's Warning and Braking use no distance margin on straight roads (4.2.2), so a
+pedestrian predicted to pass the car's front by millimetres is not braked for; the
+falsification's worst cases and the DOE's grazes are such near misses turned into hits
+(docs/doe.md section 3). This re-runs, for each margin of :data:`MARGINS` (0 = the model as
+calibrated): the worst cases of ``results/falsify/worst.csv`` and every IWB collision of the
+DOE's Latin hypercube (``results/doe/lhs.csv``), counting collisions and impact speeds, and
+the Euro NCAP near misses (``scenarios/ncap/nearmiss_*.toml``), counting brake activations:
+the margin's price. Writes ``results/falsify/margin.csv``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from iwb.batch import _executor
+from iwb.cases import outcome_row, run_case
+from iwb.core.params import profile_file
+from iwb.experiments import doe, falsify
+from iwb.paths import project_dir
+from iwb.scenario import SCENARIOS_DIR, Scenario, load_scenario
+
+OUT = project_dir("results") / "falsify" / "margin.csv"
+MARGINS = (0.0, 0.1, 0.2, 0.3)
+"""Straight-road margins [m] tried."""
+NEAR_MISSES = ("nearmiss_kerb", "nearmiss_ahead", "nearmiss_behind")
+
+
+def _profile_with(margin: float, folder: Path) -> Path:
+    """The sumo_ego profile with ``m_straight_m`` = margin, as a TOML file in ``folder``."""
+    src = profile_file("sumo_ego", relative_to=SCENARIOS_DIR).read_text().splitlines()
+    lines = [ln for ln in src if not ln.startswith("m_straight_m")]
+    at = next(i for i, ln in enumerate(lines) if ln.startswith("m_curve_m"))
+    lines.insert(at + 1, f"m_straight_m = {margin!r}")
+    path = folder / f"sumo_ego_m{margin:g}.toml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def _run(task: tuple[str, str, Scenario, Any]) -> dict[str, Any]:
+    group, name, sc, case = task
+    row: dict[str, Any] = {"group": group, "case": name}
+    try:
+        row.update(outcome_row(run_case(sc, case, "iwb", sc.seed)), status="ok")
+    except Exception as exc:  # recorded
+        row.update(status="error", error=f"{type(exc).__name__}: {exc}"[:300])
+    return row
+
+
+def tasks(profile: Path) -> list[tuple[str, str, Scenario, Any]]:
+    """Every run of one margin (its profile file)."""
+    out: list[tuple[str, str, Scenario, Any]] = []
+    worst = pd.read_csv(project_dir("results") / "falsify" / "worst.csv")
+    for _, w in worst[worst["collision"] == 1].iterrows():
+        sc = falsify.case_scenario(falsify.values_of(w), str(w["case"]), ("iwb",))
+        sc = dataclasses.replace(sc, profile=str(profile))
+        out.append(("falsify worst", str(w["case"]), sc, sc.case))
+    lhs = pd.read_csv(project_dir("results") / "doe" / "lhs.csv")
+    for spec in doe.design_specs(
+        doe.design_values(lhs[(lhs["status"] == "ok") & (lhs["collision"] == 1)]), "doe_lhs"
+    ):
+        sc = dataclasses.replace(spec.scenario, profile=str(profile))
+        out.append(("DOE collisions", spec.run_id, sc, spec.case))
+    for name in NEAR_MISSES:
+        base = load_scenario(SCENARIOS_DIR / "ncap" / f"{name}.toml")
+        sc = dataclasses.replace(base, profile=str(profile), source=base.source.resolve())
+        for case in sc.cases():
+            out.append(("near misses", f"{name}|{sc.case_id(case)}", sc, case))
+    return out
+
+
+def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
+    """Run every margin; per margin and group: runs, collisions, mean impact speed [km/h],
+    brake activations."""
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp, _executor(max(1, workers)) as ex:
+        for m in MARGINS:
+            prof = _profile_with(m, Path(tmp))
+            for r in ex.map(_run, tasks(prof), chunksize=4):
+                rows.append({"margin_m": m, **r})
+    df = pd.DataFrame(rows)
+    ok = df[df["status"] == "ok"]
+    summary = (
+        ok.groupby(["group", "margin_m"], sort=False)
+        .agg(
+            runs=("case", "size"),
+            collisions=("collision", "sum"),
+            mean_impact_kmh=(
+                "impact_speed_kmh",
+                lambda s: (
+                    round(float(s[ok.loc[s.index, "collision"] == 1].mean()), 2)
+                    if (ok.loc[s.index, "collision"] == 1).any()
+                    else 0.0
+                ),
+            ),
+            activations=("braked", "sum"),
+        )
+        .reset_index()
+    )
+    summary["failed"] = [
+        int(((df["group"] == g) & (df["margin_m"] == m) & (df["status"] != "ok")).sum())
+        for g, m in zip(summary["group"], summary["margin_m"], strict=True)
+    ]
+    out.parent.mkdir(parents=True, exist_ok=True)
+    summary.to_csv(out, index=False, lineterminator="\n")
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m iwb.experiments.margin", description=__doc__)
+    p.add_argument("--workers", type=int, default=2)
+    a = p.parse_args(argv)
+    try:
+        print(run_margins(workers=a.workers).to_string(index=False))
+    except Exception as exc:
+        print(f"margin: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
