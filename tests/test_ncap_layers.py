@@ -8,6 +8,7 @@ import math
 
 import pandas as pd
 import pytest
+from test_ncap_points import _row
 
 from iwb.cases import build_case, conflict
 from iwb.core.params import ConfigError
@@ -63,23 +64,10 @@ def test_heading_out_of_range_is_refused() -> None:
         Case(ped_heading_deg=75.0)
 
 
-def _std_row(ctrl: str, car: float, pct: float, impact: float) -> dict[str, object]:
-    return {
-        "controller": ctrl,
-        "car_speed_kmh": car,
-        "impact_pct": pct,
-        "collision": int(impact > 0),
-        "impact_speed_kmh": impact,
-        "status": "ok",
-    }
-
-
 def test_criteria_not_red_and_same_or_better_with_the_tolerance() -> None:
-    std = pd.DataFrame(
-        [_std_row("a", 60, 50, 0.0), _std_row("a", 50, 50, 15.0), _std_row("a", 40, 50, 12.0)]
-    )
+    std = pd.DataFrame([_row("a", 60, 50, 0.0), _row("a", 50, 50, 15.0), _row("a", 40, 50, 12.0)])
     layer = pd.DataFrame(
-        [_std_row("a", 60, 50, 25.0), _std_row("a", 50, 50, 16.5), _std_row("a", 40, 50, 21.0)]
+        [_row("a", 60, 50, 25.0), _row("a", 50, 50, 16.5), _row("a", 40, 50, 21.0)]
     )
     up = nl.judge(std, layer, "cpfa", nl.SPEED_UP)  # not red
     assert up["colour"].tolist() == ["brown", "orange", "red"]
@@ -89,11 +77,11 @@ def test_criteria_not_red_and_same_or_better_with_the_tolerance() -> None:
     # brown -> red, 9 km/h worse: fails.
     assert same["passed"].tolist() == [False, True, False]
     # 40 km/h: 9 km/h (orange) -> 10.5 km/h (brown): a worse colour within the 2 km/h tolerance
-    std9 = pd.DataFrame([_std_row("a", 40, 50, 9.0)])
-    tol = nl.judge(std9, pd.DataFrame([_std_row("a", 40, 50, 10.5)]), "cpfa", nl.HEAD_M10)
+    std9 = pd.DataFrame([_row("a", 40, 50, 9.0)])
+    tol = nl.judge(std9, pd.DataFrame([_row("a", 40, 50, 10.5)]), "cpfa", nl.HEAD_M10)
     assert tol["colour"].tolist() == ["brown"]
     assert tol["passed"].tolist() == [True]
-    far = nl.judge(std9, pd.DataFrame([_std_row("a", 40, 50, 11.5)]), "cpfa", nl.HEAD_M10)
+    far = nl.judge(std9, pd.DataFrame([_row("a", 40, 50, 11.5)]), "cpfa", nl.HEAD_M10)
     assert far["passed"].tolist() == [False]
 
 

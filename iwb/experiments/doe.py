@@ -32,7 +32,7 @@ import json
 import sys
 import time
 import zlib
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,7 +52,7 @@ from iwb.batch import (
     sumo_version,
 )
 from iwb.paths import project_dir
-from iwb.scenario import SCENARIOS_DIR, id_value, load_scenario
+from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
 
 OUT_DIR = project_dir("results") / "doe"
 T_END_S = 10.0
@@ -158,11 +158,15 @@ def row_key(row: Any, factors: tuple[Factor, ...] = FACTORS) -> tuple[Any, ...]:
 
 
 def design_specs(
-    points: npt.NDArray[np.float64], name: str, factors: tuple[Factor, ...] = FACTORS
+    points: npt.NDArray[np.float64],
+    name: str,
+    factors: tuple[Factor, ...] = FACTORS,
+    t_end_s: Callable[[Case], float] | None = None,
 ) -> list[RunSpec]:
     """One IWB run of scenario 1 per distinct design point (factor units; a Saltelli design
-    can repeat points, each runs once), ``t_end_s`` = :data:`T_END_S`. Each run carries a
-    scenario of its own case (no grid), its id names the factor values."""
+    can repeat points, each runs once), ``t_end_s`` = :data:`T_END_S` or the given function of
+    the case. Each run carries a scenario of its own case (no grid), its id names the factor
+    values."""
     base = load_scenario(SCENARIOS_DIR / "scenario1.toml")
     base = dataclasses.replace(
         base,
@@ -176,7 +180,10 @@ def design_specs(
     specs = []
     for key in dict.fromkeys(point_key(p, factors) for p in points):
         values = dict(zip([f.name for f in factors], key, strict=True))
-        sc = dataclasses.replace(base, case=dataclasses.replace(base.case, **values))
+        case = dataclasses.replace(base.case, **values)
+        sc = dataclasses.replace(
+            base, case=case, t_end_s=t_end_s(case) if t_end_s else base.t_end_s
+        )
         cid = ",".join(f"{k}={id_value(v)}" for k, v in values.items())
         seed = zlib.crc32(f"{sc.seed}|{cid}".encode()) % 2_000_000_000
         specs.append(
@@ -425,8 +432,6 @@ def main(argv: list[str] | None = None) -> int:
     del idx
     return 0
 
-
-__all__ = ["FACTORS", "id_value", "run_doe"]
 
 if __name__ == "__main__":
     raise SystemExit(main())

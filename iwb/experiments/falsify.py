@@ -52,6 +52,7 @@ from iwb.batch import (
     read_journal,
     run_batch,
     run_key,
+    run_tasks,
     sumo_version,
 )
 from iwb.experiments.doe import Factor, design_specs, point_key, row_key, scale
@@ -107,6 +108,12 @@ def base_scenario() -> Scenario:
     return dataclasses.replace(base, controllers=("iwb",), t_end_s=T_END_S, grid=(), grid_zip=())
 
 
+def t_end_of(case: Case) -> float:
+    """A run's length [s]: :data:`AFTER_CONFLICT_S` after the pedestrian reaches the conflict
+    point, at most :data:`T_END_S`."""
+    return min(T_END_S, round(case.ttc_s + max(case.ped_delay_s, 0.0) + AFTER_CONFLICT_S, 2))
+
+
 def case_scenario(values: tuple[Any, ...], name: str, controllers: tuple[str, ...]) -> Scenario:
     """The base scenario whose default case has these factor values; the run ends
     :data:`AFTER_CONFLICT_S` after the pedestrian's arrival at the conflict point (at most
@@ -115,8 +122,9 @@ def case_scenario(values: tuple[Any, ...], name: str, controllers: tuple[str, ..
     case = dataclasses.replace(
         base.case, **dict(zip([f.name for f in FACTORS], values, strict=True))
     )
-    t_end = min(T_END_S, round(case.ttc_s + max(case.ped_delay_s, 0.0) + AFTER_CONFLICT_S, 2))
-    return dataclasses.replace(base, name=name, case=case, controllers=controllers, t_end_s=t_end)
+    return dataclasses.replace(
+        base, name=name, case=case, controllers=controllers, t_end_s=t_end_of(case)
+    )
 
 
 def spec_of(values: tuple[Any, ...], trial: int, controller: str = "iwb") -> RunSpec:
@@ -219,22 +227,7 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     rows in draw order)."""
     rng = np.random.default_rng(seed)
     points = scale(rng.random((budget, len(FACTORS))), FACTORS)
-    specs = [
-        dataclasses.replace(
-            s,
-            scenario=(
-                sc := dataclasses.replace(
-                    s.scenario, t_end_s=case_scenario(point, "x", ("iwb",)).t_end_s
-                )
-            ),
-            key=run_key(sc, s.case, s.controller, s.seed),
-        )
-        for s, point in zip(
-            design_specs(points, "falsify_random", FACTORS),
-            dict.fromkeys(point_key(p, FACTORS) for p in points),
-            strict=True,
-        )
-    ]
+    specs = design_specs(points, "falsify_random", FACTORS, t_end_s=t_end_of)
     run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
     df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
     keys = [point_key(p, FACTORS) for p in points]
@@ -321,6 +314,17 @@ def run_variant(v: Variant) -> dict[str, Any]:
     return row
 
 
+def variant_crashed(v: Variant, why: str) -> dict[str, Any]:
+    """The row of a :class:`Variant` whose run killed its worker."""
+    return {
+        "case": v.case,
+        "controller": v.controller,
+        "onset_s": v.onset_s,
+        "status": "error",
+        "error": why,
+    }
+
+
 def verdict(iwb_hit: bool, t_change_s: float, sweep: list[dict[str, Any]]) -> str:
     """Why a found case is bad, from full-brake onsets (``sweep``: rows with ``onset_s`` and
     ``collision``): unavoidable when no onset avoids it; else whether an onset at or after the
@@ -368,8 +372,7 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
                 Variant(name, vals, onset_s=round(max(k * ONSET_STEP_S, ts), 2))
                 for k in range(n_onsets + 1)
             ]
-    with _executor(max(1, workers)) as ex:
-        results = list(ex.map(run_variant, variants, chunksize=4))
+    results = list(run_tasks(variants, run_variant, variant_crashed, workers=workers))
     rows = []
     for method, rank, r in picked:
         name = f"{method}_{rank:02d}"
@@ -431,14 +434,13 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
     return pd.DataFrame(rows)
 
 
-def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, seconds: float) -> str:
+def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, budget: int) -> str:
     """SUMMARY.md: budget, each method's worst, collisions found, the explained cases."""
     lines = [
         "# Falsification: IWB's worst cases in scenario 1's space with sudden changes",
         "",
-        f"Budget {BUDGET:,} runs per method; optuna TPE (multivariate, batches of {BATCH}, "
-        f"{STARTUP_TRIALS} random start-up trials) vs uniform random sampling; "
-        f"{seconds / 60:.1f} min.",
+        f"Budget {budget:,} runs per method; optuna TPE (multivariate, batches of {BATCH}, "
+        f"{STARTUP_TRIALS} random start-up trials) vs uniform random sampling.",
         "",
         "| method | runs ok | collisions | worst badness | worst: impact km/h | found at run |",
         "|---|---|---|---|---|---|",
@@ -487,8 +489,7 @@ def run_falsify(
     }
     worst = explain(out_dir, runs, workers)
     worst.to_csv(out_dir / "worst.csv", index=False, lineterminator="\n")
-    seconds = time.monotonic() - t0
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(runs, worst, seconds))
+    (out_dir / "SUMMARY.md").write_text(summary_markdown(runs, worst, budget))
     manifest = {
         "model_sha256": model_version(),
         "sumo_version": sumo_version(),
@@ -501,6 +502,7 @@ def run_falsify(
     from iwb.experiments import plots
 
     plots.falsify_plot(out_dir / "tpe.csv", out_dir / "random.csv", out_dir / "falsify.png")
+    print(f"falsify: {(time.monotonic() - t0) / 60:.1f} min", flush=True)
     return worst
 
 
@@ -519,8 +521,6 @@ def main(argv: list[str] | None = None) -> int:
     print((Path(a.out) / "SUMMARY.md").read_text())
     return 0
 
-
-__all__ = ["FACTORS", "Case", "badness", "run_falsify"]
 
 if __name__ == "__main__":
     raise SystemExit(main())

@@ -22,7 +22,7 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.batch import _executor
+from iwb.batch import run_tasks
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import profile_file
 from iwb.experiments import doe, falsify
@@ -46,9 +46,18 @@ def _profile_with(margin: float, folder: Path) -> Path:
     return path
 
 
-def _run(task: tuple[str, str, Scenario, Any]) -> dict[str, Any]:
-    group, name, sc, case = task
-    row: dict[str, Any] = {"group": group, "case": name}
+Task = tuple[int, float, str, str, Scenario, Any]
+"""(index, margin m, group, case name, scenario, case)."""
+
+
+def _crashed(task: Task, why: str) -> dict[str, Any]:
+    i, m, group, name, _, _ = task
+    return {"i": i, "margin_m": m, "group": group, "case": name, "status": "error", "error": why}
+
+
+def _run(task: Task) -> dict[str, Any]:
+    i, m, group, name, sc, case = task
+    row: dict[str, Any] = {"i": i, "margin_m": m, "group": group, "case": name}
     try:
         row.update(outcome_row(run_case(sc, case, "iwb", sc.seed)), status="ok")
     except Exception as exc:  # recorded
@@ -81,33 +90,29 @@ def tasks(profile: Path) -> list[tuple[str, str, Scenario, Any]]:
 def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
     """Run every margin; per margin and group: runs, collisions, mean impact speed [km/h],
     brake activations."""
-    rows = []
-    with tempfile.TemporaryDirectory() as tmp, _executor(max(1, workers)) as ex:
+    with tempfile.TemporaryDirectory() as tmp:
+        todo: list[Task] = []
         for m in MARGINS:
             prof = _profile_with(m, Path(tmp))
-            for r in ex.map(_run, tasks(prof), chunksize=4):
-                rows.append({"margin_m": m, **r})
+            todo += [(len(todo) + j, m, *t) for j, t in enumerate(tasks(prof))]
+        rows = sorted(run_tasks(todo, _run, _crashed, workers=workers), key=lambda r: r["i"])
     df = pd.DataFrame(rows)
     ok = df[df["status"] == "ok"]
+    ok = ok.assign(hit_impact=ok["impact_speed_kmh"].where(ok["collision"] == 1))
     summary = (
         ok.groupby(["group", "margin_m"], sort=False)
         .agg(
             runs=("case", "size"),
             collisions=("collision", "sum"),
-            mean_impact_kmh=(
-                "impact_speed_kmh",
-                lambda s: (
-                    round(float(s[ok.loc[s.index, "collision"] == 1].mean()), 2)
-                    if (ok.loc[s.index, "collision"] == 1).any()
-                    else 0.0
-                ),
-            ),
+            mean_impact_kmh=("hit_impact", "mean"),
             activations=("braked", "sum"),
         )
         .reset_index()
     )
+    summary["mean_impact_kmh"] = summary["mean_impact_kmh"].round(2).fillna(0.0)
+    failed = df[df["status"] != "ok"].groupby(["group", "margin_m"], sort=False).size()
     summary["failed"] = [
-        int(((df["group"] == g) & (df["margin_m"] == m) & (df["status"] != "ok")).sum())
+        int(failed.get((g, m), 0))
         for g, m in zip(summary["group"], summary["margin_m"], strict=True)
     ]
     out.parent.mkdir(parents=True, exist_ok=True)

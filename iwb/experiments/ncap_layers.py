@@ -34,7 +34,6 @@ the most this suite can show. Tables: ``results/ncap/layers/<scenario>_<variant>
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -61,21 +60,26 @@ MIN_STANDARD_SHARE = 0.5
 @dataclass(frozen=True, slots=True)
 class Variant:
     """One perturbation of a standard cell: its layer, name, criterion (``not_red`` or
-    ``same_or_better``) and whether it counts for points (the mirrored headings do not)."""
+    ``same_or_better``), whether it counts for points (the mirrored headings do not), and
+    what it changes: the pedestrian's speed [km/h], its heading [deg], the share of its
+    distance to the impact point it starts at."""
 
     layer: str
     name: str
     criterion: str
     counts: bool = True
+    d_speed_kmh: float = 0.0
+    heading_deg: float = 0.0
+    start_share: float = 1.0
 
 
-SPEED_UP = Variant("speed", "ped+3kmh", "not_red")
-SPEED_DOWN = Variant("speed", "ped-2kmh", "same_or_better")
-START = Variant("initial_position", "start-25pct", "not_red")
-HEAD_M10 = Variant("heading", "heading-10deg", "same_or_better")
-HEAD_P20 = Variant("heading", "heading+20deg", "same_or_better")
-HEAD_P10 = Variant("heading", "heading+10deg", "same_or_better", counts=False)
-HEAD_M20 = Variant("heading", "heading-20deg", "same_or_better", counts=False)
+SPEED_UP = Variant("speed", "ped+3kmh", "not_red", d_speed_kmh=3.0)
+SPEED_DOWN = Variant("speed", "ped-2kmh", "same_or_better", d_speed_kmh=-2.0)
+START = Variant("initial_position", "start-25pct", "not_red", start_share=0.75)
+HEAD_M10 = Variant("heading", "heading-10deg", "same_or_better", heading_deg=-10.0)
+HEAD_P20 = Variant("heading", "heading+20deg", "same_or_better", heading_deg=20.0)
+HEAD_P10 = Variant("heading", "heading+10deg", "same_or_better", False, heading_deg=10.0)
+HEAD_M20 = Variant("heading", "heading-20deg", "same_or_better", False, heading_deg=-20.0)
 LAYERS: dict[str, tuple[Variant, ...]] = {
     "cpna": (SPEED_UP, SPEED_DOWN, START, HEAD_M10, HEAD_P20, HEAD_P10, HEAD_M20),
     "cpfa": (SPEED_UP, SPEED_DOWN, START, HEAD_M10, HEAD_P20, HEAD_P10, HEAD_M20),
@@ -87,22 +91,20 @@ LAYERS: dict[str, tuple[Variant, ...]] = {
 def perturb(case: Case, variant: Variant, half_width_m: float) -> Case:
     """The case with one variant applied; the pedestrian still reaches the conflict point
     when the car does (:mod:`iwb.cases`)."""
-    change: dict[str, Callable[[Case], dict[str, Any]]] = {
-        "ped+3kmh": lambda c: {"ped_speed_mps": round(c.ped_speed_mps + kmh_to_mps(3.0), 4)},
-        "ped-2kmh": lambda c: {"ped_speed_mps": round(c.ped_speed_mps - kmh_to_mps(2.0), 4)},
-        "heading-10deg": lambda c: {"ped_heading_deg": -10.0},
-        "heading+20deg": lambda c: {"ped_heading_deg": 20.0},
-        "heading+10deg": lambda c: {"ped_heading_deg": 10.0},
-        "heading-20deg": lambda c: {"ped_heading_deg": -20.0},
-    }
-    if variant.name == "start-25pct":
+    out = case
+    if variant.d_speed_kmh:
+        speed = round(case.ped_speed_mps + kmh_to_mps(variant.d_speed_kmh), 4)
+        out = dataclasses.replace(out, ped_speed_mps=speed)
+    if variant.heading_deg:
+        out = dataclasses.replace(out, ped_heading_deg=variant.heading_deg)
+    if variant.start_share != 1.0:
         # The distance to the impact point (lateral start + the impact point's offset towards
-        # the pedestrian's side) 25 % shorter.
+        # the pedestrian's side, as iwb.cases places it) scaled by start_share.
         off = case.impact_offset_m + (case.impact_pct / 100.0 - 0.5) * 2.0 * half_width_m
         side = off if case.ped_side == "right" else -off
         d = case.ped_lateral_start_m + side
-        return dataclasses.replace(case, ped_lateral_start_m=round(0.75 * d - side, 4))
-    return dataclasses.replace(case, **change[variant.name](case))
+        out = dataclasses.replace(out, ped_lateral_start_m=round(variant.start_share * d - side, 4))
+    return out
 
 
 def layer_scenario(base: Scenario, scen: str, variant: Variant) -> Scenario:
