@@ -21,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import re
 import typing
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -121,6 +122,8 @@ class Case:
 
 CASE_FIELDS = tuple(f.name for f in dataclasses.fields(Case))
 _TWICE = "(its runs would be counted twice)"
+_STEM = re.compile(r"(?!.*\.\.)[A-Za-z0-9][A-Za-z0-9_.+-]*")
+"""A scenario ``name``: a plain file stem (it names the default table, results/NAME.csv)."""
 Grid = tuple[tuple[str, tuple[Any, ...]], ...]
 
 
@@ -155,6 +158,8 @@ class Scenario:
     """A validated scenario file (the TOML keys are the field names)."""
 
     name: str
+    """A plain file stem (letters, digits, ``_``, ``-``, ``+``, ``.``; no ``..``): run ids and the
+    default table ``results/NAME.csv`` are made from it."""
     net: str
     """A shipped net's name (``{radius_m}`` is filled per case) or a ``.net.xml`` path,
     relative to the scenario file."""
@@ -186,18 +191,26 @@ class Scenario:
     """The file it was loaded from."""
 
     def __post_init__(self) -> None:
+        if not (isinstance(self.name, str) and _STEM.fullmatch(self.name)):
+            raise ConfigError(
+                f"key 'name' must be a plain file stem (letters, digits, '_', '-', '+', '.'; no "
+                f"path, no '..'), got {self.name!r}"
+            )
         if not self.route:
             raise ConfigError("key 'route' must be a non-empty list of edge ids")
         if not self.controllers:
             raise ConfigError("key 'controllers' must be a non-empty list (0 runs)")
+        canonical: list[str] = []
         for i, name in enumerate(self.controllers):
             try:
-                check_name(name)
+                canon = check_name(name)
             except ConfigError as exc:
                 raise ConfigError(f"key 'controllers[{i}]': {exc}") from None
-            if name in self.controllers[:i]:
-                j = self.controllers.index(name)
-                raise ConfigError(f"key 'controllers[{i}]' repeats controllers[{j}] {_TWICE}")
+            if canon in canonical:
+                j = canonical.index(canon)
+                same = "" if name == self.controllers[j] else f" ({name!r} is {canon!r})"
+                raise ConfigError(f"key 'controllers[{i}]' repeats controllers[{j}]{same} {_TWICE}")
+            canonical.append(canon)
         for key, values in self.grid:
             for i, v in enumerate(values):
                 try:

@@ -2,12 +2,16 @@
 # Compare iwb's Euro NCAP colour bands (iwb/experiments/ncap_points.py) with Euro NCAP's own
 # rating calculator (PyPI euroncap-rating-2026, which pins pandas < 3 and so cannot share the
 # project's venv): colours of CPNA, CPLA and CPTA cells at every test speed for impact speeds
-# 0..70 km/h in 0.1 km/h steps. Needs `make test`'s .venv; builds its own venv under /tmp.
+# 0..70 km/h in 0.1 km/h steps. Needs `make test`'s .venv; builds the calculator's venv in a
+# private temporary folder (mktemp -d, mode 0700, removed on exit), or re-uses the venv at
+# $ENC_VENV when that is set (created there if it has no bin/python).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ENC=${ENC_VENV:-/tmp/iwb-encvenv}
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/iwb-ncap-check.XXXXXXXXXX")
+trap 'rm -rf -- "$WORK"' EXIT
+ENC=${ENC_VENV:-$WORK/venv}
 [ -x "$ENC/bin/python" ] || { python3 -m venv "$ENC"; "$ENC/bin/pip" install -q euroncap-rating-2026==5.4.9; }
-GRID=$(mktemp)
+GRID=$WORK/grid.csv
 "$ENC/bin/python" - > "$GRID" <<'PY'
 import csv, logging, sys
 logging.disable(logging.CRITICAL)

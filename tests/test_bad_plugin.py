@@ -205,6 +205,7 @@ def test_attach_uses_the_sumo_ego_profile_by_default(tmp_path: Path) -> None:
         plugin = attach(sim, "ego")
         assert plugin.settings.profile.name == "sumo_ego"
         assert plugin.ego.controller.profile.name == "sumo_ego"  # type: ignore[attr-defined]
+        plugin.detach()  # one plug-in per vehicle
         thesis = attach(sim, "ego", profile=load_profile("carmaker_demo"), controller="none")
         assert thesis.settings.profile.name == "carmaker_demo"
 

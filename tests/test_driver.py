@@ -138,7 +138,7 @@ def test_iwb_brakes_for_the_walker_and_the_car_moves_off_again(tmp_path: Path) -
     acts = out.activations
     assert acts and acts[0].trigger_id == "w" and acts[0].speed_at_onset_mps > 5.0
     assert out.t_brake_s == acts[0].t_onset_s and out.t_stop_s == acts[0].t_stop_s
-    for a in acts[:-1]:
+    for a in acts:  # every activation stopped the car and handed it back
         assert a.t_onset_s < a.t_stop_s < a.t_restart_s
     # Handed back at least 0.5 s after the stop, once the way is clear; then it drives on.
     last = acts[-1]

@@ -54,13 +54,22 @@ def _random_case(rng: np.random.Generator) -> tuple[EgoState, np.ndarray]:
     return ego, peds
 
 
+MAX_ULP = 4
+"""Floats of the compiled and the numpy path (two code paths, libm's and numpy's sin/cos):
+equal to within this many ulps (bit identity depends on the CPU and the builds)."""
+ABS_M = 1e-9
+"""Predicted distances [m] and times [s] of the two paths: equal to within this (a distance
+near 0 is a difference of terms of ~10-100 m, so its ulps say nothing there)."""
+
+
 def _same(a: object, b: object) -> None:
+    """The same decisions (flags exactly) and the same floats to within ABS_M."""
     for f in ("information", "warning", "braking", "brake_onset", "trigger", "trigger_id"):
         assert getattr(a, f) == getattr(b, f), f
     for f in ("info", "warn", "brake"):
         assert np.array_equal(getattr(a, f), getattr(b, f)), f
     for f in ("min_distance_m", "t_min_s", "brake_min_distance_m", "t_f_s", "a_exp_mps2"):
-        assert getattr(a, f) == pytest.approx(getattr(b, f), abs=1e-9), f
+        assert getattr(a, f) == pytest.approx(getattr(b, f), abs=ABS_M), f
 
 
 def test_random_states_same_decisions() -> None:
@@ -93,9 +102,19 @@ def test_ttc_baseline_same_triggers_with_the_compiled_check() -> None:
 
 
 def test_closed_loop_grid_identical() -> None:
+    """The same closed-loop outcomes: contact and the braking step exactly (decisions), the
+    rest to within MAX_ULP (computed by the same loop from those decisions)."""
     a = demo_grid(PROFILE, FAST)
     b = demo_grid(PROFILE, SLOW)
-    assert a == b
+    assert len(a) == len(b) == 30
+    for (va, pa, fa, na), (vb, pb, fb, nb) in zip(a, b, strict=True):
+        assert (va, pa) == (vb, pb)
+        for ra, rb in ((fa, fb), (na, nb)):
+            assert (ra.contact, ra.t_brake_s) == (rb.contact, rb.t_brake_s), (va, pa)
+            floats = ("impact_speed_mps", "min_distance_m", "v_brake_mps", "x_final_m")
+            np.testing.assert_array_max_ulp(
+                [getattr(ra, f) for f in floats], [getattr(rb, f) for f in floats], MAX_ULP
+            )
 
 
 def test_pose_kernel_matches_numpy_prediction() -> None:
@@ -124,7 +143,7 @@ def test_pose_kernel_matches_numpy_prediction() -> None:
                 poses,
             )
             assert n == pred.k_s.shape[0]
-            assert np.array_equal(poses[:n, 0], pred.k_s)
+            np.testing.assert_array_max_ulp(poses[:n, 0], pred.k_s, MAX_ULP)
             assert np.allclose(poses[:n, 1], pred.x, rtol=0, atol=1e-12)
             assert np.allclose(poses[:n, 2], pred.y, rtol=0, atol=1e-12)
             assert np.allclose(poses[:n, 3], pred.psi, rtol=0, atol=1e-12)

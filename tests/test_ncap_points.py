@@ -36,6 +36,11 @@ def test_colour_bands(car: float, impact: float, expected: str) -> None:
 def test_turning_cells_are_avoid_or_fail_and_bad_speeds_are_rejected() -> None:
     assert npts.colour(20, 0.0, turning=True) == "green"
     assert npts.colour(20, 0.1, turning=True) == "red"
+    # at 25 km/h (CPTA's extended row) the turning rule decides: brown when not turning
+    assert npts.colour(25, 5.0) == "brown" and npts.colour(25, 5.0, turning=True) == "red"
+    cpta = npts.cells(pd.DataFrame([_row("x", 25, 50, 5.0, "cpta_far")]), "cpta_far")
+    assert cpta.colour.item() == "red" and cpta.range.item() == "extended"
+    assert npts.points(cpta).iloc[0].extended_points == 0.0
     with pytest.raises(ValueError, match="finite speeds"):
         npts.colour(float("nan"), 0.0)
 

@@ -60,7 +60,10 @@ def test_perfect_knowledge_gives_iwbs_decisions() -> None:
         ids = [f"p{i}" for i in range(peds.shape[0])]
         a, b = iwb.step(ego, peds, ids), rob.step(ego, peds, ids)
         assert (a.info == b.info).all() and (a.warn == b.warn).all() and (a.brake == b.brake).all()
-        assert a.trigger_id == b.trigger_id and a.min_distance_m == b.min_distance_m
+        assert a.trigger_id == b.trigger_id
+        # the same Warning kernel with numba; the numpy modules against the plain-Python kernel
+        # without it (two code paths): 1e-9 m
+        assert a.min_distance_m == pytest.approx(b.min_distance_m, abs=1e-9)
         same += int(a.brake.any())
     assert same > 20  # the comparison covers braking decisions
 

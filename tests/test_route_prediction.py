@@ -114,11 +114,15 @@ def _turning_path(ego: EgoState, rng: np.random.Generator) -> PathAhead:
     return PathAhead.from_points(world, heading_window_m=float(rng.choice([0.0, 4.0])))
 
 
-def _same(a: Decision, b: Decision) -> None:
+def _same(a: Decision, b: Decision, abs_tol: float = 0.0) -> None:
+    """Every field equal; floats to within ``abs_tol`` (0: bit-identical, for the same code
+    path run twice)."""
     for f in fields(Decision):
         va, vb = getattr(a, f.name), getattr(b, f.name)
         if isinstance(va, np.ndarray):
             assert np.array_equal(va, vb), f.name
+        elif isinstance(va, float) and abs_tol > 0.0:
+            assert va == pytest.approx(vb, abs=abs_tol, nan_ok=True), f.name
         else:
             assert va == vb or (va != va and vb != vb), f.name
 
@@ -155,7 +159,7 @@ def test_route_numba_equals_numpy() -> None:
         ego, peds = _random_state(rng)
         path = _turning_path(ego, rng)
         a, b = fast.step(ego, peds, path=path), slow.step(ego, peds, path=path)
-        _same(a, b)
+        _same(a, b, abs_tol=1e-9)  # two code paths: distances [m] and times [s] to 1e-9
         braked += bool(a.brake.any())
     assert braked > 10
 

@@ -222,6 +222,32 @@ def test_tracker_matches_filterpy() -> None:
         t += 0.05 if k % 3 else 0.1  # uneven frame times
     sd = np.sqrt(np.diag(bank.p["p"]))[2:]
     assert np.all(np.abs(bank.x["p"][2:] - [1.2, 0.5]) < 3 * sd)  # consistent with its P
+    # TrackBank.predict (latency compensation) is filterpy's predict too, process noise included
+    for dt in (0.01, 0.37):
+        _, xs, ps, _ = bank.predict(t_prev + dt)
+        f, q = cv_transition(dt)
+        x_ref, p_ref = filterpy.predict(bank.x["p"], bank.p["p"], f, 0.49 * q)
+        assert xs[0] == pytest.approx(x_ref, abs=1e-9) and ps[0] == pytest.approx(p_ref, abs=1e-9)
+
+
+def test_prediction_adds_the_white_noise_acceleration() -> None:
+    """predict(t) = F P F' + sigma_a^2 Q(dt) (cv_transition's docstring, written out here):
+    the velocity variance grows by sigma_a^2 dt^2, which F P F' alone leaves unchanged."""
+    sigma_a, dt = 0.7, 0.4
+    bank = TrackBank(TrackerSpec(accel_sigma_mps2=sigma_a), vp_max_mps=4.0)
+    z = np.array([3.0, -1.0, 1.2, 0.5])
+    bank.update([Measurement("p", 0.0, 0.0, z, 0.3, 0.2, 0.1, 1)])
+    p0 = bank.p["p"]
+    _, xs, ps, ages = bank.predict(dt)
+    f = np.eye(4)
+    f[0, 2] = f[1, 3] = dt
+    a, b, c = dt**4 / 4, dt**3 / 2, dt**2
+    q = np.array([[a, 0, b, 0], [0, a, 0, b], [b, 0, c, 0], [0, b, 0, c]])
+    assert ages[0] == dt and xs[0] == pytest.approx(f @ z, rel=1e-12)
+    # another summation order than TrackBank's: 1e-12 relative (entries ~0.01-1)
+    assert ps[0] == pytest.approx(f @ p0 @ f.T + sigma_a**2 * q, rel=1e-12, abs=1e-15)
+    vel_growth = np.diag(ps[0])[2:] - np.diag(p0)[2:]
+    assert vel_growth == pytest.approx([(sigma_a * dt) ** 2] * 2, rel=1e-9)
 
 
 def test_tracker_compensates_latency_and_drops_stale_and_old_tracks() -> None:

@@ -38,6 +38,9 @@ from iwb.sumo.plugin import attach
 CONFIG = IWBConfig()
 VP_MAX = CONFIG.vp_max_mps
 DT = CONFIG.ts_s
+MAX_ULP = 4
+"""numpy's hypot/arctan2 (WalkerTracker) against math's (PedestrianTracker): two libm builds,
+which may differ in the last bit depending on the CPU (e.g. 1 ulp in a heading on AVX-512)."""
 
 
 class Recording:
@@ -187,6 +190,27 @@ def test_walker_states_are_bounded_and_follow_sumo_heading() -> None:
     assert s5[0, 3] == pytest.approx(1.3) and tr2.jumps == 0
 
 
+def test_walker_tracker_uses_the_walking_area_excess_of_the_bound() -> None:
+    """The tracker's bound is walker_speed_bound with its 1.1 walking-area factor: at SUMO's
+    1.3 m/s a walker moving 1.63 m/s is motion (hypot(1.1 * 1.3, 0.7) + 0.1 = 1.69 m/s; it
+    would be a jump at hypot(1.3, 0.7) + 0.1 = 1.58 m/s), at 1.72 m/s it is a jump."""
+    kin = {"w": (0.0, 1.3)}
+    for speed, jumps in ((1.63, 0), (1.72, 1)):
+        tr = WalkerTracker(VP_MAX)
+        tr.update(0.01, {"w": (0.0, 0.0)}, kin, kin)
+        _, s1 = tr.update(0.02, {"w": (speed * DT, 0.0)}, {}, kin)
+        assert tr.jumps == jumps
+        assert s1[0, 3] == pytest.approx(1.3 if jumps else speed)
+    # the array form (the tracker's) is the scalar one elementwise (numpy both: MAX_ULP for
+    # numpy's scalar and vector loops)
+    v = np.array([0.0, 1.3, 2.0, 10.0, math.nan])
+    bounds = walker_speed_bound(v, VP_MAX)
+    assert bounds.shape == v.shape and math.isnan(bounds[-1])
+    scalars = np.array([walker_speed_bound(float(s), VP_MAX) for s in v])
+    np.testing.assert_array_max_ulp(bounds, scalars, maxulp=MAX_ULP)
+    assert walker_speed_bound(1.3, VP_MAX) == pytest.approx(math.hypot(1.43, 0.7) + 0.1)
+
+
 def test_perceive_uses_the_walker_tracker_only_with_sumo_kinematics() -> None:
     far = 0.5  # 0.5 m in 0.01 s: a jump for a walker
     with_sumo = Perceive()
@@ -209,13 +233,14 @@ def test_perceive_uses_the_walker_tracker_only_with_sumo_kinematics() -> None:
 
 
 def test_scripted_pedestrians_keep_the_exact_backward_difference() -> None:
-    """NaN SUMO kinematics (scripted): bit-identical to PedestrianTracker, also for jumps and
-    speeds above vp_max (their positions are exact)."""
+    """NaN SUMO kinematics (scripted): PedestrianTracker's backward difference to within
+    MAX_ULP ulps, also for jumps and speeds above vp_max (their positions are exact)."""
     script = PedestrianScript(
         "s", 0.0, -5.0, (Leg(0.0, 1.4, math.pi / 2), Leg(1.0, 6.0, 0.3), Leg(2.0, 0.0, 0.0))
     )
     old, new = PedestrianTracker(), WalkerTracker(VP_MAX)
     nan = {"s": (math.nan, math.nan)}
+    top = 0.0
     for k in range(1, 300):
         t = k * DT
         x, y, phi, vp = script.state(t)
@@ -223,8 +248,9 @@ def test_scripted_pedestrians_keep_the_exact_backward_difference() -> None:
         pos = {"s": (x, y)} if k != 150 else {"s": (x + 3.0, y)}  # a jump: kept as is
         _, a = old.update(t, pos, first)
         _, b = new.update(t, pos, first, nan)
-        assert a.tobytes() == b.tobytes()
-    assert new.jumps == 0
+        np.testing.assert_array_max_ulp(a, b, maxulp=MAX_ULP)
+        top = max(top, float(b[0, 3]))
+    assert new.jumps == 0 and top > 50 * VP_MAX  # the 3 m jump in 0.01 s passed through
 
 
 def _busy_info(adaptive: bool) -> tuple[set[tuple[float, str]], int, list[tuple[float, str]]]:

@@ -244,7 +244,8 @@ def check_compiled(
     margin_m: float,
 ) -> CheckResult:
     """:func:`iwb.core.modules.check` of ``peds[cand]`` with the compiled
-    ``kernels.check_candidates`` (the same results, bit for bit)."""
+    ``kernels.check_candidates`` (the same operations in the same order; distances and times
+    equal to within rounding, not always bit for bit)."""
     n, c = pred.k_s.shape[0], cand.shape[0]
     poses = np.empty((n, 6))
     poses[:, 0], poses[:, 1], poses[:, 2], poses[:, 3] = pred.k_s, pred.x, pred.y, pred.psi

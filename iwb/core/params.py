@@ -295,6 +295,10 @@ def _coerce(tp: Any, value: Any, key: str, where: str) -> Any:
         if len(options) != 1:
             raise TypeError(f"unsupported union type for {key}")
         return _coerce(options[0], value, key, where)  # TOML has no null: a value is given
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(f"key '{key}' must be true or false{src}, got {value!r}")
+        return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ConfigError(f"key '{key}' must be a number{src}, got {value!r}")

@@ -6,8 +6,8 @@ pedestrians the system sees) and a tracker (their speed and direction) and hands
 :class:`Percept` to the controller. Today's models: :class:`PerfectPerception` (every pedestrian
 in range, e.g. V2X) and :class:`Occlusion` (an onboard line of sight blocked by obstacles).
 Trackers: :class:`WalkerTracker` when the observation carries the simulator's own walker
-kinematics (the SUMO plug-in's; without them it is exactly :class:`PedestrianTracker`'s
-backward difference, which stays as the positions-only reference). See
+kinematics (the SUMO plug-in's; without them it is :class:`PedestrianTracker`'s backward
+difference, vectorised, which stays as the positions-only reference). See
 docs/sumo.md sections 2 and 2.2.
 """
 
@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -182,13 +182,21 @@ class PedestrianTracker:
         return ids, out
 
 
-def walker_speed_bound(sumo_speed_mps: float, vp_max_mps: float) -> float:
+@overload
+def walker_speed_bound(sumo_speed_mps: float, vp_max_mps: float) -> float: ...
+@overload
+def walker_speed_bound(sumo_speed_mps: FloatArray, vp_max_mps: float) -> FloatArray: ...
+def walker_speed_bound(sumo_speed_mps: float | FloatArray, vp_max_mps: float) -> float | FloatArray:
     """Fastest plausible xy speed [m/s] of a SUMO walker whose along-path speed is
-    ``sumo_speed_mps``: ``min(vp_max, hypot(1.1 v_sumo, 0.7 m/s) + 0.1 m/s)`` (walking-area
-    excess and one stripe change sideways, :data:`PATH_SPEED_FACTOR`,
-    :data:`STRIPE_SPEED_MPS`, :data:`SPEED_TOL_MPS`), never above ``vp_max_mps``."""
-    bound = math.hypot(PATH_SPEED_FACTOR * sumo_speed_mps, STRIPE_SPEED_MPS) + SPEED_TOL_MPS
-    return min(vp_max_mps, bound)
+    ``sumo_speed_mps`` (a float, or an array: elementwise): ``min(vp_max, hypot(1.1 v_sumo,
+    0.7 m/s) + 0.1 m/s)`` (walking-area excess and one stripe change sideways,
+    :data:`PATH_SPEED_FACTOR`, :data:`STRIPE_SPEED_MPS`, :data:`SPEED_TOL_MPS`), never above
+    ``vp_max_mps``; NaN for a NaN speed. :meth:`WalkerTracker.track` calls it on arrays."""
+    v = np.asarray(sumo_speed_mps, dtype=np.float64)
+    bound = np.minimum(
+        np.hypot(PATH_SPEED_FACTOR * v, STRIPE_SPEED_MPS) + SPEED_TOL_MPS, vp_max_mps
+    )
+    return float(bound) if bound.ndim == 0 else bound
 
 
 class WalkerTracker:
@@ -199,8 +207,9 @@ class WalkerTracker:
     ``update(t, positions, first_sight, sumo)``: as :meth:`PedestrianTracker.update`, plus
     ``sumo`` (heading rad, along-path speed m/s) by id for simulator-driven walkers.
 
-    - Pedestrians not in ``sumo`` (or with a NaN speed: scripted, exact positions) get exactly
-      :class:`PedestrianTracker`'s backward difference, bit for bit.
+    - Pedestrians not in ``sumo`` (or with a NaN speed: scripted, exact positions) get
+      :class:`PedestrianTracker`'s backward difference (the same formula with numpy's hypot
+      and arctan2, which may differ from math's in the last bit, depending on CPU and build).
     - Walkers: the displacement speed ``d = |dxy| / dt`` since the last sighting counts as
       motion only when ``d <= walker_speed_bound(v_sumo, vp_max)`` (SUMO's along-path speed,
       10 % more on walking areas, a stripe change sideways; at most ``vp_max_mps``); then the
@@ -250,7 +259,8 @@ class WalkerTracker:
         """The (N, 4) states of pedestrians ``ids`` (unique) at ``xy`` (N, 2), with the
         simulator's heading and speed (N,) (NaN speed: none, exact positions) and
         ``first_sight(id)`` -> (phi, vp) or None ((0, 0)) for those not seen before;
-        vectorised (numpy's hypot, arctan2 and division give the same bits as math's)."""
+        vectorised (numpy's hypot and arctan2: within a few ulps of :class:`PedestrianTracker`'s
+        math ones, not always bit-identical)."""
         n = len(ids)
         row = self._row
         prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
@@ -273,10 +283,7 @@ class WalkerTracker:
                 d_speed = dist / (t_s - pt)
                 phi = np.where(dist > MOVED_EPS_M, np.arctan2(dy, dx), pphi)  # exact positions
                 vp = d_speed
-                bound = np.minimum(
-                    np.hypot(PATH_SPEED_FACTOR * sumo_speed_mps, STRIPE_SPEED_MPS) + SPEED_TOL_MPS,
-                    self.vp_max_mps,
-                )  # walker_speed_bound, vectorised
+                bound = walker_speed_bound(sumo_speed_mps, self.vp_max_mps)
                 ok = d_speed <= bound
                 jump = known & kin & ~ok
                 self.jumps += int(jump.sum())

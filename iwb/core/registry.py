@@ -10,7 +10,13 @@ the route ahead, which the plug-in takes from SUMO; docs/model.md section 8.3), 
 system: the unassisted driver), ``oracle``
 (full braking from the pedestrian's sudden change on: the best any system could do, which
 decides "physically unavoidable"), ``rss`` (the Autoware-style stop rule), ``ttc<T>`` (e.g.
-``ttc1.5``: classic TTC AEB with threshold T seconds).
+``ttc1.5``: classic TTC AEB with threshold T seconds, 0 < T <= 60).
+
+A TTC name has one canonical spelling: T written as the shortest decimal that reads back as
+the same number, with at least one digit after the point (``ttc1.50``, ``ttc01.5`` ->
+``ttc1.5``; ``ttc2`` -> ``ttc2.0``). :func:`check_name` returns it, so that scenario
+validation catches the same controller under two spellings as listed twice (the scenario
+keeps the spelling it was written with; every name in the shipped results is canonical).
 """
 
 from __future__ import annotations
@@ -20,6 +26,8 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+
+import numpy as np
 
 from iwb.core.baselines import BrakeFromTime, RSSController, TTCController
 from iwb.core.controller import IWBController
@@ -57,31 +65,52 @@ CONTROLLERS: dict[str, Factory] = {
 }
 """Fixed names -> factories (profile, config, run context) -> controller."""
 _TTC = re.compile(r"ttc(\d+(\.\d+)?)")
+TTC_MAX_S = 60.0
+"""Largest TTC threshold [s] of a ``ttc<T>`` name (the longest case ttc_s of a scenario)."""
 KNOWN = (*CONTROLLERS, "ttc<seconds>")
 """Every accepted name form, for messages."""
 
 
-def _factory(name: str) -> Factory | None:
-    if name in CONTROLLERS:
-        return CONTROLLERS[name]
+def _ttc_name(threshold_s: float) -> str:
+    """The canonical name of a TTC threshold (module docstring)."""
+    return "ttc" + np.format_float_positional(threshold_s, unique=True, trim="0")
+
+
+def _ttc_threshold_s(name: str) -> float | None:
+    """The threshold [s] of a ``ttc<T>`` name, None for other names; ConfigError naming the
+    name when T is not in (0, TTC_MAX_S]."""
     m = _TTC.fullmatch(name)
     if m is None:
         return None
     threshold_s = float(m.group(1))
-    return lambda p, c, r: TTCController(p, c, threshold_s)
+    if not 0.0 < threshold_s <= TTC_MAX_S:
+        raise ConfigError(
+            f"controller {name!r}: the TTC threshold must be in (0, {TTC_MAX_S:g}] s "
+            "(ttc<seconds>, e.g. ttc1.5)"
+        )
+    return threshold_s
 
 
 def check_name(name: object) -> str:
-    """``name`` if it names a controller; ConfigError listing the known names otherwise."""
-    if not isinstance(name, str) or _factory(name) is None:
-        raise ConfigError(f"unknown controller {name!r} (known: {', '.join(KNOWN)})")
-    return name
+    """The canonical spelling of controller ``name`` (module docstring); ConfigError listing
+    the known names for an unknown one, or naming a TTC threshold out of range."""
+    if isinstance(name, str):
+        if name in CONTROLLERS:
+            return name
+        threshold_s = _ttc_threshold_s(name)
+        if threshold_s is not None:
+            return _ttc_name(threshold_s)
+    raise ConfigError(f"unknown controller {name!r} (known: {', '.join(KNOWN)})")
 
 
 def make_controller(
     name: str, profile: VehicleProfile, config: IWBConfig, run: RunContext | None = None
 ) -> Controller:
-    """A fresh controller ``name`` for one run."""
-    factory = _factory(check_name(name))
-    assert factory is not None
-    return factory(profile, config, run if run is not None else RunContext())
+    """A fresh controller ``name`` (any accepted spelling) for one run."""
+    canonical = check_name(name)
+    run = run if run is not None else RunContext()
+    if canonical in CONTROLLERS:
+        return CONTROLLERS[canonical](profile, config, run)
+    threshold_s = _ttc_threshold_s(canonical)
+    assert threshold_s is not None
+    return TTCController(profile, config, threshold_s)

@@ -23,6 +23,7 @@ With perfect knowledge (no sensing, zero bounds) its decisions are IWB's.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
@@ -42,7 +43,7 @@ from iwb.core.params import IWBConfig, VehicleProfile
 from iwb.core.perception import Percept
 from iwb.core.risk import collision_probability
 from iwb.core.sensing import SensingSpec
-from iwb.core.state import EgoState, FloatArray, check_step_inputs
+from iwb.core.state import EgoState, FloatArray, StateError, check_step_inputs
 
 INFO_SIGMA = 3.5
 """Bounds from Gaussian errors: this many standard deviations (a 2-D error exceeds 3.5 sigma
@@ -76,6 +77,14 @@ class UncertaintyBounds:
     """The track's covariance is propagated at most this long [s] for the inflation (0: the
     current covariance; propagating the velocity's over the time to reach the pedestrian made
     the disc metres wide at V2X's message gaps and braked for every kerb stop)."""
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(
+                    f"UncertaintyBounds.{f.name} must be finite and >= 0, got {value!r}"
+                )
 
     @classmethod
     def from_sensing(cls, spec: SensingSpec, n_sigma: float = INFO_SIGMA) -> UncertaintyBounds:
@@ -214,6 +223,25 @@ def robust_terms(
             lam = 0.5 * tr + math.sqrt(max(0.25 * tr * tr - det, 0.0))
             infl += warn_sigma * math.sqrt(max(lam, 0.0))
         out[i, 2] = infl
+
+
+def check_tracks(percept: Percept, n: int) -> None:
+    """Every track's covariance, age and last measured position finite. A NaN there would make
+    the Information and Warning/Braking tests compare NaN, which is always false: the
+    pedestrian would silently never be braked for. StateError naming it instead."""
+    parts = (("covariance", percept.cov), ("age", percept.age_s), ("position", percept.meas_xy))
+    for what, values in parts:
+        if values is None:
+            continue
+        rows = np.asarray(values, dtype=np.float64).reshape(n, -1)
+        bad = ~np.isfinite(rows).all(axis=1)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            pid = percept.ped_ids[i] if i < len(percept.ped_ids) else i
+            raise StateError(
+                f"iwb_robust: pedestrian {pid!r} has a non-finite track {what} "
+                f"{rows[i].tolist()} (refusing to decide without it)"
+            )
 
 
 class RobustInformation:
@@ -406,6 +434,7 @@ class RobustIWBController:
             v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
             n_k = grid_points(t_f, cfg.ts_s)
             reg = self.info.region(v_lo, v_hi, n_k)
+            check_tracks(percept, n)
             cov = percept.cov
             terms = np.empty((n, 3))
             robust_terms(
@@ -432,6 +461,13 @@ class RobustIWBController:
                 n_k,
                 terms,
             )
+            if not np.isfinite(terms[:, 2]).all():
+                i = int(np.flatnonzero(~np.isfinite(terms[:, 2]))[0])
+                pid = percept.ped_ids[i] if i < len(percept.ped_ids) else i
+                raise StateError(
+                    f"iwb_robust: pedestrian {pid!r} has a non-finite disc inflation "
+                    f"{float(terms[i, 2])!r} m (its track covariance overflows)"
+                )
             info_on = terms[:, 0] > 0.5
             self.risk = terms[:, 1].astype(np.int64)
             cand = np.flatnonzero(info_on)

@@ -27,6 +27,7 @@ controllers on the same seed see the same noise until their trajectories differ.
 from __future__ import annotations
 
 import math
+import os
 import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -47,6 +48,33 @@ TRACK_TIMEOUT_S = 1.0
 def _check(cond: bool, key: str, what: str, value: object) -> None:
     if not cond:
         raise ConfigError(f"key '{key}' must be {what}, got {value!r}")
+
+
+Bound = tuple[str, float, float, str, str]
+"""A numeric key's range: (key, low, high, unit, interval ``"[]"``, ``"(]"`` or ``"[)"``)."""
+
+
+def _check_bounds(spec: object, bounds: Sequence[Bound]) -> None:
+    """Each key of ``spec`` a finite number in its range (docs/sensing.md section 1, the
+    table of ranges); ConfigError naming the key, its value and the range."""
+    for key, lo, hi, unit, ends in bounds:
+        value = getattr(spec, key)
+        ok = (
+            isinstance(value, int | float)
+            and not isinstance(value, bool)
+            and math.isfinite(value)
+            and (lo < value if ends[0] == "(" else lo <= value)
+            and (value < hi if ends[1] == ")" else value <= hi)
+        )
+        what = f"in {ends[0]}{lo:g}, {hi:g}{ends[1]}{' ' + unit if unit else ''}"
+        _check(ok, key, what, value)
+
+
+SIGMA_POS_MAX_M = 10.0
+SIGMA_SPEED_MAX_MPS = 10.0
+SIGMA_HEADING_MAX_DEG = 180.0
+DELAY_MAX_S = 2.0
+"""Upper bounds of position, speed and heading noise and of latencies, jitters and delays."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -85,15 +113,24 @@ class OnboardSpec:
     """Line of sight blocked by occluders and other vehicles' footprints."""
 
     def __post_init__(self) -> None:
-        _check(self.range_m > 0, "range_m", "> 0 m", self.range_m)
-        _check(0 < self.fov_deg <= 360, "fov_deg", "in (0, 360] deg", self.fov_deg)
-        _check(self.rate_hz > 0, "rate_hz", "> 0 Hz", self.rate_hz)
-        _check(self.latency_s >= 0, "latency_s", ">= 0 s", self.latency_s)
-        _check(self.jitter_s >= 0, "jitter_s", ">= 0 s", self.jitter_s)
-        for key in ("pos_sigma_m", "speed_sigma_mps", "heading_sigma_deg"):
-            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
-        _check(0 < self.p_detect <= 1, "p_detect", "in (0, 1]", self.p_detect)
-        _check(self.dropout_frames >= 1, "dropout_frames", ">= 1", self.dropout_frames)
+        _check_bounds(
+            self,
+            (
+                ("range_m", 0.0, 500.0, "m", "(]"),
+                ("fov_deg", 0.0, 360.0, "deg", "(]"),
+                ("mount_x_m", -20.0, 20.0, "m", "[]"),
+                ("mount_y_m", -5.0, 5.0, "m", "[]"),
+                ("mount_yaw_deg", -360.0, 360.0, "deg", "[]"),
+                ("rate_hz", 0.0, 1000.0, "Hz", "(]"),
+                ("latency_s", 0.0, DELAY_MAX_S, "s", "[]"),
+                ("jitter_s", 0.0, DELAY_MAX_S, "s", "[]"),
+                ("pos_sigma_m", 0.0, SIGMA_POS_MAX_M, "m", "[]"),
+                ("speed_sigma_mps", 0.0, SIGMA_SPEED_MAX_MPS, "m/s", "[]"),
+                ("heading_sigma_deg", 0.0, SIGMA_HEADING_MAX_DEG, "deg", "[]"),
+                ("p_detect", 0.0, 1.0, "", "(]"),
+                ("dropout_frames", 1.0, 1000.0, "frames", "[]"),
+            ),
+        )
         if self.p_detect < 1:  # the hit -> miss probability must be a probability
             p_hm = (1 - self.p_detect) / (self.p_detect * self.dropout_frames)
             _check(p_hm <= 1, "dropout_frames", "large enough for p_detect", self.dropout_frames)
@@ -129,20 +166,23 @@ class V2XSpec:
     """Heading change [deg] that triggers one."""
 
     def __post_init__(self) -> None:
-        _check(self.range_m > 0, "range_m", "> 0 m", self.range_m)
-        for key in (
-            "latency_s",
-            "jitter_s",
-            "pos_sigma_m",
-            "speed_sigma_mps",
-            "heading_sigma_deg",
-            "d_pos_m",
-            "d_speed_mps",
-            "d_heading_deg",
-        ):
-            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
-        _check(0 <= self.loss < 1, "loss", "in [0, 1)", self.loss)
-        _check(self.t_gen_min_s > 0, "t_gen_min_s", "> 0 s", self.t_gen_min_s)
+        _check_bounds(
+            self,
+            (
+                ("range_m", 0.0, 2000.0, "m", "(]"),
+                ("latency_s", 0.0, DELAY_MAX_S, "s", "[]"),
+                ("jitter_s", 0.0, DELAY_MAX_S, "s", "[]"),
+                ("loss", 0.0, 1.0, "", "[)"),
+                ("pos_sigma_m", 0.0, SIGMA_POS_MAX_M, "m", "[]"),
+                ("speed_sigma_mps", 0.0, SIGMA_SPEED_MAX_MPS, "m/s", "[]"),
+                ("heading_sigma_deg", 0.0, SIGMA_HEADING_MAX_DEG, "deg", "[]"),
+                ("t_gen_min_s", 0.0, 10.0, "s", "(]"),
+                ("t_gen_max_s", 0.0, 60.0, "s", "(]"),
+                ("d_pos_m", 0.0, 100.0, "m", "[]"),
+                ("d_speed_mps", 0.0, 10.0, "m/s", "[]"),
+                ("d_heading_deg", 0.0, 180.0, "deg", "[]"),
+            ),
+        )
         _check(
             self.t_gen_max_s >= self.t_gen_min_s, "t_gen_max_s", ">= t_gen_min_s", self.t_gen_max_s
         )
@@ -164,14 +204,16 @@ class EgoNoiseSpec:
     """Delay [s] from the brake decision to the start of the brake's jerk ramp."""
 
     def __post_init__(self) -> None:
-        for key in (
-            "pos_sigma_m",
-            "heading_sigma_deg",
-            "speed_sigma_mps",
-            "correlation_s",
-            "actuation_delay_s",
-        ):
-            _check(getattr(self, key) >= 0, key, ">= 0", getattr(self, key))
+        _check_bounds(
+            self,
+            (
+                ("pos_sigma_m", 0.0, SIGMA_POS_MAX_M, "m", "[]"),
+                ("heading_sigma_deg", 0.0, SIGMA_HEADING_MAX_DEG, "deg", "[]"),
+                ("speed_sigma_mps", 0.0, SIGMA_SPEED_MAX_MPS, "m/s", "[]"),
+                ("correlation_s", 0.0, 100.0, "s", "[]"),
+                ("actuation_delay_s", 0.0, DELAY_MAX_S, "s", "[]"),
+            ),
+        )
 
     @property
     def noisy(self) -> bool:
@@ -193,11 +235,14 @@ class TrackerSpec:
     """Floor [m/s] of the velocity measurement noise it assumes."""
 
     def __post_init__(self) -> None:
-        _check(self.accel_sigma_mps2 > 0, "accel_sigma_mps2", "> 0", self.accel_sigma_mps2)
-        t = self.timeout_s
-        _check(t is None or t > 0, "timeout_s", "> 0 s", t)
-        _check(self.min_pos_sigma_m > 0, "min_pos_sigma_m", "> 0 m", self.min_pos_sigma_m)
-        _check(self.min_speed_sigma_mps > 0, "min_speed_sigma_mps", "> 0", self.min_speed_sigma_mps)
+        bounds: list[Bound] = [
+            ("accel_sigma_mps2", 0.0, 20.0, "m/s^2", "(]"),
+            ("min_pos_sigma_m", 0.0, SIGMA_POS_MAX_M, "m", "(]"),
+            ("min_speed_sigma_mps", 0.0, SIGMA_SPEED_MAX_MPS, "m/s", "(]"),
+        ]
+        if self.timeout_s is not None:
+            bounds.append(("timeout_s", 0.0, 60.0, "s", "(]"))
+        _check_bounds(self, bounds)
 
 
 @dataclass(frozen=True, slots=True)
@@ -249,7 +294,7 @@ def sensing_from_mapping(data: dict[str, Any], where: str = "") -> SensingSpec:
     return from_mapping(SensingSpec, data, where=where)
 
 
-def load_sensing(path: str | Path) -> SensingSpec:
+def load_sensing(path: str | os.PathLike[str]) -> SensingSpec:
     """Load a sensing spec from a TOML file (``name`` defaults to the file's stem)."""
     p = Path(path)
     data = read_toml(p)

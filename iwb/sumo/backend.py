@@ -9,7 +9,10 @@ SUMO failure modes handled here, each turned into a one-line :class:`SumoError`:
   not well-formed XML, so every input is parsed before SUMO sees it);
 - a SUMO start-up error (unknown node, bad route...): SUMO's own first ``Error:`` line, read
   back from ``--error-log``;
-- a second libsumo simulation in one process (libsumo would silently replace the first).
+- a second libsumo simulation in one process (libsumo would silently replace the first);
+- sumo-gui without a display (Linux: neither DISPLAY nor WAYLAND_DISPLAY set), refused before
+  anything is launched, and a SUMO process that exits at start-up under traci, reported at
+  once (traci's own start retries 60 times on fresh ports, one sumo-gui launch a second).
 """
 
 from __future__ import annotations
@@ -21,11 +24,13 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import warnings
+import weakref
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import ModuleType
 from typing import IO, Any, Literal, NoReturn, cast
@@ -55,6 +60,25 @@ log, exact walking speeds. The step length is added separately (default 0.01 s).
 
 class SumoError(RuntimeError):
     """SUMO could not run the scenario; the message is one line naming the problem."""
+
+
+DRIVERS: weakref.WeakKeyDictionary[object, dict[str, weakref.ref[Any]]] = (
+    weakref.WeakKeyDictionary()
+)
+"""Which plug-in drives which vehicle, per simulation (:func:`simulation_key`; one plug-in
+per vehicle, :meth:`iwb.sumo.plugin.IWBPlugin.drives`); a :class:`Simulation` drops its
+simulation's entries when it closes."""
+
+
+def simulation_key(api: ModuleType) -> object:
+    """What identifies the simulation ``api`` talks to: traci's current connection, else the
+    module itself (libsumo runs one simulation per process)."""
+    get_label = getattr(api, "getLabel", None)
+    get_connection = getattr(api, "getConnection", None)
+    if callable(get_label) and callable(get_connection):
+        with contextlib.suppress(Exception):  # not connected (yet): the module
+            return get_connection(get_label())
+    return api
 
 
 def sumo_home() -> str:
@@ -389,6 +413,27 @@ class SumoRun:
         return cmd
 
 
+def check_display() -> None:
+    """SumoError if sumo-gui has no display to open: on Linux, neither ``DISPLAY`` nor
+    ``WAYLAND_DISPLAY`` is set (sumo-gui would exit at once with "unable to open display")."""
+    if not sys.platform.startswith("linux"):
+        return
+    if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+        return
+    raise SumoError(
+        "no display for sumo-gui (DISPLAY is not set); run without --gui or under xvfb-run"
+    )
+
+
+def _start(api: ModuleType, backend: BackendName, cmd: list[str]) -> None:
+    """Start SUMO with ``cmd``. traci gets a free port of its own, so that a SUMO that exits
+    at start-up fails once (traci retries on 60 more ports otherwise, a launch a second)."""
+    if backend == "traci":
+        api.start(cmd, port=int(api.getFreeSocketPort()))
+    else:
+        api.start(cmd)
+
+
 def _replay_error(cmd: Sequence[str]) -> str:
     """libsumo only prints start-up errors to stderr (its --error-log stays empty): re-run the
     same command with the ``sumo`` binary, which fails the same way, and return its first
@@ -408,6 +453,8 @@ class Simulation:
     """A running SUMO simulation (context manager). ``api`` is the libsumo or traci module."""
 
     def __init__(self, run: SumoRun, backend: BackendName = "libsumo") -> None:
+        if run.gui:
+            check_display()
         for path, kind in run.inputs():
             check_xml_file(path, kind)
         self.api = load_api(backend)
@@ -421,9 +468,13 @@ class Simulation:
         self.error_log = Path(self._tmp.name) / "errors.txt"
         cmd = run.command(self.error_log)
         try:
-            self.api.start(cmd)
+            _start(self.api, backend, cmd)
         except self.errors as exc:
-            msg = self.sumo_error_line() or _replay_error(cmd) or str(exc)
+            replay = replace(run, gui=False).command(self.error_log)  # sumo's options
+            msg = self.sumo_error_line() or _replay_error(replay)
+            if not msg and run.gui:
+                msg = "sumo-gui exited before traci could connect (its own message is above)"
+            msg = msg or str(exc)
             self._tmp.cleanup()
             # libsumo stays "loaded" after a failed start; close whatever half-started.
             with contextlib.suppress(Exception):
@@ -431,6 +482,7 @@ class Simulation:
             raise SumoError(f"SUMO failed to start: {msg}") from exc
         self.closed = False
         self._listeners: list[int] = []
+        self._key = simulation_key(self.api)
 
     def sumo_error_line(self) -> str:
         """SUMO's first ``Error:`` line of this run, or ''."""
@@ -465,6 +517,7 @@ class Simulation:
                 warnings.simplefilter("ignore")  # listeners that finished are already gone
                 for listener_id in self._listeners:
                     self.api.removeStepListener(listener_id)
+            DRIVERS.pop(self._key, None)  # its vehicles are driven by no one any more
             try:
                 self.api.close()
             except self.errors:

@@ -18,7 +18,10 @@ eligible vehicles' drivers pedestrian-blind (SUMO's driver towards vehicles and 
 to persons; docs/sumo.md section 1.2), drawn independently of the equipment, so that there are
 conflicts to avoid. Vehicles are equipped as they depart; each has its own controller, driver
 and outcome; an equipped vehicle that leaves is summarised in :attr:`FleetPlugin.retired` and
-its stages are dropped (memory stays flat over an hour).
+its stages are dropped (memory stays flat over an hour). Unknown vehicle classes and types in
+the policy are ConfigErrors; a vehicle another plug-in already drives (``attach`` by hand) is
+left to it, with a notice; a policy that equipped none of the departed vehicles gets a notice
+at :meth:`FleetPlugin.close`.
 
 :class:`SSMObserver` measures every vehicle-person encounter within ``SSMSpec.range_m`` of any
 vehicle (equipped or not) every ``SSMSpec.period_s`` (:mod:`iwb.core.ssm`), takes SUMO's own
@@ -28,6 +31,8 @@ person collisions every step and the equipped vehicles' brake activations.
 from __future__ import annotations
 
 import bisect
+import difflib
+import functools
 import hashlib
 import math
 from collections.abc import Collection, Mapping, Sequence
@@ -47,6 +52,7 @@ from iwb.core.perception import (
     WalkerTracker,
 )
 from iwb.core.record import Collision
+from iwb.core.registry import check_name
 from iwb.core.ssm import PedestrianSSM, PersonSample, SSMSpec, VehicleSample
 from iwb.core.state import FloatArray, StateError
 from iwb.core.units import mps_to_kmh
@@ -66,6 +72,25 @@ SUMO_LANE_CHANGE_MODE = 1621
 """SUMO's default lane-change mode: equipped vehicles change lanes as the others do."""
 VAR_SPEED, VAR_ANGLE = 0x40, 0x43
 """TraCI variable ids (traci.constants)."""
+
+
+@functools.cache
+def sumo_vehicle_classes() -> frozenset[str]:
+    """SUMO's vehicle classes (sumolib's list, from SUMO's SUMOVehicleClass.cpp: passenger,
+    bus, truck, bicycle, pedestrian, ...; the deprecated names, which SUMO maps to others,
+    left out)."""
+    from sumolib.net.lane import SUMO_VEHICLE_CLASSES, SUMO_VEHICLE_CLASSES_DEPRECATED
+
+    return frozenset(SUMO_VEHICLE_CLASSES) - frozenset(SUMO_VEHICLE_CLASSES_DEPRECATED)
+
+
+def _unknown(field: str, what: str, name: str, known: Collection[str]) -> ConfigError:
+    """The one-line error for an unknown ``what`` ``name`` in ``EquipPolicy.<field>``."""
+    close = difflib.get_close_matches(name, known, n=1)
+    guess = f"did you mean {close[0]!r}? " if close else ""
+    return ConfigError(
+        f"EquipPolicy.{field}: unknown {what} {name!r} ({guess}known: {', '.join(sorted(known))})"
+    )
 
 
 def draw(seed: int, stream: str, vehicle_id: str) -> float:
@@ -99,6 +124,31 @@ class EquipPolicy:
         given: tuple[object, object] = (self.ids, self.vtypes)
         if any(isinstance(g, str) for g in given):
             raise ConfigError("EquipPolicy.ids and .vtypes are tuples of ids, not one string")
+        if isinstance(self.vclasses, str):
+            raise ConfigError(
+                f"EquipPolicy.vclasses is a tuple of vehicle classes, not one string: "
+                f"({self.vclasses!r},)"
+            )
+        if self.vclasses is not None:
+            known = sumo_vehicle_classes()
+            for name in self.vclasses:
+                if name not in known:
+                    raise _unknown("vclasses", "vehicle class", str(name), known)
+        # One spelling per controller (ttc1.50 -> ttc1.5); an unknown name fails here, not at
+        # the first departure.
+        object.__setattr__(self, "controller", check_name(self.controller))
+
+    def check_vtypes(self, known: Collection[str]) -> None:
+        """ConfigError for a name in ``vtypes`` that is not one of the simulation's vehicle
+        types ``known`` (``vehicletype.getIDList()``)."""
+        for name in self.vtypes:
+            if name not in known:
+                raise _unknown("vtypes", "vehicle type", str(name), known)
+
+    @property
+    def selects(self) -> bool:
+        """Whether the policy equips anything at all (ids, vtypes or a share)."""
+        return bool(self.ids or self.vtypes or self.share > 0.0)
 
     def eligible(self, vclass: str) -> bool:
         """Whether a vehicle of ``vclass`` counts for ``share`` and ``blind_share``."""
@@ -320,6 +370,10 @@ class FleetPlugin(IWBPlugin):
     changes, no colours, no per-pedestrian log, ``adaptive_range`` on. Register it as a
     StepListener (or call :meth:`step` after every SUMO step); it never finishes by itself.
     :meth:`close` ends open encounters and summarises the vehicles still equipped.
+    The policy's ``vtypes`` are checked against the simulation's vehicle types (ConfigError)
+    when the fleet is created in a running simulation, else at its first step. A departing
+    vehicle that another plug-in already drives (one plug-in per vehicle) is not equipped
+    (a notice; its :class:`Departure` says ``equipped=False``).
 
     ``batched`` (default): the persons are read and tracked once per step for all vehicles
     (:class:`PersonField`) and each equipped vehicle with perfect knowledge takes those in its
@@ -364,6 +418,19 @@ class FleetPlugin(IWBPlugin):
         self.batched = batched
         cfg = self.settings.config
         self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
+        self._vtypes_checked = False
+        self._check_vtypes()
+
+    def _check_vtypes(self) -> None:
+        """The policy's vtypes against the simulation's (once, when a simulation runs)."""
+        if self._vtypes_checked or not self.policy.vtypes:
+            return
+        try:
+            known = self.api.vehicletype.getIDList()
+        except self.errors:  # no simulation yet: at the first step
+            return
+        self._vtypes_checked = True
+        self.policy.check_vtypes(known)
 
     @property
     def ssm(self) -> PedestrianSSM:
@@ -410,10 +477,17 @@ class FleetPlugin(IWBPlugin):
         vclass = str(api.vehicle.getVehicleClass(vid))
         equip = self._selects(vid, vtype, vclass)
         blind = self.policy.blind(vid, vclass)
+        other = self.driven_by(vid) if equip else None
+        if other is not None:
+            equip = False
+            self.notice(
+                f"vehicle '{vid}' is already driven by another iwb plug-in (controller "
+                f"'{other.vehicles[vid].controller_name}'): the fleet leaves it to that one"
+            )
         self.departures[vid] = Departure(vid, vtype, vclass, t_s, equip, blind)
         if equip:
             driver = PedestrianBlind(None if blind else (), SUMO_LANE_CHANGE_MODE)
-            self.equip(vid, controller=self.policy.controller, driver=driver)
+            self._equip(vid, self.policy.controller, None, None, driver)
             self._activations[vid] = 0
         elif blind:
             api.vehicle.setParameter(vid, "junctionModel.ignoreTypes", self._person_type_list())
@@ -439,6 +513,7 @@ class FleetPlugin(IWBPlugin):
             self._check_step_length()
             self._t_attach = t - self.ts_s
         if not self._started:  # vehicles already in the network when the fleet attaches
+            self._check_vtypes()
             self._started = True
             new = sorted(set(api.vehicle.getIDList()) | set(api.simulation.getDepartedIDList()))
         else:
@@ -517,6 +592,30 @@ class FleetPlugin(IWBPlugin):
             self.retired.append(self.summary(vehicle))
             del self.vehicles[vid]
 
+    def _check_equipped_some(self) -> None:
+        """A notice when the policy selects vehicles but equipped none of those that departed
+        (ids that never departed, or classes and types the simulation's vehicles do not
+        have)."""
+        deps = self.departures.values()
+        if not deps or not self.policy.selects or any(d.equipped for d in deps):
+            return
+        p = self.policy
+        wanted = []
+        if p.ids:
+            wanted.append(f"ids {', '.join(p.ids)}")
+        if p.vtypes:
+            wanted.append(f"vtypes {', '.join(p.vtypes)}")
+        if p.share > 0.0:
+            classes = "any class" if p.vclasses is None else ", ".join(p.vclasses)
+            wanted.append(f"share {p.share:g} of {classes}")
+        n = len(deps)
+        vtypes = ", ".join(sorted({d.vtype for d in deps}))
+        vclasses = ", ".join(sorted({d.vclass for d in deps}))
+        self.notice(
+            f"the fleet equipped none of the {n} vehicle{'s' if n != 1 else ''} that departed "
+            f"(policy: {'; '.join(wanted)}; their vtypes: {vtypes}; vclasses: {vclasses})"
+        )
+
     def summary(self, vehicle: EquippedVehicle) -> dict[str, Any]:
         """One equipped vehicle's row: driver, time equipped, activations (time and trigger),
         contacts while moving (time, person, speed km/h), how its run ended."""
@@ -547,6 +646,7 @@ class FleetPlugin(IWBPlugin):
             vehicle.finish(vehicle.outcome.end_reason or "end time")
             self.retired.append(self.summary(vehicle))
         self.vehicles.clear()
+        self._check_equipped_some()
         if self.observer is not None:
             self.observer.ssm.close(float(self.api.simulation.getTime()))
         self.closed = True

@@ -23,18 +23,26 @@ Simulation-wide work (scripted pedestrians, SUMO's collision list) is done once 
 all equipped vehicles. Guards (docs/sumo.md section 2.1): SUMO's step length must be the
 controller's ``ts``; a vehicle removed by the user ends its run ("ego removed"); a vType
 whose decel is below the brake model's peak is raised, and one whose footprint differs from the
-profile's is used for contact (a notice each in ``notices``). ``driver=``: the distracted
-driver (default) or SUMO's pedestrian-blind one, which drives on after each stop.
+profile's is used for contact (a notice each in ``notices``); one plug-in drives a vehicle
+(a second plug-in equipping it is refused until the first is detached, its run has ended or the
+simulation was restarted); an id that is a person, or that never appears, is a one-line
+SumoError. ``driver=``: the distracted driver (default) or SUMO's pedestrian-blind one, which
+drives on after each stop.
 """
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import dataclasses
+import difflib
 import logging
 import math
+import os
+import warnings
+import weakref
 import zlib
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import TypedDict, Unpack
@@ -50,7 +58,7 @@ from iwb.core.perception import Observation, Perceive, Percept, Perception
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.registry import make_controller
 from iwb.core.robust import RobustIWBController
-from iwb.core.sensing import SensedPerceive, SensingSpec
+from iwb.core.sensing import SensedPerceive, SensingSpec, load_sensing
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     CMD_GET_PERSON_VARIABLE,
@@ -65,7 +73,7 @@ from iwb.sumo.adapter import (
     yaw_from_sumo,
     yaw_from_sumo_array,
 )
-from iwb.sumo.backend import Simulation, SumoError, traci_exceptions
+from iwb.sumo.backend import DRIVERS, Simulation, SumoError, simulation_key, traci_exceptions
 from iwb.sumo.path_ahead import PathAheadBuilder
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
@@ -89,6 +97,24 @@ braked again for the same walker within a metre and stopped, up to 99 times in a
 (docs/sumo.md section 1.2)."""
 LOG = logging.getLogger("iwb")
 """Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
+SensingOption = SensingSpec | str | os.PathLike[str] | None
+"""The ``sensing=`` option: a spec, or the path of a sensing TOML file (as ``iwb run
+--sensing`` takes it; :func:`iwb.core.sensing.load_sensing`)."""
+
+MAX_KNOWN_IDS = 100_000
+"""At most this many departed vehicle ids are kept for the hint of an unknown-id error."""
+
+
+def known_ids(wanted: str, ids: Collection[str], kind: str = "vehicles") -> str:
+    """A short hint for an unknown ``wanted`` id: the closest of ``ids`` and a few others."""
+    if not ids:
+        return f"no {kind}"
+    close = difflib.get_close_matches(wanted, ids, n=3)
+    rest = [i for i in sorted(ids)[:5] if i not in close]
+    shown = (close + rest)[:5]
+    more = ", ..." if len(ids) > len(shown) else ""
+    guess = f"did you mean {close[0]!r}? " if close else ""
+    return f"{guess}{kind}: {', '.join(shown)}{more} ({len(ids)} in all)"
 
 
 class Observe:
@@ -324,6 +350,8 @@ class EquippedVehicle:
         self.vehicle_id = vehicle_id
         self.settings = settings
         self.controller = controller
+        self.controller_name = type(controller).__name__
+        """The controller's registry name (set by :meth:`IWBPlugin.equip`) or class name."""
         self.observe = Observe(
             vehicle_id, prof.geometry.front_m, settings.sense_range_m, scripted, cfg.r_p_m
         )
@@ -598,9 +626,17 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
     default: all within ``sense_range_m``. ``sensing`` (:class:`iwb.core.sensing.SensingSpec`):
     imperfect knowledge (onboard sensor whose line of sight other SUMO vehicles and the
     perception's obstacles block, V2X messages, a tracker, ego localisation noise, brake
-    actuation delay; docs/sensing.md); default None: the truth. ``scripted`` pedestrians are
-    added and moved by the plug-in. ``notices`` lists what the plug-in changed or worked
-    around (one line each)."""
+    actuation delay; docs/sensing.md), or the path of its TOML file; default None: the truth.
+    ``scripted`` pedestrians are added and moved by the plug-in. ``notices`` lists what the
+    plug-in changed or worked around (one line each).
+
+    One plug-in per vehicle (docs/sumo.md section 2.1): equipping a vehicle that another
+    plug-in drives in the same simulation is a SumoError until that one is detached
+    (:meth:`detach`, ``removeStepListener``, closing the simulation), its vehicle's run has
+    ended, or the simulation was restarted or reloaded (a plug-in then ends its runs,
+    "simulation reloaded", instead of driving the new simulation's vehicles). An id that is
+    a person, or that is still not a vehicle when the simulation has nothing left to insert,
+    is a SumoError naming the id."""
 
     def __init__(
         self,
@@ -621,8 +657,15 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         driver: DriverOption = "distracted",
         per_pedestrian: bool = False,
         adaptive_range: bool = False,
-        sensing: SensingSpec | None = None,
+        sensing: SensingOption = None,
     ) -> None:
+        if isinstance(sensing, (str, os.PathLike)):
+            sensing = load_sensing(sensing)
+        elif sensing is not None and not isinstance(sensing, SensingSpec):
+            raise ConfigError(
+                "sensing must be a SensingSpec or the path of a sensing TOML file, got "
+                f"{type(sensing).__name__} {sensing!r}"
+            )
         self.api = api
         self.settings = Settings(
             profile=profile if profile is not None else load_profile(DEFAULT_PROFILE),
@@ -643,8 +686,24 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         self.vehicles: dict[str, EquippedVehicle] = {}
         self.errors = traci_exceptions(api)
         self._t_attach: float | None = None
+        self._sim_key = simulation_key(api)
+        self._t_known = self._sim_time()
+        """The simulation time [s] the plug-in last saw: a later, smaller one means SUMO was
+        restarted or reloaded."""
+        self._detached = False
+        self._listener_id: int | None = None
+        self._notices: list[str] = []
+        self._departed: set[str] = set()
+        """Vehicles seen departing while an equipped one had not appeared (error hints)."""
         if vehicle_id is not None:
             self.equip(vehicle_id, controller=controller, cruise_mps=cruise_mps)
+
+    def _sim_time(self) -> float:
+        """SUMO's time [s], or -inf without a simulation."""
+        try:
+            return float(self.api.simulation.getTime())
+        except self.errors:
+            return -math.inf
 
     def equip(
         self,
@@ -656,9 +715,53 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         driver: DriverOption | None = None,
     ) -> EquippedVehicle:
         """Equip ``vehicle_id`` (present now or later) with its own controller, driver (None:
-        the plug-in's) and stages."""
+        the plug-in's) and stages. SumoError if it is a person, if it is not a vehicle and the
+        simulation has nothing left to insert, or if another plug-in drives it."""
+        self._check_vehicle_id(vehicle_id)
+        return self._equip(vehicle_id, controller, cruise_mps, perception, driver)
+
+    def _check_vehicle_id(self, vehicle_id: str) -> None:
+        """SumoError if ``vehicle_id`` cannot be a vehicle of the running simulation (none
+        running: checked at the steps). An id that is neither present nor pending may still
+        come (SUMO reads routes ahead of time, flows and TraCI add vehicles later)."""
+        api = self.api
+        try:
+            present = api.vehicle.getIDList()
+            if vehicle_id in present or vehicle_id in api.simulation.getPendingVehicles():
+                return
+            persons = api.person.getIDList()
+            expected = int(api.simulation.getMinExpectedNumber())
+        except self.errors:
+            return
+        if vehicle_id in persons:
+            raise SumoError(self._person_error(vehicle_id, present))
+        if expected == 0:
+            raise SumoError(
+                f"no vehicle '{vehicle_id}' in the simulation, which has nothing left to "
+                f"insert ({known_ids(vehicle_id, present)})"
+            )
+
+    @staticmethod
+    def _person_error(vehicle_id: str, vehicles: Collection[str]) -> str:
+        return (
+            f"'{vehicle_id}' is a person, not a vehicle: IWB equips vehicles "
+            f"({known_ids(vehicle_id, vehicles)})"
+        )
+
+    def _equip(
+        self,
+        vehicle_id: str,
+        controller: Controller | str,
+        cruise_mps: float | None,
+        perception: Perception | None,
+        driver: DriverOption | None,
+    ) -> EquippedVehicle:
+        """Equip without checking the id against the simulation (:meth:`equip`)."""
         if vehicle_id in self.vehicles:
             raise SumoError(f"vehicle '{vehicle_id}' is already equipped")
+        other = self.driven_by(vehicle_id)
+        if other is not None:
+            raise SumoError(self._driven_error(vehicle_id, other))
         s = self.settings
         ctrl = (
             make_controller(controller, s.profile, s.config)
@@ -680,8 +783,57 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             perception if perception is not None else self.perception,
             driver,
         )
+        if isinstance(controller, str):
+            vehicle.controller_name = controller
         self.vehicles[vehicle_id] = vehicle
+        DRIVERS.setdefault(self._sim_key, {})[vehicle_id] = weakref.ref(self)
         return vehicle
+
+    # ------------------------------------------------------------------ one plug-in per vehicle
+    def drives(self, vehicle_id: str) -> bool:
+        """Whether this plug-in drives ``vehicle_id``: equipped, its run not ended, the plug-in
+        not detached, its simulation not closed (:class:`iwb.sumo.backend.Simulation`),
+        restarted or reloaded since its last step."""
+        vehicle = self.vehicles.get(vehicle_id)
+        if vehicle is None or vehicle.finished or self._detached:
+            return False
+        now_s = self._sim_time()
+        ref = DRIVERS.get(self._sim_key, {}).get(vehicle_id)
+        holder: object = ref() if ref is not None else None
+        return holder is self and now_s + TIME_EPS_S >= self._t_known
+
+    def driven_by(self, vehicle_id: str) -> IWBPlugin | None:
+        """The other plug-in that drives ``vehicle_id`` in this simulation, or None."""
+        ref = DRIVERS.get(self._sim_key, {}).get(vehicle_id)
+        other = ref() if ref is not None else None
+        if not isinstance(other, IWBPlugin) or other is self or not other.drives(vehicle_id):
+            return None
+        return other
+
+    @staticmethod
+    def _driven_error(vehicle_id: str, other: IWBPlugin) -> str:
+        name = other.vehicles[vehicle_id].controller_name
+        return (
+            f"vehicle '{vehicle_id}' is already driven by an iwb plug-in (controller "
+            f"'{name}'); detach it first (plugin.detach())"
+        )
+
+    def detach(self) -> None:
+        """Stop driving: remove the plug-in's StepListener (if registered) and release its
+        vehicles, which another plug-in may then equip (they keep the last speed this one
+        set until another driver sets one). The vehicles' logs and outcomes stay."""
+        self._detached = True
+        listener_id, self._listener_id = self._listener_id, None
+        if listener_id is not None:
+            with warnings.catch_warnings(), contextlib.suppress(*self.errors):
+                warnings.simplefilter("ignore")  # already removed by traci
+                self.api.removeStepListener(listener_id)
+
+    @property
+    def detached(self) -> bool:
+        """Detached (:meth:`detach`) or removed as a StepListener: the plug-in does not step
+        again."""
+        return self._detached
 
     # ------------------------------------------------------------ single-vehicle shortcuts
     @property
@@ -706,12 +858,26 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
 
     @property
     def notices(self) -> list[str]:
-        """The one-line notices of all equipped vehicles (also logged to ``iwb`` as warnings)."""
-        return [n for v in self.vehicles.values() for n in v.notices]
+        """The plug-in's one-line notices and those of all equipped vehicles (also logged to
+        ``iwb`` as warnings)."""
+        return [*self._notices, *(n for v in self.vehicles.values() for n in v.notices)]
+
+    def notice(self, text: str) -> None:
+        """Keep a one-line notice of the plug-in itself and log it as a warning."""
+        self._notices.append(text)
+        LOG.warning("%s", text)
 
     # ------------------------------------------------------------------ StepListener
+    def setID(self, ID: int) -> None:  # noqa: N802 - traci's StepListener API
+        """Called by traci/libsumo when the listener is added (its id, for :meth:`detach`)."""
+        super().setID(ID)
+        self._listener_id = ID
+
     def cleanUp(self) -> None:  # noqa: N802 - traci's StepListener API
-        """Called by traci/libsumo when the listener is removed."""
+        """Called by traci/libsumo when the listener is removed (also when traci closes its
+        connection): the plug-in is detached."""
+        self._detached = True
+        self._listener_id = None
 
     def begin(self) -> None:
         """Check SUMO's step length, create the scripted pedestrians at the current time (before
@@ -731,13 +897,25 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
     def step(self, t: float = 0.0) -> bool:
         """One plug-in step after SUMO's step; returns False once finished (traci then removes
         the listener)."""
-        if self.finished:
+        if self.finished or self._detached:
             return False
         try:
+            t_s = float(self.api.simulation.getTime())
+            if t_s + TIME_EPS_S < self._t_known:  # SUMO restarted or reloaded since
+                self._end_runs("simulation reloaded")
+                return False
+            self._t_known = t_s
             self._step()
         except self.errors as exc:
             raise SumoError(f"IWB plug-in: {exc}") from exc
         return not self.finished
+
+    def _end_runs(self, reason: str) -> None:
+        """End every open run with ``reason`` and stop stepping."""
+        for vehicle in self.vehicles.values():
+            if not vehicle.finished:
+                vehicle.finish(reason)
+        self._detached = True
 
     def _check_step_length(self) -> None:
         """SumoError unless SUMO's step length is the controller's ts (a 0.1 s step with the
@@ -758,12 +936,15 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         present = set(api.vehicle.getIDList())
         collisions = self._collisions()
         arrived: set[str] | None = None
+        waiting: tuple[set[str], int] | None = None
         for vid, vehicle in self.vehicles.items():
             if vehicle.finished:
                 continue
             if vid not in present:
                 if not vehicle.seen:
-                    self._check_waiting(vid, t)
+                    if waiting is None:
+                        waiting = self._waiting_news(present)
+                    self._check_waiting(vid, t, *waiting)
                     continue
                 # Arrived in this step (end of route, or removed by SUMO) or removed by the
                 # user since the last step: SUMO lists the latter as arrived only until the
@@ -780,12 +961,34 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
                 raise StateError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
         self.scripted.check_and_place(api, t, t + self.ts_s)
 
-    def _check_waiting(self, vehicle_id: str, t_s: float) -> None:
+    def _waiting_news(self, present: set[str]) -> tuple[set[str], int]:
+        """For vehicles not yet seen, once per step: the persons that departed in this step
+        and how many vehicles and persons SUMO still expects (the vehicles that ran are kept
+        for the error's hint)."""
+        api = self.api
+        if not self._departed:
+            self._departed.update(present)
+        if len(self._departed) < MAX_KNOWN_IDS:
+            self._departed.update(api.simulation.getDepartedIDList())
+        persons = set(api.simulation.getDepartedPersonIDList())
+        return persons, int(api.simulation.getMinExpectedNumber())
+
+    def _check_waiting(self, vehicle_id: str, t_s: float, persons: set[str], expected: int) -> None:
+        """SumoError for a vehicle not yet seen that is a person, that cannot come any more
+        (nothing left to insert) or that has not come within ``wait_s``."""
         assert self._t_attach is not None
+        if vehicle_id in persons:
+            raise SumoError(self._person_error(vehicle_id, self._departed))
+        if expected == 0:
+            raise SumoError(
+                f"vehicle '{vehicle_id}' never appeared: the simulation has nothing left to "
+                f"insert at t = {t_s:.2f} s ({known_ids(vehicle_id, self._departed)})"
+            )
         wait_s = self.settings.wait_s
         if t_s - self._t_attach > wait_s:
             raise SumoError(
-                f"unknown ego vehicle '{vehicle_id}': not in the simulation after {wait_s:g} s"
+                f"unknown ego vehicle '{vehicle_id}': not in the simulation after {wait_s:g} s "
+                f"({known_ids(vehicle_id, self._departed)})"
             )
 
     def _collisions(self) -> Mapping[str, list[Collision]]:
@@ -817,7 +1020,7 @@ class PluginOptions(TypedDict, total=False):
     driver: DriverOption
     per_pedestrian: bool
     adaptive_range: bool
-    sensing: SensingSpec | None
+    sensing: SensingOption
 
 
 def attach(
@@ -828,10 +1031,16 @@ def attach(
     (SumoError), create its scripted pedestrians and register it as a StepListener of ``sim``
     (an :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the
     libsumo/traci module itself). Returns the plug-in; its ``log``, ``outcome`` and
-    ``notices`` fill as SUMO steps."""
+    ``notices`` fill as SUMO steps. SumoError for a vehicle another plug-in drives (one
+    plug-in per vehicle; :meth:`IWBPlugin.detach` the other first) or an id that is a person
+    (:meth:`IWBPlugin.equip`)."""
     api = sim.api if isinstance(sim, Simulation) else sim
     plugin = IWBPlugin(api, vehicle_id, **options)
-    plugin.begin()
+    try:
+        plugin.begin()
+    except BaseException:
+        plugin.detach()  # a refused plug-in drives nothing
+        raise
     if isinstance(sim, Simulation):
         sim.add_step_listener(plugin)
     else:
