@@ -66,16 +66,18 @@ ncap: $(STAMP) nets
 ## traffic: real SUMO traffic (SUMO's walkers, signals, other vehicles; the project's
 ## intersection and SUMO's Braunschweig scenario), IWB vs baselines, each with its unassisted
 ## twin -> results/traffic/quick/ (a few minutes); FULL=1: an hour of driving per network ->
-## results/traffic/ (about 2 h on 2 cores; resumable; the committed reference's size is in
-## results/traffic/SUMMARY.md)
+## results/traffic/ (about 2 h on 2 cores; the committed reference's size is in
+## results/traffic/SUMMARY.md). Every study target reuses each simulation or run whose inputs
+## (model and study code, profile, nets, SUMO, settings) are unchanged, says how many it
+## reused, resumes after Ctrl-C and refuses a second run on the same folder
 traffic: $(STAMP) nets
 	$(PY) -m iwb.experiments.traffic $(if $(FULL),--full) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## fleet: penetration study, 0/10/25/50/100 % of the cars equipped on the intersection and
 ## SUMO's Braunschweig scenario, pedestrian SSM of every vehicle -> results/fleet/ (25
-## simulations, about 16 min on 2 cores; resumable); FULL=1: the Braunschweig hour ->
-## results/fleet/full/ (many hours)
+## simulations, about 16 min on 2 cores; reuses unchanged ones, see traffic); FULL=1: the
+## Braunschweig hour -> results/fleet/full/ (many hours)
 fleet: $(STAMP) nets
 	$(PY) -m iwb.experiments.fleet $(if $(FULL),--full) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme

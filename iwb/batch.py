@@ -15,10 +15,13 @@
   on; a run that kills its worker (libsumo segfaults on some inputs) is isolated by re-running
   the in-flight runs one by one and recorded as ``worker crashed``. The report counts failures
   so the CLI can exit non-zero.
-- The table ``<table>.csv`` is regenerated from the journal at the end: exactly the runs of the
-  current specs, in run order (runs of an older version of the scenario stay in the journal).
-- One batch per table at a time (a lock file); runs are generated lazily, so a huge grid costs
-  no memory before it runs (the CLI refuses more than :data:`MAX_RUNS` without ``--force``).
+- The table ``<table>.csv`` is regenerated from the journal at the end, and also when the
+  batch stops early (Ctrl-C, no Dask worker left): exactly the runs of the current specs that
+  have a record, in run order (runs of an older version of the scenario stay in the journal).
+- The output path is checked before anything runs; one batch per journal at a time (a lock
+  file; ``t.csv`` and ``t.tsv`` share ``t.journal.jsonl``). Runs are generated lazily and
+  their keys hashed once per batch, so a huge grid costs no memory and little time before it
+  runs (the CLI refuses more than :data:`MAX_RUNS` without ``--force``).
 - Local process pool by default; ``scheduler=ADDRESS`` runs the same tasks on a Dask cluster
   (workers must have one thread each: libsumo allows one simulation per process). Runs carry
   their resolved scenario, so workers need no path that only the client can resolve; a batch
@@ -31,21 +34,22 @@ import concurrent.futures as cf
 import contextlib
 import csv
 import dataclasses
+import errno
 import fcntl
 import hashlib
+import itertools
 import json
 import math
 import multiprocessing
 import os
 import re
 import signal
-import tempfile
 import time
 import uuid
 import zlib
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from importlib import resources
 from importlib.metadata import PackageNotFoundError, version
@@ -64,6 +68,9 @@ MAX_RUNS = 20_000
 SECONDS_PER_RUN = 0.1
 """Rough wall time [s] of one run on one worker (scenario 1: 0.076 s measured in make bench),
 for the estimate printed before a batch."""
+SETUP_SECONDS_PER_RUN = 1e-4
+"""Rough wall time [s] per run of the batch's own work in the client process (generating
+each run up to three times, hashing its key, journal and table lines), for the estimate."""
 MODEL_PACKAGES = ("core", "sumo")
 MODEL_MODULES = ("cases.py", "scenario.py")
 """The source files whose bytes make the model's version in every run key."""
@@ -96,17 +103,61 @@ KEY_COLUMNS = ("run_id", "scenario", "controller", *CASE_FIELDS, "seed", "status
 COLUMNS = (*KEY_COLUMNS, *RESULT_COLUMNS)
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, init=False)
 class RunSpec:
     """One run: a case of a (resolved) scenario with one controller, its SUMO seed and its
-    input key."""
+    input key (:func:`run_key`; computed on first use when not given, so that generating a
+    huge grid's runs hashes nothing)."""
 
     run_id: str
     scenario: Scenario
     case: Case
     controller: str
     seed: int
-    key: str
+    _key: str | None = field(default=None, init=False, repr=False, compare=False)
+    _settings: str | None = field(default=None, init=False, repr=False, compare=False)
+    """The scenario's settings digest, when the generator computed it once for all runs."""
+    _net: str | None = field(default=None, init=False, repr=False, compare=False)
+    """The net file's hash, when the generator computed it once for all runs on that net."""
+
+    def __init__(
+        self,
+        run_id: str,
+        scenario: Scenario,
+        case: Case,
+        controller: str,
+        seed: int,
+        key: str | None = None,
+        *,
+        settings: str | None = None,
+        net: str | None = None,
+    ) -> None:
+        for name, value in (
+            ("run_id", run_id),
+            ("scenario", scenario),
+            ("case", case),
+            ("controller", controller),
+            ("seed", seed),
+            ("_key", key),
+            ("_settings", settings),
+            ("_net", net),
+        ):
+            object.__setattr__(self, name, value)
+
+    @property
+    def key(self) -> str:
+        """The run's key (hashed once per spec)."""
+        if self._key is None:
+            sc, case, ctrl, seed = self.scenario, self.case, self.controller, self.seed
+            key = run_key(sc, case, ctrl, seed, self._settings, self._net)
+            object.__setattr__(self, "_key", key)
+            return key
+        return self._key
+
+    def _know_key(self, key: str) -> None:
+        """Take a key computed for an equal spec earlier in the batch."""
+        if self._key is None:
+            object.__setattr__(self, "_key", key)
 
 
 # ----------------------------------------------------------------------------- run keys
@@ -182,14 +233,23 @@ def _jsonable(value: object) -> object:
     return str(value)
 
 
-def run_key(scenario: Scenario, case: Case, controller: str, seed: int) -> str:
-    """The hash of everything that determines one run (see the module docstring)."""
+def run_key(
+    scenario: Scenario,
+    case: Case,
+    controller: str,
+    seed: int,
+    settings: str | None = None,
+    net: str | None = None,
+) -> str:
+    """The hash of everything that determines one run (see the module docstring);
+    ``settings`` and ``net``: ``scenario``'s settings digest and the case's net hash, when
+    already computed (the same key)."""
     payload = {
-        "case": asdict(case),
+        "case": {name: getattr(case, name) for name in CASE_FIELDS},  # asdict, 10x faster
         "controller": controller,
         "seed": seed,
-        "settings": _settings_digest(scenario),
-        "net": file_sha256(scenario.net_path(case)),
+        "settings": _settings_digest(scenario) if settings is None else settings,
+        "net": file_sha256(scenario.net_path(case)) if net is None else net,
     }
     return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
 
@@ -206,20 +266,21 @@ def _resolved(scenario: Scenario) -> Scenario:
 
 
 def iter_specs(scenario: Scenario) -> Iterator[RunSpec]:
-    """Every run of ``scenario``, lazily: cases in grid order x controllers in file order."""
+    """Every run of ``scenario``, lazily: cases in grid order x controllers in file order.
+    Keys are hashed on first use (the settings digest once per call, each net once)."""
     sc = _resolved(scenario)
+    settings: str | None = None
+    nets: dict[float, str] = {}  # the net depends on the case's radius only
     for case in sc.iter_cases():
+        if settings is None:
+            settings = _settings_digest(sc)
+        if (net := nets.get(case.radius_m)) is None:
+            net = nets[case.radius_m] = file_sha256(sc.net_path(case))
         cid = sc.case_id(case)
         seed = zlib.crc32(f"{sc.seed}|{cid}".encode()) % 2_000_000_000
         for ctrl in sc.controllers:
-            yield RunSpec(
-                run_id=make_run_id(sc.name, cid, ctrl),
-                scenario=sc,
-                case=case,
-                controller=ctrl,
-                seed=seed,
-                key=run_key(sc, case, ctrl, seed),
-            )
+            run_id = make_run_id(sc.name, cid, ctrl)
+            yield RunSpec(run_id, sc, case, ctrl, seed, settings=settings, net=net)
 
 
 def specs_for(scenario: Scenario) -> list[RunSpec]:
@@ -227,26 +288,67 @@ def specs_for(scenario: Scenario) -> list[RunSpec]:
     return list(iter_specs(scenario))
 
 
+@dataclass(frozen=True)
+class ScenarioRuns:
+    """Every run of a scenario as a collection that costs no memory: each iteration
+    generates the runs anew (:func:`iter_specs`), ``len`` counts them without building them
+    (:func:`count_runs`)."""
+
+    scenario: Scenario
+
+    def __iter__(self) -> Iterator[RunSpec]:
+        return iter_specs(self.scenario)
+
+    def __len__(self) -> int:
+        return count_runs(self.scenario)
+
+
+LIMITED_KEYS = ("car_speed_kmh", "radius_m")
+"""The case keys the lateral-acceleration limit depends on (v^2 / R)."""
+
+
 def count_runs(scenario: Scenario) -> int:
-    """How many runs ``scenario`` has (cases x controllers), without building the runs: the
-    grid's product, or a count of the cases the lateral-acceleration limit lets through."""
-    if math.isfinite(scenario.max_lateral_accel_mps2):
-        n_cases = sum(1 for _ in scenario.iter_cases())
+    """How many runs ``scenario`` has (cases x controllers), without building the cases: the
+    grid's product; with a lateral-acceleration limit, the allowed combinations of only the
+    axes that hold a speed or a radius (crossed lists, or the zipped one) times the size of
+    the other axes."""
+    crossed = [(k, v) for k, v in scenario.grid if k not in scenario.grid_zip]
+    zipped = [(k, v) for k, v in scenario.grid if k in scenario.grid_zip]
+    n_zip = len(zipped[0][1]) if zipped else 1
+    if not math.isfinite(scenario.max_lateral_accel_mps2):
+        return math.prod(len(v) for _, v in crossed) * n_zip * len(scenario.controllers)
+    axes: list[list[dict[str, Any]]] = []
+    free = 1
+    for key, values in crossed:
+        if key in LIMITED_KEYS:
+            axes.append([{key: x} for x in values])
+        else:
+            free *= len(values)
+    limited_zip = [(k, v) for k, v in zipped if k in LIMITED_KEYS]
+    if limited_zip:
+        names = [k for k, _ in limited_zip]
+        axes.append(
+            [
+                dict(zip(names, xs, strict=True))
+                for xs in zip(*(v for _, v in limited_zip), strict=True)
+            ]
+        )
     else:
-        n_cases = 1
-        zipped = 0
-        for key, values in scenario.grid:
-            if key in scenario.grid_zip:
-                zipped = len(values)
-            else:
-                n_cases *= len(values)
-        n_cases *= max(zipped, 1)
-    return n_cases * len(scenario.controllers)
+        free *= n_zip
+    allowed = 0
+    for combo in itertools.product(*axes):
+        case = {k: getattr(scenario.case, k) for k in LIMITED_KEYS}
+        for part in combo:
+            case.update(part)
+        allowed += scenario._allows(case["car_speed_kmh"], case["radius_m"])
+    return allowed * free * len(scenario.controllers)
 
 
 def size_check(n_runs: int, workers: int, force: bool) -> str:
-    """A one-line estimate of the batch; BatchError above :data:`MAX_RUNS` without force."""
-    hours = n_runs * SECONDS_PER_RUN / max(1, workers) / 3600.0
+    """A one-line estimate of the batch (its set-up in this process included); BatchError
+    above :data:`MAX_RUNS` without force."""
+    seconds = n_runs * (SECONDS_PER_RUN / max(1, workers) + SETUP_SECONDS_PER_RUN)
+    hours = seconds / 3600.0
     text = f"{n_runs:,} runs, roughly {hours:.1f} h on {max(1, workers)} worker(s)"
     if n_runs > MAX_RUNS and not force:
         raise BatchError(f"{text}: more than {MAX_RUNS:,} runs; add --force to start it")
@@ -371,11 +473,42 @@ class _Journal:
             self.fh.close()
 
 
+def lock_path(table: Path) -> Path:
+    """The lock of ``table``'s journal, ``<stem>.journal.lock``: tables that share a journal
+    (``t.csv`` and ``t.tsv``) share the lock."""
+    return table.with_name(table.stem + ".journal.lock")
+
+
+def check_output(path: Path, *, folder: bool = False) -> None:
+    """BatchError (one line naming the path) when ``path`` cannot be written as a file (or,
+    with ``folder``, as a folder): a folder where a file is wanted or the reverse, a parent
+    that is a regular file, a parent without write permission. Checked before any run."""
+    try:
+        existing = next(p for p in (path, *path.parents) if p.exists())
+    except OSError as exc:
+        raise BatchError(f"cannot write to {path}: {exc.strerror}") from None
+    if existing == path:
+        if folder and not path.is_dir():
+            raise BatchError(f"cannot write to {path}: it is not a directory")
+        if not folder and path.is_dir():
+            raise BatchError(
+                f"cannot write {path}: it is a directory (give a file path, e.g. "
+                f"{path / 'NAME.csv'})"
+            )
+        folder_of = path if folder else path.parent
+    elif not existing.is_dir():
+        raise BatchError(f"cannot write to {path}: {existing} is not a directory")
+    else:
+        folder_of = existing
+    if not os.access(folder_of, os.W_OK | os.X_OK):
+        raise BatchError(f"cannot write to {path}: {folder_of} is not writable")
+
+
 @contextlib.contextmanager
 def _lock(table: Path) -> Iterator[None]:
-    """One batch per table: an exclusive lock on ``<table>.lock`` (released on exit, also
-    when the process dies)."""
-    path = table.with_name(table.name + ".lock")
+    """One batch per journal: an exclusive lock on :func:`lock_path` (released on exit,
+    also when the process dies)."""
+    path = lock_path(table)
     try:
         table.parent.mkdir(parents=True, exist_ok=True)
         fh = path.open("a")
@@ -386,11 +519,25 @@ def _lock(table: Path) -> Iterator[None]:
             fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             raise BatchError(
-                f"another batch is writing {table} (lock {path}); wait for it or use another --out"
+                f"another batch is writing {table}'s journal {journal_path(table)} (lock "
+                f"{path}); wait for it or use another --out"
             ) from None
         yield
     finally:
         fh.close()
+
+
+def _new_temp(table: Path) -> tuple[int, Path]:
+    """A new, unique temporary file next to ``table``, opened for writing with mode 0o666
+    less the umask (as ``open`` creates the journal; ``mkstemp`` would give 0o600)."""
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC
+    for _ in range(100):
+        tmp = table.with_name(f".{table.name}.{uuid.uuid4().hex[:8]}.tmp")
+        try:
+            return os.open(tmp, flags, 0o666), tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(errno.EEXIST, "no unique temporary name", str(tmp))
 
 
 def write_table(
@@ -398,19 +545,24 @@ def write_table(
 ) -> tuple[int, str]:
     """The tidy CSV: for each spec (in order) its latest journal record with the spec's key;
     specs without one (not run yet) are left out. Written to a unique temporary file and
-    renamed. Returns (rows written, sha256 of their keys)."""
+    renamed (mode as the umask gives). Returns (rows written, sha256 of their keys)."""
     latest: dict[tuple[str, str], dict[str, Any]] = {}
     for rec in records:
         latest[(rec["run_id"], str(rec.get("key", "")))] = rec
+    recorded = {run_id for run_id, _ in latest}
     digest = hashlib.sha256()
     n = 0
-    fd, tmp_name = tempfile.mkstemp(dir=table.parent, prefix=f".{table.name}.", suffix=".tmp")
-    tmp = Path(tmp_name)
+    try:
+        fd, tmp = _new_temp(table)
+    except OSError as exc:
+        raise BatchError(f"cannot write {table}: {exc.strerror}") from None
     try:
         with os.fdopen(fd, "w", newline="") as fh:
             w = csv.writer(fh, lineterminator="\n")
             w.writerow(COLUMNS)
             for spec in specs:
+                if spec.run_id not in recorded:  # never run: no key needed
+                    continue
                 row = latest.get((spec.run_id, spec.key))
                 if row is None:
                     continue
@@ -421,17 +573,30 @@ def write_table(
     except OSError as exc:
         tmp.unlink(missing_ok=True)
         raise BatchError(f"cannot write {table}: {exc.strerror}") from None
+    except BaseException:  # Ctrl-C while writing: no stray temporary file
+        tmp.unlink(missing_ok=True)
+        raise
     return n, digest.hexdigest()
 
 
 # ----------------------------------------------------------------------------- the batch
 
-Specs = Sequence[RunSpec] | Callable[[], Iterable[RunSpec]]
-"""A list of runs, or a function that generates them (called more than once)."""
+Specs = Sequence[RunSpec] | ScenarioRuns | Callable[[], Iterable[RunSpec]]
+"""A list of runs, a scenario's runs, or a function that generates them (called more than
+once, the same runs in the same order every time)."""
 
 
 def _iterate(specs: Specs) -> Iterable[RunSpec]:
     return specs() if callable(specs) else specs
+
+
+def _keyed(specs: Specs, keys: dict[int, str]) -> Iterator[RunSpec]:
+    """The runs with the keys already hashed in this batch (by position): regenerated runs
+    are hashed once per batch, not once per pass."""
+    for i, spec in enumerate(_iterate(specs)):
+        if (key := keys.get(i)) is not None:
+            spec._know_key(key)
+        yield spec
 
 
 def run_batch(
@@ -446,40 +611,95 @@ def run_batch(
 ) -> BatchReport:
     """Run every spec not yet finished (with its key) in ``table``'s journal; regenerate
     ``table``. Raises BatchError (one line) when the batch cannot go on; finished runs are in
-    the journal either way."""
+    the journal either way, and in the table too once a run has started (Ctrl-C, lost Dask
+    workers). The output path (and the scheduler) are checked before anything runs."""
+    check_output(table)
     journal = journal_path(table)
-    with _lock(table):
+    label = table.stem
+    with contextlib.ExitStack() as stack:
+        client = _dask_client(scheduler) if scheduler else None
+        if client is not None:
+            stack.callback(client.close)
+        stack.enter_context(_lock(table))
         records, bad = _read_journal(journal)
+        recorded = {r["run_id"] for r in records}
         done_ok = {(r["run_id"], r.get("key")) for r in records if r.get("status") == "ok"}
-        total = todo_n = 0
-        for s in _iterate(specs):
-            total += 1
-            todo_n += (s.run_id, s.key) not in done_ok
-        todo = (s for s in _iterate(specs) if (s.run_id, s.key) not in done_ok)
+        del records
+        # Keys hashed in this batch, by position, when the runs are generated anew each pass.
+        keys: dict[int, str] = {}
+        remember = not isinstance(specs, Sequence)
+        known = None if callable(specs) else len(specs)
+        if known is not None and not recorded:  # a fresh journal: nothing to look up
+            todo_n = known
+        else:
+            todo_n = 0
+            looked_up = _shown(_iterate(specs), known, progress, f"{label}: journal look-up")
+            for i, s in enumerate(looked_up):
+                if s.run_id in recorded:  # only runs with a record can be done
+                    if remember:
+                        keys[i] = s.key
+                    todo_n += (s.run_id, s.key) not in done_ok
+                else:
+                    todo_n += 1
+        counts = {"total": 0, "skipped": 0}
+
+        def rows_of() -> Iterable[RunSpec]:  # the runs, for the table
+            if not remember:
+                return _iterate(specs)
+            return _shown(_keyed(specs, keys), known, progress, f"{label}: table", delay_s=1.0)
+
+        def todo() -> Iterator[RunSpec]:
+            for i, s in enumerate(_keyed(specs, keys)):
+                counts["total"] += 1
+                if s.run_id in recorded and (s.run_id, s.key) in done_ok:
+                    counts["skipped"] += 1
+                    continue
+                if remember:
+                    keys[i] = s.key  # hashed here, once, for the table at the end
+                yield s
+
         log = _Journal(journal)
         failed = finished = 0
-        bar = _progress(todo_n, progress, table.stem)
+        bar = _progress(todo_n, progress, label)
+        results = (
+            _dask(todo(), scheduler, runner, worker_timeout_s, client=client, total=todo_n)
+            if scheduler
+            else _pool(todo(), workers, runner)
+        )
         try:
-            results = (
-                _dask(todo, scheduler, runner, worker_timeout_s)
-                if scheduler
-                else _pool(todo, workers, runner)
-            )
             for row in results:
                 log.write(row)
                 failed += row.get("status") != "ok"
                 finished += 1
                 bar.update(1)
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, BatchError) as exc:
+            _stop(results, log, bar)
+            # What finished goes into the table too (the journal has it either way).
+            try:
+                n_rows, _ = write_table(table, rows_of(), _read_journal(journal)[0])
+                rows = f"; {n_rows} finished rows in {table}"
+            except BatchError:  # e.g. a full disk: the journal has the runs
+                rows = ""
+            if isinstance(exc, BatchError):
+                raise BatchError(f"{exc}{rows}") from None
             raise InterruptedBatchError(
                 f"interrupted: {finished} of {todo_n} runs finished now, kept in {journal} "
-                "with the earlier ones; run the same command again to resume"
+                f"with the earlier ones{rows}; run the same command again to resume"
             ) from None
         finally:
-            log.close()
-            bar.close()
-        n_rows, digest = write_table(table, _iterate(specs), _read_journal(journal)[0])
-    return BatchReport(total, total - todo_n, todo_n, failed, table, journal, n_rows, digest, bad)
+            _stop(results, log, bar)
+        n_rows, digest = write_table(table, rows_of(), _read_journal(journal)[0])
+    total, skipped = counts["total"], counts["skipped"]
+    return BatchReport(total, skipped, total - skipped, failed, table, journal, n_rows, digest, bad)
+
+
+def _stop(results: Iterator[dict[str, Any]], log: _Journal, bar: Any) -> None:
+    """Stop the runs still going (a generator's close), close the journal and the bar."""
+    close = getattr(results, "close", None)
+    if close is not None:
+        close()
+    log.close()
+    bar.close()
 
 
 class _NoBar:
@@ -488,12 +708,26 @@ class _NoBar:
     def close(self) -> None: ...
 
 
-def _progress(total: int, enabled: bool, label: str) -> Any:
+def _progress(total: int | None, enabled: bool, label: str, delay_s: float = 0.0) -> Any:
+    """A tqdm bar on stderr (shown at once, or after ``delay_s``), or nothing."""
     if not enabled:
         return _NoBar()
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=label, unit="run", dynamic_ncols=True)
+    return tqdm(total=total, desc=label, unit="run", dynamic_ncols=True, delay=delay_s)
+
+
+def _shown(
+    items: Iterable[T], total: int | None, enabled: bool, label: str, delay_s: float = 0.0
+) -> Iterator[T]:
+    """``items`` with a progress bar of their own (closed at the end)."""
+    bar = _progress(total, enabled, label, delay_s)
+    try:
+        for item in items:
+            yield item
+            bar.update(1)
+    finally:
+        bar.close()
 
 
 def _context() -> multiprocessing.context.BaseContext:
@@ -548,12 +782,26 @@ def _pool(
                         crashed.append(spec)
                         broken = True
             crashed += list(inflight.values())
-        except BaseException:
-            ex.shutdown(wait=False, cancel_futures=True)
+        except BaseException:  # Ctrl-C, or the consumer stopped: stop now
+            _abandon(ex)
             raise
         ex.shutdown(wait=True)
         for spec in crashed:  # one at a time, to find the run that kills its worker
             yield _isolated(spec, runner, crashed_of)
+
+
+def _abandon(ex: cf.ProcessPoolExecutor) -> None:
+    """Stop a pool at once: queued runs are cancelled and the running ones killed (their
+    results are lost, as on SIGKILL; a simulation may take minutes, and the interpreter would
+    wait for it at exit)."""
+    processes = list((getattr(ex, "_processes", None) or {}).values())
+    ex.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.terminate()
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.join(5.0)
 
 
 def _isolated(
@@ -561,11 +809,39 @@ def _isolated(
     runner: Callable[[T], dict[str, Any]],
     crashed_of: Callable[[T, str], dict[str, Any]],
 ) -> dict[str, Any]:
-    with _executor(1) as ex:
-        try:
-            return ex.submit(runner, spec).result()
-        except BrokenProcessPool:
-            return crashed_of(spec, "worker crashed (SUMO killed the process)")
+    ex = _executor(1)
+    try:
+        return ex.submit(runner, spec).result()
+    except BrokenProcessPool:
+        return crashed_of(spec, "worker crashed (SUMO killed the process)")
+    except BaseException:
+        _abandon(ex)
+        raise
+    finally:
+        ex.shutdown(wait=True)
+
+
+def _dask_client(address: str) -> Any:
+    """A connected Dask client whose workers all run one thread; BatchError (one line) when
+    Dask is missing, the address is invalid or unreachable, or a worker has more threads."""
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise BatchError("--scheduler needs Dask: pip install 'iwb[dask]'") from None
+    try:
+        client = Client(address, timeout=DASK_CONNECT_TIMEOUT_S)  # type: ignore[no-untyped-call]
+    except Exception as exc:  # ValueError (not an address), OSError (timeout), ...
+        raise BatchError(
+            f"cannot reach the Dask scheduler at {address}: {_one_line(exc)}"
+        ) from None
+    threads = client.nthreads()  # type: ignore[no-untyped-call]
+    if any(n != 1 for n in threads.values()):
+        client.close()  # type: ignore[no-untyped-call]
+        raise BatchError(
+            "every Dask worker must run one thread (libsumo: one simulation per process); "
+            "start workers with --nthreads 1"
+        )
+    return client
 
 
 def _dask(
@@ -574,28 +850,27 @@ def _dask(
     runner: Callable[[T], dict[str, Any]],
     worker_timeout_s: float,
     crashed_of: Callable[[T, str], dict[str, Any]] = crashed_row,  # type: ignore[assignment]
+    *,
+    client: Any = None,
+    total: int | None = None,
 ) -> Iterator[dict[str, Any]]:
+    """Yield rows as runs finish on the Dask cluster at ``address`` (or on ``client``, which
+    stays open). ``total``: how many runs ``todo`` holds, for the count of those not done
+    when every worker is gone (else the rest of ``todo`` is counted)."""
+    from dask.distributed import wait
+
+    own = client is None
+    if own:
+        client = _dask_client(address)
     try:
-        from dask.distributed import Client, wait
-    except ImportError as exc:
-        raise BatchError("--scheduler needs Dask: pip install 'iwb[dask]'") from exc
-    try:
-        client = Client(address, timeout=DASK_CONNECT_TIMEOUT_S)  # type: ignore[no-untyped-call]
-    except (OSError, TimeoutError) as exc:
-        raise BatchError(f"cannot reach the Dask scheduler at {address}: {exc}") from exc
-    with client:
-        threads = client.nthreads()  # type: ignore[no-untyped-call]
-        if any(n != 1 for n in threads.values()):
-            raise BatchError(
-                "every Dask worker must run one thread (libsumo: one simulation per process); "
-                "start workers with --nthreads 1"
-            )
+        threads = client.nthreads()
         # A window of runs in flight (a few per worker thread): the client's bookkeeping stays
         # small however long the batch (10^4 futures at once cost the client a core).
         window = max(4, 4 * sum(threads.values()))
         it = enumerate(todo)
         futures: dict[Any, T] = {}
         pending: set[Any] = set()
+        yielded = 0
 
         def refill() -> None:
             while len(pending) < window and (nxt := next(it, None)) is not None:
@@ -617,20 +892,26 @@ def _dask(
             for fut in done:
                 spec = futures.pop(fut)
                 try:
-                    yield fut.result()
+                    row = fut.result()
                 except Exception as exc:  # KilledWorker and friends
-                    yield crashed_of(spec, f"dask: {_one_line(exc)}")
+                    row = crashed_of(spec, f"dask: {_one_line(exc)}")
                 fut.release()
+                yielded += 1
+                yield row
             refill()
-            if done or client.nthreads():  # type: ignore[no-untyped-call]
+            if done or client.nthreads():
                 no_worker_since = None
             elif no_worker_since is None:
                 no_worker_since = time.monotonic()
             elif time.monotonic() - no_worker_since > worker_timeout_s:
+                left = total - yielded if total is not None else len(pending) + sum(1 for _ in it)
                 raise BatchError(
-                    f"no Dask worker for {worker_timeout_s:g} s at {address}; {len(pending)} "
-                    "runs not done (finished ones are kept: run again to resume)"
+                    f"no Dask worker for {worker_timeout_s:g} s at {address}; {left} runs not "
+                    "done (finished ones are kept: run again to resume)"
                 )
+    finally:
+        if own:
+            client.close()
 
 
 def run_tasks(

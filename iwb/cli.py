@@ -23,11 +23,21 @@ from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.soundness import run as run_soundness
 
 
+def _output(path: str, *, folder: bool = False) -> Path:
+    """An ``--out`` (``--log``) path, checked before the command does any work: BatchError
+    (one line) when it cannot be written (see :func:`iwb.batch.check_output`)."""
+    from iwb.batch import check_output
+
+    out = Path(path)
+    check_output(out, folder=folder)
+    return out
+
+
 def _demo(args: argparse.Namespace) -> int:
+    out = _output(args.out)
     profile = load_profile(args.profile)
     config = IWBConfig(information_mode=args.information)
     rows = demo_grid(profile, config)
-    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
@@ -153,14 +163,15 @@ def _nets(args: argparse.Namespace) -> int:
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from iwb.batch import count_runs, iter_specs, run_batch, size_check
+    from iwb.batch import ScenarioRuns, run_batch, size_check
     from iwb.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}.csv"
-    print(f"{scenario.name}: {size_check(count_runs(scenario), args.workers, args.force)}")
+    out = _output(args.out or str(Path("results") / f"{scenario.name}.csv"))
+    runs = ScenarioRuns(scenario)
+    print(f"{scenario.name}: {size_check(len(runs), args.workers, args.force)}", flush=True)
     rep = run_batch(
-        lambda: iter_specs(scenario),
+        runs,
         out,
         workers=args.workers,
         scheduler=args.scheduler,
@@ -182,7 +193,7 @@ def _batch(args: argparse.Namespace) -> int:
 def _experiment(args: argparse.Namespace) -> int:
     from iwb.experiments.validation import RESULTS_DIR, run_validation
 
-    out = Path(args.out) if args.out else RESULTS_DIR
+    out = _output(args.out, folder=True) if args.out else RESULTS_DIR
     only = tuple(args.only.split(",")) if args.only else ()
     reports = run_validation(
         out, workers=args.workers, scheduler=args.scheduler, only=only, progress=not args.quiet
@@ -199,7 +210,7 @@ def _ncap(args: argparse.Namespace) -> int:
     from iwb.experiments.ncap import run_ncap
     from iwb.experiments.validation import RESULTS_DIR
 
-    out = Path(args.out) if args.out else RESULTS_DIR / "ncap"
+    out = _output(args.out, folder=True) if args.out else RESULTS_DIR / "ncap"
     reports = run_ncap(out, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
     failed = sum(r.failed for r in reports.values())
     print((out / "SUMMARY.md").read_text())
@@ -210,7 +221,7 @@ def _ncap(args: argparse.Namespace) -> int:
 def _calibrate(args: argparse.Namespace) -> int:
     from iwb.experiments.calibration import run_calibration
 
-    out = Path(args.out)
+    out = _output(args.out, folder=True)
     text = run_calibration(out, install=args.install)
     print(text)
     return 0
@@ -221,6 +232,8 @@ def _run(args: argparse.Namespace) -> int:
     from iwb.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
+    if args.log:
+        _output(args.log, folder=True)
     cases = scenario.cases()
     if args.list:
         for i, case in enumerate(cases):

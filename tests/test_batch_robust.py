@@ -102,9 +102,9 @@ def test_manifest_is_the_same_bytes_when_nothing_changed(tmp_path: Path) -> None
 def test_a_second_batch_on_the_same_table_is_refused(tmp_path: Path) -> None:
     table = tmp_path / "t.csv"
     specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))
-    with (tmp_path / "t.csv.lock").open("a") as held:
+    with (tmp_path / "t.journal.lock").open("a") as held:
         fcntl.flock(held.fileno(), fcntl.LOCK_EX)
-        with pytest.raises(BatchError, match=r"another batch is writing .*t\.csv"):
+        with pytest.raises(BatchError, match=r"another batch is writing .*t\.csv's journal"):
             run_batch(specs, table, workers=1, progress=False)
     assert not journal_path(table).exists()  # nothing was run or written
 
@@ -132,9 +132,10 @@ def test_unwritable_and_full_output_are_one_line_errors(
     specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))[:1]
     blocker = tmp_path / "a_file"
     blocker.write_text("")
-    with pytest.raises(BatchError, match=r"^cannot write to .*a_file: ") as err:
+    with pytest.raises(
+        BatchError, match=r"^cannot write to .*a_file/t\.csv: .*a_file is not a directory$"
+    ):
         run_batch(specs, blocker / "t.csv", workers=1, progress=False)
-    assert "\n" not in str(err.value)
 
     def full(fd: int) -> None:
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))

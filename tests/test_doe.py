@@ -59,9 +59,20 @@ def test_too_small_designs_are_refused(tmp_path: Path) -> None:
         doe.run_doe(tmp_path, doe.Size(lhs_runs=64, sobol_n=6))
 
 
-def test_a_small_doe_writes_tables_indices_and_reproducible_rows(tmp_path: Path) -> None:
+def test_a_small_doe_writes_tables_indices_and_reproducible_rows(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     size = doe.Size(lhs_runs=64, sobol_n=4, seed=2)
     idx = doe.run_doe(tmp_path, size, workers=2, progress=False)
+    assert "doe lhs: reused 0 of 64 runs (inputs unchanged), ran 64; kept in " in (
+        capsys.readouterr().out
+    )
+    first = {f: (tmp_path / f).read_bytes() for f in ("lhs.csv", "sobol.csv", "indices.csv")}
+    doe.run_doe(tmp_path, size, workers=2, progress=False)
+    assert "doe lhs: reused 64 of 64 runs (inputs unchanged), ran 0; kept in " in (
+        capsys.readouterr().out
+    )
+    assert {f: (tmp_path / f).read_bytes() for f in first} == first
     lhs = pd.read_csv(tmp_path / "lhs.csv")
     sob = pd.read_csv(tmp_path / "sobol.csv")
     assert len(lhs) == 64 and (lhs["status"] == "ok").all()
@@ -94,7 +105,7 @@ def test_dask_gives_the_same_bytes_as_local_processes(tmp_path: Path) -> None:
 
 
 def test_falsified_case_files_reproduce_their_figures(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     monkeypatch.setattr(falsify, "TOP_K", 2)
     worst = falsify.run_falsify(tmp_path, budget=8, seed=5, workers=2)
@@ -122,10 +133,16 @@ def test_falsified_case_files_reproduce_their_figures(
         assert float(got["impact_speed_kmh"]) == pytest.approx(
             float(w["impact_speed_kmh"]) if int(w["collision"]) else float(got["impact_speed_kmh"])
         )
-    # The same search again (journalled runs re-used) writes the same bytes.
-    first = (tmp_path / "tpe.csv").read_bytes()
-    falsify.run_tpe(tmp_path, 8, 5, 2)
-    assert (tmp_path / "tpe.csv").read_bytes() == first
+    # The same search again (journalled runs reused, explanations too) writes the same bytes.
+    first = {f: (tmp_path / f).read_bytes() for f in ("tpe.csv", "random.csv", "worst.csv")}
+    capsys.readouterr()
+    falsify.run_falsify(tmp_path, budget=8, seed=5, workers=2)
+    out = capsys.readouterr().out
+    assert "falsify tpe: reused 8 of 8 runs (inputs unchanged), ran 0" in out
+    assert "falsify random: reused 8 of 8 runs (inputs unchanged), ran 0" in out
+    n = sum(worst["onsets_tried"]) + 2 * len(worst)
+    assert f"falsify explanations: reused {n} of {n} runs (inputs unchanged), ran 0" in out
+    assert {f: (tmp_path / f).read_bytes() for f in first} == first
 
 
 def test_badness_orders_any_collision_above_any_miss() -> None:

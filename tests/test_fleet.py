@@ -5,16 +5,22 @@ penetration study's tables."""
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import math
+import subprocess
+import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
+from iwb import study as iwb_study
 from iwb.core.params import ConfigError
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.experiments import fleet as study
+from iwb.study import FolderStore
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
@@ -243,7 +249,79 @@ def test_penetration_study_writes_tables_and_failed_runs_are_recorded(tmp_path: 
     assert sims.loc[sims.penetration == 0.0, "equipped"].item() == 0
     assert sims.loc[sims.penetration == 1.0, "equipped"].item() > 0
     assert (tmp_path / "fleet.png").exists() and (tmp_path / "SUMMARY.md").exists()
-    for key in (fr.key for fr in study.study(size)):
-        assert ET.parse(tmp_path / "runs" / key / "ssm.xml").getroot().tag == "SSMLog"
+    store = FolderStore(tmp_path / "runs")
+    for unit in study.units(size):
+        assert ET.parse(store.folder(unit) / "ssm.xml").getroot().tag == "SSMLog"
     row = study._run_one((study.FleetRun("nowhere", 1, 0.0, 0.0, 10.0), tmp_path / "x"))
     assert row["status"] == "error" and "unknown fleet network 'nowhere'" in row["error"]
+
+
+OUTPUTS = ("sims.csv", "levels.csv", "SUMMARY.md")
+
+
+def _edited_profile(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The ego profile as edited by hand (gamma_s 1.1 -> 3.0), for the units' keys."""
+    edited = tmp_path / "sumo_ego_edited.toml"
+    edited.write_text('base = "sumo_ego"\n[braking]\ngamma_s = 3.0\n')
+    real = iwb_study.profile_file
+    monkeypatch.setattr(
+        iwb_study,
+        "profile_file",
+        lambda ref, rel=None: edited if ref == "sumo_ego" else real(ref, rel),
+    )
+
+
+def test_penetration_study_reruns_exactly_the_simulations_whose_inputs_changed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    size = study.StudySize(int_seeds=1, int_end_s=5.0, bs_seeds=0, levels=(0.0,))
+    _, rep = study.run_study_report(tmp_path, size=size, workers=1)
+    assert (rep.total, rep.reused, rep.ran, rep.failed) == (1, 0, 1, [])
+    first = {f: (tmp_path / f).read_bytes() for f in OUTPUTS}
+    # the same inputs again: nothing runs, the same bytes
+    capsys.readouterr()
+    _, rep = study.run_study_report(tmp_path, size=size, workers=1)
+    assert (rep.reused, rep.ran) == (1, 0)
+    assert capsys.readouterr().out.splitlines() == [
+        "fleet: reused 1 of 1 simulations (inputs unchanged), running 0"
+    ]
+    assert rep.line() == (
+        f"fleet: reused 1 of 1 simulations (inputs unchanged), ran 0; kept in {tmp_path / 'runs'}"
+    )
+    assert {f: (tmp_path / f).read_bytes() for f in OUTPUTS} == first
+    # 0.4 s longer: a new simulation (not the 5 s one's rows, which stay on disk)
+    longer = dataclasses.replace(size, int_end_s=5.4)
+    _, rep = study.run_study_report(tmp_path, size=longer, workers=1)
+    assert (rep.reused, rep.ran) == (0, 1)
+    assert pd.read_csv(tmp_path / "sims.csv").t_end_s.tolist() == [5.4]
+    # the profile edited: run again
+    _edited_profile(tmp_path, monkeypatch)
+    _, rep = study.run_study_report(tmp_path, size=size, workers=1)
+    assert (rep.reused, rep.ran) == (0, 1)
+    keys = [json.loads((p / "key.json").read_text()) for p in (tmp_path / "runs").iterdir()]
+    # every finished simulation is kept: 5 s, 5.4 s, 5 s with the edited profile
+    assert sorted(k["inputs"]["profile"]["braking"]["gamma_s"] for k in keys) == [1.1, 1.1, 3.0]
+
+
+def test_penetration_study_output_errors_are_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "file").write_text("not a folder\n")
+    argv = ["--int-seeds", "1", "--int-end", "5", "--bs-seeds", "0", "--out"]
+    assert study.main([*argv, str(tmp_path / "file" / "sub")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"fleet: error: cannot write to {tmp_path / 'file' / 'sub'}: Not a directory"]
+    # a second run on a folder another run holds: one line, nothing run
+    with iwb_study.study_lock(tmp_path / "busy", "fleet"):
+        proc = subprocess.run(
+            [sys.executable, "-m", "iwb.experiments.fleet", *argv, str(tmp_path / "busy")],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+    assert proc.returncode == 1, proc.stderr
+    assert proc.stderr.strip().splitlines() == [
+        f"fleet: error: another run is writing {tmp_path / 'busy'} (lock "
+        f"{tmp_path / 'busy' / 'fleet.lock'}); wait for it or use another --out"
+    ]
+    assert not (tmp_path / "busy" / "runs").exists()

@@ -12,6 +12,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("iwb.scenario",),
     ("iwb.cases",),
     ("iwb.batch",),
+    ("iwb.study",),
     ("iwb.experiments", "iwb.soundness", "iwb.bench"),
     ("iwb.cli",),
 )

@@ -53,6 +53,7 @@ from iwb.batch import (
 )
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
+from iwb.study import batch_line, study_lock, study_main, to_csv_atomic, write_atomic
 
 OUT_DIR = project_dir("results") / "doe"
 T_END_S = 10.0
@@ -303,6 +304,7 @@ def _run(
     specs: list[RunSpec], table: Path, workers: int, scheduler: str | None, progress: bool
 ) -> tuple[pd.DataFrame, BatchReport]:
     report = run_batch(specs, table, workers=workers, scheduler=scheduler, progress=progress)
+    print(batch_line(f"doe {table.stem}", report), flush=True)
     return pd.read_csv(table, keep_default_na=False, na_values=[""]), report
 
 
@@ -356,13 +358,20 @@ def run_doe(
     dask: bool = False,
     progress: bool = True,
 ) -> pd.DataFrame:
-    """Run both designs (resumable) and write the tables, indices, plot and summary; returns
-    the indices."""
+    """Run both designs (resumable: a run whose inputs did not change is reused; the folder
+    is locked while they run) and write the tables, indices, plot and summary; returns the
+    indices."""
     if size.lhs_runs < MIN_LHS_RUNS:
         raise ValueError(f"the LHS needs >= {MIN_LHS_RUNS} runs for RBD-FAST, got {size.lhs_runs}")
     if size.sobol_n < 2 or size.sobol_n & (size.sobol_n - 1):
         raise ValueError(f"the Saltelli base sample N must be a power of 2, got {size.sobol_n}")
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with study_lock(out_dir, "doe"):
+        return _run_doe(out_dir, size, workers, scheduler, dask, progress)
+
+
+def _run_doe(
+    out_dir: Path, size: Size, workers: int, scheduler: str | None, dask: bool, progress: bool
+) -> pd.DataFrame:
     lhs_sc = design_specs(scale(lhs_unit(size.lhs_runs, size.seed)), "doe_lhs")
     sob_design = saltelli(size.sobol_n, size.seed)
     sob_sc = design_specs(sob_design, "doe_sobol")
@@ -381,8 +390,8 @@ def run_doe(
     print(f"doe: {len(lhs) + len(sob):,} runs in the tables ({time.monotonic() - t0:.0f} s now)")
     idx = pd.concat([indices_lhs(lhs, size.seed), indices_sobol(sob, sob_design, size.seed)])
     idx = idx.round(6)
-    idx.to_csv(out_dir / "indices.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(size, lhs, sob, idx, how))
+    to_csv_atomic(idx, out_dir / "indices.csv")
+    write_atomic(out_dir / "SUMMARY.md", summary_markdown(size, lhs, sob, idx, how))
     manifest = {
         "model_sha256": model_version(),
         "sumo_version": sumo_version(),
@@ -392,13 +401,14 @@ def run_doe(
         "seed": size.seed,
         "factors": [dataclasses.asdict(f) for f in FACTORS],
     }
-    (out_dir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=1) + "\n")
     from iwb.experiments import plots
 
     plots.doe_plot(out_dir / "lhs.csv", out_dir / "indices.csv", out_dir / "doe.png")
     return idx
 
 
+@study_main("doe", any_error=True)
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m iwb.experiments.doe", description=__doc__)
     p.add_argument("--full", action="store_true", help="the 10^4-run LHS study (results/doe/)")
@@ -416,20 +426,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.sobol_n:
         size = dataclasses.replace(size, sobol_n=a.sobol_n)
     out = Path(a.out) if a.out else (OUT_DIR if a.full else OUT_DIR / "quick")
-    try:
-        idx = run_doe(
-            out,
-            size,
-            workers=a.workers,
-            scheduler=a.scheduler,
-            dask=a.dask,
-            progress=not a.quiet,
-        )
-    except Exception as exc:
-        print(f"doe: {type(exc).__name__}: {exc}", file=sys.stderr)
-        return 1
+    run_doe(out, size, workers=a.workers, scheduler=a.scheduler, dask=a.dask, progress=not a.quiet)
     print((out / "SUMMARY.md").read_text())
-    del idx
     return 0
 
 

@@ -20,19 +20,18 @@ it could have: a flaw candidate; docs/doe.md section 3).
 
 Outputs in ``results/falsify/``: ``tpe.csv`` and ``random.csv`` (one row per run, in order),
 ``worst.csv`` (the explained worst cases), ``cases/*.toml``, ``falsify.png`` and
-``SUMMARY.md``. Runs are journalled: an interrupted search resumes with the same trials.
+``SUMMARY.md``. Runs are keyed by their inputs and journalled (``tpe.journal.jsonl``,
+``random.journal.jsonl``, ``worst.journal.jsonl``; :mod:`iwb.study`): an interrupted search
+resumes with the same trials, and a run whose inputs did not change is reused.
 """
 
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import dataclasses
 import json
 import math
-import sys
 import time
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -42,9 +41,10 @@ import pandas as pd
 
 from iwb.batch import (
     COLUMNS,
+    InterruptedBatchError,
     RunSpec,
-    _executor,
     _Journal,
+    crashed_row,
     execute,
     journal_path,
     make_run_id,
@@ -58,6 +58,19 @@ from iwb.batch import (
 from iwb.experiments.doe import Factor, design_specs, point_key, row_key, scale
 from iwb.paths import project_dir
 from iwb.scenario import CASE_FIELDS, SCENARIOS_DIR, Case, Scenario, load_scenario
+from iwb.study import (
+    JournalStore,
+    Unit,
+    batch_line,
+    close_iterator,
+    common_inputs,
+    run_units,
+    scenario_inputs,
+    study_lock,
+    study_main,
+    to_csv_atomic,
+    write_atomic,
+)
 
 OUT_DIR = project_dir("results") / "falsify"
 BUDGET = 2000
@@ -153,21 +166,22 @@ def _suggest(trial: Any) -> tuple[Any, ...]:
 
 def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
     """The optuna TPE search: ``budget`` runs in batches of :data:`BATCH`; rows in trial order
-    (``tpe.csv``). Finished runs are journalled and re-used when the same search runs again."""
+    (``tpe.csv``). Finished runs are journalled by key and reused when the same search runs
+    again (the same asks and tells give the same trials)."""
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     table = out_dir / "tpe.csv"
     journal = journal_path(table)
     cache = {str(r["key"]): r for r in read_journal(journal) if r.get("status") == "ok"}
+    print(f"falsify tpe: {budget} runs, {len(cache)} finished ones on record", flush=True)
     sampler = optuna.samplers.TPESampler(
         seed=seed, multivariate=True, constant_liar=True, n_startup_trials=STARTUP_TRIALS
     )
     study = optuna.create_study(direction="maximize", sampler=sampler)
     rows: list[dict[str, Any]] = []
     log = _Journal(journal)
-    ex = _executor(max(1, workers))
-    asked = 0
+    asked = reused = ran = 0
 
     def ask() -> list[tuple[Any, RunSpec]]:
         nonlocal asked
@@ -176,26 +190,28 @@ def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame
         trials = [study.ask() for _ in range(n)]
         return [(t, spec_of(_suggest(t), t.number)) for t in trials]
 
-    def submit(batch: list[tuple[Any, RunSpec]]) -> dict[str, cf.Future[dict[str, Any]]]:
-        return {s.key: ex.submit(execute, s) for _, s in batch if s.key not in cache}
-
     try:
-        # Pipelined: the next batch is asked (TPE's cost grows with the trials) while the
-        # current one runs; the order of asks and tells is fixed, so the search is too.
+        # Pipelined: the next batch is asked (TPE's cost grows with the trials) once the
+        # current one runs; the order of asks and tells is fixed, so the search is too. At
+        # most ``workers`` runs are in flight (Ctrl-C stops at once).
         batch = ask()
-        running = submit(batch)
         while batch:
-            nxt = ask() if asked < budget else []
-            for key, fut in running.items():
-                try:
-                    row = fut.result()
-                except BrokenProcessPool:  # SUMO killed the worker: a failed run, go on
-                    ex.shutdown(wait=False, cancel_futures=True)
-                    ex = _executor(max(1, workers))
-                    continue
-                log.write(row)
-                if row.get("status") == "ok":
-                    cache[key] = row
+            todo = list({s.key: s for _, s in batch if s.key not in cache}.values())
+            reused += sum(s.key in cache for _, s in batch)
+            nxt: list[tuple[Any, RunSpec]] | None = None
+            gen = run_tasks(todo, execute, crashed_row, workers=workers)
+            try:
+                for row in gen:
+                    if nxt is None:
+                        nxt = ask() if asked < budget else []
+                    log.write(row)
+                    ran += 1
+                    if row.get("status") == "ok":
+                        cache[str(row["key"])] = row
+            finally:
+                close_iterator(gen)
+            if nxt is None:
+                nxt = ask() if asked < budget else []
             for t, s in batch:
                 row = cache.get(s.key) or {
                     **{k: getattr(s.case, k) for k in CASE_FIELDS},
@@ -211,14 +227,22 @@ def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame
                     study.tell(t, b)
                 rows.append({**row, "badness": b})
             batch = nxt
-            running = submit(batch)
+    except KeyboardInterrupt:
+        raise InterruptedBatchError(
+            f"interrupted: {reused + ran} of {budget} runs finished, kept in {journal}; run "
+            "the same command again to resume"
+        ) from None
     finally:
-        ex.shutdown(wait=True)
         log.close()
     df = pd.DataFrame(rows)
     cols = ["trial", *[c for c in COLUMNS if c in df.columns], "badness"]
     df = df[cols]
-    df.to_csv(table, index=False, lineterminator="\n")
+    to_csv_atomic(df, table)
+    print(
+        f"falsify tpe: reused {reused} of {budget} runs (inputs unchanged), ran {ran}; kept in "
+        f"{journal}",
+        flush=True,
+    )
     return df
 
 
@@ -228,14 +252,15 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     rng = np.random.default_rng(seed)
     points = scale(rng.random((budget, len(FACTORS))), FACTORS)
     specs = design_specs(points, "falsify_random", FACTORS, t_end_s=t_end_of)
-    run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
+    report = run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
+    print(batch_line("falsify random", report), flush=True)
     df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
     keys = [point_key(p, FACTORS) for p in points]
     first = {k: i for i, k in reversed(list(enumerate(keys)))}
     df = df.assign(draw=[first[values_of(r)] for _, r in df.iterrows()])
     df = df.assign(badness=[badness(r.to_dict()) for _, r in df.iterrows()])
     df = df.sort_values("draw", kind="stable")
-    df.to_csv(out_dir / "random.csv", index=False, lineterminator="\n")
+    to_csv_atomic(df, out_dir / "random.csv")
     return df
 
 
@@ -251,7 +276,7 @@ def case_toml(values: tuple[Any, ...], header: list[str]) -> str:
     case = case_scenario(values, "x", ("iwb",)).case
     lines = [*(f"# {h}" for h in header)]
     lines += [
-        f'name = "{header[0].split()[0]}"',
+        f'name = "{header[0].split(":", 1)[0]}"',
         'description = "A case found by iwb.experiments.falsify (header above)."',
         f'net = "{base.net}"',
         f"route = {json.dumps(list(base.route))}",
@@ -314,6 +339,18 @@ def run_variant(v: Variant) -> dict[str, Any]:
     return row
 
 
+def variant_inputs(v: Variant) -> dict[str, Any]:
+    """Everything that determines one re-run (:mod:`iwb.study`): the variant, the scenario
+    case it runs (settings, profile content, net file), the model, this module's source, the
+    SUMO version."""
+    sc = case_scenario(v.values, v.case, ("iwb",))
+    return {
+        "variant": dataclasses.asdict(v),
+        "scenario": scenario_inputs(sc, sc.case, v.controller, sc.seed),
+        **common_inputs("iwb.experiments.falsify"),
+    }
+
+
 def variant_crashed(v: Variant, why: str) -> dict[str, Any]:
     """The row of a :class:`Variant` whose run killed its worker."""
     return {
@@ -372,7 +409,16 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
                 Variant(name, vals, onset_s=round(max(k * ONSET_STEP_S, ts), 2))
                 for k in range(n_onsets + 1)
             ]
-    results = list(run_tasks(variants, run_variant, variant_crashed, workers=workers))
+    units = [Unit(f"{v.case}|{v.controller}|{v.onset_s:g}", v, variant_inputs(v)) for v in variants]
+    report = run_units(
+        units,
+        JournalStore(out_dir / "worst.journal.jsonl"),
+        run_variant,
+        name="falsify explanations",
+        workers=workers,
+        crashed_of=variant_crashed,
+    )
+    results = report.rows
     rows = []
     for method, rank, r in picked:
         name = f"{method}_{rank:02d}"
@@ -430,7 +476,8 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
             f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
             f"verdict: {why}",
         ]
-        (cases_dir / f"{name}.toml").write_text(case_toml(values_of(r), header))
+        write_atomic(cases_dir / f"{name}.toml", case_toml(values_of(r), header))
+    print(report.line(), flush=True)
     return pd.DataFrame(rows)
 
 
@@ -480,16 +527,21 @@ def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, budget:
 def run_falsify(
     out_dir: Path = OUT_DIR, *, budget: int = BUDGET, seed: int = 1, workers: int = 2
 ) -> pd.DataFrame:
-    """Both methods, the explained worst cases, the plot and the summary; returns worst."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+    """Both methods, the explained worst cases, the plot and the summary (the folder locked
+    while they run); returns worst."""
+    with study_lock(out_dir, "falsify"):
+        return _run_falsify(out_dir, budget, seed, workers)
+
+
+def _run_falsify(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
     t0 = time.monotonic()
     runs = {
         "tpe": run_tpe(out_dir, budget, seed, workers),
         "random": run_random(out_dir, budget, seed, workers),
     }
     worst = explain(out_dir, runs, workers)
-    worst.to_csv(out_dir / "worst.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(runs, worst, budget))
+    to_csv_atomic(worst, out_dir / "worst.csv")
+    write_atomic(out_dir / "SUMMARY.md", summary_markdown(runs, worst, budget))
     manifest = {
         "model_sha256": model_version(),
         "sumo_version": sumo_version(),
@@ -498,7 +550,7 @@ def run_falsify(
         "batch": BATCH,
         "factors": [dataclasses.asdict(f) for f in FACTORS],
     }
-    (out_dir / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    write_atomic(out_dir / "manifest.json", json.dumps(manifest, indent=1) + "\n")
     from iwb.experiments import plots
 
     plots.falsify_plot(out_dir / "tpe.csv", out_dir / "random.csv", out_dir / "falsify.png")
@@ -506,6 +558,7 @@ def run_falsify(
     return worst
 
 
+@study_main("falsify", any_error=True)
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m iwb.experiments.falsify", description=__doc__)
     p.add_argument("--out", default=str(OUT_DIR))
@@ -513,11 +566,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--workers", type=int, default=2)
     a = p.parse_args(argv)
-    try:
-        run_falsify(Path(a.out), budget=a.budget, seed=a.seed, workers=a.workers)
-    except Exception as exc:
-        print(f"falsify: {type(exc).__name__}: {exc}", file=sys.stderr)
-        return 1
+    run_falsify(Path(a.out), budget=a.budget, seed=a.seed, workers=a.workers)
     print((Path(a.out) / "SUMMARY.md").read_text())
     return 0
 

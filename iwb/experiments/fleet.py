@@ -14,7 +14,9 @@ distance < 0.5 m) per 1000 vehicle-km, brake activations and unwarranted ones (t
 the 0 % run of the same seed never came within :data:`WARRANTED_M` of the trigger) per equipped
 vehicle-hour, mean time loss per vehicle (SUMO's tripinfo ``timeLoss``). Writes
 ``results/fleet/{sims,levels}.csv``, ``SUMMARY.md``, ``fleet.png`` and per simulation
-``runs/<sim>/{trips,equipped,encounters}.csv`` plus the SUMO-SSM-style ``ssm.xml``.
+``runs/<sim>-<key>/{trips,equipped,encounters,row}.csv`` plus the SUMO-SSM-style ``ssm.xml``
+and its key record ``key.json`` (:mod:`iwb.study`: a simulation is run again only when
+something that determines it changed).
 """
 
 from __future__ import annotations
@@ -23,21 +25,35 @@ import logging
 import math
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from iwb.batch import run_tasks
+from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
 from iwb.paths import project_dir
+from iwb.study import (
+    FolderStore,
+    Unit,
+    UnitReport,
+    common_inputs,
+    profile_inputs,
+    run_units,
+    study_lock,
+    study_main,
+    sumocfg_inputs,
+    to_csv_atomic,
+    write_atomic,
+)
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+from iwb.sumo.plugin import DEFAULT_PROFILE
 
 OUT_DIR = project_dir("results") / "fleet"
 LEVELS = (0.0, 0.10, 0.25, 0.50, 1.0)
@@ -71,10 +87,12 @@ class FleetRun:
     controller: str = "iwb"
 
     @property
-    def key(self) -> str:
+    def label(self) -> str:
+        """A name for humans (the unit's folder adds its key's first digits; the key, not
+        the name, decides what is reused)."""
         return (
             f"{self.network}_s{self.seed}_p{round(100 * self.penetration):03d}_"
-            f"{self.controller}_{self.t_begin_s:.0f}-{self.t_end_s:.0f}"
+            f"{self.controller}_{self.t_begin_s:g}-{self.t_end_s:g}"
         )
 
 
@@ -240,10 +258,17 @@ def sim_row(
     }
 
 
+ROW_FILE = "row.csv"
+"""A simulation's summary row in its unit folder."""
+
+
 def _run_one(args: tuple[FleetRun, Path]) -> dict[str, Any]:
+    """One simulation into folder ``out`` (a worker): its files and ``row.csv``; returns the
+    row with ``status`` and ``error``."""
     fr, out = args
     try:
         row = run_simulation(fr, out)
+        pd.DataFrame([row]).to_csv(out / ROW_FILE, index=False, lineterminator="\n")
         row.update(status="ok", error="")
     except Exception as exc:  # one failed simulation must not stop the study
         row = {
@@ -254,21 +279,26 @@ def _run_one(args: tuple[FleetRun, Path]) -> dict[str, Any]:
     return row
 
 
-def _crashed(args: tuple[FleetRun, Path], why: str) -> dict[str, Any]:
-    return {**asdict(args[0]), "status": "error", "error": why}
+def _crashed(fr: FleetRun, why: str) -> dict[str, Any]:
+    """The row of a simulation that killed its worker."""
+    return {**asdict(fr), "status": "error", "error": why}
 
 
-def unwarranted(sims: pd.DataFrame, runs_dir: Path) -> pd.DataFrame:
+def unwarranted(
+    sims: pd.DataFrame, runs: Sequence[FleetRun], folders: Mapping[FleetRun, Path]
+) -> pd.DataFrame:
     """Add ``unwarranted``: activations whose trigger the same car never came within
-    :data:`WARRANTED_M` of in the 0 % run of the same network and seed."""
+    :data:`WARRANTED_M` of in the 0 % run of the same network and seed (``runs``: the
+    simulation of each row of ``sims``; ``folders``: each finished simulation's folder)."""
     out = []
-    for _, r in sims.iterrows():
-        fr = _from_row(r)
-        eq = _read(runs_dir / fr.key / "equipped.csv")
+    missing = Path("/nonexistent")
+    for fr in runs:
+        eq = _read(folders[fr] / "equipped.csv")
         twin = FleetRun(
             fr.network, fr.seed, 0.0, fr.t_begin_s, fr.t_end_s, fr.blind_share, fr.controller
         )
-        enc0 = _read(runs_dir / twin.key / "encounters.csv")
+        twin_dir = folders.get(twin, missing)
+        enc0 = _read(twin_dir / "encounters.csv")
         near = set()
         if not enc0.empty:
             close = enc0[enc0.min_distance_m.astype(float) <= WARRANTED_M]
@@ -277,7 +307,7 @@ def unwarranted(sims: pd.DataFrame, runs_dir: Path) -> pd.DataFrame:
         for _, e in eq.iterrows() if not eq.empty else ():
             for trig in str(e.get("triggers", "")).split():
                 n += (str(e.vehicle), trig) not in near
-        out.append(n if (runs_dir / twin.key / "encounters.csv").exists() else math.nan)
+        out.append(n if (twin_dir / "encounters.csv").exists() else math.nan)
     return sims.assign(unwarranted=out)
 
 
@@ -290,13 +320,6 @@ def _read(path: Path) -> pd.DataFrame:
         )
     except pd.errors.EmptyDataError:
         return pd.DataFrame()
-
-
-def _from_row(r: pd.Series) -> FleetRun:
-    return FleetRun(
-        str(r.network), int(r.seed), float(r.penetration), float(r.t_begin_s), float(r.t_end_s),
-        float(r.blind_share), str(r.controller),
-    )  # fmt: skip
 
 
 def rates(sims: pd.DataFrame) -> pd.DataFrame:
@@ -339,6 +362,31 @@ def levels(sims: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def unit_inputs(fr: FleetRun) -> dict[str, Any]:
+    """Everything that determines one simulation (:mod:`iwb.study`): its fields (exact
+    times, ``blind_share``), the model, this module's source, the SUMO version, the car
+    profile's content (the intersection's car sizes, every equipped car's IWB) and the input
+    files (the intersection's net; Braunschweig's configuration and every file it names)."""
+    files: dict[str, str] = {}
+    if fr.network == "intersection":
+        files = {"net": file_sha256(nets.net_path("intersection"))}
+    elif fr.network == "braunschweig":
+        from iwb.experiments.traffic import braunschweig_config
+
+        files = sumocfg_inputs(braunschweig_config())
+    return {
+        "run": asdict(fr),
+        **common_inputs("iwb.experiments.fleet"),
+        "profile": profile_inputs(DEFAULT_PROFILE),
+        "files": files,
+    }
+
+
+def units(size: StudySize = DEFAULT) -> list[Unit[FleetRun]]:
+    """The keyed simulations of ``size`` (:func:`study`)."""
+    return [Unit(fr.label, fr, unit_inputs(fr)) for fr in study(size)]
+
+
 def run_study(
     out_dir: Path = OUT_DIR,
     *,
@@ -346,40 +394,52 @@ def run_study(
     workers: int = 2,
     scheduler: str | None = None,
 ) -> pd.DataFrame:
-    """Run the study (resumable: a simulation whose ``runs/<sim>/`` has its row is not run
-    again; failed ones are reported, kept out of the tables, tried again next time) and write
-    the tables, the summary and the plot; returns the per-level table."""
-    runs_dir = out_dir / "runs"
-    runs_dir.mkdir(parents=True, exist_ok=True)
-    sims = study(size)
-    todo = [(fr, runs_dir / fr.key) for fr in sims if not (runs_dir / fr.key / "row.csv").exists()]
-    failed: list[str] = []
-    for row in run_tasks(todo, _run_one, _crashed, workers=workers, scheduler=scheduler):
-        key = FleetRun(**{k: row[k] for k in FleetRun.__dataclass_fields__}).key
-        if row.get("status") != "ok":
-            failed.append(f"{key}: {row.get('error')}")
-            print(f"FAILED {key}: {row.get('error')}", flush=True)
-            continue
-        row.pop("status")
-        row.pop("error")
-        pd.DataFrame([row]).to_csv(runs_dir / key / "row.csv", index=False, lineterminator="\n")
-        print(f"done {key}", flush=True)
-    frames = [
-        pd.read_csv(runs_dir / fr.key / "row.csv")
-        for fr in sims
-        if (runs_dir / fr.key / "row.csv").exists()
-    ]
-    table = pd.concat(frames, ignore_index=True)
-    table = rates(unwarranted(table, runs_dir))
-    table = table.sort_values(["network", "penetration", "seed"], kind="stable")
-    table.to_csv(out_dir / "sims.csv", index=False, lineterminator="\n")
-    lv = levels(table)
-    lv.to_csv(out_dir / "levels.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(lv, size, failed))
-    from iwb.experiments import plots
+    """Run the study and write its outputs; returns the per-level table
+    (:func:`run_study_report`)."""
+    return run_study_report(out_dir, size=size, workers=workers, scheduler=scheduler)[0]
 
-    plots.fleet_plot(out_dir / "sims.csv", out_dir / "fleet.png")
-    return lv
+
+def run_study_report(
+    out_dir: Path = OUT_DIR,
+    *,
+    size: StudySize = DEFAULT,
+    workers: int = 2,
+    scheduler: str | None = None,
+) -> tuple[pd.DataFrame, UnitReport]:
+    """Run the study (a simulation whose folder under ``runs/`` holds its current key is
+    reused; failed ones are reported, kept out of the tables, tried again next time; the
+    folder is locked while it runs) and write the tables, the summary and the plot; returns
+    the per-level table and what was reused."""
+    with study_lock(out_dir, "fleet"):
+        store = FolderStore(out_dir / "runs")
+        todo = units(size)
+        report = run_units(
+            todo,
+            store,
+            _run_one,
+            name="fleet",
+            noun="simulations",
+            workers=workers,
+            scheduler=scheduler,
+            crashed_of=_crashed,
+            verbose=True,
+        )
+        done = [u for u, row in zip(todo, report.rows, strict=True) if row.get("status") == "ok"]
+        if not done:
+            raise BatchError(f"no simulation finished ({report.failed[0]})")
+        frames = [pd.read_csv(store.folder(u) / ROW_FILE) for u in done]
+        folders = {u.task: store.folder(u) for u in done}
+        table = pd.concat(frames, ignore_index=True)
+        table = rates(unwarranted(table, [u.task for u in done], folders))
+        table = table.sort_values(["network", "penetration", "seed"], kind="stable")
+        to_csv_atomic(table, out_dir / "sims.csv")
+        lv = levels(table)
+        to_csv_atomic(lv, out_dir / "levels.csv")
+        write_atomic(out_dir / "SUMMARY.md", summary_markdown(lv, size, report.failed))
+        from iwb.experiments import plots
+
+        plots.fleet_plot(out_dir / "sims.csv", out_dir / "fleet.png")
+    return lv, report
 
 
 def level_table_markdown(lv: pd.DataFrame) -> list[str]:
@@ -444,6 +504,7 @@ def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = 
     return "\n".join(lines)
 
 
+@study_main("fleet")
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwb.experiments.fleet [--full] [--int-seeds N] [--int-end S]
     [--bs-seeds N] [--bs-window BEGIN END] [--workers N] [--scheduler ADDRESS] [--out DIR]``."""
@@ -470,8 +531,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     named = {DEFAULT: OUT_DIR, FULL: OUT_DIR / "full"}
     out = args.out if args.out is not None else named.get(size, OUT_DIR / "custom")
-    lv = run_study(out, size=size, workers=args.workers, scheduler=args.scheduler)
-    print(summary_markdown(lv, size))
+    lv, report = run_study_report(out, size=size, workers=args.workers, scheduler=args.scheduler)
+    print(summary_markdown(lv, size, report.failed))
+    print(report.line())
     return 0
 
 

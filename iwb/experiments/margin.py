@@ -8,26 +8,36 @@ falsification's worst cases and the DOE's grazes are such near misses turned int
 calibrated): the worst cases of ``results/falsify/worst.csv`` and every IWB collision of the
 DOE's Latin hypercube (``results/doe/lhs.csv``), counting collisions and impact speeds, and
 the Euro NCAP near misses (``scenarios/ncap/nearmiss_*.toml``), counting brake activations:
-the margin's price. Writes ``results/falsify/margin.csv``.
+the margin's price. Writes ``results/falsify/margin.csv``; every run is keyed by its inputs
+and journalled (``margin.journal.jsonl``, :mod:`iwb.study`): a run whose inputs did not
+change is reused.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import sys
 import tempfile
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from iwb.batch import run_tasks
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import profile_file
 from iwb.experiments import doe, falsify
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Scenario, load_scenario
+from iwb.study import (
+    JournalStore,
+    Unit,
+    common_inputs,
+    run_units,
+    scenario_inputs,
+    study_lock,
+    study_main,
+    to_csv_atomic,
+)
 
 OUT = project_dir("results") / "falsify" / "margin.csv"
 MARGINS = (0.0, 0.1, 0.2, 0.3)
@@ -46,18 +56,18 @@ def _profile_with(margin: float, folder: Path) -> Path:
     return path
 
 
-Task = tuple[int, float, str, str, Scenario, Any]
-"""(index, margin m, group, case name, scenario, case)."""
+Task = tuple[float, str, str, Scenario, Any]
+"""(margin m, group, case name, scenario, case)."""
 
 
 def _crashed(task: Task, why: str) -> dict[str, Any]:
-    i, m, group, name, _, _ = task
-    return {"i": i, "margin_m": m, "group": group, "case": name, "status": "error", "error": why}
+    m, group, name, _, _ = task
+    return {"margin_m": m, "group": group, "case": name, "status": "error", "error": why}
 
 
 def _run(task: Task) -> dict[str, Any]:
-    i, m, group, name, sc, case = task
-    row: dict[str, Any] = {"i": i, "margin_m": m, "group": group, "case": name}
+    m, group, name, sc, case = task
+    row: dict[str, Any] = {"margin_m": m, "group": group, "case": name}
     try:
         row.update(outcome_row(run_case(sc, case, "iwb", sc.seed)), status="ok")
     except Exception as exc:  # recorded
@@ -87,16 +97,47 @@ def tasks(profile: Path) -> list[tuple[str, str, Scenario, Any]]:
     return out
 
 
+def unit_inputs(task: Task) -> dict[str, Any]:
+    """Everything that determines one run (:mod:`iwb.study`): the margin, group and case
+    name, the scenario case it runs (settings, the profile's content, net file), the model,
+    this module's source, the SUMO version."""
+    m, group, name, sc, case = task
+    return {
+        "margin_m": m,
+        "group": group,
+        "case": name,
+        "scenario": scenario_inputs(sc, case, "iwb", sc.seed),
+        **common_inputs("iwb.experiments.margin"),
+    }
+
+
 def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
-    """Run every margin; per margin and group: runs, collisions, mean impact speed [km/h],
-    brake activations."""
-    with tempfile.TemporaryDirectory() as tmp:
+    """Run every margin (a run whose inputs did not change is reused from
+    ``margin.journal.jsonl``); per margin and group: runs, collisions, mean impact speed
+    [km/h], brake activations."""
+    with study_lock(out.parent, "margin"), tempfile.TemporaryDirectory() as tmp:
         todo: list[Task] = []
         for m in MARGINS:
             prof = _profile_with(m, Path(tmp))
-            todo += [(len(todo) + j, m, *t) for j, t in enumerate(tasks(prof))]
-        rows = sorted(run_tasks(todo, _run, _crashed, workers=workers), key=lambda r: r["i"])
-    df = pd.DataFrame(rows)
+            todo += [(m, *t) for t in tasks(prof)]
+        units = [Unit(f"{t[0]:g}|{t[1]}|{t[2]}", t, unit_inputs(t)) for t in todo]
+        report = run_units(
+            units,
+            JournalStore(out.with_name(out.stem + ".journal.jsonl")),
+            _run,
+            name="margin",
+            workers=workers,
+            crashed_of=_crashed,
+            every=100,
+        )
+        df = pd.DataFrame(report.rows)
+        summary = _summary(df)
+        to_csv_atomic(summary, out)
+    print(report.line(), flush=True)
+    return summary
+
+
+def _summary(df: pd.DataFrame) -> pd.DataFrame:
     ok = df[df["status"] == "ok"]
     ok = ok.assign(hit_impact=ok["impact_speed_kmh"].where(ok["collision"] == 1))
     summary = (
@@ -115,20 +156,16 @@ def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
         int(failed.get((g, m), 0))
         for g, m in zip(summary["group"], summary["margin_m"], strict=True)
     ]
-    out.parent.mkdir(parents=True, exist_ok=True)
-    summary.to_csv(out, index=False, lineterminator="\n")
     return summary
 
 
+@study_main("margin", any_error=True)
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m iwb.experiments.margin", description=__doc__)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", type=Path, default=OUT, help="table (default results/falsify/)")
     a = p.parse_args(argv)
-    try:
-        print(run_margins(workers=a.workers).to_string(index=False))
-    except Exception as exc:
-        print(f"margin: {type(exc).__name__}: {exc}", file=sys.stderr)
-        return 1
+    print(run_margins(a.out, workers=a.workers).to_string(index=False))
     return 0
 
 

@@ -26,6 +26,7 @@ import pandas as pd
 from iwb.batch import BatchReport, model_version, run_batch, specs_for, split_run_id, sumo_version
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
+from iwb.study import batches_line, study_lock, to_csv_atomic, write_atomic
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
@@ -48,9 +49,21 @@ def run_ncap(
     scenarios_dir: Path = NCAP_DIR,
     names: tuple[str, ...] = TESTS + NEAR_MISSES + FCW,
 ) -> dict[str, BatchReport]:
-    """Run the suite and write ``<name>.csv`` per scenario, ``summary.csv``, ``SUMMARY.md``
+    """Run the suite (a run whose inputs did not change is reused; the folder is locked
+    while it runs) and write ``<name>.csv`` per scenario, ``summary.csv``, ``SUMMARY.md``
     and ``ncap.png``."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with study_lock(out_dir, "ncap"):
+        return _run_ncap(out_dir, workers, scheduler, progress, scenarios_dir, names)
+
+
+def _run_ncap(
+    out_dir: Path,
+    workers: int,
+    scheduler: str | None,
+    progress: bool,
+    scenarios_dir: Path,
+    names: tuple[str, ...],
+) -> dict[str, BatchReport]:
     reports = {}
     for name in names:
         scenario = load_scenario(scenarios_dir / f"{name}.toml")
@@ -68,8 +81,9 @@ def run_ncap(
             scenarios_dir, out_dir, workers=workers, scheduler=scheduler, progress=progress
         )
         reports.update({f"layers/{k}": v for k, v in layer_reports.items()})
+    print(batches_line("ncap", list(reports.values())), flush=True)
     summary = summarise(out_dir, tuple(n for n in names if n not in FCW))
-    summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
+    to_csv_atomic(summary, out_dir / "summary.csv")
     manifest = {
         "model_sha256": model_version(),
         "sumo_version": sumo_version(),
@@ -78,8 +92,8 @@ def run_ncap(
         "scenarios": list(names),
         "rows_sha256": {name: rep.rows_sha256 for name, rep in reports.items()},
     }
-    (out_dir / "summary.manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary))
+    write_atomic(out_dir / "summary.manifest.json", json.dumps(manifest, indent=2) + "\n")
+    write_atomic(out_dir / "SUMMARY.md", summary_markdown(summary))
     from iwb.experiments import fcw, ncap_points, plots
 
     plots.ncap_plot(out_dir / "summary.csv", out_dir / "ncap.png")

@@ -44,6 +44,7 @@ from iwb.batch import BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
 from iwb.experiments.ncap_points import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
+from iwb.study import batches_line
 
 SAME_OR_BETTER_TOL_KMH = 2.0
 """The calculator's tolerance on the relative impact speed for "same or better"."""
@@ -153,6 +154,7 @@ def run_layers(
                 scheduler=scheduler,
                 progress=progress,
             )
+    print(batches_line("ncap layers", list(reports.values())), flush=True)
     return reports
 
 

@@ -16,16 +16,16 @@ touches the pedestrian within t_f: the reliability diagram (docs/sensing.md sect
 
 Writes ``results/robustness/runs.csv`` (one row per run), ``summary.csv`` (per cell and
 controller), ``breakdown.csv`` (the smallest latency and sigma with a collision),
-``reliability.csv``, ``SUMMARY.md``, ``robustness.png`` and ``reliability.png``.
+``reliability.csv``, ``SUMMARY.md``, ``robustness.png`` and ``reliability.png``. Every run
+is keyed by its inputs and journalled (``runs.journal.jsonl``, :mod:`iwb.study`): a run
+whose inputs did not change is reused.
 """
 
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import dataclasses
 import math
-import multiprocessing
 import sys
 import tempfile
 import time
@@ -51,6 +51,18 @@ from iwb.core.state import EgoState
 from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
+from iwb.study import (
+    JournalStore,
+    Unit,
+    UnitReport,
+    common_inputs,
+    run_units,
+    scenario_inputs,
+    study_lock,
+    study_main,
+    to_csv_atomic,
+    write_atomic,
+)
 from iwb.sumo.run import run_closed_loop
 
 OUT_DIR = project_dir("results") / "robustness"
@@ -234,6 +246,11 @@ def _scenario(name: str) -> Scenario:
     return load_scenario(SCENARIOS_DIR / f"{name}.toml")
 
 
+@cache
+def _scenario_cases(name: str) -> tuple[Case, ...]:
+    return tuple(_scenario(name).cases())
+
+
 def _cases(name: str, values: dict[str, tuple[float | str, ...]]) -> list[int]:
     """Indices of the scenario's cases with the given values."""
     out = []
@@ -282,16 +299,21 @@ def parked_cars(
     return write_parked_cars(tmp, obstacles, lanes[0], positions)
 
 
-def run_one(run: RobustRun) -> dict[str, Any]:
-    """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
+def _case_of(run: RobustRun) -> tuple[Scenario, Case, str]:
+    """The run's scenario, case (the calibration offset applied) and case id."""
     sc = _scenario(run.scenario)
-    case = sc.cases()[run.case_index]
+    case = _scenario_cases(run.scenario)[run.case_index]
     case_id = sc.case_id(case)
     if run.offset_m is not None:
         case = dataclasses.replace(case, impact_offset_m=run.offset_m)
         case_id += f",impact_offset_m={run.offset_m:g}"
+    return sc, case, case_id
+
+
+def _base_row(run: RobustRun) -> dict[str, Any]:
+    sc, case, case_id = _case_of(run)
     cell = run.cell
-    row: dict[str, Any] = {
+    return {
         "population": "suite" if run.offset_m is None else "calibration",
         "scenario": sc.name,
         "case": case_id,
@@ -301,6 +323,13 @@ def run_one(run: RobustRun) -> dict[str, Any]:
         **cell.columns(),
         "noise_seed": run.noise_seed,
     }
+
+
+def run_one(run: RobustRun) -> dict[str, Any]:
+    """One closed-loop SUMO run; a failure is recorded in ``status``/``error``."""
+    sc, case, _ = _case_of(run)
+    cell = run.cell
+    row = _base_row(run)
     try:
         profile = sc.vehicle_profile()
         spec = sensing_for(cell, run.noise_seed * 1000 + run.case_index)
@@ -372,19 +401,45 @@ def run_one(run: RobustRun) -> dict[str, Any]:
     return row
 
 
-def run_suite(runs: Sequence[RobustRun], workers: int = 2, progress: bool = True) -> pd.DataFrame:
-    """All runs on a local process pool; rows in run order."""
-    rows: list[dict[str, Any]] = [{} for _ in runs]
-    t0 = time.perf_counter()
-    ctx = multiprocessing.get_context("forkserver")
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        futs = {pool.submit(run_one, r): i for i, r in enumerate(runs)}
-        for done, fut in enumerate(cf.as_completed(futs), 1):
-            rows[futs[fut]] = fut.result()
-            if progress and (done % 200 == 0 or done == len(runs)):
-                rate = done / (time.perf_counter() - t0)
-                print(f"{done}/{len(runs)} runs, {rate:.1f}/s", file=sys.stderr)
-    return pd.DataFrame(rows)
+def crashed_row(run: RobustRun, why: str) -> dict[str, Any]:
+    """The row of a run that killed its worker."""
+    return {**_base_row(run), "status": "failed", "error": why}
+
+
+def unit_inputs(run: RobustRun) -> dict[str, Any]:
+    """Everything that determines one run (:mod:`iwb.study`): its fields, the scenario case
+    it runs (settings, profile content, net file), the model, this module's and the parked
+    cars' sources, the SUMO version."""
+    sc, case, _ = _case_of(run)
+    return {
+        "run": dataclasses.asdict(run),
+        "scenario": scenario_inputs(sc, case, run.controller, sc.seed),
+        **common_inputs("iwb.experiments.robustness", "iwb.experiments.parked"),
+    }
+
+
+def _label(run: RobustRun) -> str:
+    sc, _, case_id = _case_of(run)
+    return f"{run.cell.name}|{run.noise_seed}|{sc.name}|{case_id}|{run.controller}"
+
+
+def run_suite(
+    runs: Sequence[RobustRun], out_dir: Path, workers: int = 2, progress: bool = True
+) -> tuple[pd.DataFrame, UnitReport]:
+    """All runs on a local process pool, keyed and journalled in ``out_dir`` (the caller
+    holds its lock): a run whose inputs did not change is reused; rows in run order."""
+    units = [Unit(_label(r), r, unit_inputs(r)) for r in runs]
+    report = run_units(
+        units,
+        JournalStore(out_dir / "runs.journal.jsonl"),
+        run_one,
+        name="robustness",
+        workers=workers,
+        crashed_of=crashed_row,
+        every=200 if progress else 0,
+        log=lambda line: print(line, file=sys.stderr, flush=True),
+    )
+    return pd.DataFrame(report.rows), report
 
 
 def _valid_near_misses(df: pd.DataFrame) -> pd.Series:
@@ -532,20 +587,21 @@ def summary_markdown(
 
 def write_outputs(df: pd.DataFrame, out_dir: Path) -> None:
     out_dir.mkdir(parents=True, exist_ok=True)
-    df.to_csv(out_dir / "runs.csv", index=False, lineterminator="\n")
+    to_csv_atomic(df, out_dir / "runs.csv")
     summary = summarise(df)
-    summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
+    to_csv_atomic(summary, out_dir / "summary.csv")
     brk = breakdown(summary)
-    brk.to_csv(out_dir / "breakdown.csv", index=False, lineterminator="\n")
+    to_csv_atomic(brk, out_dir / "breakdown.csv")
     rel = reliability(df)
-    rel.to_csv(out_dir / "reliability.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary, brk, rel, len(df), None))
+    to_csv_atomic(rel, out_dir / "reliability.csv")
+    write_atomic(out_dir / "SUMMARY.md", summary_markdown(summary, brk, rel, len(df), None))
     from iwb.experiments import plots
 
     plots.robustness_plot(summary, out_dir / "robustness.png")
     plots.reliability_plot(rel, out_dir / "reliability.png")
 
 
+@study_main("robustness")
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwb.experiments.robustness``: run the suite, write the tables and plots."""
     ap = argparse.ArgumentParser(prog="python -m iwb.experiments.robustness")
@@ -567,13 +623,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     runs = suite(args.seeds, cells, args.max_cases)
     print(f"{len(runs)} runs on {args.workers} workers", file=sys.stderr)
     t0 = time.perf_counter()
-    df = run_suite(runs, args.workers)
-    write_outputs(df, args.out)
+    with study_lock(args.out, "robustness"):
+        df, report = run_suite(runs, args.out, args.workers)
+        write_outputs(df, args.out)
     failed = int((df["status"] != "ok").sum())
     print(
         f"wrote {args.out} ({len(df)} runs, {failed} failed, {time.perf_counter() - t0:.0f} s)",
         file=sys.stderr,
     )
+    print(report.line(), file=sys.stderr)
     return 1 if failed else 0
 
 

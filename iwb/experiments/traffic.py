@@ -13,32 +13,46 @@ Per controller: activations (brake onsets), warranted ones (the unassisted twin'
 comes within :data:`WARRANTED_M` of the triggering pedestrian), unwarranted activations per
 hour of driving, contacts while moving and their impact speeds, and the time lost against the
 twin. Writes ``results/traffic/egos.csv`` (one row per ego and controller), ``summary.csv``,
-``SUMMARY.md`` and ``traffic.png``.
+``SUMMARY.md`` and ``traffic.png``; each simulation's rows in ``runs/<simulation>-<key>/``
+with its key record (:mod:`iwb.study`: a simulation is run again only when something that
+determines it changed).
 """
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import gzip
 import math
-import multiprocessing
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
 
 import pandas as pd
 
+from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.paths import project_dir
+from iwb.study import (
+    FolderStore,
+    Unit,
+    UnitReport,
+    common_inputs,
+    profile_inputs,
+    run_units,
+    study_lock,
+    study_main,
+    sumocfg_inputs,
+    to_csv_atomic,
+    write_atomic,
+)
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
-from iwb.sumo.plugin import IWBPlugin
+from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
 
 OUT_DIR = project_dir("results") / "traffic"
 CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
@@ -263,12 +277,15 @@ class SuiteSize:
     int_egos: int = 4
     bs_egos: int = 6
     jps_egos: int = 0
+    int_end_s: float | None = None
+    """End [s] of the intersection's simulations (None: when the last ego has left)."""
 
     def label(self) -> str:
-        return (
+        text = (
             f"--seeds {self.seeds} --int-egos {self.int_egos} --bs-egos {self.bs_egos} "
             f"--jps-egos {self.jps_egos}"
         )
+        return text if self.int_end_s is None else f"{text} --int-end {self.int_end_s!r}"
 
 
 QUICK = SuiteSize()
@@ -282,63 +299,99 @@ FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=56, jps_egos=12)
 def suite(size: SuiteSize = QUICK) -> list[TrafficRun]:
     """The simulations of ``size``, every controller on each: JuPedSim (the slowest) first,
     then Braunschweig, then the intersection seed by seed (a suite stopped early has whole
-    seeds)."""
+    seeds). A network with 0 egos is left out."""
     sims = [TrafficRun("braunschweig", 1, c, "jupedsim", size.jps_egos) for c in CONTROLLERS]
     sims = sims if size.jps_egos else []
-    sims += [TrafficRun("braunschweig", 1, c, "striping", size.bs_egos) for c in CONTROLLERS]
+    if size.bs_egos:
+        sims += [TrafficRun("braunschweig", 1, c, "striping", size.bs_egos) for c in CONTROLLERS]
     sims += [
-        TrafficRun("intersection", s, c, "striping", size.int_egos)
+        TrafficRun("intersection", s, c, "striping", size.int_egos, size.int_end_s)
         for s in range(1, size.seeds + 1)
         for c in CONTROLLERS
     ]
     return sims
 
 
-def run_key(tr: TrafficRun) -> str:
-    """File name of one simulation's rows under ``runs/``."""
-    return f"{tr.network}_{tr.ped_model}_s{tr.seed}_{tr.egos}egos_{tr.controller}.csv"
+ROWS_FILE = "egos.csv"
+"""One simulation's rows (one per ego) in its unit folder."""
 
 
-def _context() -> multiprocessing.context.BaseContext:
-    return multiprocessing.get_context("forkserver")
+def label(tr: TrafficRun) -> str:
+    """A simulation's name (its folder under ``runs/`` adds the key's first digits)."""
+    end = "" if tr.t_end_s is None else f"_to{tr.t_end_s:g}s"
+    return f"{tr.network}_{tr.ped_model}_s{tr.seed}_{tr.egos}egos_{tr.controller}{end}"
 
 
-def _run_one(args: tuple[TrafficRun, Path]) -> tuple[TrafficRun, str]:
-    """Run one simulation and write its rows (a worker; returns an error line or "")."""
-    tr, path = args
+def unit_inputs(tr: TrafficRun) -> dict[str, Any]:
+    """Everything that determines one simulation (:mod:`iwb.study`): its fields, the model,
+    this module's source, the SUMO version, the ego profile's content and the input files
+    (the intersection's net; Braunschweig's configuration and every file it names)."""
+    files: dict[str, str] = {}
+    if tr.network == "intersection":
+        files = {"net": file_sha256(nets.net_path("intersection"))}
+    elif tr.network == "braunschweig":
+        files = sumocfg_inputs(braunschweig_config())
+    return {
+        "run": asdict(tr),
+        **common_inputs("iwb.experiments.traffic"),
+        "profile": profile_inputs(DEFAULT_PROFILE),
+        "files": files,
+    }
+
+
+def units(size: SuiteSize = QUICK) -> list[Unit[TrafficRun]]:
+    """The keyed simulations of ``size`` (:func:`suite`)."""
+    return [Unit(label(tr), tr, unit_inputs(tr)) for tr in suite(size)]
+
+
+def _run_one(args: tuple[TrafficRun, Path]) -> dict[str, Any]:
+    """Run one simulation and write its rows to ``folder/egos.csv`` (a worker); returns its
+    status row (a failure is an error line, no rows)."""
+    tr, folder = args
     try:
         rows = run_simulation(tr)
     except Exception as exc:  # one failed simulation must not stop the suite
-        return tr, f"{type(exc).__name__}: {exc}".splitlines()[0]
-    tmp = path.with_suffix(".tmp")
-    pd.DataFrame(rows).to_csv(tmp, index=False, lineterminator="\n")
-    tmp.replace(path)
-    return tr, ""
+        return {"status": "error", "error": f"{type(exc).__name__}: {exc}".splitlines()[0]}
+    pd.DataFrame(rows).to_csv(folder / ROWS_FILE, index=False, lineterminator="\n")
+    return {"status": "ok", "error": "", "egos": len(rows)}
 
 
 def run_traffic(
     out_dir: Path = OUT_DIR / "quick", *, size: SuiteSize = QUICK, workers: int = 2
 ) -> pd.DataFrame:
-    """Run the suite (resumable: a simulation whose rows are under ``runs/`` is not run
-    again) and write the tables, the summary and the plot; returns the summary. A simulation
-    that fails is reported and left out (its twin comparison then has no row)."""
-    runs = out_dir / "runs"
-    runs.mkdir(parents=True, exist_ok=True)
-    sims = suite(size)
-    todo = [(tr, runs / run_key(tr)) for tr in sims if not (runs / run_key(tr)).exists()]
-    failed: list[str] = []
-    with cf.ProcessPoolExecutor(max_workers=max(1, workers), mp_context=_context()) as ex:
-        for tr, err in ex.map(_run_one, todo):
-            if err:
-                failed.append(f"{run_key(tr)}: {err}")
-                print(f"FAILED {run_key(tr)}: {err}")
-            else:
-                print(f"done {run_key(tr)}")
-    frames = [
-        pd.read_csv(runs / run_key(tr), dtype=str, keep_default_na=False)
-        for tr in sims
-        if (runs / run_key(tr)).exists()
-    ]
+    """Run the suite and write the tables, the summary and the plot; returns the summary
+    (:func:`run_traffic_report`)."""
+    return run_traffic_report(out_dir, size=size, workers=workers)[0]
+
+
+def run_traffic_report(
+    out_dir: Path = OUT_DIR / "quick", *, size: SuiteSize = QUICK, workers: int = 2
+) -> tuple[pd.DataFrame, UnitReport]:
+    """Run the suite (a simulation whose folder under ``runs/`` holds its current key is
+    reused; the folder is locked while it runs) and write the tables, the summary and the
+    plot; returns the summary and what was reused. A simulation that fails is reported and
+    left out (its twin comparison then has no row)."""
+    with study_lock(out_dir, "traffic"):
+        store = FolderStore(out_dir / "runs")
+        todo = units(size)
+        report = run_units(
+            todo, store, _run_one, name="traffic", noun="simulations", workers=workers, verbose=True
+        )
+        frames = [
+            pd.read_csv(store.folder(u) / ROWS_FILE, dtype=str, keep_default_na=False)
+            for u, row in zip(todo, report.rows, strict=True)
+            if row.get("status") == "ok"
+        ]
+        if not frames:
+            raise BatchError(f"no simulation finished ({report.failed[0]})")
+        summary = _write_tables(out_dir, frames, size, report.failed)
+    return summary, report
+
+
+def _write_tables(
+    out_dir: Path, frames: list[pd.DataFrame], size: SuiteSize, failed: Sequence[str]
+) -> pd.DataFrame:
+    """``egos.csv``, ``summary.csv``, ``SUMMARY.md`` and the plot from the simulations' rows."""
     egos = pd.concat(frames, ignore_index=True)
     for col in (
         "seed",
@@ -352,10 +405,10 @@ def run_traffic(
     egos["drive_s"] = egos["drive_s"].astype(float)
     egos = egos.sort_values(["network", "ped_model", "seed", "controller", "ego"], kind="stable")
     egos = _warranted(egos)
-    egos.to_csv(out_dir / "egos.csv", index=False, lineterminator="\n")
+    to_csv_atomic(egos, out_dir / "egos.csv")
     summary = summarise(egos)
-    summary.to_csv(out_dir / "summary.csv", index=False, lineterminator="\n")
-    (out_dir / "SUMMARY.md").write_text(summary_markdown(summary, size, failed))
+    to_csv_atomic(summary, out_dir / "summary.csv")
+    write_atomic(out_dir / "SUMMARY.md", summary_markdown(summary, size, failed))
     from iwb.experiments import plots
 
     plots.traffic_plot(out_dir / "summary.csv", out_dir / "traffic.png")
@@ -444,9 +497,10 @@ def summary_markdown(
     return "\n".join(lines)
 
 
+@study_main("traffic")
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m iwb.experiments.traffic [--full | --seeds N --bs-egos N --jps-egos N]
-    [--workers N] [--out DIR]``."""
+    """``python -m iwb.experiments.traffic [--full | --seeds N --int-egos N --bs-egos N
+    --jps-egos N --int-end S] [--workers N] [--out DIR]``."""
     import argparse
 
     parser = argparse.ArgumentParser(prog="iwb-traffic", description=__doc__)
@@ -455,6 +509,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--int-egos", type=int, default=None)
     parser.add_argument("--bs-egos", type=int, default=None)
     parser.add_argument("--jps-egos", type=int, default=None)
+    parser.add_argument("--int-end", type=float, default=None, help="intersection end [s]")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args(argv)
@@ -464,10 +519,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         base.int_egos if args.int_egos is None else args.int_egos,
         base.bs_egos if args.bs_egos is None else args.bs_egos,
         base.jps_egos if args.jps_egos is None else args.jps_egos,
+        base.int_end_s if args.int_end is None else args.int_end,
     )
     custom = size != QUICK
     out = args.out if args.out is not None else (OUT_DIR if custom else OUT_DIR / "quick")
-    print(summary_markdown(run_traffic(out, size=size, workers=args.workers), size))
+    summary, report = run_traffic_report(out, size=size, workers=args.workers)
+    print(summary_markdown(summary, size, report.failed))
+    print(report.line())
     return 0
 
 
