@@ -505,26 +505,33 @@ def check_output(path: Path, *, folder: bool = False) -> None:
 
 
 @contextlib.contextmanager
-def _lock(table: Path) -> Iterator[None]:
-    """One batch per journal: an exclusive lock on :func:`lock_path` (released on exit,
-    also when the process dies)."""
-    path = lock_path(table)
+def exclusive_lock(path: Path, busy: str) -> Iterator[None]:
+    """An exclusive, non-blocking flock on ``path`` for the duration (released on exit, also
+    when the process dies); BatchError ``busy`` when another process holds it, one line when
+    ``path`` cannot be written."""
     try:
-        table.parent.mkdir(parents=True, exist_ok=True)
+        path.parent.mkdir(parents=True, exist_ok=True)
         fh = path.open("a")
     except OSError as exc:
-        raise BatchError(f"cannot write to {table.parent}: {exc.strerror}") from None
+        raise BatchError(f"cannot write to {path.parent}: {exc.strerror}") from None
     try:
         try:
             fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise BatchError(
-                f"another batch is writing {table}'s journal {journal_path(table)} (lock "
-                f"{path}); wait for it or use another --out"
-            ) from None
+            raise BatchError(busy) from None
         yield
     finally:
         fh.close()
+
+
+def _lock(table: Path) -> contextlib.AbstractContextManager[None]:
+    """One batch per journal: :func:`exclusive_lock` on :func:`lock_path`."""
+    path = lock_path(table)
+    return exclusive_lock(
+        path,
+        f"another batch is writing {table}'s journal {journal_path(table)} (lock {path}); "
+        "wait for it or use another --out",
+    )
 
 
 def _new_temp(table: Path) -> tuple[int, Path]:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import fcntl
 import functools
 import hashlib
 import importlib.util
@@ -48,6 +47,7 @@ from iwb.batch import (
     BatchError,
     BatchReport,
     InterruptedBatchError,
+    exclusive_lock,
     file_sha256,
     model_version,
     run_tasks,
@@ -615,24 +615,13 @@ def study_lock(folder: Path, name: str) -> Iterator[Path]:
         finally:
             _HELD[held] -= 1
         return
-    try:
-        fh = path.open("a")
-    except OSError as exc:
-        raise BatchError(f"cannot write to {folder}: {exc.strerror}") from None
-    try:
-        try:
-            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise BatchError(
-                f"another run is writing {folder} (lock {path}); wait for it or use another --out"
-            ) from None
+    busy = f"another run is writing {folder} (lock {path}); wait for it or use another --out"
+    with exclusive_lock(path, busy):
         _HELD[held] = 1
         try:
             yield path
         finally:
             del _HELD[held]
-    finally:
-        fh.close()
 
 
 def _stop_on_first_sigint(signum: int, frame: FrameType | None) -> None:
