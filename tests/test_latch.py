@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from iwb.core.decision import Decision, Latch
 from iwb.core.params import IWBConfig, load_profile
 from iwb.core.registry import CONTROLLERS, make_controller
 from iwb.core.state import EgoState, FloatArray
@@ -57,3 +58,38 @@ def test_latch_holds_while_moving_clears_at_standstill_and_retriggers(name: str)
     # a new threat: brake onset again, for it
     d = ctrl.step(EgoState(10.0, 0.0, 0.0, V), _ahead(10.0), ["c"])
     assert d.braking and d.brake_onset and d.trigger_id == "c"
+
+
+def test_latch_onset_hold_and_clear_in_step_order() -> None:
+    latch = Latch(standstill_mps=0.1)
+    assert not latch.on and not latch.onset(True, 0.1)  # no onset at standstill
+    assert latch.onset(True, 5.0) and latch.on
+    assert not latch.onset(True, 5.0) and latch.on  # one activation per latch
+    latch.clear_if_standing(0.2)
+    assert latch.on  # still moving: held
+    latch.clear_if_standing(0.1)
+    assert not latch.on and latch.onset(True, 0.2)
+    latch.reset()
+    assert not latch.on
+
+
+@pytest.mark.parametrize("name", LATCHING)
+def test_latched_reads_the_latch_and_is_read_only(name: str) -> None:
+    ctrl = make_controller(name, PROFILE, CONFIG)
+    assert not ctrl.latched
+    ctrl.step(EgoState(0.0, 0.0, 0.0, V), _ahead(0.0), ["a"])
+    assert ctrl.latched
+    with pytest.raises(AttributeError):
+        ctrl.latched = False
+    ctrl.reset()
+    assert not ctrl.latched
+
+
+def test_decision_keeps_the_trigger_only_at_an_onset() -> None:
+    on = np.array([False, True])
+    d = Decision.build(on, on, on, braking=True, brake_onset=True, trigger=1, ped_ids=["a", "b"])
+    assert (d.trigger, d.trigger_id, d.information, d.warning) == (1, "b", True, True)
+    assert math.isnan(d.t_f_s) and d.min_distance_m == math.inf
+    held = Decision.build(on, on, on, braking=True, brake_onset=False, trigger=1)
+    assert held.trigger is None and held.trigger_id is None
+    assert Decision.flags(2, brake_onset=True, trigger=0).trigger_id == 0  # no ids: the index

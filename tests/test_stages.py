@@ -88,7 +88,9 @@ def test_recorder_contact_outcome_and_logs() -> None:
     assert not out.contact and out.min_distance_run_m == pytest.approx(30.0 - g.front_m - 0.5)
     assert rec.log.steps[-1][7:11] == (False, False, False, False)
     touching = _obs(0.02, [(g.front_m + 0.4, 0.0)], ego=EgoState(0.0, 0.0, 0.0, 3.0))
-    onset = Decision.flags(n, braking=True, brake_onset=True, active=True, trigger_id="p0")
+    onset = Decision.flags(
+        n, braking=True, brake_onset=True, active=True, trigger=0, ped_ids=["p0"]
+    )
     hit = Collision("p0", "collision", 3.0)
     rec.record(touching, Perceive()(touching), onset, 1.5, (hit,), 0.03)
     assert out.contact and out.t_contact_s == 0.02 and out.impact_speed_mps == 3.0

@@ -26,7 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core.controller import check_compiled
-from iwb.core.decision import BoolArray, Decision
+from iwb.core.decision import BoolArray, Decision, Latch
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
@@ -43,10 +43,17 @@ from iwb.core.state import (
 
 
 class _Latched:
+    """A baseline that brakes fully from its trigger on until standstill (:class:`Latch`)."""
+
     def __init__(self, profile: VehicleProfile, config: IWBConfig) -> None:
         self.profile, self.config = profile, config
         self._vp_limit_mps = ped_speed_limit(config.vp_max_mps)
-        self.reset()
+        self.latch = Latch(config.standstill_mps)
+
+    @property
+    def latched(self) -> bool:
+        """The automatic brake is latched on."""
+        return self.latch.on
 
     def _check(
         self, ego: EgoState, peds: npt.ArrayLike, ids: Sequence[Hashable] | None
@@ -56,23 +63,20 @@ class _Latched:
         return check_step_inputs(ego, peds, ids, v_max, self._vp_limit_mps)
 
     def reset(self) -> None:
-        self.latched = False
+        self.latch.reset()
 
     def _decide(self, ego: EgoState, trig: BoolArray, ids: Sequence[Hashable] | None) -> Decision:
-        if self.latched and ego.v <= self.config.standstill_mps:
-            self.latched = False
-        onset = bool(trig.any()) and not self.latched and ego.v > self.config.standstill_mps
-        trigger: int | None = None
-        if onset:
-            self.latched = True
-            trigger = int(np.flatnonzero(trig)[0])
+        """The decision for this step's per-pedestrian triggers ``trig``; the first one
+        triggering is the trigger."""
+        self.latch.clear_if_standing(ego.v)
+        onset = self.latch.onset(bool(trig.any()), ego.v)
         return Decision.flags(
             trig.shape[0],
-            braking=self.latched,
+            braking=self.latch.on,
             brake_onset=onset,
             on=trig,
-            trigger=trigger,
-            trigger_id=None if trigger is None else (trigger if ids is None else ids[trigger]),
+            trigger=int(np.flatnonzero(trig)[0]) if onset else None,
+            ped_ids=ids,
             a_exp_mps2=-self.profile.brake_model.peak_decel_mps2,
         )
 

@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core import kernels
-from iwb.core.decision import BoolArray, Decision
+from iwb.core.decision import BoolArray, Decision, Latch
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
@@ -53,11 +53,17 @@ class IWBController:
         self._fast = self.config.kernel_enabled
         self._v_max_mps = self.profile.limits.v_max_mps
         self._vp_limit_mps = ped_speed_limit(self.config.vp_max_mps)
+        self.latch = Latch(self.config.standstill_mps)
         self.reset()
+
+    @property
+    def latched(self) -> bool:
+        """The automatic brake is latched on (:class:`iwb.core.decision.Latch`)."""
+        return self.latch.on
 
     def reset(self) -> None:
         """Forget the latch and the held Information results (start of a new run)."""
-        self.latched = False
+        self.latch.reset()
         self.steps = 0
         self._held_info: dict[Hashable, tuple[bool, float]] = {}
 
@@ -104,8 +110,11 @@ class IWBController:
         cand: npt.NDArray[np.int64],
         warn_on: BoolArray,
         brake_on: BoolArray,
+        t_d_s: float,
     ) -> tuple[float, float, float, int | None]:
-        """Warning then Braking with the compiled kernel (same results as the numpy path)."""
+        """Warning then Braking with the compiled kernel (same results as the numpy path).
+        ``peds`` (N, 4), or (N, 5) with each pedestrian's disc inflation [m] last (the robust
+        IWB); the Braking prediction starts braking after ``t_d_s`` [s]."""
         cfg, g = self.config, self.profile.geometry
         n_k = grid_points(d.t_f_s, cfg.ts_s)
         if self._poses.shape[0] < n_k:
@@ -117,7 +126,7 @@ class IWBController:
             ego.v,
             ego.ax,
             d.a_exp_mps2,
-            cfg.reaction_steps * cfg.ts_s,
+            t_d_s,
             d.radius_m,
             d.turn_sign,
             cfg.ts_s,
@@ -181,8 +190,7 @@ class IWBController:
         n = arr.shape[0]
         cfg, prof = self.config, self.profile
         d = derive(prof, cfg, ego.v, ego.ay)
-        if self.latched and ego.v <= cfg.standstill_mps:
-            self.latched = False  # thesis 3.3: the latch holds until the car stands still
+        self.latch.clear_if_standing(ego.v)  # thesis 3.3: held until the car stands still
         info_on = np.zeros(n, dtype=np.bool_)
         warn_on = np.zeros(n, dtype=np.bool_)
         brake_on = np.zeros(n, dtype=np.bool_)
@@ -193,8 +201,9 @@ class IWBController:
         cand = np.flatnonzero(info_on)
         route = path if cfg.prediction == "route" else None
         if cand.size and self._fast and route is None:
+            t_d = cfg.reaction_steps * cfg.ts_s
             min_d, t_min, brake_min, trigger = self._warn_brake_kernel(
-                ego, d, arr, cand, warn_on, brake_on
+                ego, d, arr, cand, warn_on, brake_on, t_d
             )
         elif cand.size:
             k = self._grid(d.t_f_s)
@@ -211,28 +220,40 @@ class IWBController:
                 if brk.hit.any():
                     trig = np.flatnonzero(brk.hit)
                     trigger = int(cand[trig[np.argmin(brk.min_distance_m[trig])]])
-        onset = trigger is not None and not self.latched and ego.v > cfg.standstill_mps
-        if onset:
-            self.latched = True
         self.steps += 1
-        return Decision(
-            information=bool(info_on.any()),
-            warning=bool(warn_on.any()),
-            braking=self.latched,
-            brake_onset=onset,
-            trigger=trigger if onset else None,
-            trigger_id=(trigger if ped_ids is None else ped_ids[trigger])
-            if onset and trigger is not None
-            else None,
-            t_f_s=d.t_f_s,
-            a_exp_mps2=d.a_exp_mps2,
-            min_distance_m=min_d,
-            t_min_s=t_min,
-            brake_min_distance_m=brake_min,
-            info=info_on,
-            warn=warn_on,
-            brake=brake_on,
-        )
+        found = (min_d, t_min, brake_min, trigger)
+        return latched_decision(self.latch, ego.v, d, (info_on, warn_on, brake_on), found, ped_ids)
+
+
+def latched_decision(
+    latch: Latch,
+    v_mps: float,
+    d: Derived,
+    flags: tuple[BoolArray, BoolArray, BoolArray],
+    found: tuple[float, float, float, int | None],
+    ped_ids: Sequence[Hashable] | None,
+) -> Decision:
+    """The end of an IWB (or robust IWB) step at speed ``v_mps`` [m/s]: the brake onset if a
+    pedestrian triggers (thesis 3.3, :meth:`Latch.onset`), then the Decision. ``flags``:
+    per-pedestrian (info, warn, brake); ``found``: (min_distance_m, t_min_s,
+    brake_min_distance_m, trigger index or None) as Warning and Braking found them."""
+    min_d, t_min, brake_min, trigger = found
+    onset = latch.onset(trigger is not None, v_mps)
+    info, warn, brake = flags
+    return Decision.build(
+        info,
+        warn,
+        brake,
+        braking=latch.on,
+        brake_onset=onset,
+        trigger=trigger,
+        ped_ids=ped_ids,
+        t_f_s=d.t_f_s,
+        a_exp_mps2=d.a_exp_mps2,
+        min_distance_m=min_d,
+        t_min_s=t_min,
+        brake_min_distance_m=brake_min,
+    )
 
 
 def check_compiled(

@@ -56,6 +56,46 @@ class Decision:
     brake: BoolArray
 
     @classmethod
+    def build(
+        cls,
+        info: BoolArray,
+        warn: BoolArray,
+        brake: BoolArray,
+        *,
+        braking: bool,
+        brake_onset: bool,
+        trigger: int | None = None,
+        ped_ids: Sequence[Hashable] | None = None,
+        active: bool | None = None,
+        t_f_s: float = math.nan,
+        a_exp_mps2: float = math.nan,
+        min_distance_m: float = math.inf,
+        t_min_s: float = math.inf,
+        brake_min_distance_m: float = math.inf,
+    ) -> Decision:
+        """The one way every controller assembles its decision. ``trigger``: index of the
+        pedestrian that calls for braking this step; kept, with its id (``ped_ids[trigger]``,
+        the index itself without ids), only when ``brake_onset``. The overall information and
+        warning flags are ``active`` (default ``info.any()`` and ``warn.any()``)."""
+        kept = trigger if brake_onset else None
+        return cls(
+            information=bool(info.any()) if active is None else active,
+            warning=bool(warn.any()) if active is None else active,
+            braking=braking,
+            brake_onset=brake_onset,
+            trigger=kept,
+            trigger_id=None if kept is None else (kept if ped_ids is None else ped_ids[kept]),
+            t_f_s=t_f_s,
+            a_exp_mps2=a_exp_mps2,
+            min_distance_m=min_distance_m,
+            t_min_s=t_min_s,
+            brake_min_distance_m=brake_min_distance_m,
+            info=info,
+            warn=warn,
+            brake=brake,
+        )
+
+    @classmethod
     def flags(
         cls,
         n: int,
@@ -65,30 +105,62 @@ class Decision:
         active: bool | None = None,
         on: BoolArray | None = None,
         trigger: int | None = None,
-        trigger_id: Hashable | None = None,
+        ped_ids: Sequence[Hashable] | None = None,
         a_exp_mps2: float = math.nan,
     ) -> Decision:
         """A decision without predictions (baselines, scripted braking, no system): the same
         per-pedestrian flags ``on`` (default all False) for information, warning and brake;
-        the overall information and warning flags are ``active`` (default ``on.any()``)."""
+        the rest as :meth:`build`."""
         flags = np.zeros(n, dtype=np.bool_) if on is None else on
-        any_on = bool(flags.any()) if active is None else active
-        return cls(
-            information=any_on,
-            warning=any_on,
+        return cls.build(
+            flags,
+            flags,
+            flags,
             braking=braking,
             brake_onset=brake_onset,
             trigger=trigger,
-            trigger_id=trigger_id,
-            t_f_s=math.nan,
+            ped_ids=ped_ids,
+            active=active,
             a_exp_mps2=a_exp_mps2,
-            min_distance_m=math.inf,
-            t_min_s=math.inf,
-            brake_min_distance_m=math.inf,
-            info=flags,
-            warn=flags,
-            brake=flags,
         )
+
+
+class Latch:
+    """The automatic brake's latch (thesis 3.3; docs/model.md section 8): braking is latched
+    from the brake onset until the car stands still, i.e. at most ``standstill_mps`` [m/s].
+
+    Each step calls :meth:`clear_if_standing` first (before anything is decided) and
+    :meth:`onset` last; an onset needs a trigger, a moving car and no latch already on (one
+    activation per latch)."""
+
+    __slots__ = ("_on", "standstill_mps")
+
+    def __init__(self, standstill_mps: float) -> None:
+        self.standstill_mps = standstill_mps
+        """Speed [m/s] at or below which the car stands still."""
+        self._on = False
+
+    @property
+    def on(self) -> bool:
+        """The automatic brake is commanded."""
+        return self._on
+
+    def reset(self) -> None:
+        """Release (start of a new run)."""
+        self._on = False
+
+    def clear_if_standing(self, v_mps: float) -> None:
+        """Release the latch if the car, at speed ``v_mps`` [m/s], stands still."""
+        if self._on and v_mps <= self.standstill_mps:
+            self._on = False
+
+    def onset(self, triggered: bool, v_mps: float) -> bool:
+        """Set the latch if ``triggered`` while not latched and moving (``v_mps`` [m/s] above
+        standstill); True if it was set by this call (the brake onset)."""
+        onset = triggered and not self._on and v_mps > self.standstill_mps
+        if onset:
+            self._on = True
+        return onset
 
 
 class Controller(Protocol):

@@ -33,8 +33,8 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core import kernels
-from iwb.core.controller import IWBController
-from iwb.core.decision import Decision
+from iwb.core.controller import IWBController, latched_decision
+from iwb.core.decision import Decision, Latch
 from iwb.core.derived import Derived, derive
 from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.kernels import _jit
@@ -364,8 +364,13 @@ class RobustIWBController:
         self.assume_bounds(bounds if bounds is not None else UncertaintyBounds())
         self.risk: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
         self.inflation_m: FloatArray = np.zeros(0)
-        self._poses: FloatArray = np.zeros((0, 6))
+        self.latch = Latch(self.config.standstill_mps)
         self.reset()
+
+    @property
+    def latched(self) -> bool:
+        """The automatic brake is latched on (:class:`iwb.core.decision.Latch`)."""
+        return self.latch.on
 
     def assume(self, spec: SensingSpec) -> None:
         """Take the bounds of a sensing spec (:meth:`UncertaintyBounds.from_sensing`); its
@@ -380,7 +385,7 @@ class RobustIWBController:
         self._t_d = (self.config.reaction_steps + extra) * self.config.ts_s
 
     def reset(self) -> None:
-        self.latched = False
+        self.latch.reset()
         self.steps = 0
         self.p_history = []
 
@@ -417,8 +422,7 @@ class RobustIWBController:
         )
         n = arr.shape[0]
         d = derive(prof, cfg, ego.v, ego.ay)
-        if self.latched and ego.v <= cfg.standstill_mps:
-            self.latched = False
+        self.latch.clear_if_standing(ego.v)
         info_on = np.zeros(n, dtype=np.bool_)
         warn_on = np.zeros(n, dtype=np.bool_)
         brake_on = np.zeros(n, dtype=np.bool_)
@@ -478,36 +482,18 @@ class RobustIWBController:
                 self.inflation_m = terms[:, 2]
                 if self.probability:
                     self._probability(ego, d, arr, percept, cand)
-                min_d, t_min, brake_min, trigger = self._warn_brake(
-                    ego, d, peds5, cand, warn_on, brake_on
+                # the Braking prediction brakes after the reaction time plus the actuation delay
+                min_d, t_min, brake_min, trigger = self.base._warn_brake_kernel(
+                    ego, d, peds5, cand, warn_on, brake_on, self._t_d
                 )
         p_max = float(self.p_collision.max()) if self.p_collision.size else 0.0
         self.p_history.append(p_max)
         self.warning_level = sum(p_max >= lvl for lvl in WARNING_LEVELS)
         if not self.brakes:
             trigger = None
-        onset = trigger is not None and not self.latched and ego.v > cfg.standstill_mps
-        if onset:
-            self.latched = True
         self.steps += 1
-        return Decision(
-            information=bool(info_on.any()),
-            warning=bool(warn_on.any()),
-            braking=self.latched,
-            brake_onset=onset,
-            trigger=trigger if onset else None,
-            trigger_id=(trigger if ids is None else ids[trigger])
-            if onset and trigger is not None
-            else None,
-            t_f_s=d.t_f_s,
-            a_exp_mps2=d.a_exp_mps2,
-            min_distance_m=min_d,
-            t_min_s=t_min,
-            brake_min_distance_m=brake_min,
-            info=info_on,
-            warn=warn_on,
-            brake=brake_on,
-        )
+        found = (min_d, t_min, brake_min, trigger)
+        return latched_decision(self.latch, ego.v, d, (info_on, warn_on, brake_on), found, ids)
 
     def _probability(
         self,
@@ -547,43 +533,3 @@ class RobustIWBController:
         self.p_collision[cand] = collision_probability(
             self._ppose, n, means, covs, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m, ego_var
         )
-
-    def _warn_brake(
-        self,
-        ego: EgoState,
-        d: Derived,
-        peds5: FloatArray,
-        cand: npt.NDArray[np.int64],
-        warn_on: npt.NDArray[np.bool_],
-        brake_on: npt.NDArray[np.bool_],
-    ) -> tuple[float, float, float, int | None]:
-        """Warning then Braking with the compiled kernel (the Braking prediction brakes after
-        the reaction time plus the actuation delay)."""
-        cfg, g = self.config, self.profile.geometry
-        n_k = grid_points(d.t_f_s, cfg.ts_s)
-        if self._poses.shape[0] < n_k:
-            self._poses = np.empty((int(n_k * 1.5) + 1, 6))
-        min_d, t_min, brake_min, trig = kernels.warn_brake(
-            ego.x,
-            ego.y,
-            ego.psi,
-            ego.v,
-            ego.ax,
-            d.a_exp_mps2,
-            self._t_d,
-            d.radius_m,
-            d.turn_sign,
-            cfg.ts_s,
-            n_k,
-            peds5,
-            cand,
-            g.front_m,
-            g.rear_m,
-            g.half_width_m,
-            cfg.r_p_m,
-            d.margin_m,
-            self._poses,
-            warn_on,
-            brake_on,
-        )
-        return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
