@@ -84,11 +84,15 @@ def simulation_key(api: ModuleType) -> object:
 def sumo_home() -> str:
     """SUMO_HOME of the pip-installed ``eclipse-sumo`` (or the environment's, if set)."""
     env = os.environ.get("SUMO_HOME")
-    if env:
+    if env and (Path(env) / "bin").is_dir():
         return env
+    # Unset, or the data-only folder that ``import libsumo`` sets when SUMO_HOME is unset
+    # (site-packages/sumo_data: no bin/, no tools/): the eclipse-sumo wheel's, if installed.
     try:
         import sumo  # the eclipse-sumo wheel
     except ImportError as exc:  # pragma: no cover - depends on the installation
+        if env:
+            return env
         raise SumoError(
             "SUMO is not installed: pip install eclipse-sumo (or set SUMO_HOME)"
         ) from exc

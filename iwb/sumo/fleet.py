@@ -138,12 +138,17 @@ class EquipPolicy:
         # the first departure.
         object.__setattr__(self, "controller", check_name(self.controller))
 
-    def check_vtypes(self, known: Collection[str]) -> None:
-        """ConfigError for a name in ``vtypes`` that is not one of the simulation's vehicle
-        types ``known`` (``vehicletype.getIDList()``)."""
-        for name in self.vtypes:
-            if name not in known:
-                raise _unknown("vtypes", "vehicle type", str(name), known)
+    def check_vtypes(self, known: Collection[str]) -> list[str]:
+        """The names in ``vtypes`` that are not (yet) among the simulation's vehicle types
+        ``known`` (``vehicletype.getIDList()``); ConfigError for one that is a near miss of a
+        known name (a typo: "cars" for "car"). SUMO reads route files ahead (200 s by
+        default), so a type declared later in a route file is not known at the start: such a
+        name is returned, not refused."""
+        unknown = [str(n) for n in self.vtypes if n not in known]
+        for name in unknown:
+            if difflib.get_close_matches(name, known, n=1):
+                raise _unknown("vtypes", "vehicle type", name, known)
+        return unknown
 
     @property
     def selects(self) -> bool:
@@ -426,11 +431,17 @@ class FleetPlugin(IWBPlugin):
         if self._vtypes_checked or not self.policy.vtypes:
             return
         try:
-            known = self.api.vehicletype.getIDList()
+            # Without SUMO's per-vehicle clones ("<vtype>@<vehicle>").
+            known = [t for t in self.api.vehicletype.getIDList() if "@" not in t]
         except self.errors:  # no simulation yet: at the first step
             return
         self._vtypes_checked = True
-        self.policy.check_vtypes(known)
+        for name in self.policy.check_vtypes(known):
+            self.notice(
+                f"EquipPolicy.vtypes: vehicle type {name!r} is not known to the simulation yet "
+                f"(known: {', '.join(sorted(known))}); it equips vehicles only if SUMO loads it "
+                "later"
+            )
 
     @property
     def ssm(self) -> PedestrianSSM:
@@ -474,12 +485,14 @@ class FleetPlugin(IWBPlugin):
     def _depart(self, vid: str, t_s: float) -> None:
         api = self.api
         vtype = str(api.vehicle.getTypeID(vid))
+        if vtype.endswith("@" + vid):  # SUMO's per-vehicle clone (another plug-in's decel)
+            vtype = vtype[: -len(vid) - 1]
         vclass = str(api.vehicle.getVehicleClass(vid))
         equip = self._selects(vid, vtype, vclass)
         blind = self.policy.blind(vid, vclass)
-        other = self.driven_by(vid) if equip else None
-        if other is not None:
-            equip = False
+        other = self.driven_by(vid) if equip or blind else None
+        if other is not None:  # its own plug-in's driver and controller decide, not the fleet
+            equip = blind = False
             self.notice(
                 f"vehicle '{vid}' is already driven by another iwb plug-in (controller "
                 f"'{other.vehicles[vid].controller_name}'): the fleet leaves it to that one"
