@@ -18,9 +18,10 @@ eligible vehicles' drivers pedestrian-blind (SUMO's driver towards vehicles and 
 to persons; docs/sumo.md section 1.2), drawn independently of the equipment, so that there are
 conflicts to avoid. Vehicles are equipped as they depart; each has its own controller, driver
 and outcome; an equipped vehicle that leaves is summarised in :attr:`FleetPlugin.retired` and
-its stages are dropped (memory stays flat over an hour). Unknown vehicle classes and types in
-the policy are ConfigErrors; a vehicle another plug-in already drives (``attach`` by hand) is
-left to it, with a notice; a policy that equipped none of the departed vehicles gets a notice
+its stages are dropped (memory stays flat over an hour). Unknown vehicle classes in the policy
+are ConfigErrors, so are vehicle types that are near misses of the simulation's (others get a
+notice: SUMO may load them later); a vehicle another plug-in already drives (``attach`` by
+hand) is left to it and to its driver, with a notice; a policy that equipped none of the departed vehicles gets a notice
 at :meth:`FleetPlugin.close`.
 
 :class:`SSMObserver` measures every vehicle-person encounter within ``SSMSpec.range_m`` of any
