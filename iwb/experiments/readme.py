@@ -1,9 +1,12 @@
-"""Generate the README's result blocks from the committed files under ``results/``.
+"""Generate README.md's headline block and all of results/README.md from ``results/``.
 
-Every figure in README.md's result sections sits between ``<!-- BEGIN generated:NAME -->`` and
-``<!-- END generated:NAME -->`` and is rewritten from ``results/`` here, so a regenerated table
-cannot leave the README stale (``tests/test_readme.py`` holds the two equal). Pure functions of
-the files; the same results give the same bytes. ``python -m iwb.experiments.readme [--check]``.
+``results/README.md`` is written in full: :data:`RESULTS_HEADER`, then
+``iwb/experiments/results_template.md`` (the prose) with every ``<!-- BEGIN generated:NAME -->``
+... ``<!-- END generated:NAME -->`` block filled from the committed files under ``results/``.
+README.md keeps only the compact ``headline`` block, rewritten in place. A regenerated table
+therefore cannot leave either file stale (``tests/test_readme.py`` holds them equal). Pure
+functions of the files; the same results give the same bytes.
+``python -m iwb.experiments.readme [--check]``.
 """
 
 from __future__ import annotations
@@ -974,7 +977,7 @@ def _falsify(results_dir: Path) -> str:
     counts = ", ".join(f"{n} {v}" for v, n in verdicts.value_counts().sort_index().items())
     wrows = [
         [
-            f"[{r.case}](results/falsify/cases/{r.case}.toml)",
+            f"[{r.case}](falsify/cases/{r.case}.toml)",
             f"{_g(r.car_speed_kmh)} km/h, {_g(r.ped_speed_mps)} m/s {r.ped_side}",
             f"{_g(r.change_ttc_s)} s before: {_g(r.change_speed_mps)} m/s, "
             f"{_g(r.change_angle_deg)} deg",
@@ -1050,16 +1053,174 @@ BLOCKS: dict[str, Callable[[Path], str]] = {
     "bench": _bench,
     "other": _other,
 }
+"""The blocks of results/README.md, in the template's order."""
 
 
-# --------------------------------------------------------------------------- README
+# --------------------------------------------------------------------------- headline
+
+RESULTS_README = "results/README.md"
+"""Where the README's headline links point (relative to the repository root)."""
+
+
+def slug(heading: str) -> str:
+    """GitHub's anchor of a markdown heading (lower case, punctuation dropped, spaces -> -)."""
+    text = re.sub(r"[^\w\- ]", "", heading.strip().lstrip("#").strip().lower())
+    return text.replace(" ", "-")
+
+
+def _section(title: str) -> str:
+    """A link to the results/README.md section whose heading starts with ``title``."""
+    for line in RESULTS_TEMPLATE.read_text(encoding="utf-8").splitlines():
+        if line.startswith("#") and line.lstrip("#").strip().startswith(title):
+            return f"[{title}]({RESULTS_README}#{slug(line)})"
+    raise ReadmeError(f"generated:headline: no section {title!r} in {RESULTS_TEMPLATE}")
+
+
+def _headline(results_dir: Path) -> str:
+    """A few figures per study, each linked to its full section of results/README.md."""
+    b = "headline"
+    rows: list[list[str]] = []
+    val = _section("Validation")
+    for rel, what in (
+        ("scenario1_min_distance.csv", "scenario 1, straight road"),
+        ("sudden_changes.csv", "sudden changes (thesis 4.2)"),
+        ("scenario2_min_distance.csv", "scenario 2, curves"),
+    ):
+        df = _csv(results_dir, rel, b)
+        rows.append(
+            [
+                f"collisions without -> with IWB, {what}",
+                "{}/{}".format(*_collisions(df, "none"))
+                + " -> **{}/{}**".format(*_collisions(df, "iwb")),
+                val,
+            ]
+        )
+    pts = _csv(results_dir, "ncap/points.csv", b)
+    tot = pts[pts.matrix == "total"]
+    rob = "robustness_points" in tot.columns
+
+    def points(r: Any) -> float:
+        return float(r.standard_points + r.extended_points + (r.robustness_points if rob else 0))
+
+    r0 = tot.iloc[0]
+    avail = float(r0.standard_max + r0.extended_max)
+    sim = avail + float(r0.robustness_simulable_max if rob else 0)
+    full = avail + float(r0.robustness_max if rob else 0)
+    rows.append(
+        [
+            "Euro NCAP 2026 points (standard + extended + robustness), of "
+            f"{sim:.3g} simulable ({full:.3g} in the protocol)",
+            ", ".join(f"{r.controller} {points(r):.3g}" for r in tot.itertuples()),
+            _section("Euro NCAP 2026 points"),
+        ]
+    )
+    summ = _csv(results_dir, "ncap/summary.csv", b)
+    nm = summ[summ.near_miss_valid.notna()]
+    by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
+    rows.append(
+        [
+            "brake activations on valid near misses (phantom braking)",
+            ", ".join(
+                f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"
+                for c, r in by.iterrows()
+                if c != "none"
+            ),
+            _section("Phantom braking"),
+        ]
+    )
+    tr = _csv(results_dir, "traffic/summary.csv", b)
+    tr["where"] = tr.network + " / " + tr.ped_model
+    cells = []
+    for where, g in tr.groupby("where", sort=True):
+        r = g.set_index("controller").frontal_contacts
+        cells.append(
+            f"{where} {' / '.join(str(int(r[c])) for c in ('iwb', 'iwb_route', 'none') if c in r)}"
+        )
+    rows.append(
+        [
+            "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
+            "; ".join(cells),
+            _section("Real SUMO traffic"),
+        ]
+    )
+    lv = _csv(results_dir, "fleet/levels.csv", b)
+    fl = []
+    for net, g in lv.groupby("network", sort=True):
+        g = g.sort_values("penetration")
+        lo, hi = g.iloc[0], g.iloc[-1]
+        fl.append(
+            f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}"
+        )
+    rows.append(
+        [
+            "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
+            "; ".join(fl),
+            _section("Fleets"),
+        ]
+    )
+    sm = _csv(results_dir, "robustness/summary.csv", b)
+    from iwb.experiments.robustness import TARGET_CELLS
+
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    rows.append(
+        [
+            "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
+            f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
+            _section("Imperfect knowledge"),
+        ]
+    )
+    snd = _csv(results_dir, "soundness/summary.csv", b).set_index("mode")
+    if "sound" not in snd.index:
+        raise ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
+    s = snd.loc["sound"]
+    rows.append(
+        [
+            "sound Information region: colliding pairs it misses",
+            f"{int(s.escapes):,} of {int(s.pairs):,}",
+            _section("Other measurements"),
+        ]
+    )
+    bench = _csv(results_dir, "bench/bench.csv", b).set_index("metric")
+    if "predictor_numba_100ped_median" in bench.index:
+        rows.append(
+            [
+                "predictor, 100 pedestrians, median per step",
+                f"{_us(float(bench.value['predictor_numba_100ped_median']))} us "
+                f"(target {BENCH_TARGETS['predictor_100ped']})",
+                _section("Performance"),
+            ]
+        )
+    return _table(["result", "figure", "details"], rows)
+
+
+README_BLOCKS: dict[str, Callable[[Path], str]] = {"headline": _headline}
+"""The blocks of the top-level README.md."""
+
+
+# --------------------------------------------------------------------------- files
+
+RESULTS_TEMPLATE = Path(__file__).with_name("results_template.md")
+"""The prose of results/README.md, with an empty marked block for every entry of BLOCKS."""
+
+RESULTS_HEADER = """\
+# Results
+
+<!-- Generated by `python -m iwb.experiments.readme` (`make readme`) from the files in this
+folder and iwb/experiments/results_template.md: edit those, not this file. -->
+
+This file is generated in full: every figure below is read from the committed tables in this
+folder, and `tests/test_readme.py` fails when it and the tables disagree. The top-level
+[README](../README.md) shows the headline figures; how to run things is in
+[docs/usage.md](../docs/usage.md).
+"""
 
 
 def render_blocks(results_dir: Path) -> dict[str, str]:
-    """Markdown of every generated block (name -> text without markers) from ``results_dir``.
+    """Markdown of every generated block of both files (name -> text without markers).
 
     Raises :class:`ReadmeError` naming the block if a results file is missing."""
-    return {name: fn(Path(results_dir)) for name, fn in BLOCKS.items()}
+    fns = {**BLOCKS, **README_BLOCKS}
+    return {name: fn(Path(results_dir)) for name, fn in fns.items()}
 
 
 def _marker(kind: str, name: str) -> str:
@@ -1085,39 +1246,74 @@ def apply_blocks(text: str, blocks: dict[str, str], where: str = "README.md") ->
     return text
 
 
-def update_readme(readme: Path, results_dir: Path, check: bool = False) -> bool:
-    """Rewrite the generated blocks of ``readme`` from ``results_dir``; with ``check`` only
-    compare. Returns whether the file changed (or would change)."""
-    readme = Path(readme)
-    if not readme.is_file():
-        raise ReadmeError(f"{readme}: no such file")
-    old = readme.read_text(encoding="utf-8")
-    new = apply_blocks(old, render_blocks(results_dir), where=str(readme))
+def render_results_readme(results_dir: Path, template: Path = RESULTS_TEMPLATE) -> str:
+    """The whole of results/README.md: the header, then the template with its blocks filled."""
+    if not template.is_file():
+        raise ReadmeError(f"{template}: no such file")
+    fns = {name: BLOCKS[name] for name in BLOCKS}
+    body = apply_blocks(
+        template.read_text(encoding="utf-8"),
+        {name: fn(Path(results_dir)) for name, fn in fns.items()},
+        where=str(template),
+    )
+    return RESULTS_HEADER + "\n" + body.rstrip("\n") + "\n"
+
+
+def _write_if_changed(path: Path, new: str, check: bool) -> bool:
+    old = path.read_text(encoding="utf-8") if path.is_file() else None
     if new == old:
         return False
     if not check:
-        with readme.open("w", encoding="utf-8", newline="\n") as fh:
+        with path.open("w", encoding="utf-8", newline="\n") as fh:
             fh.write(new)
     return True
 
 
+def update_readme(readme: Path, results_dir: Path, check: bool = False) -> bool:
+    """Rewrite the generated (headline) blocks of ``readme`` from ``results_dir``; with
+    ``check`` only compare. Returns whether the file changed (or would change)."""
+    readme = Path(readme)
+    if not readme.is_file():
+        raise ReadmeError(f"{readme}: no such file")
+    old = readme.read_text(encoding="utf-8")
+    blocks = {name: fn(Path(results_dir)) for name, fn in README_BLOCKS.items()}
+    return _write_if_changed(readme, apply_blocks(old, blocks, where=str(readme)), check)
+
+
+def update_results_readme(
+    path: Path, results_dir: Path, check: bool = False, template: Path = RESULTS_TEMPLATE
+) -> bool:
+    """Write ``path`` (results/README.md) in full from ``results_dir``; with ``check`` only
+    compare. Returns whether the file changed (or would change)."""
+    return _write_if_changed(Path(path), render_results_readme(results_dir, template), check)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """CLI: rewrite README.md's generated blocks; ``--check`` exits 1 if they are stale."""
+    """CLI: rewrite README.md's headline block and results/README.md; ``--check`` exits 1 if
+    either is stale."""
     ap = argparse.ArgumentParser(prog="python -m iwb.experiments.readme", description=main.__doc__)
     ap.add_argument("--check", action="store_true", help="only check, exit 1 if stale")
     ap.add_argument("--readme", type=Path, default=Path("README.md"))
     ap.add_argument("--results", type=Path, default=Path("results"))
+    ap.add_argument(
+        "--results-readme", type=Path, default=None, help="default: RESULTS/README.md"
+    )
     args = ap.parse_args(argv)
+    res_readme = args.results_readme or args.results / "README.md"
     try:
-        changed = update_readme(args.readme, args.results, check=args.check)
+        stale = {
+            args.readme: update_readme(args.readme, args.results, check=args.check),
+            res_readme: update_results_readme(res_readme, args.results, check=args.check),
+        }
     except ReadmeError as e:
         print(f"error: {e}", file=sys.stderr)
         raise SystemExit(2) from None
-    if args.check and changed:
-        print(f"{args.readme} is stale: run `make readme`", file=sys.stderr)
-        return 1
-    print(f"{args.readme}: {'updated' if changed else 'up to date'}")
-    return 0
+    for path, changed in stale.items():
+        if args.check and changed:
+            print(f"{path} is stale: run `make readme`", file=sys.stderr)
+        else:
+            print(f"{path}: {'updated' if changed else 'up to date'}")
+    return 1 if args.check and any(stale.values()) else 0
 
 
 if __name__ == "__main__":
