@@ -118,8 +118,8 @@ bench: $(STAMP) nets
 demo: $(STAMP)
 	$(PY) -m iwb.cli demo
 
-## readme: rewrite README.md's generated result blocks from results/ (the result targets
-## above end with it; python -m iwb.experiments.readme --check only compares)
+## readme: rewrite README.md's headline block and all of results/README.md from results/ (the
+## result targets above end with it; python -m iwb.experiments.readme --check only compares)
 readme: $(STAMP)
 	$(PY) -m iwb.experiments.readme
 

@@ -1148,9 +1148,7 @@ def _headline(results_dir: Path) -> str:
     for net, g in lv.groupby("network", sort=True):
         g = g.sort_values("penetration")
         lo, hi = g.iloc[0], g.iloc[-1]
-        fl.append(
-            f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}"
-        )
+        fl.append(f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}")
     rows.append(
         [
             "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
@@ -1295,9 +1293,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--check", action="store_true", help="only check, exit 1 if stale")
     ap.add_argument("--readme", type=Path, default=Path("README.md"))
     ap.add_argument("--results", type=Path, default=Path("results"))
-    ap.add_argument(
-        "--results-readme", type=Path, default=None, help="default: RESULTS/README.md"
-    )
+    ap.add_argument("--results-readme", type=Path, default=None, help="default: RESULTS/README.md")
     args = ap.parse_args(argv)
     res_readme = args.results_readme or args.results / "README.md"
     try:
