@@ -135,7 +135,7 @@ def _two_decimals(x: float) -> str:
 
 
 def summary_markdown(out_dir: Path) -> str:
-    """Markdown summary of the validation tables (also pasted into the README)."""
+    """Markdown summary of the validation tables (also rendered into results/README.md)."""
     lines = ["# Validation in SUMO (thesis chapter 4)", ""]
     s1 = out_dir / "scenario1_min_distance.csv"
     if s1.exists():

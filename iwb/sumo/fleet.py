@@ -21,8 +21,8 @@ and outcome; an equipped vehicle that leaves is summarised in :attr:`FleetPlugin
 its stages are dropped (memory stays flat over an hour). Unknown vehicle classes in the policy
 are ConfigErrors, so are vehicle types that are near misses of the simulation's (others get a
 notice: SUMO may load them later); a vehicle another plug-in already drives (``attach`` by
-hand) is left to it and to its driver, with a notice; a policy that equipped none of the departed vehicles gets a notice
-at :meth:`FleetPlugin.close`.
+hand) is left to it and to its driver, with a notice; a policy that equipped none of the
+departed vehicles gets a notice at :meth:`FleetPlugin.close`.
 
 :class:`SSMObserver` measures every vehicle-person encounter within ``SSMSpec.range_m`` of any
 vehicle (equipped or not) every ``SSMSpec.period_s`` (:mod:`iwb.core.ssm`), takes SUMO's own
