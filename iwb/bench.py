@@ -233,7 +233,7 @@ def robust(repeat: int = 3000) -> list[Row]:
         iwb.reset()
 
     def robust_step() -> None:
-        rob.step_percept(ego, pc)
+        rob.decide(ego, pc)
         rob.reset()
 
     for name, fn in (("iwb", plain), ("iwb_robust", robust_step)):

@@ -215,7 +215,7 @@ def _robust_brakes(cov: np.ndarray, steps: int = 200) -> bool:
         percept = Percept(
             ["p"], peds, np.full(1, CONFIG.r_p_m), False, cov=cov[None], age_s=np.zeros(1)
         )
-        if ctrl.step_percept(EgoState(x, 0.0, 0.0, v), percept).braking:
+        if ctrl.decide(EgoState(x, 0.0, 0.0, v), percept).braking:
             return True
         x += v * CONFIG.ts_s
     return False
@@ -237,7 +237,7 @@ def test_robust_iwb_refuses_a_non_finite_track_age() -> None:
     peds = np.array([[30.0, 0.0, 0.0, 0.0]])
     percept = Percept(["p"], peds, np.full(1, CONFIG.r_p_m), False, age_s=np.array([math.nan]))
     with pytest.raises(StateError, match="non-finite track age"):
-        ctrl.step_percept(EgoState(0.0, 0.0, 0.0, 10.0), percept)
+        ctrl.decide(EgoState(0.0, 0.0, 0.0, 10.0), percept)
 
 
 # ----------------------------------------------------------------------------- scenario names

@@ -120,7 +120,7 @@ def test_uncertainty_makes_the_robust_iwb_brake_earlier() -> None:
             age_s=np.array([0.2]),
             meas_xy=ped[:, :2] - [0.0, 0.3],
         )
-        for name, dec in (("iwb", iwb.step(ego, ped, ["p"])), ("rob", rob.step_percept(ego, pc))):
+        for name, dec in (("iwb", iwb.step(ego, ped, ["p"])), ("rob", rob.decide(ego, pc))):
             if dec.brake_onset and name not in first:
                 first[name] = t
     assert first["rob"] <= first["iwb"] - 0.02  # about 0.3 m earlier at 11 m/s

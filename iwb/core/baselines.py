@@ -23,14 +23,15 @@ import math
 from collections.abc import Hashable, Sequence
 
 import numpy as np
-import numpy.typing as npt
 
 from iwb.core.controller import check_compiled
-from iwb.core.decision import BoolArray, Decision, Latch
+from iwb.core.decision import BoolArray, ControllerBase, Decision, Latch
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
 from iwb.core.params import STEP_S, TIME_EPS_S, IWBConfig, VehicleProfile
+from iwb.core.path import PathAhead
+from iwb.core.perception import Percept
 from iwb.core.state import (
     PED_V,
     PED_X,
@@ -42,7 +43,7 @@ from iwb.core.state import (
 )
 
 
-class _Latched:
+class _Latched(ControllerBase):
     """A baseline that brakes fully from its trigger on until standstill (:class:`Latch`)."""
 
     def __init__(self, profile: VehicleProfile, config: IWBConfig) -> None:
@@ -55,12 +56,10 @@ class _Latched:
         """The automatic brake is latched on."""
         return self.latch.on
 
-    def _check(
-        self, ego: EgoState, peds: npt.ArrayLike, ids: Sequence[Hashable] | None
-    ) -> FloatArray:
+    def _check(self, ego: EgoState, percept: Percept) -> FloatArray:
         """The inputs, checked as IWBController checks them (StateError)."""
         v_max = self.profile.limits.v_max_mps
-        return check_step_inputs(ego, peds, ids, v_max, self._vp_limit_mps)
+        return check_step_inputs(ego, percept.peds, percept.ped_ids, v_max, self._vp_limit_mps)
 
     def reset(self) -> None:
         self.latch.reset()
@@ -92,10 +91,9 @@ class TTCController(_Latched):
         self.threshold_s = threshold_s
         super().__init__(profile, config)
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
-        arr = self._check(ego, peds, ped_ids)
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        arr = self._check(ego, percept)
+        ped_ids = percept.ped_ids
         trig = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
             cfg = self.config
@@ -132,10 +130,9 @@ class RSSController(_Latched):
         self.t_response_s, self.a_min_mps2, self.offset_m = t_response_s, a_min_mps2, offset_m
         super().__init__(profile, config)
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
-        arr = self._check(ego, peds, ped_ids)
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        arr = self._check(ego, percept)
+        ped_ids = percept.ped_ids
         g, r_p = self.profile.geometry, self.config.r_p_m
         c, s = math.cos(ego.psi), math.sin(ego.psi)
         dx, dy = arr[:, PED_X] - ego.x, arr[:, PED_Y] - ego.y
@@ -155,7 +152,7 @@ class RSSController(_Latched):
         return math.hypot(g.front_m + need + 2.0 * r_p, g.half_width_m + r_p)
 
 
-class BrakeFromTime:
+class BrakeFromTime(ControllerBase):
     """Full automatic braking from simulation time ``t_s`` on (the 'oracle'); one step is
     ``ts_s`` (the first call is the step ending at ``ts_s``)."""
 
@@ -165,10 +162,8 @@ class BrakeFromTime:
     def reset(self) -> None:
         self.n = 0
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         self.n += 1
         on = self.n * self.ts_s >= self.t_s - TIME_EPS_S
         onset = on and (self.n - 1) * self.ts_s < self.t_s - TIME_EPS_S
-        return Decision.flags(len(np.asarray(peds)), braking=on, brake_onset=onset, active=on)
+        return Decision.flags(len(percept.peds), braking=on, brake_onset=onset, active=on)

@@ -10,23 +10,25 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core import kernels
-from iwb.core.decision import BoolArray, Decision, Latch
+from iwb.core.decision import BoolArray, ControllerBase, Decision, Latch
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import CarPrediction, CheckResult, check, predict_braking, predict_warning
 from iwb.core.params import Geometry, IWBConfig, VehicleProfile, load_profile
 from iwb.core.path import PathAhead
+from iwb.core.perception import Percept
 from iwb.core.state import EgoState, FloatArray, check_step_inputs, ped_speed_limit
 
 
-class IWBController:
+class IWBController(ControllerBase):
     """IWB for one ego and any number of pedestrians.
 
-    ``step(ego, peds)`` takes the ego state at its centre of mass and a (N, 4) array of
-    pedestrian states [x m, y m, phi rad, vp m/s] in the same world frame, and returns a
-    :class:`Decision`. Call it once per ``config.ts_s``. ``ped_ids`` (one unique id per row)
-    key the Information results held between steps (``information_period_steps`` > 1).
+    ``decide(ego, percept)`` (or ``step(ego, peds, ped_ids)``) takes the ego state at its
+    centre of mass and the pedestrian states (N, 4) [x m, y m, phi rad, vp m/s] in the same
+    world frame, and returns a :class:`Decision`. Call it once per ``config.ts_s``. The ids
+    (one unique id per row) key the Information results held between steps
+    (``information_period_steps`` > 1).
 
     Rejected with :class:`iwb.core.state.StateError`, before anything is allocated: an ego
     faster than ``profile.limits.v_max_mps``, a pedestrian faster than
@@ -34,8 +36,8 @@ class IWBController:
     between ``config.vp_max_mps`` and that bound is accepted as it always was: Information
     assumes vp <= vp_max (it uses positions only), Warning and Braking predict with its own vp.
 
-    With ``config.prediction == "route"``, ``step(..., path=...)`` predicts the car along the
-    planned path instead of the arc (docs/model.md section 8.3).
+    With ``config.prediction == "route"`` (:attr:`needs_path`), ``decide(..., path=...)``
+    predicts the car along the planned path instead of the arc (docs/model.md section 8.3).
     """
 
     def __init__(
@@ -54,6 +56,8 @@ class IWBController:
         self._v_max_mps = self.profile.limits.v_max_mps
         self._vp_limit_mps = ped_speed_limit(self.config.vp_max_mps)
         self.latch = Latch(self.config.standstill_mps)
+        self.needs_path = self.config.prediction == "route"
+        self.idle_below_mps = self.config.standstill_mps
         self.reset()
 
     @property
@@ -147,7 +151,7 @@ class IWBController:
     def reach_m(self, ego: EgoState) -> float:
         """Arc length [m] the Warning and Braking predictions can reach this step, an upper
         bound: v t_f + max(ax, 0) t_f^2 / 2 with this step's t_f (the length a ``path`` for
-        :meth:`step` must cover; beyond its end the car is predicted straight)."""
+        :meth:`decide` must cover; beyond its end the car is predicted straight)."""
         t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
         return ego.v * t_f + 0.5 * max(ego.ax, 0.0) * t_f * t_f
 
@@ -169,13 +173,7 @@ class IWBController:
             return check(pred, peds[cand], g, r_p, margin_m)
         return check_compiled(pred, peds, cand, g, r_p, margin_m)
 
-    def step(
-        self,
-        ego: EgoState,
-        peds: npt.ArrayLike,
-        ped_ids: Sequence[Hashable] | None = None,
-        path: PathAhead | None = None,
-    ) -> Decision:
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         """One IWB step (docs/model.md sections 6-8). Raises StateError on input that is not
         finite or not physical (class docstring).
 
@@ -186,7 +184,8 @@ class IWBController:
         margin still come from the current ay. Without a path (None), or with ``prediction
         == "arc"``, the arc is used (thesis 3.2.2-3.2.3), bit for bit as without the option.
         :meth:`reach_m` is the length the path must cover."""
-        arr = check_step_inputs(ego, peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
+        ped_ids = percept.ped_ids
+        arr = check_step_inputs(ego, percept.peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
         n = arr.shape[0]
         cfg, prof = self.config, self.profile
         d = derive(prof, cfg, ego.v, ego.ay)

@@ -1,7 +1,10 @@
-"""One decision type for every controller: IWB, the baselines, scripted braking and none.
+"""One decide contract and one decision type for every controller: IWB, robust IWB, the
+baselines, scripted braking and none.
 
-A controller is anything with ``step(ego, peds, ped_ids) -> Decision`` and ``reset()``
-(:class:`Controller`); the plug-in, the batch runs and the tests depend on that alone. See
+A controller is anything with ``decide(ego, percept, path=None) -> Decision``, the ranges it
+needs (``observe_range_m``, ``reach_m``) and ``reset()`` (:class:`Controller`); the plug-in,
+the batch runs and the tests depend on that alone. :class:`ControllerBase` gives the defaults
+and ``step(ego, peds, ped_ids)``, the same decision on bare pedestrian states. See
 docs/model.md section 8 for what IWB fills in.
 """
 
@@ -10,7 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -19,6 +22,7 @@ from iwb.core.perception import Percept
 from iwb.core.state import EgoState
 
 if TYPE_CHECKING:
+    from iwb.core.path import PathAhead
     from iwb.core.sensing import SensingSpec
 
 BoolArray = npt.NDArray[np.bool_]
@@ -163,13 +167,58 @@ class Latch:
         return onset
 
 
+RiskRow = tuple[float, str, float, int, float, int]
+"""One per-pedestrian risk row: (t s, pedestrian id, collision probability, risk level 0-3,
+disc inflation m, graded warning level 0-3) (:attr:`iwb.core.record.RunLog.risk`)."""
+
+
 class Controller(Protocol):
-    """What the plug-in and the runs need from a controller."""
+    """The decide contract: what the plug-in and the runs need from a controller."""
+
+    needs_path: bool
+    """Whether :meth:`decide` predicts along the path ahead (the plug-in then builds it from
+    SUMO's route, :meth:`reach_m` long)."""
+    idle_below_mps: float
+    """Unlatched at or below this speed [m/s] the controller cannot trigger and keeps no state
+    a skipped step would change (thesis 3.3: no onset at standstill), so a plug-in may skip it
+    (``skip_standstill``); -inf: it must run every step."""
+
+    @property
+    def latched(self) -> bool:
+        """The automatic brake is latched on (:class:`Latch`)."""
+        ...
+
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        """Decide for this step on what the perceive stage knows: the ego state and
+        ``percept`` (pedestrian states (N, 4) [x m, y m, phi rad, vp m/s], ids, and with
+        imperfect knowledge the tracks' covariances and ages); ``path``: the CoM path ahead
+        when :attr:`needs_path`."""
+        ...
 
     def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+        self,
+        ego: EgoState,
+        peds: npt.ArrayLike,
+        ped_ids: Sequence[Hashable] | None = None,
+        path: PathAhead | None = None,
     ) -> Decision:
-        """Decide for this step; ``peds`` is (N, 4) [x m, y m, phi rad, vp m/s]."""
+        """:meth:`decide` on bare pedestrian states (the truth: no covariance, no age)."""
+        ...
+
+    def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] from the CoM beyond which no pedestrian can change the decision."""
+        ...
+
+    def reach_m(self, ego: EgoState) -> float:
+        """Arc length [m] of the path ahead :meth:`decide` can use this step."""
+        ...
+
+    def assume(self, spec: SensingSpec) -> None:
+        """Take the bounds of the sensing spec the plug-in runs with."""
+        ...
+
+    def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
+        """The last step's per-pedestrian risk rows (those whose Information is on)."""
         ...
 
     def reset(self) -> None:
@@ -177,36 +226,57 @@ class Controller(Protocol):
         ...
 
 
-@runtime_checkable
-class RangeLimited(Protocol):
-    """A controller that can say how far pedestrians can matter to it this step."""
+class ControllerBase:
+    """Defaults of the decide contract (:class:`Controller`): no path, run every step, never
+    latched, every pedestrian in range may matter, no sensing bounds, no risk rows; and
+    :meth:`step`, which wraps bare states in a :class:`Percept`. A subclass implements
+    :meth:`decide` and :meth:`reset`."""
 
-    def observe_range_m(self, ego: EgoState) -> float:
-        """Distance [m] from the CoM beyond which no pedestrian can change its decision."""
-        ...
+    needs_path = False
+    idle_below_mps = -math.inf
 
+    @property
+    def latched(self) -> bool:
+        return False
 
-@runtime_checkable
-class PerceptAware(Protocol):
-    """A controller that takes the whole percept (tracks with covariances and ages) and the
-    sensing spec's bounds (the robust IWB, or a probability observer around any controller)."""
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        raise NotImplementedError
 
-    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
-        """Decide for this step on what the perceive stage knows."""
-        ...
-
-    def assume(self, spec: SensingSpec) -> None:
-        """Take the bounds of the sensing spec the plug-in runs with."""
-        ...
-
-
-class NullController:
-    """No system: never brakes (the unassisted driver, controller name ``none``)."""
+    def reset(self) -> None:
+        raise NotImplementedError
 
     def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
+        self,
+        ego: EgoState,
+        peds: npt.ArrayLike,
+        ped_ids: Sequence[Hashable] | None = None,
+        path: PathAhead | None = None,
     ) -> Decision:
-        return Decision.flags(len(np.asarray(peds)))
+        """:meth:`decide` on bare states ``peds`` (N, 4); without ``ped_ids`` the rows'
+        indices are the ids (a trigger's id is then its index)."""
+        arr = np.asarray(peds, dtype=np.float64)
+        n = arr.shape[0] if arr.ndim == 2 else 0
+        ids: Sequence[Hashable] = range(n) if ped_ids is None else ped_ids
+        return self.decide(ego, Percept(ids, arr, np.full(n, math.nan), True), path)
+
+    def observe_range_m(self, ego: EgoState) -> float:
+        return math.inf
+
+    def reach_m(self, ego: EgoState) -> float:
+        return 0.0
+
+    def assume(self, spec: SensingSpec) -> None:
+        """Nothing to take: the controller does not depend on the sensing's bounds."""
+
+    def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
+        return []
+
+
+class NullController(ControllerBase):
+    """No system: never brakes (the unassisted driver, controller name ``none``)."""
+
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        return Decision.flags(len(percept.peds))
 
     def observe_range_m(self, ego: EgoState) -> float:
         """No pedestrian matters to a controller that never brakes [m]."""

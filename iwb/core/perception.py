@@ -75,7 +75,7 @@ class Percept:
     measurement; ``meas_xy`` (N, 2), its last measured position [m] (unfiltered, at
     ``t - age_s``); ``ego``, the ego state as the system knows it (None: the truth)."""
 
-    ped_ids: list[str]
+    ped_ids: Sequence[Hashable]
     peds: FloatArray
     ped_radius_m: FloatArray
     complete: bool

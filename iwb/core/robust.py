@@ -34,12 +34,13 @@ import numpy.typing as npt
 
 from iwb.core import kernels
 from iwb.core.controller import IWBController, latched_decision
-from iwb.core.decision import Decision, Latch
+from iwb.core.decision import ControllerBase, Decision, Latch, RiskRow
 from iwb.core.derived import Derived, derive
 from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.kernels import _jit
 from iwb.core.kinematics import grid_points
 from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
 from iwb.core.risk import collision_probability
 from iwb.core.sensing import SensingSpec
@@ -321,14 +322,14 @@ class RobustInformation:
         return np.asarray(excess.min(axis=1)), np.asarray(np.hypot(qx, qy))
 
 
-class RobustIWBController:
+class RobustIWBController(ControllerBase):
     """``iwb_robust``: IWB under bounded uncertainty (module docstring).
 
-    ``step(ego, peds, ped_ids)`` as :class:`IWBController` (the truth: no age, no covariance);
-    the plug-in calls ``step_percept(ego, percept)`` with the tracker's covariances, ages and
-    last measured positions. ``assume(spec)`` sets the bounds from a sensing spec (the plug-in
-    does it at attach). After each step ``risk`` (N,) holds each pedestrian's risk level
-    0-3 and ``inflation_m`` (N,) its Warning/Braking disc inflation."""
+    ``decide(ego, percept)`` with the tracker's covariances, ages and last measured positions
+    (``step(ego, peds, ped_ids)``: the truth, no age, no covariance). ``assume(spec)`` sets
+    the bounds from a sensing spec (the plug-in does it at attach). After each step ``risk``
+    (N,) holds each pedestrian's risk level 0-3 and ``inflation_m`` (N,) its Warning/Braking
+    disc inflation (:meth:`risk_rows`)."""
 
     def __init__(
         self,
@@ -372,6 +373,17 @@ class RobustIWBController:
         """The automatic brake is latched on (:class:`iwb.core.decision.Latch`)."""
         return self.latch.on
 
+    def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
+        """One row per pedestrian whose Information is on at the last step (time, id, collision
+        probability, risk level, disc inflation m, graded warning level)."""
+        p, risk, infl = self.p_collision, self.risk, self.inflation_m
+        if p.shape[0] != len(ped_ids):
+            return []
+        return [
+            (t_s, str(ped_ids[i]), float(p[i]), int(risk[i]), float(infl[i]), self.warning_level)
+            for i in np.flatnonzero(risk > 0).tolist()
+        ]
+
     def assume(self, spec: SensingSpec) -> None:
         """Take the bounds of a sensing spec (:meth:`UncertaintyBounds.from_sensing`); its
         tracker timeout plus the largest latency bound a track's age."""
@@ -403,20 +415,10 @@ class RobustIWBController:
         speeds = (ego.v,) if e == 0 else np.linspace(max(ego.v - e, 0.0), ego.v + e, 5)
         return max(derive(self.profile, self.config, float(v), ego.ay).t_f_s for v in speeds)
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
-        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
-        radius = np.full(arr.shape[0], self.config.r_p_m)
-        names = [str(p) for p in ped_ids] if ped_ids is not None else []
-        return self._step(ego, Percept(names, arr, radius, True), ped_ids)
-
-    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
-        """One step on what the perceive stage knows (tracks with covariance and age)."""
-        return self._step(ego, percept, percept.ped_ids)
-
-    def _step(self, ego: EgoState, percept: Percept, ids: Sequence[Hashable] | None) -> Decision:
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        """One robust IWB step on what the perceive stage knows (module docstring)."""
         cfg, prof, b = self.config, self.profile, self.bounds
+        ids = percept.ped_ids
         arr = check_step_inputs(
             ego, percept.peds, ids, prof.limits.v_max_mps, self.base._vp_limit_mps
         )

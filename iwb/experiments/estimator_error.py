@@ -30,7 +30,7 @@ from iwb.sumo import nets
 from iwb.sumo.adapter import VAR_POSITION, yaw_from_sumo
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
-from iwb.sumo.plugin import Observe
+from iwb.sumo.pipeline import Observe
 
 STEP_S = 0.01
 WINDOW_STEPS = 25

@@ -30,19 +30,19 @@ import sys
 import tempfile
 import time
 import zlib
-from collections.abc import Hashable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 import pandas as pd
 
 from iwb.cases import build_case, conflict, outcome_row, perception_model
-from iwb.core.decision import Controller, Decision, NullController
+from iwb.core.decision import Controller, ControllerBase, Decision, NullController
 from iwb.core.derived import derive
+from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
 from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
@@ -184,7 +184,7 @@ def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
     )
 
 
-class Observed:
+class Observed(ControllerBase):
     """A controller with a collision-probability observer beside it (a robust IWB that never
     brakes, on the same percept): ``p`` at the controller's brake onset and, with
     ``every_step``, at every step (for the reliability diagram; the observer's decision
@@ -199,33 +199,25 @@ class Observed:
         self.every_step = every_step
         self.p_at_onset = math.nan
 
+    @property
+    def latched(self) -> bool:
+        return self.inner.latched
+
     def assume(self, spec: SensingSpec) -> None:
         self.observer.assume(spec)
-        if isinstance(self.inner, RobustIWBController):
-            self.inner.assume(spec)
+        self.inner.assume(spec)
 
     def reset(self) -> None:
         self.inner.reset()
         self.observer.reset()
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
-        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
-        ids = [str(p) for p in ped_ids] if ped_ids is not None else []
-        radius = np.full(arr.shape[0], self.observer.config.r_p_m)
-        return self.step_percept(ego, Percept(ids, arr, radius, True))
-
-    def step_percept(self, ego: EgoState, percept: Percept) -> Decision:
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         if self.every_step:
-            self.observer.step_percept(ego, percept)
-        if isinstance(self.inner, RobustIWBController):
-            dec = self.inner.step_percept(ego, percept)
-        else:
-            dec = self.inner.step(ego, percept.peds, percept.ped_ids)
+            self.observer.decide(ego, percept)
+        dec = self.inner.decide(ego, percept, path)
         if dec.brake_onset and math.isnan(self.p_at_onset):
             if not self.every_step:
-                self.observer.step_percept(ego, percept)
+                self.observer.decide(ego, percept)
             self.p_at_onset = self.observer.p_history[-1]
         return dec
 

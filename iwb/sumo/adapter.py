@@ -105,7 +105,14 @@ class EgoDriver:
     A distracted driver holds ``cruise_mps`` and ignores pedestrians (speedMode 0: SUMO's own
     safety checks off; the speed is set every step). When the automatic brake is engaged the
     brake actuator (jerk-limited ramp + friction circle, parameters from the vehicle profile)
-    sets the deceleration; once stopped the ego is held at standstill."""
+    sets the deceleration; once stopped the ego is held at standstill and its run ends
+    (``hands_back`` False: it is never handed back)."""
+
+    hands_back = False
+    """Whether the driver takes the vehicle back after a stop (then a drive can have several
+    activations, and the plug-in's drive-off check decides when)."""
+    restarted = False
+    """The last command handed the vehicle back (never, for this driver)."""
 
     def __init__(self, ego_id: str, model: BrakeModel, ts_s: float, cruise_mps: float | None):
         if cruise_mps is not None and not (math.isfinite(cruise_mps) and cruise_mps >= 0.0):
@@ -116,6 +123,12 @@ class EgoDriver:
         self.actuator = BrakeActuator(model, ts_s)
         self.stopped = False
         self.decel_cmd_mps2 = 0.0
+
+    @property
+    def restart_due(self) -> bool:
+        """Stopped long enough to be handed back at the next command (never, for this
+        driver)."""
+        return False
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
         """Switch SUMO's driver off for the ego (speed and lane-change modes 0), and raise its
@@ -189,6 +202,13 @@ def person_types(api: ModuleType) -> list[str]:
     return sorted(str(t) for t in vt.getIDList() if vt.getVehicleClass(t) == "pedestrian")
 
 
+def ignore_persons(api: ModuleType, vehicle_id: str, person_vtypes: str) -> None:
+    """Make SUMO's driver of ``vehicle_id`` blind to persons of the space-separated
+    ``person_vtypes`` at junctions and crossings (``junctionModel.ignoreTypes``; "" to see
+    them again; docs/sumo.md section 1.2)."""
+    api.vehicle.setParameter(vehicle_id, "junctionModel.ignoreTypes", person_vtypes)
+
+
 DriverName = Literal["distracted", "pedestrian_blind"]
 """Driver names of the plug-in's ``driver=`` option (docs/sumo.md section 1.2)."""
 
@@ -227,6 +247,8 @@ class PedestrianBlindDriver(EgoDriver):
     clear, longer (``command(braking=True)``); then handed back to SUMO (``setSpeed(-1)``,
     speed mode 31), which moves off: a drive can have several activations
     (docs/sumo.md section 1.2). ``restarted`` is True after the command that handed back."""
+
+    hands_back = True
 
     def __init__(
         self, ego_id: str, model: BrakeModel, ts_s: float, spec: PedestrianBlind, hold_s: float
@@ -270,7 +292,7 @@ class PedestrianBlindDriver(EgoDriver):
         self.blind, self._n_types = blind, n
         if ignored != self._ignored:
             self._ignored = ignored
-            api.vehicle.setParameter(self.ego_id, "junctionModel.ignoreTypes", ignored)
+            ignore_persons(api, self.ego_id, ignored)
 
     def command(self, api: ModuleType, braking: bool, v_mps: float, ay_mps2: float) -> float:
         """Brake model while braking, hold at standstill, SUMO otherwise; returns the

@@ -36,36 +36,30 @@ import difflib
 import functools
 import hashlib
 import math
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from types import ModuleType
-from typing import Any, Unpack
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from iwb.core.params import ConfigError
-from iwb.core.perception import (
-    Observation,
-    Perceive,
-    Percept,
-    PerfectPerception,
-    WalkerTracker,
-)
-from iwb.core.record import Collision
+from iwb.core.perception import WalkerTracker
 from iwb.core.registry import check_name
 from iwb.core.ssm import PedestrianSSM, PersonSample, SSMSpec, VehicleSample
-from iwb.core.state import FloatArray, StateError
+from iwb.core.state import FloatArray
 from iwb.core.units import mps_to_kmh
 from iwb.sumo.adapter import (
     VAR_POSITION,
     PedestrianBlind,
     ScriptedPedestrians,
+    ignore_persons,
     person_types,
     yaw_from_sumo_array,
 )
-from iwb.sumo.backend import SumoError
-from iwb.sumo.plugin import EquippedVehicle, IWBPlugin, PluginOptions
+from iwb.sumo.pipeline import EquippedVehicle, PluginOptions
+from iwb.sumo.plugin import IWBPlugin
 
 DEFAULT_SSM = SSMSpec()
 """The fleet's default pedestrian SSM settings (SUMO's device.ssm thresholds)."""
@@ -368,25 +362,36 @@ class SSMObserver:
         self.ssm.sample(t_s, vs, ps, pv.astype(np.int64), remap[pp].astype(np.int64), equipped)
 
 
+FLEET_OPTIONS: dict[str, Any] = {
+    "colour": False,
+    "log_pedestrians": False,
+    "per_pedestrian": False,
+    "adaptive_range": True,
+    "wait_s": math.inf,
+    "skip_standstill": True,
+}
+"""A fleet's default plug-in options (:class:`iwb.sumo.pipeline.PluginOptions`): no colours,
+no per-pedestrian log, ``adaptive_range`` and ``skip_standstill`` on; every vehicle's driver
+is SUMO's (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's
+lane changes."""
+
+
 class FleetPlugin(IWBPlugin):
     """IWB on the vehicles an :class:`EquipPolicy` selects, equipped as they depart, plus the
-    pedestrian SSM of all vehicles (``ssm``; None: off). ``options`` are the plug-in's
-    (:class:`iwb.sumo.plugin.IWBPlugin`); defaults differ for a fleet: SUMO's driver
-    (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's lane
-    changes, no colours, no per-pedestrian log, ``adaptive_range`` on. Register it as a
-    StepListener (or call :meth:`step` after every SUMO step); it never finishes by itself.
-    :meth:`close` ends open encounters and summarises the vehicles still equipped.
+    pedestrian SSM of all vehicles (``ssm``; None: off): the plug-in with the fleet's
+    :class:`~iwb.sumo.plugin.StepHooks` (this object: the equip policy, retiring vehicles,
+    the SSM) and, with ``batched`` (default), a shared :class:`PersonField` (the persons read
+    and tracked once per step for all vehicles whose knowledge is the truth; vehicles with a
+    ``perception`` or ``sensing`` model keep their own stages). ``options`` are the plug-in's
+    (:class:`iwb.sumo.pipeline.PluginOptions`), on top of :data:`FLEET_OPTIONS`. Register it
+    as a StepListener (or call :meth:`step` after every SUMO step); it never finishes by
+    itself. :meth:`close` ends open encounters and summarises the vehicles still equipped.
     The policy's ``vtypes`` are checked against the simulation's vehicle types (ConfigError)
     when the fleet is created in a running simulation, else at its first step. A departing
     vehicle that another plug-in already drives (one plug-in per vehicle) is not equipped
-    (a notice; its :class:`Departure` says ``equipped=False``).
+    (a notice; its :class:`Departure` says ``equipped=False``)."""
 
-    ``batched`` (default): the persons are read and tracked once per step for all vehicles
-    (:class:`PersonField`) and each equipped vehicle with perfect knowledge takes those in its
-    range, instead of a context subscription and a tracker per vehicle (vehicles with a
-    ``perception`` or ``sensing`` model keep their own stages). ``skip_standstill``
-    (:attr:`iwb.sumo.plugin.Settings.skip_standstill`): IWB is not run for a vehicle that
-    stands (queuing at a signal) and is not braking."""
+    open_ended = True
 
     def __init__(
         self,
@@ -396,15 +401,9 @@ class FleetPlugin(IWBPlugin):
         ssm: SSMSpec | None = DEFAULT_SSM,
         ssm_exclude_vclasses: Collection[str] = ("bicycle",),
         batched: bool = True,
-        skip_standstill: bool = True,
-        **options: Unpack[PluginOptions],
+        **options: Any,
     ) -> None:
-        options.setdefault("colour", False)
-        options.setdefault("log_pedestrians", False)
-        options.setdefault("per_pedestrian", False)
-        options.setdefault("adaptive_range", True)
-        options.setdefault("wait_s", math.inf)
-        super().__init__(api, None, **options)
+        super().__init__(api, None, PluginOptions.of(**{**FLEET_OPTIONS, **options}), hooks=self)
         self.policy = policy
         self.observer = (
             SSMObserver(ssm, self.ts_s, ssm_exclude_vclasses) if ssm is not None else None
@@ -417,13 +416,12 @@ class FleetPlugin(IWBPlugin):
         self._person_types = ""
         self._n_vtypes = -1
         self._activations: dict[str, int] = {}
-        self._collisions_now: list[Any] = []
         self._started = False
-        self.closed = False
-        self.settings.skip_standstill = skip_standstill
         self.batched = batched
         cfg = self.settings.config
         self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
+        if batched:
+            self.source = self.field
         self._vtypes_checked = False
         self._check_vtypes()
 
@@ -450,11 +448,6 @@ class FleetPlugin(IWBPlugin):
         if self.observer is None:
             raise RuntimeError("this fleet was created with ssm=None")
         return self.observer.ssm
-
-    @property
-    def finished(self) -> bool:
-        """Never: vehicles may depart at any time (run the simulation to its end)."""
-        return self.closed
 
     def equipped_ids(self) -> list[str]:
         """Every vehicle equipped so far (in the simulation or left)."""
@@ -504,28 +497,15 @@ class FleetPlugin(IWBPlugin):
             self._equip(vid, self.policy.controller, None, None, driver)
             self._activations[vid] = 0
         elif blind:
-            api.vehicle.setParameter(vid, "junctionModel.ignoreTypes", self._person_type_list())
+            ignore_persons(api, vid, self._person_type_list())
         if self.observer is not None:
             self.observer.depart(api, vid, vclass)
 
-    # ------------------------------------------------------------------ stepping
-    def _collisions(self) -> Mapping[str, list[Collision]]:
-        self._collisions_now = list(self.api.simulation.getCollisions())
-        out: dict[str, list[Collision]] = {}
-        for c in self._collisions_now:
-            for vid, other in ((c.collider, c.victim), (c.victim, c.collider)):
-                if vid in self.vehicles:
-                    out.setdefault(vid, []).append(
-                        Collision(str(other), str(c.type), float(c.colliderSpeed))
-                    )
-        return out
-
-    def _step(self) -> None:
+    # ------------------------------------------------------------------ step hooks
+    def on_step_start(self, plugin: IWBPlugin, t_s: float) -> None:
+        """Equip the vehicles that departed (all present ones at the first step) and
+        subscribe the persons that departed."""
         api = self.api
-        t = float(api.simulation.getTime())
-        if self._t_attach is None:
-            self._check_step_length()
-            self._t_attach = t - self.ts_s
         if not self._started:  # vehicles already in the network when the fleet attaches
             self._check_vtypes()
             self._started = True
@@ -534,68 +514,12 @@ class FleetPlugin(IWBPlugin):
             new = sorted(api.simulation.getDepartedIDList())
         for vid in new:
             if vid not in self.departures:
-                self._depart(vid, t)
-        field = self.field
-        field.subscribe_new(api)
-        present_list = list(api.vehicle.getIDList())
-        present = set(present_list)
-        collisions = self._collisions()
-        arrived: set[str] | None = None
-        for vid, vehicle in list(self.vehicles.items()):
-            if vid not in present:
-                if arrived is None:
-                    arrived = set(api.simulation.getArrivedIDList())
-                vehicle.finish("ego left the simulation" if vid in arrived else "ego removed")
-            else:
-                try:
-                    if self.batched and self._fast(vehicle):
-                        field.update(api, t)
-                        self._step_batched(vehicle, t, collisions.get(vid, ()))
-                    else:
-                        vehicle.step(api, t, collisions.get(vid, ()))
-                except self.errors as exc:
-                    raise SumoError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
-                except StateError as exc:
-                    raise StateError(f"IWB plug-in, vehicle '{vid}': {exc}") from exc
-            self._after(vid, vehicle)
-        self.scripted.check_and_place(api, t, t + self.ts_s)
-        obs = self.observer
-        if obs is not None:
-            if self._collisions_now:
-                obs.collisions(t, self._collisions_now, set(api.person.getIDList()))
-            if obs.due(t):
-                field.update(api, t)
-                obs.sample(api, t, present_list, field, self.vehicles.keys())
+                self._depart(vid, t_s)
+        self.field.subscribe_new(api)
 
-    @staticmethod
-    def _fast(vehicle: EquippedVehicle) -> bool:
-        """Whether the vehicle's knowledge is the truth (it can take the shared field)."""
-        p = vehicle.perceive
-        return isinstance(p, Perceive) and isinstance(p.perception, PerfectPerception)
-
-    def _step_batched(
-        self, vehicle: EquippedVehicle, t_s: float, collisions: Sequence[Collision]
-    ) -> None:
-        """One vehicle's step on the shared person field (as :meth:`EquippedVehicle.step`
-        with its own observe and perceive stages)."""
-        api, field = self.api, self.field
-        vehicle.first_sight(api)
-        obs_stage = vehicle.observe
-        ego = obs_stage.sensor.read(api, t_s)
-        r_m = obs_stage.sense_range_m if obs_stage.range_m is None else obs_stage.range_m(ego)
-        fx, fy = obs_stage.sensor.front_xy
-        rows = field.near(fx, fy, r_m)
-        ids = tuple(field.ids[i] for i in rows.tolist())
-        radius = field.radius[rows]
-        obs = Observation(
-            t_s, ego, (fx, fy), ids, field.xy[rows], radius, field.motion,
-            field.speed[rows], field.heading[rows],
-        )  # fmt: skip
-        percept = Percept(list(ids), field.states[rows], radius, True)
-        vehicle.step_percept(api, t_s, obs, percept, collisions)
-
-    def _after(self, vid: str, vehicle: EquippedVehicle) -> None:
+    def on_vehicle_stepped(self, plugin: IWBPlugin, vehicle: EquippedVehicle) -> None:
         """Pass new brake activations to the SSM; retire a vehicle whose run ended."""
+        vid = vehicle.vehicle_id
         acts = vehicle.outcome.activations
         if self.observer is not None and len(acts) > self._activations[vid]:
             for a in acts[self._activations[vid] :]:
@@ -605,6 +529,17 @@ class FleetPlugin(IWBPlugin):
         if vehicle.finished:
             self.retired.append(self.summary(vehicle))
             del self.vehicles[vid]
+
+    def on_step_end(self, plugin: IWBPlugin, t_s: float, present: list[str]) -> None:
+        """The SSM: SUMO's person collisions of this step, and a sample when one is due."""
+        obs = self.observer
+        if obs is None:
+            return
+        if self.collisions_now:
+            obs.collisions(t_s, self.collisions_now, set(self.api.person.getIDList()))
+        if obs.due(t_s):
+            self.field.update(self.api, t_s)
+            obs.sample(self.api, t_s, present, self.field, self.vehicles.keys())
 
     def _check_equipped_some(self) -> None:
         """A notice when the policy selects vehicles but equipped none of those that departed

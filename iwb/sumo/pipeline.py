@@ -1,0 +1,717 @@
+"""One equipped vehicle's pipeline, built once from the plug-in's options (docs/sumo.md
+section 2):
+
+    observe  (SUMO truth: the vehicle at its CoM, persons in range)   -> Observation
+    perceive (what the system knows: perfect, line of sight, sensing) -> Percept
+    decide   (the controller's decide contract, iwb.core.decision)    -> Decision
+    act      (driver and brake model set the speed; the driver's restart after a stop)
+    record   (contact, outcome, per-step log)
+
+:func:`build_vehicle` picks every stage from the options, the controller's declared needs
+(path ahead, idle speed, observed range) and the observation source (the vehicle's own context
+subscription, or a :class:`PersonSource` shared by a fleet); no stage asks what type another is.
+``observe`` and ``act`` talk to SUMO; ``perceive``, ``decide`` and ``record`` are SUMO-free
+(:mod:`iwb.core.perception`, :mod:`iwb.core.decision`, :mod:`iwb.core.record`).
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import logging
+import math
+import os
+import zlib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any, Protocol, cast
+
+import numpy as np
+import numpy.typing as npt
+
+from iwb.core.decision import Controller, Decision
+from iwb.core.params import ConfigError, IWBConfig, VehicleProfile, load_profile
+from iwb.core.path import PathAhead
+from iwb.core.pedestrians import PedestrianScript
+from iwb.core.perception import (
+    Observation,
+    Perceive,
+    Percept,
+    Perception,
+    PerfectPerception,
+)
+from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
+from iwb.core.sensing import SensedPerceive, SensingSpec, load_sensing
+from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
+from iwb.sumo.adapter import (
+    CMD_GET_PERSON_VARIABLE,
+    VAR_POSITION,
+    DriverName,
+    EgoDriver,
+    EgoSensor,
+    PedestrianBlind,
+    PedestrianBlindDriver,
+    ScriptedPedestrians,
+    sumo_footprint,
+    yaw_from_sumo,
+    yaw_from_sumo_array,
+)
+from iwb.sumo.path_ahead import PathAheadBuilder
+
+COLOURS: dict[str, tuple[int, int, int, int]] = {
+    "off": (160, 160, 160, 255),
+    "information": (240, 220, 0, 255),
+    "warning": (255, 140, 0, 255),
+    "braking": (220, 0, 0, 255),
+    "stopped": (120, 0, 160, 255),
+}
+"""Ego colour in sumo-gui by state."""
+SENSE_RANGE_M = 150.0
+"""Default radius [m] of the persons each equipped vehicle observes."""
+DEFAULT_PROFILE = "sumo_ego"
+"""The plug-in's default vehicle profile: the ego calibrated in SUMO (docs/model.md 9.2)."""
+DRIVE_OFF_MPS = 3.0
+"""A vehicle the automatic brake stopped (pedestrian-blind driver) is handed back to SUMO only
+once its way is clear: its controller, evaluated on the vehicle as if it were moving off at
+this speed [m/s] (about 11 km/h, reached within about 1.5 s at SUMO's default acceleration)
+with the same pedestrians, neither warns nor brakes. Without the check the car moved off,
+braked again for the same walker within a metre and stopped, up to 99 times in a drive
+(docs/sumo.md section 1.2)."""
+LOG = logging.getLogger("iwb")
+"""Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
+
+DriverOption = DriverName | PedestrianBlind
+"""The ``driver=`` option: "distracted" (:class:`EgoDriver`, default), "pedestrian_blind"
+(always blind) or a :class:`PedestrianBlind` with distraction windows (docs/sumo.md 1.2)."""
+SensingOption = SensingSpec | str | os.PathLike[str] | None
+"""The ``sensing=`` option: a spec, or the path of a sensing TOML file (as ``iwb run
+--sensing`` takes it; :func:`iwb.core.sensing.load_sensing`)."""
+
+
+def _default_profile() -> VehicleProfile:
+    return load_profile(DEFAULT_PROFILE)
+
+
+@dataclass
+class PluginOptions:
+    """Every option of the plug-in (:class:`iwb.sumo.plugin.IWBPlugin`, :func:`attach
+    <iwb.sumo.plugin.attach>` and :class:`iwb.sumo.fleet.FleetPlugin` take them as keywords),
+    documented here once; one object shared by all vehicles of a plug-in."""
+
+    controller: Controller | str = "iwb"
+    """The controller of the vehicle equipped at creation: a registry name (``iwb``,
+    ``none``, ``rss``, ``ttc1.5``, ...; :mod:`iwb.core.registry`) or a controller object."""
+    profile: VehicleProfile = field(default_factory=_default_profile)
+    """The vehicle profile (None: ``sumo_ego``, the car calibrated in SUMO)."""
+    config: IWBConfig = field(default_factory=IWBConfig)
+    """The predictor's settings; SUMO's step length must equal its ``ts_s`` (SumoError)."""
+    cruise_mps: float | None = None
+    """The distracted driver's speed [m/s] (None: the vehicle's speed at take-over)."""
+    sense_range_m: float = SENSE_RANGE_M
+    """Radius [m] around the front bumper of the persons each vehicle observes."""
+    scripted: Sequence[PedestrianScript] = ()
+    """Pedestrians added and moved by the plug-in (exact positions, moveToXY)."""
+    log_pedestrians: bool = True
+    """Keep the per-step, per-pedestrian log (RunLog.peds, risk rows)."""
+    colour: bool = True
+    """Colour equipped vehicles by state in sumo-gui (:data:`COLOURS`)."""
+    wait_s: float = 60.0
+    """How long [s] a vehicle may take to appear before the plug-in raises SumoError."""
+    hold_s: float = 0.5
+    """How long [s] a stopped vehicle is held before its run ends (distracted driver) or it is
+    handed back to SUMO's driver (pedestrian-blind driver)."""
+    perception: Perception | None = None
+    """Which pedestrians the controller sees (e.g. :class:`iwb.core.perception.Occlusion`);
+    None: all within ``sense_range_m``."""
+    driver: DriverOption = "distracted"
+    """The default driver model: "distracted" (holds ``cruise_mps``, ignores pedestrians,
+    speed mode 0; the thesis experiments' driver), "pedestrian_blind" (SUMO drives, blind to
+    pedestrians only, handed back after each stop) or :class:`PedestrianBlind` (blind during
+    given windows; docs/sumo.md section 1.2)."""
+    per_pedestrian: bool = False
+    """Keep each pedestrian's minimum distance and first contact in the outcomes."""
+    adaptive_range: bool = False
+    """Observe, each step, only the persons that can matter: within the controller's
+    ``observe_range_m`` (IWB: the sound Information region's extent at the current speed, also
+    at ``drive_off_mps`` for a driver that hands back) plus the front overhang, at least the
+    recorder's :data:`iwb.core.record.PER_PED_NEAR_M` around the car, at most
+    ``sense_range_m``. Decisions are unchanged, since Information is off beyond that; a
+    pedestrian entering the range is first seen with its simulator velocity. Slow cars in
+    dense walker traffic then cost a fraction (the traffic suite; default off)."""
+    sensing: SensingOption = None
+    """Imperfect knowledge (onboard sensor whose line of sight other SUMO vehicles and the
+    perception's obstacles block, V2X, ego noise, actuation delay; :mod:`iwb.core.sensing`,
+    docs/sensing.md), or the path of its TOML file; None or a perfect spec: the truth."""
+    skip_standstill: bool = False
+    """Do not run a controller while its vehicle stands and it is not braking, where it
+    cannot trigger (:attr:`iwb.core.decision.Controller.idle_below_mps`; the fleet's default,
+    which saves the predictor for cars queuing at signals)."""
+    drive_off_mps: float = DRIVE_OFF_MPS
+    """The drive-off check speed [m/s] of a driver that hands back (:data:`DRIVE_OFF_MPS`)."""
+    spec: SensingSpec | None = field(init=False, default=None, repr=False)
+    """``sensing`` loaded (None: the truth)."""
+
+    def __post_init__(self) -> None:
+        if cast(VehicleProfile | None, self.profile) is None:  # an explicit None: the default
+            self.profile = _default_profile()
+        if cast(IWBConfig | None, self.config) is None:
+            self.config = IWBConfig()
+        sensing = self.sensing
+        if isinstance(sensing, (str, os.PathLike)):
+            sensing = load_sensing(sensing)
+        elif sensing is not None and not isinstance(sensing, SensingSpec):
+            raise ConfigError(
+                "sensing must be a SensingSpec or the path of a sensing TOML file, got "
+                f"{type(sensing).__name__} {sensing!r}"
+            )
+        self.sensing = self.spec = sensing
+
+    @classmethod
+    def of(cls, base: PluginOptions | None = None, **overrides: Any) -> PluginOptions:
+        """``base`` (default: all defaults) with ``overrides``; ConfigError for an unknown
+        option, naming it."""
+        names = {f.name for f in dataclasses.fields(cls) if f.init}
+        unknown = sorted(set(overrides) - names)
+        if unknown:
+            raise ConfigError(
+                f"unknown plug-in option {unknown[0]!r} (options: {', '.join(sorted(names))})"
+            )
+        return dataclasses.replace(base, **overrides) if base else cls(**overrides)
+
+
+# ---------------------------------------------------------------------------------- observe
+class Observe:
+    """The observe stage of one vehicle: its state (front bumper -> CoM, navigational angle ->
+    yaw, ay = v * yaw rate) and every person within ``sense_range_m`` (a one-step context
+    subscription, renewed every step: a lasting one makes SUMO's next step fail once the user
+    removes the vehicle, docs/sumo.md section 4, item 23). Scripted pedestrians are reported at
+    their scripted (true) positions, since SUMO misplaces persons on walking areas. The same
+    subscription carries SUMO's speed and angle of every person: the observation's
+    ``ped_sumo_speed_mps`` / ``ped_sumo_heading_rad`` (NaN for scripted pedestrians, whose
+    SUMO speed is wrong after moveToXY) for the walker tracker (docs/sumo.md section 2.2)."""
+
+    VAR_SPEED = 0x40
+    """TraCI variable id of a speed (traci.constants.VAR_SPEED)."""
+    VAR_ANGLE = 0x43
+    """TraCI variable id of an angle (traci.constants.VAR_ANGLE)."""
+    VAR_LENGTH = 0x44
+    VAR_WIDTH = 0x4D
+    CMD_GET_VEHICLE_VARIABLE = 0xA4
+
+    def __init__(
+        self,
+        vehicle_id: str,
+        front_m: float,
+        sense_range_m: float,
+        scripted: ScriptedPedestrians,
+        r_p_m: float,
+    ) -> None:
+        self.vehicle_id = vehicle_id
+        self.sensor = EgoSensor(vehicle_id, front_m)
+        self.sense_range_m = sense_range_m
+        self.scripts = scripted.scripts
+        self.r_p_m = r_p_m
+        self.radii = {pid: s.radius_m for pid, s in self.scripts.items() if s.radius_m is not None}
+        self.range_m: Callable[[EgoState], float] | None = None
+        """Observed radius [m] around the front bumper for the vehicle's state (None:
+        ``sense_range_m``; :class:`ObserveRange` with ``adaptive_range``)."""
+        self.vehicles_range_m = 0.0
+        """Radius [m] of the other vehicles whose footprints the observation carries (0:
+        none; an onboard sensor with occlusion sets it to its range)."""
+        self.vehicles_due: Callable[[float], bool] = lambda t_s: True
+        """Whether the footprints are needed at ``t_s`` (the sensor's frame times)."""
+
+    def radius_m(self, ego: EgoState) -> float:
+        """This step's observed radius [m] around the front bumper."""
+        return self.sense_range_m if self.range_m is None else self.range_m(ego)
+
+    def __call__(self, api: ModuleType, t_s: float) -> Observation:
+        ego = self.sensor.read(api, t_s)
+        vid = self.vehicle_id
+        r_m = self.radius_m(ego)
+        # begin = end = now: answered at once, dropped by SUMO before its next step.
+        var_v, var_a = self.VAR_SPEED, self.VAR_ANGLE
+        api.vehicle.subscribeContext(
+            vid, CMD_GET_PERSON_VARIABLE, r_m, [VAR_POSITION, var_v, var_a], t_s, t_s
+        )
+        ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
+        ids = sorted(ctx)
+        res = [ctx[p] for p in ids]
+        xy = np.array([r[VAR_POSITION] for r in res], dtype=np.float64).reshape(-1, 2)
+        speed = np.array([r[var_v] for r in res], dtype=np.float64)
+        ang = np.array([r[var_a] for r in res], dtype=np.float64)  # navigational degrees
+        radius = np.full(len(ids), self.r_p_m)
+        scripts = self.scripts
+        for i, pid in enumerate(ids) if scripts else ():
+            script = scripts.get(pid)
+            if script is not None:  # at its scripted (true) place; no SUMO kinematics
+                st = script.state(t_s)
+                xy[i] = st[0], st[1]
+                speed[i] = ang[i] = math.nan
+                radius[i] = self.radii.get(pid, self.r_p_m)
+        heading = yaw_from_sumo_array(ang)
+
+        def motion(pid: str) -> tuple[float, float]:
+            script = self.scripts.get(pid)
+            if script is not None:
+                return script.state(t_s)[2:]
+            i = ids.index(pid)  # only at a first sighting
+            return yaw_from_sumo(float(ang[i])), float(speed[i])
+
+        need = self.vehicles_range_m > 0 and self.vehicles_due(t_s)
+        vehicles = self._vehicles(api, t_s) if need else None
+        return Observation(
+            t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading,
+            vehicles,
+        )  # fmt: skip
+
+    def _vehicles(self, api: ModuleType, t_s: float) -> FloatArray:
+        """(M, 4, 2) footprint corners [m] of every other vehicle within
+        ``vehicles_range_m`` of the front bumper (SUMO: position = front-bumper centre,
+        navigational angle; the vType's length and width)."""
+        vid = self.vehicle_id
+        var = [VAR_POSITION, self.VAR_ANGLE, self.VAR_LENGTH, self.VAR_WIDTH]
+        api.vehicle.subscribeContext(
+            vid, self.CMD_GET_VEHICLE_VARIABLE, self.vehicles_range_m, var, t_s, t_s
+        )
+        ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
+        length_key = self.VAR_LENGTH  # the results also hold this step's persons
+        others = [ctx[v] for v in sorted(ctx) if v != vid and length_key in ctx[v]]
+        out = np.empty((len(others), 4, 2))
+        for i, r in enumerate(others):
+            (x, y), psi = r[VAR_POSITION], yaw_from_sumo(float(r[self.VAR_ANGLE]))
+            length, half = float(r[self.VAR_LENGTH]), 0.5 * float(r[self.VAR_WIDTH])
+            c, sn = math.cos(psi), math.sin(psi)
+            for j, (a, b) in enumerate(
+                ((0.0, half), (0.0, -half), (-length, -half), (-length, half))
+            ):
+                out[i, j] = x + a * c - b * sn, y + a * sn + b * c
+        return out
+
+
+class PersonSource(Protocol):
+    """Every person of the simulation read once per step for all vehicles, with their tracked
+    states (a fleet's :class:`iwb.sumo.fleet.PersonField`)."""
+
+    ids: tuple[str, ...]
+    xy: FloatArray
+    speed: FloatArray
+    heading: FloatArray
+    radius: FloatArray
+    states: FloatArray
+
+    def update(self, api: ModuleType, t_s: float) -> None:
+        """Read and track every person at ``t_s`` (once per step at most)."""
+        ...
+
+    def near(self, x_m: float, y_m: float, r_m: float) -> npt.NDArray[np.int64]:
+        """Rows of the persons within ``r_m`` of (x, y)."""
+        ...
+
+    def motion(self, pid: str) -> tuple[float, float]:
+        """(heading rad, speed m/s) of ``pid`` at its first sighting."""
+        ...
+
+
+class SharedObserve(Observe):
+    """The observe stage on a shared :class:`PersonSource`: the vehicle's own state, and the
+    persons of the source within its observed radius (the circle a context subscription
+    would cover); their tracked states go to :class:`SharedPerceive`."""
+
+    def __init__(self, source: PersonSource, *args: Any) -> None:
+        super().__init__(*args)
+        self.source = source
+        self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
+
+    def __call__(self, api: ModuleType, t_s: float) -> Observation:
+        src = self.source
+        src.update(api, t_s)
+        ego = self.sensor.read(api, t_s)
+        fx, fy = self.sensor.front_xy
+        rows = self.rows = src.near(fx, fy, self.radius_m(ego))
+        ids = tuple(src.ids[i] for i in rows.tolist())
+        return Observation(
+            t_s, ego, (fx, fy), ids, src.xy[rows], src.radius[rows], src.motion,
+            src.speed[rows], src.heading[rows],
+        )  # fmt: skip
+
+
+class SharedPerceive:
+    """The perceive stage on a shared source: the truth, as the source tracked it."""
+
+    def __init__(self, observe: SharedObserve) -> None:
+        self.observe = observe
+
+    def __call__(self, obs: Observation) -> Percept:
+        states = self.observe.source.states[self.observe.rows]
+        return Percept(list(obs.ped_ids), states, obs.ped_radius_m, True)
+
+
+PerceiveStage = Callable[[Observation], Percept]
+
+
+class ObserveRange:
+    """The observed radius with ``adaptive_range`` (:attr:`PluginOptions.adaptive_range`);
+    the last value is reused while the speed and lateral acceleration it depends on repeat (a
+    car standing in a queue)."""
+
+    def __init__(
+        self,
+        options: PluginOptions,
+        controller: Controller,
+        recorder: Recorder,
+        radii: Sequence[float],
+        drive_off: bool,
+    ) -> None:
+        self.options, self.controller, self.recorder = options, controller, recorder
+        self.r_p_max_m = max([options.config.r_p_m, *radii])
+        self.drive_off = drive_off
+        self._key: tuple[float, float, int] | None = None
+        self._range_m = math.inf
+
+    def __call__(self, ego: EgoState) -> float:
+        key = (ego.v, ego.ay, id(self.recorder.geometry))
+        if key != self._key:
+            self._key, self._range_m = key, self._of(ego)
+        return self._range_m
+
+    def _of(self, ego: EgoState) -> float:
+        s, g, ctrl = self.options, self.recorder.geometry, self.controller
+        front = s.profile.geometry.front_m  # CoM -> front bumper (SUMO's position)
+        r_car = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
+        floor = front + r_car + PER_PED_NEAR_M + self.r_p_max_m
+        need = ctrl.observe_range_m(ego)
+        if self.drive_off and ego.v < s.drive_off_mps:
+            need = max(need, ctrl.observe_range_m(EgoState(ego.x, ego.y, ego.psi, s.drive_off_mps)))
+        return min(s.sense_range_m, max(floor, front + need))
+
+
+# ---------------------------------------------------------------------------------- decide
+PathSource = Callable[[ModuleType, float], PathAhead | None]
+"""The path ahead [m] of a given length for the vehicle (None without route prediction)."""
+
+
+def _no_path(api: ModuleType, reach_m: float) -> None:
+    return None
+
+
+class Decide:
+    """The decide stage: the controller's :meth:`decide <iwb.core.decision.Controller.decide>`
+    on the ego state the system knows and the percept, with the path ahead when the
+    controller predicts along it. With ``skip_standstill`` a controller is not run while its
+    vehicle stands at or below its ``idle_below_mps``, it is not latched and its driver is not
+    held by it: it cannot trigger then (no onset at standstill, thesis 3.3), so the outcome is
+    the same. Pedestrian speed estimates above the controller's bound are clamped
+    (:meth:`_clamped`)."""
+
+    def __init__(
+        self,
+        vehicle_id: str,
+        controller: Controller,
+        path: PathSource,
+        skip_standstill: bool,
+        vp_max_mps: float,
+        notice: Callable[[str], None],
+    ) -> None:
+        self.vehicle_id, self.controller, self.path = vehicle_id, controller, path
+        self.idle_mps = controller.idle_below_mps if skip_standstill else -math.inf
+        self.vp_limit_mps = ped_speed_limit(vp_max_mps)
+        self.notice = notice
+        self.clamped = 0
+        """Steps whose pedestrian speed estimates were clamped to ``vp_limit_mps``."""
+
+    def __call__(
+        self, api: ModuleType, t_s: float, ego: EgoState, percept: Percept, held: bool
+    ) -> tuple[Decision, Percept]:
+        """The decision, and the percept it was taken on (clamped speeds); ``held``: the
+        driver holds the vehicle stopped."""
+        ctrl = self.controller
+        if ego.v <= self.idle_mps and not ctrl.latched and not held:
+            return Decision.flags(len(percept.ped_ids)), percept
+        try:
+            return ctrl.decide(ego, percept, self._path(api, ego)), percept
+        except StateError:  # no cost on the hot path: only a rejected step pays
+            clamped = self._clamped(percept, t_s)
+            if clamped is None:
+                raise
+            return ctrl.decide(ego, clamped, self._path(api, ego)), clamped
+
+    def _path(self, api: ModuleType, ego: EgoState) -> PathAhead | None:
+        """The path ahead the controller needs this step (None if it needs none)."""
+        ctrl = self.controller
+        return self.path(api, ctrl.reach_m(ego)) if ctrl.needs_path else None
+
+    def _clamped(self, percept: Percept, t_s: float) -> Percept | None:
+        """The percept with speed estimates above ``vp_limit_mps`` clamped to it, or None if
+        none is above. Such estimates come from position jumps, not walking: SUMO walkers
+        jump up to 3.5 m in a step at walking areas (measured up to 355 m/s at the
+        intersection). The log keeps the estimates; the controller gets the clamped copy."""
+        vp = percept.peds[:, PED_V]
+        fast = vp > self.vp_limit_mps
+        if not fast.any():
+            return None
+        self.clamped += 1
+        if self.clamped == 1:
+            i = int(np.flatnonzero(fast)[0])
+            self.notice(
+                f"vehicle '{self.vehicle_id}': pedestrian '{percept.ped_ids[i]}' speed estimate "
+                f"{float(vp[i]):.4g} m/s at t = {t_s:.2f} s is above {self.vp_limit_mps:g} m/s "
+                f"(a position jump); such estimates are clamped to {self.vp_limit_mps:g} m/s "
+                "for the controller (count: EquippedVehicle.clamped)"
+            )
+        peds = percept.peds.copy()
+        peds[fast, PED_V] = self.vp_limit_mps
+        return dataclasses.replace(percept, peds=peds)
+
+
+# ---------------------------------------------------------------------------------- act
+def make_driver(
+    option: DriverOption,
+    vehicle_id: str,
+    profile: VehicleProfile,
+    ts_s: float,
+    cruise_mps: float | None,
+    hold_s: float,
+) -> EgoDriver:
+    """The driver model named by ``option`` (ConfigError for an unknown name)."""
+    if option == "distracted":
+        return EgoDriver(vehicle_id, profile.brake_model, ts_s, cruise_mps)
+    spec = PedestrianBlind() if option == "pedestrian_blind" else option
+    if not isinstance(spec, PedestrianBlind):
+        raise ConfigError(
+            f"unknown driver {option!r}: 'distracted', 'pedestrian_blind' or PedestrianBlind(...)"
+        )
+    return PedestrianBlindDriver(vehicle_id, profile.brake_model, ts_s, spec, hold_s)
+
+
+class DriveOffCheck:
+    """The drive-off check of a stopped vehicle whose driver hands back (:data:`DRIVE_OFF_MPS`):
+    clear when a fresh copy of its controller, given the vehicle at its pose moving at
+    ``drive_off_mps`` with ax = ay = 0 and this step's pedestrians (the truth the controller
+    decided on, without track covariances), neither warns nor brakes (IWB: the Warning module
+    finds no collision, thesis 3.2.2; a baseline: it would not trigger)."""
+
+    def __init__(self, controller: Controller, drive_off_mps: float, path: PathSource) -> None:
+        self.probe = copy.deepcopy(controller)
+        self.drive_off_mps = drive_off_mps
+        self.path = path
+
+    def __call__(self, api: ModuleType, ego: EgoState, percept: Percept) -> bool:
+        probe = self.probe
+        moving = EgoState(ego.x, ego.y, ego.psi, self.drive_off_mps)
+        probe.reset()
+        path = self.path(api, probe.reach_m(moving)) if probe.needs_path else None
+        dec = probe.step(moving, percept.peds, percept.ped_ids, path)
+        return not (dec.warning or dec.braking)
+
+
+class Act:
+    """The act stage of one vehicle: the driver model sets the speed SUMO applies in the next
+    step (distracted driver or SUMO's pedestrian-blind one, or the brake model while the
+    automatic brake is engaged, held at standstill); a driver that hands back does so only
+    once its :class:`DriveOffCheck` says the way is clear; in sumo-gui the vehicle is coloured
+    by state."""
+
+    def __init__(
+        self,
+        driver: EgoDriver,
+        colour: bool,
+        delay_steps: int = 0,
+        clear_to_go: Callable[[ModuleType, EgoState, Percept], bool] | None = None,
+    ) -> None:
+        self.driver = driver
+        self.colour = colour
+        self.delay_steps = delay_steps
+        """Brake-actuation delay [steps]: the brake engages this many steps after the
+        decision (:class:`iwb.core.sensing.EgoNoiseSpec`); 0: at once."""
+        self.clear_to_go = clear_to_go
+        self._braking_steps = 0
+        self._state = ""
+
+    def __call__(
+        self, api: ModuleType, dec: Decision, true_ego: EgoState, ego: EgoState, percept: Percept
+    ) -> bool:
+        """Act on ``dec`` for the vehicle at ``true_ego`` (known to the system as ``ego``, with
+        ``percept``); True when this command brings the vehicle to a stop."""
+        driver = self.driver
+        hold = (
+            driver.restart_due
+            and self.clear_to_go is not None
+            and not self.clear_to_go(api, ego, percept)
+        )
+        was_stopped = driver.stopped
+        self._braking_steps = self._braking_steps + 1 if dec.braking else 0
+        braking = dec.braking and self._braking_steps > self.delay_steps
+        driver.command(api, braking or hold, true_ego.v, true_ego.ay)
+        if self.colour:
+            self._paint(api, dec)
+        return driver.stopped and not was_stopped
+
+    def _paint(self, api: ModuleType, dec: Decision) -> None:
+        if self.driver.stopped:
+            state = "stopped"
+        elif dec.braking:
+            state = "braking"
+        elif dec.warning:
+            state = "warning"
+        elif dec.information:
+            state = "information"
+        else:
+            state = "off"
+        if state != self._state:
+            self._state = state
+            api.vehicle.setColor(self.driver.ego_id, COLOURS[state])
+
+
+# ---------------------------------------------------------------------------------- vehicle
+class EquippedVehicle:
+    """One vehicle with IWB: its five stages (:func:`build_vehicle`), its outcome and its
+    ``notices`` (one line each, also logged as warnings to the ``iwb`` logger)."""
+
+    def __init__(self, vehicle_id: str, options: PluginOptions, controller: Controller) -> None:
+        self.vehicle_id = vehicle_id
+        self.settings = options
+        self.controller = controller
+        self.controller_name = type(controller).__name__
+        """The controller's registry name (set by :meth:`IWBPlugin.equip`) or class name."""
+        self.notices: list[str] = []
+        self.finished = False
+        self.seen = False
+        self.recorder = Recorder(
+            options.profile.geometry, options.log_pedestrians, options.per_pedestrian
+        )
+        # the stages, set by build_vehicle
+        self.observe: Observe
+        self.perceive: PerceiveStage
+        self.decide: Decide
+        self.act: Act
+        self.log_risk = False
+
+    @property
+    def outcome(self) -> Outcome:
+        return self.recorder.outcome
+
+    @property
+    def log(self) -> RunLog:
+        return self.recorder.log
+
+    @property
+    def clamped(self) -> int:
+        """Steps whose pedestrian speed estimates were clamped (:meth:`Decide._clamped`)."""
+        return self.decide.clamped
+
+    def finish(self, reason: str) -> None:
+        self.finished = True
+        self.outcome.end_reason = reason
+
+    def notice(self, text: str) -> None:
+        """Keep a one-line notice and log it as a warning."""
+        self.notices.append(text)
+        LOG.warning("%s", text)
+
+    def first_sight(self, api: ModuleType) -> None:
+        """Take the vehicle over at its first step (driver, footprint; notices)."""
+        if not self.seen:
+            self.seen = True
+            raised = self.act.driver.take_over(api, float(api.vehicle.getSpeed(self.vehicle_id)))
+            if raised:
+                self.notice(raised)
+            footprint, mismatch = sumo_footprint(
+                api, self.vehicle_id, self.settings.profile.geometry
+            )
+            self.recorder.geometry = footprint  # contact with SUMO's footprint
+            if mismatch:
+                self.notice(mismatch)
+
+    def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
+        """One step after SUMO's, the vehicle being in the simulation: the five stages."""
+        self.first_sight(api)
+        obs = self.observe(api, t_s)
+        percept = self.perceive(obs)
+        ego = obs.ego if percept.ego is None else percept.ego  # as the system knows it
+        driver = self.act.driver
+        dec, seen = self.decide(api, t_s, ego, percept, driver.stopped)
+        decel_cmd = driver.decel_cmd_mps2  # commanded for the step just ended
+        stopped = self.act(api, dec, obs.ego, ego, seen)
+        if self.log_risk:
+            self.log.risk.extend(self.controller.risk_rows(t_s, percept.ped_ids))
+        ts = self.settings.config.ts_s
+        restarted = t_s if driver.restarted else None
+        self.recorder.record(
+            obs, percept, dec, decel_cmd, collisions, t_s + ts if stopped else None, restarted
+        )
+        t_stop = self.outcome.t_stop_s
+        if not driver.hands_back and t_s >= t_stop + self.settings.hold_s:
+            self.finish("ego stopped")
+
+
+def build_vehicle(
+    vehicle_id: str,
+    options: PluginOptions,
+    controller: Controller,
+    scripted: ScriptedPedestrians,
+    cruise_mps: float | None = None,
+    perception: Perception | None = None,
+    driver: DriverOption | None = None,
+    source: PersonSource | None = None,
+) -> EquippedVehicle:
+    """The pipeline of one equipped vehicle, chosen once from ``options``, the controller's
+    declared needs and the observation ``source`` (None: the vehicle's own subscription; a
+    shared source serves vehicles whose knowledge is the truth)."""
+    prof, cfg, sensing = options.profile, options.config, options.spec
+    vehicle = EquippedVehicle(vehicle_id, options, controller)
+    g = prof.geometry
+    path: PathSource = _no_path
+    if controller.needs_path:
+        path = PathAheadBuilder(vehicle_id, g.front_m, heading_window_m=g.front_m + g.rear_m)
+    ctrl_cfg = getattr(controller, "config", None)
+    vp_max = ctrl_cfg.vp_max_mps if isinstance(ctrl_cfg, IWBConfig) else cfg.vp_max_mps
+    if sensing is not None:
+        controller.assume(sensing)
+    _build_sense(vehicle, scripted, perception, source, vp_max)
+    option = options.driver if driver is None else driver
+    drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
+    check = DriveOffCheck(controller, options.drive_off_mps, path) if drv.hands_back else None
+    delay = sensing.ego.actuation_delay_s if sensing is not None else 0.0
+    vehicle.act = Act(drv, options.colour, round(delay / cfg.ts_s), check)
+    vehicle.decide = Decide(
+        vehicle_id, controller, path, options.skip_standstill, vp_max, vehicle.notice
+    )
+    vehicle.log_risk = options.log_pedestrians
+    if options.adaptive_range:
+        radii = list(vehicle.observe.radii.values())
+        vehicle.observe.range_m = ObserveRange(
+            options, controller, vehicle.recorder, radii, drv.hands_back
+        )
+    return vehicle
+
+
+def _build_sense(
+    vehicle: EquippedVehicle,
+    scripted: ScriptedPedestrians,
+    perception: Perception | None,
+    source: PersonSource | None,
+    vp_max_mps: float,
+) -> None:
+    """The observe and perceive stages: the shared source for the truth, else the vehicle's
+    own subscription with its perception model or sensing (:mod:`iwb.core.sensing`)."""
+    s, vid = vehicle.settings, vehicle.vehicle_id
+    sensing = s.spec
+    args = (vid, s.profile.geometry.front_m, s.sense_range_m, scripted, s.config.r_p_m)
+    truth = perception is None or isinstance(perception, PerfectPerception)
+    if source is not None and truth and (sensing is None or sensing.perfect):
+        shared = SharedObserve(source, *args)
+        vehicle.observe, vehicle.perceive = shared, SharedPerceive(shared)
+        return
+    vehicle.observe = Observe(*args)
+    if sensing is None or sensing.perfect:
+        vehicle.perceive = Perceive(perception, vp_max_mps=vp_max_mps)
+        return
+    obstacles = perception.obstacles if perception is not None else ()
+    seed = (sensing.seed * 1_000_003 + zlib.crc32(vid.encode())) & 0xFFFFFFFF
+    sensed = SensedPerceive(sensing, s.config.ts_s, vp_max_mps, obstacles, seed=seed)
+    vehicle.perceive = sensed
+    if sensing.onboard is not None and sensing.onboard.occlusion:
+        vehicle.observe.vehicles_range_m = sensing.onboard.range_m
+        vehicle.observe.vehicles_due = sensed.frame_due

@@ -1,0 +1,159 @@
+"""The decide contract and the per-vehicle pipeline (docs/sumo.md section 2): every registered
+controller decides through one ``decide`` and one ``step``; the stages are chosen once by
+``build_vehicle`` from the options, the controller's declared needs and the observation source;
+a fleet runs the plug-in's own step loop with injected hooks and source; one options object."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import inspect
+import math
+import textwrap
+from typing import Any
+
+import numpy as np
+import pytest
+
+from iwb.core.decision import ControllerBase, Decision
+from iwb.core.params import ConfigError, IWBConfig, load_profile
+from iwb.core.perception import Occlusion, Perceive, Percept
+from iwb.core.registry import CONTROLLERS, RunContext, make_controller
+from iwb.core.sensing import OnboardSpec, SensedPerceive, SensingSpec
+from iwb.core.state import EgoState
+from iwb.sumo import pipeline
+from iwb.sumo.adapter import PedestrianBlindDriver, ScriptedPedestrians
+from iwb.sumo.fleet import FleetPlugin, PersonField
+from iwb.sumo.path_ahead import PathAheadBuilder
+from iwb.sumo.pipeline import (
+    DriveOffCheck,
+    DriverOption,
+    Observe,
+    PluginOptions,
+    SharedObserve,
+    SharedPerceive,
+    build_vehicle,
+)
+from iwb.sumo.plugin import IWBPlugin
+
+PROFILE = load_profile("sumo_ego")
+CONFIG = IWBConfig()
+NAMES = (*CONTROLLERS, "ttc1.5")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_registered_controller_has_one_decide_and_one_step(name: str) -> None:
+    """Each controller implements ``decide`` and inherits the one ``step`` (no second entry
+    point such as a percept-only step); ``step`` on bare states equals ``decide`` on their
+    percept, flags and trigger alike."""
+    ctrl = make_controller(name, PROFILE, CONFIG, RunContext(t_change_s=0.5))
+    cls = type(ctrl)
+    assert isinstance(ctrl, ControllerBase)
+    assert cls.decide is not ControllerBase.decide, f"{name} does not implement decide"
+    assert cls.step is ControllerBase.step, f"{name} overrides step"
+    assert not hasattr(ctrl, "step_percept")
+    twin = make_controller(name, PROFILE, CONFIG, RunContext(t_change_s=0.5))
+    peds = np.array([[22.0, 0.2, 0.0, 0.0], [0.0, 60.0, 0.0, 1.0]])
+    for k in range(120):
+        ego = EgoState(11.1 * k * CONFIG.ts_s, 0.0, 0.0, 11.1)
+        a = ctrl.step(ego, peds, ["a", "b"])
+        b = twin.decide(ego, Percept(["a", "b"], peds, np.full(2, CONFIG.r_p_m), True))
+        for f in ("information", "warning", "braking", "brake_onset", "trigger", "trigger_id"):
+            assert getattr(a, f) == getattr(b, f), (name, k, f)
+
+
+def test_step_without_ids_uses_the_row_index_as_id() -> None:
+    ctrl = make_controller("ttc1.5", PROFILE, CONFIG)
+    d = ctrl.step(EgoState(0.0, 0.0, 0.0, 10.0), np.array([[8.0, 0.0, 0.0, 0.0]]))
+    assert isinstance(d, Decision) and d.brake_onset and d.trigger_id == 0
+
+
+def _build(
+    name: str = "iwb",
+    source: PersonField | None = None,
+    driver: DriverOption | None = None,
+    **kw: Any,
+) -> pipeline.EquippedVehicle:
+    opts = PluginOptions.of(**kw)
+    ctrl = make_controller(name, opts.profile, opts.config)
+    scripted = ScriptedPedestrians(())
+    return build_vehicle("ego", opts, ctrl, scripted, None, opts.perception, driver, source)
+
+
+def test_the_factory_picks_each_stage_from_the_settings() -> None:
+    """Own subscription and tracker by default; the shared source for the truth; own stages
+    with a perception model or sensing even when a source is offered; the path ahead only for
+    a route-predicting controller; a drive-off check only for a driver that hands back;
+    ``skip_standstill`` only for a controller that declares an idle speed."""
+    plain = _build()
+    assert type(plain.observe) is Observe and type(plain.perceive) is Perceive
+    assert plain.decide.path is pipeline._no_path and plain.act.clear_to_go is None
+    field = PersonField(ScriptedPedestrians(()), CONFIG.r_p_m, CONFIG.vp_max_mps)
+    shared = _build(source=field)
+    assert isinstance(shared.observe, SharedObserve)
+    assert isinstance(shared.perceive, SharedPerceive)
+    occl = _build(source=field, perception=Occlusion([[(0, 0), (1, 0), (1, 1)]]))
+    assert type(occl.observe) is Observe and type(occl.perceive) is Perceive
+    radar = SensingSpec(onboard=OnboardSpec(latency_s=0.1, pos_sigma_m=0.3))
+    sensed = _build(source=field, sensing=radar)
+    assert type(sensed.observe) is Observe and isinstance(sensed.perceive, SensedPerceive)
+    route = _build("iwb_route")
+    assert isinstance(route.decide.path, PathAheadBuilder)
+    blind = _build(driver="pedestrian_blind")
+    assert isinstance(blind.act.driver, PedestrianBlindDriver)
+    assert isinstance(blind.act.clear_to_go, DriveOffCheck)
+    assert blind.act.clear_to_go.probe is not blind.controller  # a copy: no shared latch
+    assert _build(skip_standstill=True).decide.idle_mps == CONFIG.standstill_mps
+    assert _build(skip_standstill=False).decide.idle_mps == -math.inf
+    assert _build("iwb_robust", skip_standstill=True).decide.idle_mps == -math.inf
+
+
+def _calls(func: object) -> set[str]:
+    tree = ast.parse(textwrap.dedent(inspect.getsource(func)))  # type: ignore[arg-type]
+    return {
+        n.func.id
+        for n in ast.walk(tree)
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
+    }
+
+
+@pytest.mark.parametrize(
+    "stage",
+    [
+        pipeline.EquippedVehicle.step,
+        pipeline.Decide.__call__,
+        pipeline.Act.__call__,
+        pipeline.DriveOffCheck.__call__,
+        pipeline.SharedObserve.__call__,
+        IWBPlugin._step,
+    ],
+)
+def test_no_stage_asks_what_type_another_is(stage: object) -> None:
+    """The per-step code of the pipeline and the plug-in's loop has no type test: what
+    differs between vehicles was chosen when they were built."""
+    assert not _calls(stage) & {"isinstance", "type", "getattr", "hasattr"}
+
+
+def test_the_fleet_overrides_nothing_of_the_plugin() -> None:
+    """A fleet is the plug-in with injected hooks and source: no method or property of
+    IWBPlugin is redefined (only the constructor)."""
+    dunder = {"__init__", "__doc__", "__module__", "__firstlineno__", "__static_attributes__"}
+    redefined = {name for name in vars(FleetPlugin) if name in vars(IWBPlugin)} - dunder
+    assert not redefined, redefined
+
+
+def test_one_options_object() -> None:
+    """Every plug-in option is a documented field of PluginOptions; an unknown keyword is a
+    one-line ConfigError naming it; a sensing path is loaded, a bad sensing value refused."""
+    fields = [f for f in dataclasses.fields(PluginOptions) if f.init]
+    src = inspect.getsource(PluginOptions)
+    for f in fields:
+        after = src.split(f"    {f.name}: ", 1)[1].split("\n", 2)
+        assert after[1].strip().startswith('"""'), f"option {f.name} has no docstring"
+    with pytest.raises(ConfigError, match="unknown plug-in option 'sense_range'"):
+        PluginOptions.of(sense_range=10.0)
+    with pytest.raises(ConfigError, match="sensing must be a SensingSpec"):
+        PluginOptions.of(sensing=3)
+    base = PluginOptions.of(colour=False)
+    assert PluginOptions.of(base, wait_s=5.0).colour is False
+    assert PluginOptions.of(profile=None).profile == PROFILE
