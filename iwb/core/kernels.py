@@ -12,7 +12,10 @@ numba the same functions run as plain Python (slow, but correct).
 The tolerances and constants both paths use are defined here, once, and the numpy modules
 import them: numba freezes module-level globals into the compiled code as constants, and its
 on-disk cache is keyed on this file, so a constant defined in another module could change
-without the cached kernels noticing.
+without the cached kernels noticing. The one function they compile from another module,
+:func:`iwb.core.geometry.rect_signed_distance` (the signed distance to the car's rectangle, the
+numpy path's own), is pinned by :data:`RECT_SIGNED_DISTANCE_SHA256`, the hash of its source: a
+test fails until the hash here is updated, and that edit of this file renews the cache.
 """
 
 from __future__ import annotations
@@ -23,6 +26,8 @@ from typing import Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
+
+from iwb.core import geometry
 
 FloatArray = npt.NDArray[np.floating[Any]]
 
@@ -51,6 +56,13 @@ def _jit(fn: F) -> F:
     if HAVE_NUMBA:
         return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
     return fn  # pragma: no cover
+
+
+_rect_signed_distance = _jit(geometry.rect_signed_distance)
+"""geometry.rect_signed_distance compiled for the kernels (the numpy path's function)."""
+RECT_SIGNED_DISTANCE_SHA256 = "842451a9058a07f5ca88848e5e40de1dbb36d9962e4c3612d303c3937979ac2e"
+"""sha256 of ``inspect.getsource(geometry.rect_signed_distance)`` (tests/test_kernels.py checks
+it): a change there must edit this file, or the cached kernels would keep the old one."""
 
 
 @_jit
@@ -226,11 +238,8 @@ def check_candidates(
             s = poses[i, 5]
             dx = px - poses[i, 1]
             dy = py - poses[i, 2]
-            ex = abs(dx * c + dy * s - centre) - half_len
-            ey = abs(dy * c - dx * s) - half_w
-            outside = math.hypot(max(ex, 0.0), max(ey, 0.0))
-            inside = min(max(ex, ey), 0.0)
-            d = outside + inside - r_p
+            d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
+            d -= r_p
             if extra:
                 d -= r_extra  # as modules.check: (distcarped - r_p) - extra
             if d < best:

@@ -11,7 +11,8 @@ Definitions (world frame: x east, y north, angles counter-clockwise from +x, SI 
   (SUMO's vehicle position) along its heading, ``width`` wide. A person is a disc of ``radius``
   around its centre. The **distance** between them is the Euclidean distance from the person's
   centre to the rectangle minus the radius, negative when the centre is inside the rectangle
-  (as :func:`iwb.core.geometry.distcarped` with the centre of mass at the rectangle centre).
+  (:func:`iwb.core.geometry.rect_signed_distance`, as :func:`iwb.core.geometry.distcarped`
+  with the centre of mass at the rectangle centre).
 - **Car frame.** Coordinates with the origin at the rectangle centre, x forward along the
   heading, y to the left.
 - **Encounter.** A (vehicle, person) pair from the first sample where the caller lists it to the
@@ -81,6 +82,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
+from iwb.core.geometry import rect_signed_distance
 from iwb.core.params import ConfigError
 from iwb.core.state import FloatArray
 
@@ -284,14 +286,6 @@ def _disc_entry(
     return np.where(C <= 0.0, 0.0, np.where(ok, s, _INF))
 
 
-def _rect_dist(rx: FloatArray, ry: FloatArray, hx: FloatArray, hy: FloatArray) -> FloatArray:
-    """Signed distance from car-frame points to the rectangle |x| <= hx, |y| <= hy."""
-    ex = np.abs(rx) - hx
-    ey = np.abs(ry) - hy
-    outside = np.hypot(np.maximum(ex, 0.0), np.maximum(ey, 0.0))
-    return np.asarray(outside + np.minimum(np.maximum(ex, ey), 0.0), dtype=np.float64)
-
-
 def _segment_min(
     ax: FloatArray,
     ay: FloatArray,
@@ -306,9 +300,9 @@ def _segment_min(
     dx, dy = bx - ax, by - ay
     cand = np.empty((n, 7))
     par = np.empty((n, 7))
-    cand[:, 0] = _rect_dist(ax, ay, hx, hy)
+    cand[:, 0] = rect_signed_distance(ax, ay, hx, hy)
     par[:, 0] = 0.0
-    cand[:, 1] = _rect_dist(bx, by, hx, hy)
+    cand[:, 1] = rect_signed_distance(bx, by, hx, hy)
     par[:, 1] = 1.0
     # the four corners against the segment
     sq = dx * dx + dy * dy
@@ -396,7 +390,9 @@ def _pet_hit_footprint(px: FloatArray, py: FloatArray, r: FloatArray) -> _HitTes
         ex = px[i] - hist[_VCX, slot, k]
         ey = py[i] - hist[_VCY, slot, k]
         c, s = hist[_VC, slot, k], hist[_VS, slot, k]
-        d = _rect_dist(ex * c + ey * s, ey * c - ex * s, hist[_VHX, slot, k], hist[_VHY, slot, k])
+        d = rect_signed_distance(
+            ex * c + ey * s, ey * c - ex * s, hist[_VHX, slot, k], hist[_VHY, slot, k]
+        )
         return np.asarray(d <= r[i])
 
     return test
@@ -411,7 +407,7 @@ def _pet_hit_position(
         ex = hist[_PX, slot, k] - cx[i]
         ey = hist[_PY, slot, k] - cy[i]
         ci, si = c[i], s[i]
-        d = _rect_dist(ex * ci + ey * si, ey * ci - ex * si, hx[i], hy[i])
+        d = rect_signed_distance(ex * ci + ey * si, ey * ci - ex * si, hx[i], hy[i])
         return np.asarray(d <= hist[_PR, slot, k])
 
     return test
@@ -618,7 +614,7 @@ class PedestrianSSM:
         dx, dy = px - cx, py - cy
         rx = dx * c + dy * s
         ry = dy * c - dx * s
-        d_now = _rect_dist(rx, ry, hx, hy) - r
+        d_now = rect_signed_distance(rx, ry, hx, hy) - r
 
         # minimum distance along the segment from the previous sample, and contact
         has_prev = np.isfinite(f["prev_rx"][rows])
