@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import importlib.util
+import inspect
 import math
 import sys
 from typing import Any
@@ -11,7 +13,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from iwb.core import kernels
+from iwb.core import geometry, kernels
 from iwb.core.baselines import TTCController
 from iwb.core.controller import IWBController
 from iwb.core.derived import derive
@@ -287,3 +289,17 @@ def test_without_numba_same_decisions_and_errors(monkeypatch: pytest.MonkeyPatch
         flags += [got.information, got.warning, got.brake_onset]
     assert flags.min() > 0, flags
     assert _errors() == errors
+
+
+def test_rect_signed_distance_source_is_pinned() -> None:
+    """The kernels compile iwb.core.geometry.rect_signed_distance, but numba's cache is keyed
+    on kernels.py only: its source hash is recorded there, so that a change to the function
+    (which must then update the hash) renews the cache. Compiled and numpy, the same bits."""
+    source = inspect.getsource(geometry.rect_signed_distance).encode()
+    assert hashlib.sha256(source).hexdigest() == kernels.RECT_SIGNED_DISTANCE_SHA256
+    rng = np.random.default_rng(5)
+    q = rng.uniform(-4.0, 4.0, (2000, 2))
+    q[:10] = [[1.858, 0.0], [0.0, 0.75], [1.858, 0.75], [-1.858, -0.75], [0.0, 0.0]] * 2
+    want = geometry.rect_signed_distance(q[:, 0], q[:, 1], 1.858, 0.75)
+    got = np.array([kernels._rect_signed_distance(a, b, 1.858, 0.75) for a, b in q.tolist()])
+    np.testing.assert_array_max_ulp(got, want, maxulp=MAX_ULP)

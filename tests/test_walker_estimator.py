@@ -21,7 +21,6 @@ from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.perception import (
     Observation,
     Occlusion,
-    PedestrianTracker,
     Perceive,
     Percept,
     WalkerTracker,
@@ -30,6 +29,7 @@ from iwb.core.perception import (
 from iwb.core.record import PED_COLUMNS
 from iwb.core.registry import make_controller
 from iwb.core.state import EgoState
+from iwb.experiments.estimator_error import PedestrianTracker
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_walkers

@@ -5,10 +5,9 @@ The plug-in's observe stage (:class:`iwb.sumo.plugin.Observe`) turns SUMO's stat
 pedestrians the system sees) and a tracker (their speed and direction) and hands a
 :class:`Percept` to the controller. Today's models: :class:`PerfectPerception` (every pedestrian
 in range, e.g. V2X) and :class:`Occlusion` (an onboard line of sight blocked by obstacles).
-Trackers: :class:`WalkerTracker` when the observation carries the simulator's own walker
-kinematics (the SUMO plug-in's; without them it is :class:`PedestrianTracker`'s backward
-difference, vectorised, which stays as the positions-only reference). See
-docs/sumo.md sections 2 and 2.2.
+The tracker is :class:`WalkerTracker`: bounded by the simulator's own walker kinematics when
+the observation carries them (the SUMO plug-in's), else the backward difference of positions.
+See docs/sumo.md sections 2 and 2.2.
 """
 
 from __future__ import annotations
@@ -140,48 +139,6 @@ class Occlusion:
         return np.asarray(~shapely.intersects(lines, self._union), dtype=np.bool_)
 
 
-class PedestrianTracker:
-    """Pedestrian states [x m, y m, phi rad, vp m/s] from positions seen at successive steps.
-
-    ``update(t, positions, first_sight)`` takes this step's positions by id and returns the ids
-    and the (N, 4) state array. Velocity is the backward difference over the time since the
-    pedestrian was last seen; a standing pedestrian keeps its last direction. ``first_sight``
-    gives (phi, vp) for pedestrians not seen before (the truth, or nothing for a sensor that
-    sees only positions)."""
-
-    def __init__(self) -> None:
-        self._seen: dict[Hashable, tuple[float, float, float, float]] = {}  # t, x, y, phi
-
-    def knows(self, pid: Hashable) -> bool:
-        return pid in self._seen
-
-    def update(
-        self,
-        t_s: float,
-        positions: Mapping[str, tuple[float, float]],
-        first_sight: Mapping[str, tuple[float, float]],
-    ) -> tuple[list[str], FloatArray]:
-        ids = sorted(positions)
-        out = np.empty((len(ids), 4))
-        seen = self._seen
-        for i, pid in enumerate(ids):
-            x, y = positions[pid]
-            prev = seen.get(pid)
-            if prev is None or t_s <= prev[0]:
-                phi, vp = first_sight.get(pid, (0.0, 0.0))
-            else:
-                dt = t_s - prev[0]
-                dx, dy = x - prev[1], y - prev[2]
-                dist = math.hypot(dx, dy)
-                vp = dist / dt
-                phi = math.atan2(dy, dx) if dist > MOVED_EPS_M else prev[3]
-            seen[pid] = (t_s, x, y, phi)
-            out[i] = (x, y, phi, vp)
-        for gone in [p for p in seen if p not in positions]:
-            del seen[gone]
-        return ids, out
-
-
 @overload
 def walker_speed_bound(sumo_speed_mps: float, vp_max_mps: float) -> float: ...
 @overload
@@ -204,12 +161,15 @@ class WalkerTracker:
     walkers, the simulator's own speed and heading; a pedestrian's state never exceeds what
     the model allows.
 
-    ``update(t, positions, first_sight, sumo)``: as :meth:`PedestrianTracker.update`, plus
-    ``sumo`` (heading rad, along-path speed m/s) by id for simulator-driven walkers.
+    ``update(t, positions, first_sight, sumo)`` takes this step's positions by id, ``first_sight``
+    (phi, vp) for pedestrians not seen before (the truth, or nothing for a sensor that sees only
+    positions) and ``sumo`` (heading rad, along-path speed m/s) by id for simulator-driven
+    walkers; it returns the ids (sorted) and the (N, 4) state array.
 
-    - Pedestrians not in ``sumo`` (or with a NaN speed: scripted, exact positions) get
-      :class:`PedestrianTracker`'s backward difference (the same formula with numpy's hypot
-      and arctan2, which may differ from math's in the last bit, depending on CPU and build).
+    - Pedestrians not in ``sumo`` (or with a NaN speed: scripted, exact positions) get the
+      backward difference over the time since the pedestrian was last seen, a standing one
+      keeping its last direction (with numpy's hypot and arctan2: within a few ulps of the
+      scalar math version, iwb.experiments.estimator_error.PedestrianTracker).
     - Walkers: the displacement speed ``d = |dxy| / dt`` since the last sighting counts as
       motion only when ``d <= walker_speed_bound(v_sumo, vp_max)`` (SUMO's along-path speed,
       10 % more on walking areas, a stripe change sideways; at most ``vp_max_mps``); then the
@@ -259,8 +219,8 @@ class WalkerTracker:
         """The (N, 4) states of pedestrians ``ids`` (unique) at ``xy`` (N, 2), with the
         simulator's heading and speed (N,) (NaN speed: none, exact positions) and
         ``first_sight(id)`` -> (phi, vp) or None ((0, 0)) for those not seen before;
-        vectorised (numpy's hypot and arctan2: within a few ulps of :class:`PedestrianTracker`'s
-        math ones, not always bit-identical)."""
+        vectorised (numpy's hypot and arctan2: within a few ulps of math's, not always
+        bit-identical)."""
         n = len(ids)
         row = self._row
         prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
@@ -312,8 +272,8 @@ class Perceive:
     the simulator's walker kinematics (``ped_sumo_speed_mps``, the SUMO plug-in's) goes to the
     :class:`WalkerTracker` (bounded by ``vp_max_mps``, the controller's IWBConfig value),
     whatever the perception model (with :class:`Occlusion` too: from its second sighting a walker
-    is tracked, as a scripted pedestrian is by its exact positions); one with positions only to
-    the :class:`PedestrianTracker` (backward difference)."""
+    is tracked, as a scripted pedestrian is by its exact positions); one with positions only
+    gets the tracker's plain backward difference."""
 
     def __init__(
         self, perception: Perception | None = None, vp_max_mps: float = DEFAULT_VP_MAX_MPS

@@ -1,8 +1,8 @@
 """Pedestrian state estimation error on ordinary SUMO walkers (docs/sumo.md section 2.2).
 
 Runs SUMO at 0.01 s with real (striping-model) walkers, feeds every walker's position and SUMO's
-own speed and angle to the old :class:`~iwb.core.perception.PedestrianTracker` (backward
-difference) and the :class:`~iwb.core.perception.WalkerTracker`, and compares both with the
+own speed and angle to the old :class:`PedestrianTracker` (backward difference, kept here as
+the baseline) and the :class:`~iwb.core.perception.WalkerTracker`, and compares both with the
 truth: the walker's displacement over a centred 0.5 s window (speed, heading). Heading errors
 count only where the truth speed is above 0.2 m/s. Prints one table; writes nothing.
 
@@ -18,13 +18,14 @@ import math
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Hashable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from iwb.core.params import IWBConfig
-from iwb.core.perception import PedestrianTracker, WalkerTracker
+from iwb.core.perception import MOVED_EPS_M, WalkerTracker
 from iwb.core.state import FloatArray
 from iwb.sumo import nets
 from iwb.sumo.adapter import VAR_POSITION, yaw_from_sumo
@@ -37,6 +38,50 @@ WINDOW_STEPS = 25
 """Half the truth window in steps (0.25 s each side: 0.5 s centred)."""
 MOVING_MPS = 0.2
 """Truth speed [m/s] above which heading errors count."""
+
+
+class PedestrianTracker:
+    """The old estimator, this experiment's baseline (and the scalar reference of
+    tests/test_walker_estimator.py): pedestrian states [x m, y m, phi rad, vp m/s] from positions
+    seen at successive steps, by the backward difference alone (docs/sumo.md section 2.2).
+
+    ``update(t, positions, first_sight)`` takes this step's positions by id and returns the ids
+    and the (N, 4) state array. Velocity is the backward difference over the time since the
+    pedestrian was last seen; a standing pedestrian keeps its last direction. ``first_sight``
+    gives (phi, vp) for pedestrians not seen before (the truth, or nothing for a sensor that
+    sees only positions)."""
+
+    def __init__(self) -> None:
+        self._seen: dict[Hashable, tuple[float, float, float, float]] = {}  # t, x, y, phi
+
+    def knows(self, pid: Hashable) -> bool:
+        return pid in self._seen
+
+    def update(
+        self,
+        t_s: float,
+        positions: Mapping[str, tuple[float, float]],
+        first_sight: Mapping[str, tuple[float, float]],
+    ) -> tuple[list[str], FloatArray]:
+        ids = sorted(positions)
+        out = np.empty((len(ids), 4))
+        seen = self._seen
+        for i, pid in enumerate(ids):
+            x, y = positions[pid]
+            prev = seen.get(pid)
+            if prev is None or t_s <= prev[0]:
+                phi, vp = first_sight.get(pid, (0.0, 0.0))
+            else:
+                dt = t_s - prev[0]
+                dx, dy = x - prev[1], y - prev[2]
+                dist = math.hypot(dx, dy)
+                vp = dist / dt
+                phi = math.atan2(dy, dx) if dist > MOVED_EPS_M else prev[3]
+            seen[pid] = (t_s, x, y, phi)
+            out[i] = (x, y, phi, vp)
+        for gone in [p for p in seen if p not in positions]:
+            del seen[gone]
+        return ids, out
 
 
 @dataclass
