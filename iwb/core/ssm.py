@@ -467,6 +467,73 @@ _VCX, _VCY, _VC, _VS, _VHX, _VHY, _VRB = range(7)
 _PX, _PY, _PR = range(3)
 
 
+@dataclass(frozen=True, slots=True)
+class _PairGeometry:
+    """One sample's geometry: per vehicle (``_v``: centre, heading cos/sin, half length) and
+    per listed pair (the pair's vehicle: heading, cos/sin, centre, half length/width, speed;
+    its person: centre, radius, heading, speed; the person centre in the car frame rx, ry)."""
+
+    c_v: FloatArray
+    s_v: FloatArray
+    half_len: FloatArray
+    cx_v: FloatArray
+    cy_v: FloatArray
+    psi: FloatArray
+    c: FloatArray
+    s: FloatArray
+    cx: FloatArray
+    cy: FloatArray
+    hx: FloatArray
+    hy: FloatArray
+    v: FloatArray
+    px: FloatArray
+    py: FloatArray
+    r: FloatArray
+    phi: FloatArray
+    vp: FloatArray
+    rx: FloatArray
+    ry: FloatArray
+
+
+def _pair_geometry(
+    veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntArray
+) -> _PairGeometry:
+    """The current geometry of the vehicles and of the pairs (``pv``, ``pp``)."""
+    psi = np.asarray(veh.heading_rad, dtype=np.float64)
+    c_v, s_v = np.cos(psi), np.sin(psi)
+    half_len = 0.5 * np.asarray(veh.length_m, dtype=np.float64)
+    front = np.asarray(veh.front_xy, dtype=np.float64)
+    cx_v = front[:, 0] - half_len * c_v
+    cy_v = front[:, 1] - half_len * s_v
+    c, s = c_v[pv], s_v[pv]
+    cx, cy = cx_v[pv], cy_v[pv]
+    pxy = np.asarray(per.xy, dtype=np.float64)
+    px, py = pxy[pp, 0], pxy[pp, 1]
+    dx, dy = px - cx, py - cy
+    return _PairGeometry(
+        c_v=c_v,
+        s_v=s_v,
+        half_len=half_len,
+        cx_v=cx_v,
+        cy_v=cy_v,
+        psi=psi[pv],
+        c=c,
+        s=s,
+        cx=cx,
+        cy=cy,
+        hx=half_len[pv],
+        hy=0.5 * np.asarray(veh.width_m, dtype=np.float64)[pv],
+        v=np.asarray(veh.speed_mps, dtype=np.float64)[pv],
+        px=px,
+        py=py,
+        r=np.asarray(per.radius_m, dtype=np.float64)[pp],
+        phi=np.asarray(per.heading_rad, dtype=np.float64)[pp],
+        vp=np.asarray(per.speed_mps, dtype=np.float64)[pp],
+        rx=dx * c + dy * s,
+        ry=dy * c - dx * s,
+    )
+
+
 class PedestrianSSM:
     """Running surrogate safety measures of every vehicle-person encounter."""
 
@@ -573,10 +640,26 @@ class PedestrianSSM:
         pv = np.asarray(pair_veh, dtype=np.int64).reshape(-1)
         pp = np.asarray(pair_per, dtype=np.int64).reshape(-1)
         _check_sample(veh, per, pv, pp)
-        spec = self.spec
         self._t_last = t_s
+        rows = self._pair_rows(t_s, veh, per, pv, pp, equipped)
+        g = _pair_geometry(veh, per, pv, pp)
+        d_now = rect_signed_distance(g.rx, g.ry, g.hx, g.hy) - g.r
+        self._update_min_distance(t_s, rows, g)
+        self._update_ttc_drac(t_s, rows, g)
+        slots = self._update_pet(t_s, rows, g, veh.ids, per.ids, pv, pp, d_now)
+        self._write_frame(t_s, g, veh, per, *slots)
 
-        # encounter rows of the listed pairs; open rows not listed are closed
+    def _pair_rows(
+        self,
+        t_s: float,
+        veh: VehicleSample,
+        per: PersonSample,
+        pv: IntArray,
+        pp: IntArray,
+        equipped: Collection[str],
+    ) -> IntArray:
+        """The encounter rows of the listed pairs (new ones opened; open rows not listed are
+        closed), their end time and equipped flag updated."""
         vids, pids = veh.ids, per.ids
         keys = [(vids[i], pids[j]) for i, j in zip(pv.tolist(), pp.tolist(), strict=True)]
         get = self._open.get
@@ -593,30 +676,13 @@ class PedestrianSSM:
             eq = equipped if isinstance(equipped, set | frozenset | dict) else set(equipped)
             eq_v = np.fromiter((v in eq for v in vids), dtype=np.bool_, count=len(vids))
             b["equipped"][rows] |= eq_v[pv]
+        return rows
 
-        # current geometry of the pairs
-        psi = np.asarray(veh.heading_rad, dtype=np.float64)
-        c_v, s_v = np.cos(psi), np.sin(psi)
-        half_len = 0.5 * np.asarray(veh.length_m, dtype=np.float64)
-        front = np.asarray(veh.front_xy, dtype=np.float64)
-        cx_v = front[:, 0] - half_len * c_v
-        cy_v = front[:, 1] - half_len * s_v
-        c, s = c_v[pv], s_v[pv]
-        cx, cy = cx_v[pv], cy_v[pv]
-        hx = half_len[pv]
-        hy = 0.5 * np.asarray(veh.width_m, dtype=np.float64)[pv]
-        v = np.asarray(veh.speed_mps, dtype=np.float64)[pv]
-        pxy = np.asarray(per.xy, dtype=np.float64)
-        px, py = pxy[pp, 0], pxy[pp, 1]
-        r = np.asarray(per.radius_m, dtype=np.float64)[pp]
-        phi = np.asarray(per.heading_rad, dtype=np.float64)[pp]
-        vp = np.asarray(per.speed_mps, dtype=np.float64)[pp]
-        dx, dy = px - cx, py - cy
-        rx = dx * c + dy * s
-        ry = dy * c - dx * s
-        d_now = rect_signed_distance(rx, ry, hx, hy) - r
-
-        # minimum distance along the segment from the previous sample, and contact
+    def _update_min_distance(self, t_s: float, rows: IntArray, g: _PairGeometry) -> None:
+        """Minimum distance along the segment from the previous sample, and contact; then the
+        current sample becomes the pairs' previous one."""
+        f, b = self._f, self._b
+        rx, ry, hx, hy, r, v, px, py = g.rx, g.ry, g.hx, g.hy, g.r, g.v, g.px, g.py
         has_prev = np.isfinite(f["prev_rx"][rows])
         ax = np.where(has_prev, f["prev_rx"][rows], rx)
         ay = np.where(has_prev, f["prev_ry"][rows], ry)
@@ -646,11 +712,14 @@ class PedestrianSSM:
         f["prev_t"][rows], f["prev_v"][rows] = t_s, v
         f["prev_px"][rows], f["prev_py"][rows] = px, py
 
-        # TTC and DRAC at constant velocities, in the car frame
-        rel = phi - psi[pv]
-        vx = vp * np.cos(rel) - v
-        vy = vp * np.sin(rel)
-        ttc, front_entry = _box_entry(rx, ry, vx, vy, hx + r, hy + r, spec.horizon_s)
+    def _update_ttc_drac(self, t_s: float, rows: IntArray, g: _PairGeometry) -> None:
+        """TTC and DRAC at constant velocities, in the car frame."""
+        f = self._f
+        v, px, py, r = g.v, g.px, g.py, g.r
+        rel = g.phi - g.psi
+        vx = g.vp * np.cos(rel) - v
+        vy = g.vp * np.sin(rel)
+        ttc, front_entry = _box_entry(g.rx, g.ry, vx, vy, g.hx + r, g.hy + r, self.spec.horizon_s)
         upd = ttc < f["min_ttc"][rows]
         if upd.any():
             u = rows[upd]
@@ -669,8 +738,22 @@ class PedestrianSSM:
             f["drac_x"][u], f["drac_y"][u] = px[upd], py[upd]
             f["drac_v"][u] = v[upd]
 
-        # PET against the history, then the current frame into the history
-        window = spec.pet_window_s
+    def _update_pet(
+        self,
+        t_s: float,
+        rows: IntArray,
+        g: _PairGeometry,
+        vids: tuple[str, ...],
+        pids: tuple[str, ...],
+        pv: IntArray,
+        pp: IntArray,
+        d_now: FloatArray,
+    ) -> tuple[IntArray, IntArray, IntArray, IntArray]:
+        """PET against the history (the current frame is written afterwards). Returns the
+        sample's vehicle slots and indices, then its person slots and indices."""
+        f = self._f
+        px, py, r = g.px, g.py, g.r
+        window = self.spec.pet_window_s
         self._veh.release_stale(t_s, window)
         self._per.release_stale(t_s, window)
         uv, inv_v = np.unique(pv, return_inverse=True)
@@ -695,10 +778,10 @@ class PedestrianSSM:
                 self._per.hist,
                 sp,
                 age,
-                cx,
-                cy,
-                np.hypot(hx, hy),
-                _pet_hit_position(cx, cy, c, s, hx, hy),
+                g.cx,
+                g.cy,
+                np.hypot(g.hx, g.hy),
+                _pet_hit_position(g.cx, g.cy, g.c, g.s, g.hx, g.hy),
             )
             better = cand < pet
             if better.any():
@@ -712,23 +795,22 @@ class PedestrianSSM:
             f["pet"][u] = pet[upd]
             f["t_pet"][u] = t_s
             f["pet_x"][u], f["pet_y"][u] = pet_x[upd], pet_y[upd]
-        self._write_frame(t_s, slot_uv, uv, cx_v, cy_v, c_v, s_v, half_len, veh, slot_up, up, per)
+        return slot_uv, uv, slot_up, up
 
     def _write_frame(
         self,
         t_s: float,
+        g: _PairGeometry,
+        veh: VehicleSample,
+        per: PersonSample,
         slot_v: IntArray,
         iv: IntArray,
-        cx_v: FloatArray,
-        cy_v: FloatArray,
-        c_v: FloatArray,
-        s_v: FloatArray,
-        half_len: FloatArray,
-        veh: VehicleSample,
         slot_p: IntArray,
         ip: IntArray,
-        per: PersonSample,
     ) -> None:
+        """The sample's footprints (vehicles ``iv`` into ``slot_v``) and person positions
+        (``ip`` into ``slot_p``) as the newest PET history frame."""
+        cx_v, cy_v, c_v, s_v, half_len = g.cx_v, g.cy_v, g.c_v, g.s_v, g.half_len
         n_frames = self._frame_t.shape[0]
         nxt = (self._head + 1) % n_frames
         if t_s - self._frame_t[nxt] <= self.spec.pet_window_s:  # still needed: more frames
