@@ -20,13 +20,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 import shapely
 
 from iwb.core.derived import derive
 from iwb.core.geometry import distcarped
 from iwb.core.information import SoundInformation, ThesisInformation
 from iwb.core.kinematics import GRID_EPS
-from iwb.core.params import IWBConfig, VehicleProfile, load_profile
+from iwb.core.params import Geometry, IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import FloatArray
 from iwb.core.units import kmh_to_mps
 
@@ -80,8 +81,33 @@ def sample_pairs(
     )
     n_k = np.floor(t_f / ts + GRID_EPS).astype(np.int64) + 1
     i_star = (rng.random(n) * n_k).astype(np.int64)
-    # Piecewise-constant controls on up to 5 segments, switching at random times.
-    n_seg = 5
+    controls = _sample_controls(rng, n, profile, t_f)
+    pose = _car_poses(v0, i_star, n_k, controls, profile, ts, substeps)
+    g = profile.geometry
+    ped_star = _touching_centres(rng, pose, g, config.r_p_m)
+    keep = (
+        distcarped(
+            pose[:, 0], pose[:, 1], pose[:, 2], ped_star[:, 0], ped_star[:, 1], g, config.r_p_m
+        )
+        <= 0.0
+    )
+    k_star = i_star * ts
+    ped_start = ped_star - _walk_back(rng, ped_star, k_star, config.vp_max_mps)
+    return Pairs(v0[keep], t_f[keep], k_star[keep], pose[keep], ped_star[keep], ped_start[keep])
+
+
+_N_SEG = 5
+"""Piecewise-constant control segments per sampled car trajectory."""
+
+
+def _sample_controls(
+    rng: np.random.Generator, n: int, profile: VehicleProfile, t_f: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Piecewise-constant controls on up to :data:`_N_SEG` segments, switching at random times
+    in [0, t_f]: the switch times (n, _N_SEG - 1) [s], each segment's ax [m/s^2] (bang-bang at
+    60 %, else uniform in [ax_min, ax_max]) and curvature fraction in [-1, 1]."""
+    lim = profile.limits
+    n_seg = _N_SEG
     switch = np.sort(rng.uniform(0.0, 1.0, (n, n_seg - 1)) * t_f[:, None], axis=1)
     bang = rng.random((n, n_seg)) < 0.6
     ax_choice = rng.choice([lim.ax_min_mps2, 0.0, lim.ax_max_mps2], (n, n_seg))
@@ -89,6 +115,24 @@ def sample_pairs(
     kap_seg = np.where(
         bang, rng.choice([-1.0, 0.0, 1.0], (n, n_seg)), rng.uniform(-1, 1, (n, n_seg))
     )
+    return switch, ax_seg, kap_seg
+
+
+def _car_poses(
+    v0: FloatArray,
+    i_star: npt.NDArray[np.int64],
+    n_k: npt.NDArray[np.int64],
+    controls: tuple[FloatArray, FloatArray, FloatArray],
+    profile: VehicleProfile,
+    ts: float,
+    substeps: int,
+) -> FloatArray:
+    """Each car's CoM pose (x, y, psi) at its contact grid index ``i_star``, integrating the
+    ``controls`` from the start frame with ``substeps`` midpoint steps per grid step ``ts``
+    (no reversing; curvature a fraction of min(1/R_min, ay_max / v^2))."""
+    lim = profile.limits
+    switch, ax_seg, kap_seg = controls
+    n = len(v0)
     x = np.zeros(n)
     y = np.zeros(n)
     psi = np.zeros(n)
@@ -114,8 +158,15 @@ def sample_pairs(
             x += ds * np.cos(mid)
             y += ds * np.sin(mid)
             psi += kap * ds
-    # A touching pedestrian centre at k*: a random boundary point pushed out by u * r_p.
-    g = profile.geometry
+    return pose
+
+
+def _touching_centres(
+    rng: np.random.Generator, pose: FloatArray, g: Geometry, r_p_m: float
+) -> FloatArray:
+    """A touching pedestrian centre (n, 2) at each car ``pose``: a random boundary point of the
+    footprint pushed out by u * r_p in a random direction (exactly r_p for half of them)."""
+    n = len(pose)
     side = rng.integers(0, 4, n)
     u = rng.random(n)
     length = g.front_m + g.rear_m
@@ -130,38 +181,35 @@ def sample_pairs(
         np.full(n, -g.half_width_m),
     )
     out = rng.uniform(-math.pi, math.pi, n)  # push direction (corner regions included)
-    push = np.where(rng.random(n) < 0.5, 1.0, rng.random(n)) * config.r_p_m  # half exactly touch
+    push = np.where(rng.random(n) < 0.5, 1.0, rng.random(n)) * r_p_m  # half exactly touch
     lx = bx + push * np.cos(out)
     ly = by + push * np.sin(out)
     c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
-    ped_star = np.column_stack([pose[:, 0] + lx * c - ly * s, pose[:, 1] + lx * s + ly * c])
-    keep = (
-        distcarped(
-            pose[:, 0], pose[:, 1], pose[:, 2], ped_star[:, 0], ped_star[:, 1], g, config.r_p_m
-        )
-        <= 0.0
-    )
-    k_star = i_star * ts
-    # Walk backwards: straight at top speed (60 %) or two legs at random speeds.
-    # (``back`` is subtracted: a walk direction d means the start lies at -d from the contact.)
+    return np.column_stack([pose[:, 0] + lx * c - ly * s, pose[:, 1] + lx * s + ly * c])
+
+
+def _walk_back(
+    rng: np.random.Generator, ped_star: FloatArray, k_star: FloatArray, vp_max_mps: float
+) -> FloatArray:
+    """The displacement (n, 2) [m] each pedestrian walks from its start to ``ped_star`` by
+    ``k_star``: straight at top speed (60 %) or two legs at random speeds, a third of them in
+    from straight outside (the start = contact - displacement)."""
+    n = len(ped_star)
     straight = rng.random(n) < 0.6
     d1 = rng.uniform(-math.pi, math.pi, n)
-    # Adversarial third: walk in from straight outside (start = contact + outward * reach).
     outward = rng.random(n) < 0.35
     d1 = np.where(outward, np.arctan2(-ped_star[:, 1], -ped_star[:, 0]), d1)
     d2 = rng.uniform(-math.pi, math.pi, n)
-    sp1 = np.where(straight, config.vp_max_mps, rng.random(n) * config.vp_max_mps)
-    sp2 = rng.random(n) * config.vp_max_mps
+    sp1 = np.where(straight, vp_max_mps, rng.random(n) * vp_max_mps)
+    sp2 = rng.random(n) * vp_max_mps
     split = np.where(straight, 1.0, rng.random(n))
     t1, t2 = k_star * split, k_star * (1.0 - split)
-    back = np.column_stack(
+    return np.column_stack(
         [
             sp1 * t1 * np.cos(d1) + sp2 * t2 * np.cos(d2),
             sp1 * t1 * np.sin(d1) + sp2 * t2 * np.sin(d2),
         ]
     )
-    ped_start = ped_star - back
-    return Pairs(v0[keep], t_f[keep], k_star[keep], pose[keep], ped_star[keep], ped_start[keep])
 
 
 def count_escapes(
