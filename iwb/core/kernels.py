@@ -255,6 +255,35 @@ def check_candidates(
 
 
 @_jit
+def _predict_and_check(
+    car: tuple[float, float, float, float, float],
+    braking: bool,
+    a_brake: float,
+    t_d: float,
+    grid: tuple[float, float, float, int],
+    peds: FloatArray,
+    cand: Any,
+    body: tuple[float, float, float, float, float],
+    poses: Any,
+) -> tuple[Any, Any, Any]:
+    """One module's prediction and check (Warning: ``braking`` False; Braking: True) of the
+    candidates ``cand``: predict_poses of ``car`` (x, y, psi, v, ax) on ``grid`` (radius,
+    turn_sign, ts, n_k) into ``poses``, then check_candidates against ``body`` (front, rear,
+    half_w, r_p, margin). Returns per candidate: hit, minimum distance and its time."""
+    c = cand.shape[0]
+    hit = np.empty(c, dtype=np.bool_)
+    t_hit = np.empty(c)
+    dmin = np.empty(c)
+    tmin = np.empty(c)
+    x, y, psi, v, ax = car
+    radius, turn_sign, ts, n_k = grid
+    front, rear, half_w, r_p, margin = body
+    n = predict_poses(x, y, psi, v, ax, braking, a_brake, t_d, radius, turn_sign, ts, n_k, poses)
+    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
+    return hit, dmin, tmin
+
+
+@_jit
 def warn_brake(
     x: float,
     y: float,
@@ -283,12 +312,10 @@ def warn_brake(
     smallest Warning distance with its time, the smallest Braking distance (inf if none was
     checked) and the triggering pedestrian's index (-1 if none)."""
     c = cand.shape[0]
-    hit = np.empty(c, dtype=np.bool_)
-    t_hit = np.empty(c)
-    dmin = np.empty(c)
-    tmin = np.empty(c)
-    n = predict_poses(x, y, psi, v, ax, False, a_exp, 0.0, radius, turn_sign, ts, n_k, poses)
-    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
+    car = (x, y, psi, v, ax)
+    grid = (radius, turn_sign, ts, n_k)
+    body = (front, rear, half_w, r_p, margin)
+    hit, dmin, tmin = _predict_and_check(car, False, a_exp, 0.0, grid, peds, cand, body, poses)
     j = 0
     for i in range(1, c):
         if dmin[i] < dmin[j]:
@@ -308,14 +335,7 @@ def warn_brake(
         if hit[i]:
             cand2[w] = cand[i]
             w += 1
-    hit2 = np.empty(n_warn, dtype=np.bool_)
-    t_hit2 = np.empty(n_warn)
-    dmin2 = np.empty(n_warn)
-    tmin2 = np.empty(n_warn)
-    n = predict_poses(x, y, psi, v, ax, True, a_exp, t_d, radius, turn_sign, ts, n_k, poses)
-    check_candidates(
-        poses, n, peds, cand2, front, rear, half_w, r_p, margin, hit2, t_hit2, dmin2, tmin2
-    )
+    hit2, dmin2, _ = _predict_and_check(car, True, a_exp, t_d, grid, peds, cand2, body, poses)
     brake_min = math.inf
     trigger = -1
     best = math.inf
