@@ -74,7 +74,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -678,6 +678,22 @@ class PedestrianSSM:
             b["equipped"][rows] |= eq_v[pv]
         return rows
 
+    def _set_where(
+        self,
+        rows: IntArray,
+        upd: BoolArray,
+        t_s: float,
+        t_column: str,
+        values: Mapping[str, FloatArray],
+    ) -> None:
+        """For the pairs ``rows[upd]``: a new extreme found at ``t_s``, the time into column
+        ``t_column`` and the pairs' ``values`` (one per pair) into their columns."""
+        if upd.any():
+            u = rows[upd]
+            self._f[t_column][u] = t_s
+            for name, value in values.items():
+                self._f[name][u] = value[upd]
+
     def _update_min_distance(self, t_s: float, rows: IntArray, g: _PairGeometry) -> None:
         """Minimum distance along the segment from the previous sample, and contact; then the
         current sample becomes the pairs' previous one."""
@@ -721,22 +737,14 @@ class PedestrianSSM:
         vy = g.vp * np.sin(rel)
         ttc, front_entry = _box_entry(g.rx, g.ry, vx, vy, g.hx + r, g.hy + r, self.spec.horizon_s)
         upd = ttc < f["min_ttc"][rows]
-        if upd.any():
-            u = rows[upd]
-            f["min_ttc"][u] = ttc[upd]
-            f["t_min_ttc"][u] = t_s
-            f["ttc_x"][u], f["ttc_y"][u] = px[upd], py[upd]
-            f["ttc_v"][u] = v[upd]
+        values = {"min_ttc": ttc, "ttc_x": px, "ttc_y": py, "ttc_v": v}
+        self._set_where(rows, upd, t_s, "t_min_ttc", values)
         with np.errstate(divide="ignore", invalid="ignore"):
             drac = np.where(front_entry & (ttc > 0.0), v / (2.0 * ttc), _NAN)
         old = f["max_drac"][rows]
         upd = np.isfinite(drac) & (np.isnan(old) | (drac > old))
-        if upd.any():
-            u = rows[upd]
-            f["max_drac"][u] = drac[upd]
-            f["t_drac"][u] = t_s
-            f["drac_x"][u], f["drac_y"][u] = px[upd], py[upd]
-            f["drac_v"][u] = v[upd]
+        values = {"max_drac": drac, "drac_x": px, "drac_y": py, "drac_v": v}
+        self._set_where(rows, upd, t_s, "t_drac", values)
 
     def _update_pet(
         self,
@@ -790,11 +798,7 @@ class PedestrianSSM:
                 pet_x[i] = self._per.hist[_PX, sp[i], k[i]]
                 pet_y[i] = self._per.hist[_PY, sp[i], k[i]]
         upd = pet < f["pet"][rows]
-        if upd.any():
-            u = rows[upd]
-            f["pet"][u] = pet[upd]
-            f["t_pet"][u] = t_s
-            f["pet_x"][u], f["pet_y"][u] = pet_x[upd], pet_y[upd]
+        self._set_where(rows, upd, t_s, "t_pet", {"pet": pet, "pet_x": pet_x, "pet_y": pet_y})
         return slot_uv, uv, slot_up, up
 
     def _write_frame(
@@ -1006,31 +1010,18 @@ def _conflict_element(enc: Encounter) -> ET.Element:
 def _check_sample(veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntArray) -> None:
     """Shapes, finiteness, unique ids and pair indices of one sample (ValueError)."""
     n_v, n_p = len(veh.ids), len(per.ids)
-    shapes = {
-        "vehicle front_xy": (np.shape(veh.front_xy), (n_v, 2)),
-        "vehicle heading_rad": (np.shape(veh.heading_rad), (n_v,)),
-        "vehicle speed_mps": (np.shape(veh.speed_mps), (n_v,)),
-        "vehicle length_m": (np.shape(veh.length_m), (n_v,)),
-        "vehicle width_m": (np.shape(veh.width_m), (n_v,)),
-        "person xy": (np.shape(per.xy), (n_p, 2)),
-        "person heading_rad": (np.shape(per.heading_rad), (n_p,)),
-        "person speed_mps": (np.shape(per.speed_mps), (n_p,)),
-        "person radius_m": (np.shape(per.radius_m), (n_p,)),
-    }
-    for name, (got, want) in shapes.items():
+    # every array field, in declaration order: (N, 2) for positions, (N,) for the rest
+    columns = [
+        (f"{kind} {f.name}", getattr(sample, f.name), (n, 2) if f.name.endswith("xy") else (n,))
+        for kind, sample, n in (("vehicle", veh, n_v), ("person", per, n_p))
+        for f in fields(sample)
+        if f.name != "ids"
+    ]
+    for name, arr, want in columns:
+        got = np.shape(arr)
         if got != want:
             raise ValueError(f"{name} has shape {got}, expected {want}")
-    for arr, name in (
-        (veh.front_xy, "vehicle front_xy"),
-        (veh.heading_rad, "vehicle heading_rad"),
-        (veh.speed_mps, "vehicle speed_mps"),
-        (veh.length_m, "vehicle length_m"),
-        (veh.width_m, "vehicle width_m"),
-        (per.xy, "person xy"),
-        (per.heading_rad, "person heading_rad"),
-        (per.speed_mps, "person speed_mps"),
-        (per.radius_m, "person radius_m"),
-    ):
+    for name, arr, _ in columns:
         if not np.isfinite(arr).all():
             raise ValueError(f"{name} is not finite")
     if len(set(veh.ids)) != n_v or len(set(per.ids)) != n_p:
