@@ -12,7 +12,10 @@ numba the same functions run as plain Python (slow, but correct).
 The tolerances and constants both paths use are defined here, once, and the numpy modules
 import them: numba freezes module-level globals into the compiled code as constants, and its
 on-disk cache is keyed on this file, so a constant defined in another module could change
-without the cached kernels noticing.
+without the cached kernels noticing. The one function they compile from another module,
+:func:`iwb.core.geometry.rect_signed_distance` (the signed distance to the car's rectangle, the
+numpy path's own), is pinned by :data:`RECT_SIGNED_DISTANCE_SHA256`, the hash of its source: a
+test fails until the hash here is updated, and that edit of this file renews the cache.
 """
 
 from __future__ import annotations
@@ -23,6 +26,8 @@ from typing import Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
+
+from iwb.core import geometry
 
 FloatArray = npt.NDArray[np.floating[Any]]
 
@@ -51,6 +56,13 @@ def _jit(fn: F) -> F:
     if HAVE_NUMBA:
         return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
     return fn  # pragma: no cover
+
+
+_rect_signed_distance = _jit(geometry.rect_signed_distance)
+"""geometry.rect_signed_distance compiled for the kernels (the numpy path's function)."""
+RECT_SIGNED_DISTANCE_SHA256 = "842451a9058a07f5ca88848e5e40de1dbb36d9962e4c3612d303c3937979ac2e"
+"""sha256 of ``inspect.getsource(geometry.rect_signed_distance)`` (tests/test_kernels.py checks
+it): a change there must edit this file, or the cached kernels would keep the old one."""
 
 
 @_jit
@@ -226,11 +238,8 @@ def check_candidates(
             s = poses[i, 5]
             dx = px - poses[i, 1]
             dy = py - poses[i, 2]
-            ex = abs(dx * c + dy * s - centre) - half_len
-            ey = abs(dy * c - dx * s) - half_w
-            outside = math.hypot(max(ex, 0.0), max(ey, 0.0))
-            inside = min(max(ex, ey), 0.0)
-            d = outside + inside - r_p
+            d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
+            d -= r_p
             if extra:
                 d -= r_extra  # as modules.check: (distcarped - r_p) - extra
             if d < best:
@@ -243,6 +252,35 @@ def check_candidates(
         out_t_hit[ci] = t_hit
         out_min[ci] = best
         out_t_min[ci] = t_best
+
+
+@_jit
+def _predict_and_check(
+    car: tuple[float, float, float, float, float],
+    braking: bool,
+    a_brake: float,
+    t_d: float,
+    grid: tuple[float, float, float, int],
+    peds: FloatArray,
+    cand: Any,
+    body: tuple[float, float, float, float, float],
+    poses: Any,
+) -> tuple[Any, Any, Any]:
+    """One module's prediction and check (Warning: ``braking`` False; Braking: True) of the
+    candidates ``cand``: predict_poses of ``car`` (x, y, psi, v, ax) on ``grid`` (radius,
+    turn_sign, ts, n_k) into ``poses``, then check_candidates against ``body`` (front, rear,
+    half_w, r_p, margin). Returns per candidate: hit, minimum distance and its time."""
+    c = cand.shape[0]
+    hit = np.empty(c, dtype=np.bool_)
+    t_hit = np.empty(c)
+    dmin = np.empty(c)
+    tmin = np.empty(c)
+    x, y, psi, v, ax = car
+    radius, turn_sign, ts, n_k = grid
+    front, rear, half_w, r_p, margin = body
+    n = predict_poses(x, y, psi, v, ax, braking, a_brake, t_d, radius, turn_sign, ts, n_k, poses)
+    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
+    return hit, dmin, tmin
 
 
 @_jit
@@ -274,12 +312,10 @@ def warn_brake(
     smallest Warning distance with its time, the smallest Braking distance (inf if none was
     checked) and the triggering pedestrian's index (-1 if none)."""
     c = cand.shape[0]
-    hit = np.empty(c, dtype=np.bool_)
-    t_hit = np.empty(c)
-    dmin = np.empty(c)
-    tmin = np.empty(c)
-    n = predict_poses(x, y, psi, v, ax, False, a_exp, 0.0, radius, turn_sign, ts, n_k, poses)
-    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
+    car = (x, y, psi, v, ax)
+    grid = (radius, turn_sign, ts, n_k)
+    body = (front, rear, half_w, r_p, margin)
+    hit, dmin, tmin = _predict_and_check(car, False, a_exp, 0.0, grid, peds, cand, body, poses)
     j = 0
     for i in range(1, c):
         if dmin[i] < dmin[j]:
@@ -299,14 +335,7 @@ def warn_brake(
         if hit[i]:
             cand2[w] = cand[i]
             w += 1
-    hit2 = np.empty(n_warn, dtype=np.bool_)
-    t_hit2 = np.empty(n_warn)
-    dmin2 = np.empty(n_warn)
-    tmin2 = np.empty(n_warn)
-    n = predict_poses(x, y, psi, v, ax, True, a_exp, t_d, radius, turn_sign, ts, n_k, poses)
-    check_candidates(
-        poses, n, peds, cand2, front, rear, half_w, r_p, margin, hit2, t_hit2, dmin2, tmin2
-    )
+    hit2, dmin2, _ = _predict_and_check(car, True, a_exp, t_d, grid, peds, cand2, body, poses)
     brake_min = math.inf
     trigger = -1
     best = math.inf

@@ -11,7 +11,8 @@ Definitions (world frame: x east, y north, angles counter-clockwise from +x, SI 
   (SUMO's vehicle position) along its heading, ``width`` wide. A person is a disc of ``radius``
   around its centre. The **distance** between them is the Euclidean distance from the person's
   centre to the rectangle minus the radius, negative when the centre is inside the rectangle
-  (as :func:`iwb.core.geometry.distcarped` with the centre of mass at the rectangle centre).
+  (:func:`iwb.core.geometry.rect_signed_distance`, as :func:`iwb.core.geometry.distcarped`
+  with the centre of mass at the rectangle centre).
 - **Car frame.** Coordinates with the origin at the rectangle centre, x forward along the
   heading, y to the left.
 - **Encounter.** A (vehicle, person) pair from the first sample where the caller lists it to the
@@ -73,7 +74,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -81,6 +82,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
+from iwb.core.geometry import rect_signed_distance
 from iwb.core.params import ConfigError
 from iwb.core.state import FloatArray
 
@@ -284,14 +286,6 @@ def _disc_entry(
     return np.where(C <= 0.0, 0.0, np.where(ok, s, _INF))
 
 
-def _rect_dist(rx: FloatArray, ry: FloatArray, hx: FloatArray, hy: FloatArray) -> FloatArray:
-    """Signed distance from car-frame points to the rectangle |x| <= hx, |y| <= hy."""
-    ex = np.abs(rx) - hx
-    ey = np.abs(ry) - hy
-    outside = np.hypot(np.maximum(ex, 0.0), np.maximum(ey, 0.0))
-    return np.asarray(outside + np.minimum(np.maximum(ex, ey), 0.0), dtype=np.float64)
-
-
 def _segment_min(
     ax: FloatArray,
     ay: FloatArray,
@@ -306,9 +300,9 @@ def _segment_min(
     dx, dy = bx - ax, by - ay
     cand = np.empty((n, 7))
     par = np.empty((n, 7))
-    cand[:, 0] = _rect_dist(ax, ay, hx, hy)
+    cand[:, 0] = rect_signed_distance(ax, ay, hx, hy)
     par[:, 0] = 0.0
-    cand[:, 1] = _rect_dist(bx, by, hx, hy)
+    cand[:, 1] = rect_signed_distance(bx, by, hx, hy)
     par[:, 1] = 1.0
     # the four corners against the segment
     sq = dx * dx + dy * dy
@@ -396,7 +390,9 @@ def _pet_hit_footprint(px: FloatArray, py: FloatArray, r: FloatArray) -> _HitTes
         ex = px[i] - hist[_VCX, slot, k]
         ey = py[i] - hist[_VCY, slot, k]
         c, s = hist[_VC, slot, k], hist[_VS, slot, k]
-        d = _rect_dist(ex * c + ey * s, ey * c - ex * s, hist[_VHX, slot, k], hist[_VHY, slot, k])
+        d = rect_signed_distance(
+            ex * c + ey * s, ey * c - ex * s, hist[_VHX, slot, k], hist[_VHY, slot, k]
+        )
         return np.asarray(d <= r[i])
 
     return test
@@ -411,7 +407,7 @@ def _pet_hit_position(
         ex = hist[_PX, slot, k] - cx[i]
         ey = hist[_PY, slot, k] - cy[i]
         ci, si = c[i], s[i]
-        d = _rect_dist(ex * ci + ey * si, ey * ci - ex * si, hx[i], hy[i])
+        d = rect_signed_distance(ex * ci + ey * si, ey * ci - ex * si, hx[i], hy[i])
         return np.asarray(d <= hist[_PR, slot, k])
 
     return test
@@ -469,6 +465,73 @@ class _Slots:
 _VCX, _VCY, _VC, _VS, _VHX, _VHY, _VRB = range(7)
 # Person history fields: x, y, radius (= bounding radius).
 _PX, _PY, _PR = range(3)
+
+
+@dataclass(frozen=True, slots=True)
+class _PairGeometry:
+    """One sample's geometry: per vehicle (``_v``: centre, heading cos/sin, half length) and
+    per listed pair (the pair's vehicle: heading, cos/sin, centre, half length/width, speed;
+    its person: centre, radius, heading, speed; the person centre in the car frame rx, ry)."""
+
+    c_v: FloatArray
+    s_v: FloatArray
+    half_len: FloatArray
+    cx_v: FloatArray
+    cy_v: FloatArray
+    psi: FloatArray
+    c: FloatArray
+    s: FloatArray
+    cx: FloatArray
+    cy: FloatArray
+    hx: FloatArray
+    hy: FloatArray
+    v: FloatArray
+    px: FloatArray
+    py: FloatArray
+    r: FloatArray
+    phi: FloatArray
+    vp: FloatArray
+    rx: FloatArray
+    ry: FloatArray
+
+
+def _pair_geometry(
+    veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntArray
+) -> _PairGeometry:
+    """The current geometry of the vehicles and of the pairs (``pv``, ``pp``)."""
+    psi = np.asarray(veh.heading_rad, dtype=np.float64)
+    c_v, s_v = np.cos(psi), np.sin(psi)
+    half_len = 0.5 * np.asarray(veh.length_m, dtype=np.float64)
+    front = np.asarray(veh.front_xy, dtype=np.float64)
+    cx_v = front[:, 0] - half_len * c_v
+    cy_v = front[:, 1] - half_len * s_v
+    c, s = c_v[pv], s_v[pv]
+    cx, cy = cx_v[pv], cy_v[pv]
+    pxy = np.asarray(per.xy, dtype=np.float64)
+    px, py = pxy[pp, 0], pxy[pp, 1]
+    dx, dy = px - cx, py - cy
+    return _PairGeometry(
+        c_v=c_v,
+        s_v=s_v,
+        half_len=half_len,
+        cx_v=cx_v,
+        cy_v=cy_v,
+        psi=psi[pv],
+        c=c,
+        s=s,
+        cx=cx,
+        cy=cy,
+        hx=half_len[pv],
+        hy=0.5 * np.asarray(veh.width_m, dtype=np.float64)[pv],
+        v=np.asarray(veh.speed_mps, dtype=np.float64)[pv],
+        px=px,
+        py=py,
+        r=np.asarray(per.radius_m, dtype=np.float64)[pp],
+        phi=np.asarray(per.heading_rad, dtype=np.float64)[pp],
+        vp=np.asarray(per.speed_mps, dtype=np.float64)[pp],
+        rx=dx * c + dy * s,
+        ry=dy * c - dx * s,
+    )
 
 
 class PedestrianSSM:
@@ -577,10 +640,26 @@ class PedestrianSSM:
         pv = np.asarray(pair_veh, dtype=np.int64).reshape(-1)
         pp = np.asarray(pair_per, dtype=np.int64).reshape(-1)
         _check_sample(veh, per, pv, pp)
-        spec = self.spec
         self._t_last = t_s
+        rows = self._pair_rows(t_s, veh, per, pv, pp, equipped)
+        g = _pair_geometry(veh, per, pv, pp)
+        d_now = rect_signed_distance(g.rx, g.ry, g.hx, g.hy) - g.r
+        self._update_min_distance(t_s, rows, g)
+        self._update_ttc_drac(t_s, rows, g)
+        slots = self._update_pet(t_s, rows, g, veh.ids, per.ids, pv, pp, d_now)
+        self._write_frame(t_s, g, veh, per, *slots)
 
-        # encounter rows of the listed pairs; open rows not listed are closed
+    def _pair_rows(
+        self,
+        t_s: float,
+        veh: VehicleSample,
+        per: PersonSample,
+        pv: IntArray,
+        pp: IntArray,
+        equipped: Collection[str],
+    ) -> IntArray:
+        """The encounter rows of the listed pairs (new ones opened; open rows not listed are
+        closed), their end time and equipped flag updated."""
         vids, pids = veh.ids, per.ids
         keys = [(vids[i], pids[j]) for i, j in zip(pv.tolist(), pp.tolist(), strict=True)]
         get = self._open.get
@@ -597,30 +676,29 @@ class PedestrianSSM:
             eq = equipped if isinstance(equipped, set | frozenset | dict) else set(equipped)
             eq_v = np.fromiter((v in eq for v in vids), dtype=np.bool_, count=len(vids))
             b["equipped"][rows] |= eq_v[pv]
+        return rows
 
-        # current geometry of the pairs
-        psi = np.asarray(veh.heading_rad, dtype=np.float64)
-        c_v, s_v = np.cos(psi), np.sin(psi)
-        half_len = 0.5 * np.asarray(veh.length_m, dtype=np.float64)
-        front = np.asarray(veh.front_xy, dtype=np.float64)
-        cx_v = front[:, 0] - half_len * c_v
-        cy_v = front[:, 1] - half_len * s_v
-        c, s = c_v[pv], s_v[pv]
-        cx, cy = cx_v[pv], cy_v[pv]
-        hx = half_len[pv]
-        hy = 0.5 * np.asarray(veh.width_m, dtype=np.float64)[pv]
-        v = np.asarray(veh.speed_mps, dtype=np.float64)[pv]
-        pxy = np.asarray(per.xy, dtype=np.float64)
-        px, py = pxy[pp, 0], pxy[pp, 1]
-        r = np.asarray(per.radius_m, dtype=np.float64)[pp]
-        phi = np.asarray(per.heading_rad, dtype=np.float64)[pp]
-        vp = np.asarray(per.speed_mps, dtype=np.float64)[pp]
-        dx, dy = px - cx, py - cy
-        rx = dx * c + dy * s
-        ry = dy * c - dx * s
-        d_now = _rect_dist(rx, ry, hx, hy) - r
+    def _set_where(
+        self,
+        rows: IntArray,
+        upd: BoolArray,
+        t_s: float,
+        t_column: str,
+        values: Mapping[str, FloatArray],
+    ) -> None:
+        """For the pairs ``rows[upd]``: a new extreme found at ``t_s``, the time into column
+        ``t_column`` and the pairs' ``values`` (one per pair) into their columns."""
+        if upd.any():
+            u = rows[upd]
+            self._f[t_column][u] = t_s
+            for name, value in values.items():
+                self._f[name][u] = value[upd]
 
-        # minimum distance along the segment from the previous sample, and contact
+    def _update_min_distance(self, t_s: float, rows: IntArray, g: _PairGeometry) -> None:
+        """Minimum distance along the segment from the previous sample, and contact; then the
+        current sample becomes the pairs' previous one."""
+        f, b = self._f, self._b
+        rx, ry, hx, hy, r, v, px, py = g.rx, g.ry, g.hx, g.hy, g.r, g.v, g.px, g.py
         has_prev = np.isfinite(f["prev_rx"][rows])
         ax = np.where(has_prev, f["prev_rx"][rows], rx)
         ay = np.where(has_prev, f["prev_ry"][rows], ry)
@@ -650,31 +728,40 @@ class PedestrianSSM:
         f["prev_t"][rows], f["prev_v"][rows] = t_s, v
         f["prev_px"][rows], f["prev_py"][rows] = px, py
 
-        # TTC and DRAC at constant velocities, in the car frame
-        rel = phi - psi[pv]
-        vx = vp * np.cos(rel) - v
-        vy = vp * np.sin(rel)
-        ttc, front_entry = _box_entry(rx, ry, vx, vy, hx + r, hy + r, spec.horizon_s)
+    def _update_ttc_drac(self, t_s: float, rows: IntArray, g: _PairGeometry) -> None:
+        """TTC and DRAC at constant velocities, in the car frame."""
+        f = self._f
+        v, px, py, r = g.v, g.px, g.py, g.r
+        rel = g.phi - g.psi
+        vx = g.vp * np.cos(rel) - v
+        vy = g.vp * np.sin(rel)
+        ttc, front_entry = _box_entry(g.rx, g.ry, vx, vy, g.hx + r, g.hy + r, self.spec.horizon_s)
         upd = ttc < f["min_ttc"][rows]
-        if upd.any():
-            u = rows[upd]
-            f["min_ttc"][u] = ttc[upd]
-            f["t_min_ttc"][u] = t_s
-            f["ttc_x"][u], f["ttc_y"][u] = px[upd], py[upd]
-            f["ttc_v"][u] = v[upd]
+        values = {"min_ttc": ttc, "ttc_x": px, "ttc_y": py, "ttc_v": v}
+        self._set_where(rows, upd, t_s, "t_min_ttc", values)
         with np.errstate(divide="ignore", invalid="ignore"):
             drac = np.where(front_entry & (ttc > 0.0), v / (2.0 * ttc), _NAN)
         old = f["max_drac"][rows]
         upd = np.isfinite(drac) & (np.isnan(old) | (drac > old))
-        if upd.any():
-            u = rows[upd]
-            f["max_drac"][u] = drac[upd]
-            f["t_drac"][u] = t_s
-            f["drac_x"][u], f["drac_y"][u] = px[upd], py[upd]
-            f["drac_v"][u] = v[upd]
+        values = {"max_drac": drac, "drac_x": px, "drac_y": py, "drac_v": v}
+        self._set_where(rows, upd, t_s, "t_drac", values)
 
-        # PET against the history, then the current frame into the history
-        window = spec.pet_window_s
+    def _update_pet(
+        self,
+        t_s: float,
+        rows: IntArray,
+        g: _PairGeometry,
+        vids: tuple[str, ...],
+        pids: tuple[str, ...],
+        pv: IntArray,
+        pp: IntArray,
+        d_now: FloatArray,
+    ) -> tuple[IntArray, IntArray, IntArray, IntArray]:
+        """PET against the history (the current frame is written afterwards). Returns the
+        sample's vehicle slots and indices, then its person slots and indices."""
+        f = self._f
+        px, py, r = g.px, g.py, g.r
+        window = self.spec.pet_window_s
         self._veh.release_stale(t_s, window)
         self._per.release_stale(t_s, window)
         uv, inv_v = np.unique(pv, return_inverse=True)
@@ -699,10 +786,10 @@ class PedestrianSSM:
                 self._per.hist,
                 sp,
                 age,
-                cx,
-                cy,
-                np.hypot(hx, hy),
-                _pet_hit_position(cx, cy, c, s, hx, hy),
+                g.cx,
+                g.cy,
+                np.hypot(g.hx, g.hy),
+                _pet_hit_position(g.cx, g.cy, g.c, g.s, g.hx, g.hy),
             )
             better = cand < pet
             if better.any():
@@ -711,28 +798,23 @@ class PedestrianSSM:
                 pet_x[i] = self._per.hist[_PX, sp[i], k[i]]
                 pet_y[i] = self._per.hist[_PY, sp[i], k[i]]
         upd = pet < f["pet"][rows]
-        if upd.any():
-            u = rows[upd]
-            f["pet"][u] = pet[upd]
-            f["t_pet"][u] = t_s
-            f["pet_x"][u], f["pet_y"][u] = pet_x[upd], pet_y[upd]
-        self._write_frame(t_s, slot_uv, uv, cx_v, cy_v, c_v, s_v, half_len, veh, slot_up, up, per)
+        self._set_where(rows, upd, t_s, "t_pet", {"pet": pet, "pet_x": pet_x, "pet_y": pet_y})
+        return slot_uv, uv, slot_up, up
 
     def _write_frame(
         self,
         t_s: float,
+        g: _PairGeometry,
+        veh: VehicleSample,
+        per: PersonSample,
         slot_v: IntArray,
         iv: IntArray,
-        cx_v: FloatArray,
-        cy_v: FloatArray,
-        c_v: FloatArray,
-        s_v: FloatArray,
-        half_len: FloatArray,
-        veh: VehicleSample,
         slot_p: IntArray,
         ip: IntArray,
-        per: PersonSample,
     ) -> None:
+        """The sample's footprints (vehicles ``iv`` into ``slot_v``) and person positions
+        (``ip`` into ``slot_p``) as the newest PET history frame."""
+        cx_v, cy_v, c_v, s_v, half_len = g.cx_v, g.cy_v, g.c_v, g.s_v, g.half_len
         n_frames = self._frame_t.shape[0]
         nxt = (self._head + 1) % n_frames
         if t_s - self._frame_t[nxt] <= self.spec.pet_window_s:  # still needed: more frames
@@ -928,31 +1010,18 @@ def _conflict_element(enc: Encounter) -> ET.Element:
 def _check_sample(veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntArray) -> None:
     """Shapes, finiteness, unique ids and pair indices of one sample (ValueError)."""
     n_v, n_p = len(veh.ids), len(per.ids)
-    shapes = {
-        "vehicle front_xy": (np.shape(veh.front_xy), (n_v, 2)),
-        "vehicle heading_rad": (np.shape(veh.heading_rad), (n_v,)),
-        "vehicle speed_mps": (np.shape(veh.speed_mps), (n_v,)),
-        "vehicle length_m": (np.shape(veh.length_m), (n_v,)),
-        "vehicle width_m": (np.shape(veh.width_m), (n_v,)),
-        "person xy": (np.shape(per.xy), (n_p, 2)),
-        "person heading_rad": (np.shape(per.heading_rad), (n_p,)),
-        "person speed_mps": (np.shape(per.speed_mps), (n_p,)),
-        "person radius_m": (np.shape(per.radius_m), (n_p,)),
-    }
-    for name, (got, want) in shapes.items():
+    # every array field, in declaration order: (N, 2) for positions, (N,) for the rest
+    columns = [
+        (f"{kind} {f.name}", getattr(sample, f.name), (n, 2) if f.name.endswith("xy") else (n,))
+        for kind, sample, n in (("vehicle", veh, n_v), ("person", per, n_p))
+        for f in fields(sample)
+        if f.name != "ids"
+    ]
+    for name, arr, want in columns:
+        got = np.shape(arr)
         if got != want:
             raise ValueError(f"{name} has shape {got}, expected {want}")
-    for arr, name in (
-        (veh.front_xy, "vehicle front_xy"),
-        (veh.heading_rad, "vehicle heading_rad"),
-        (veh.speed_mps, "vehicle speed_mps"),
-        (veh.length_m, "vehicle length_m"),
-        (veh.width_m, "vehicle width_m"),
-        (per.xy, "person xy"),
-        (per.heading_rad, "person heading_rad"),
-        (per.speed_mps, "person speed_mps"),
-        (per.radius_m, "person radius_m"),
-    ):
+    for name, arr, _ in columns:
         if not np.isfinite(arr).all():
             raise ValueError(f"{name} is not finite")
     if len(set(veh.ids)) != n_v or len(set(per.ids)) != n_p:
