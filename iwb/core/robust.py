@@ -417,7 +417,7 @@ class RobustIWBController(ControllerBase):
 
     def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         """One robust IWB step on what the perceive stage knows (module docstring)."""
-        cfg, prof, b = self.config, self.profile, self.bounds
+        cfg, prof = self.config, self.profile
         ids = percept.ped_ids
         arr = check_step_inputs(
             ego, percept.peds, ids, prof.limits.v_max_mps, self.base._vp_limit_mps
@@ -434,46 +434,7 @@ class RobustIWBController(ControllerBase):
         min_d = t_min = brake_min = math.inf
         trigger: int | None = None
         if n:
-            age = percept.age_s if percept.age_s is not None else np.zeros(n)
-            z = percept.meas_xy if percept.meas_xy is not None else arr[:, :2]
-            t_f = d.t_f_s if b.ego_speed_mps == 0 else self._t_f(ego)
-            v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
-            n_k = grid_points(t_f, cfg.ts_s)
-            reg = self.info.region(v_lo, v_hi, n_k)
-            check_tracks(percept, n)
-            cov = percept.cov
-            terms = np.empty((n, 3))
-            robust_terms(
-                ego.x,
-                ego.y,
-                math.cos(ego.psi),
-                math.sin(ego.psi),
-                np.ascontiguousarray(z),
-                np.ascontiguousarray(age, dtype=np.float64),
-                arr,
-                cov if cov is not None else self._no_cov,
-                cov is not None,
-                ego.v,
-                d.t_f_s,
-                cfg.vp_max_mps,
-                b.ped_pos_m,
-                b.ego_pos_m,
-                b.ego_heading_rad,
-                b.warn_sigma,
-                b.warn_horizon_s,
-                self.info.sound.dirs,
-                reg.union,
-                reg.bound,
-                n_k,
-                terms,
-            )
-            if not np.isfinite(terms[:, 2]).all():
-                i = int(np.flatnonzero(~np.isfinite(terms[:, 2]))[0])
-                pid = percept.ped_ids[i] if i < len(percept.ped_ids) else i
-                raise StateError(
-                    f"iwb_robust: pedestrian {pid!r} has a non-finite disc inflation "
-                    f"{float(terms[i, 2])!r} m (its track covariance overflows)"
-                )
+            terms = self._terms(ego, d, arr, percept)
             info_on = terms[:, 0] > 0.5
             self.risk = terms[:, 1].astype(np.int64)
             cand = np.flatnonzero(info_on)
@@ -496,6 +457,52 @@ class RobustIWBController(ControllerBase):
         self.steps += 1
         found = (min_d, t_min, brake_min, trigger)
         return latched_decision(self.latch, ego.v, d, (info_on, warn_on, brake_on), found, ids)
+
+    def _terms(self, ego: EgoState, d: Derived, arr: FloatArray, percept: Percept) -> FloatArray:
+        """(N, 3) per pedestrian: robust Information on (> 0.5), risk level, disc inflation [m]
+        (:func:`robust_terms` on the tracks; StateError for a non-finite inflation)."""
+        cfg, b, n = self.config, self.bounds, arr.shape[0]
+        age = percept.age_s if percept.age_s is not None else np.zeros(n)
+        z = percept.meas_xy if percept.meas_xy is not None else arr[:, :2]
+        t_f = d.t_f_s if b.ego_speed_mps == 0 else self._t_f(ego)
+        v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
+        n_k = grid_points(t_f, cfg.ts_s)
+        reg = self.info.region(v_lo, v_hi, n_k)
+        check_tracks(percept, n)
+        cov = percept.cov
+        terms = np.empty((n, 3))
+        robust_terms(
+            ego.x,
+            ego.y,
+            math.cos(ego.psi),
+            math.sin(ego.psi),
+            np.ascontiguousarray(z),
+            np.ascontiguousarray(age, dtype=np.float64),
+            arr,
+            cov if cov is not None else self._no_cov,
+            cov is not None,
+            ego.v,
+            d.t_f_s,
+            cfg.vp_max_mps,
+            b.ped_pos_m,
+            b.ego_pos_m,
+            b.ego_heading_rad,
+            b.warn_sigma,
+            b.warn_horizon_s,
+            self.info.sound.dirs,
+            reg.union,
+            reg.bound,
+            n_k,
+            terms,
+        )
+        if not np.isfinite(terms[:, 2]).all():
+            i = int(np.flatnonzero(~np.isfinite(terms[:, 2]))[0])
+            pid = percept.ped_ids[i] if i < len(percept.ped_ids) else i
+            raise StateError(
+                f"iwb_robust: pedestrian {pid!r} has a non-finite disc inflation "
+                f"{float(terms[i, 2])!r} m (its track covariance overflows)"
+            )
+        return terms
 
     def _probability(
         self,

@@ -115,6 +115,28 @@ def _check_no_step_length(extra_options: Sequence[str], ts_s: float) -> None:
             )
 
 
+def _drive(
+    sim: Simulation, plugin: IWBPlugin, t_end_s: float, end_after_contact_s: float | None
+) -> int:
+    """Step SUMO until the run ends (the plug-in finished, ``t_end_s``, ``end_after_contact_s``
+    after the first contact, or nothing left to simulate); the number of steps."""
+    steps = 0
+    while not plugin.finished:
+        if sim.time_s >= t_end_s - TIME_EPS_S:
+            plugin.outcome.end_reason = plugin.outcome.end_reason or "end time"
+            break
+        t_contact = plugin.outcome.t_contact_s
+        if end_after_contact_s is not None and sim.time_s >= t_contact + end_after_contact_s:
+            plugin.outcome.end_reason = "after contact"
+            break
+        sim.step()
+        steps += 1
+        if sim.api.simulation.getMinExpectedNumber() == 0 and not plugin.finished:
+            plugin.outcome.end_reason = "simulation empty"
+            break
+    return steps
+
+
 def run_closed_loop(
     net: Path,
     ego: EgoSpec,
@@ -178,23 +200,7 @@ def run_closed_loop(
                 end_after_contact_s = None
             plugin.begin()
             sim.add_step_listener(plugin)
-            steps = 0
-            while not plugin.finished:
-                if sim.time_s >= t_end_s - TIME_EPS_S:
-                    plugin.outcome.end_reason = plugin.outcome.end_reason or "end time"
-                    break
-                t_contact = plugin.outcome.t_contact_s
-                if (
-                    end_after_contact_s is not None
-                    and sim.time_s >= t_contact + end_after_contact_s
-                ):
-                    plugin.outcome.end_reason = "after contact"
-                    break
-                sim.step()
-                steps += 1
-                if sim.api.simulation.getMinExpectedNumber() == 0 and not plugin.finished:
-                    plugin.outcome.end_reason = "simulation empty"
-                    break
+            steps = _drive(sim, plugin, t_end_s, end_after_contact_s)
             sim_s = sim.time_s
         wall = time.perf_counter() - wall0
     if not plugin.log.steps:
