@@ -12,6 +12,7 @@ import math
 import textwrap
 from typing import Any
 
+import libsumo
 import numpy as np
 import pytest
 
@@ -157,3 +158,19 @@ def test_one_options_object() -> None:
     base = PluginOptions.of(colour=False)
     assert PluginOptions.of(base, wait_s=5.0).colour is False
     assert PluginOptions.of(profile=None).profile == PROFILE
+
+
+def test_a_controller_without_the_decide_contract_is_refused_at_equip() -> None:
+    """An object with the old ``step``/``reset`` only: a one-line ConfigError naming what it
+    lacks, before any SUMO step."""
+
+    class StepOnly:
+        def step(self, ego: EgoState, peds: object, ped_ids: object = None) -> Decision:
+            return Decision.flags(0)
+
+        def reset(self) -> None:
+            pass
+
+    plugin = IWBPlugin(libsumo, None)  # no simulation running: nothing is asked of SUMO
+    with pytest.raises(ConfigError, match="StepOnly for 'ego' lacks decide, observe_range_m"):
+        plugin._equip("ego", StepOnly(), None, None, None)  # type: ignore[arg-type]

@@ -8,15 +8,15 @@ import contextlib
 import dataclasses
 import math
 import tempfile
-from collections.abc import Hashable, Iterator, Sequence
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
-import numpy.typing as npt
 import pytest
 
-from iwb.core.decision import Controller, Decision
+from iwb.core.decision import Controller, ControllerBase, Decision
 from iwb.core.params import IWBConfig, load_profile
+from iwb.core.path import PathAhead
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.perception import (
     Observation,
@@ -43,7 +43,7 @@ MAX_ULP = 4
 which may differ in the last bit depending on the CPU (e.g. 1 ulp in a heading on AVX-512)."""
 
 
-class Recording:
+class Recording(ControllerBase):
     """A controller that records the largest pedestrian speed it is given."""
 
     def __init__(self, inner: Controller, config: IWBConfig) -> None:
@@ -53,15 +53,13 @@ class Recording:
         self.steps = 0
         self.peds = 0
 
-    def step(
-        self, ego: EgoState, peds: npt.ArrayLike, ped_ids: Sequence[Hashable] | None = None
-    ) -> Decision:
-        arr = np.asarray(peds, dtype=np.float64).reshape(-1, 4)
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        arr = percept.peds
         if arr.shape[0]:
             self.max_vp = max(self.max_vp, float(arr[:, 3].max()))
         self.steps += 1
         self.peds += arr.shape[0]
-        return self.inner.step(ego, peds, ped_ids)
+        return self.inner.decide(ego, percept, path)
 
     def reset(self) -> None:
         self.inner.reset()

@@ -38,7 +38,7 @@ from typing import Any, Protocol
 from traci.step import StepListener
 
 from iwb.core.decision import Controller
-from iwb.core.params import TIME_EPS_S
+from iwb.core.params import TIME_EPS_S, ConfigError
 from iwb.core.perception import Perception
 from iwb.core.record import Collision, Outcome, RunLog
 from iwb.core.registry import make_controller
@@ -75,6 +75,19 @@ __all__ = [
     "make_driver",
 ]
 
+CONTRACT = (
+    "decide",
+    "reset",
+    "step",
+    "observe_range_m",
+    "reach_m",
+    "assume",
+    "risk_rows",
+    "needs_path",
+    "idle_below_mps",
+    "latched",
+)
+"""What a controller object must have (:class:`iwb.core.decision.Controller`)."""
 MAX_KNOWN_IDS = 100_000
 """At most this many departed vehicle ids are kept for the hint of an unknown-id error."""
 
@@ -244,6 +257,13 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             if isinstance(controller, str)
             else controller
         )
+        missing = [a for a in CONTRACT if not hasattr(ctrl, a)]
+        if missing:
+            raise ConfigError(
+                f"controller {type(ctrl).__name__} for '{vehicle_id}' lacks {', '.join(missing)} "
+                "of the decide contract (subclass iwb.core.decision.ControllerBase and implement "
+                "decide(ego, percept, path=None) and reset())"
+            )
         own_ts = getattr(getattr(ctrl, "config", None), "ts_s", self.ts_s)
         if abs(own_ts - self.ts_s) > TIME_EPS_S:
             raise SumoError(
