@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from helpers import write
 from tiny_scenario import TINY
 
 import iwb
@@ -29,15 +30,9 @@ def built() -> None:
     nets.build_all()
 
 
-def _write(path: Path, text: str) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
-    return path
-
-
 def _tiny(tmp_path: Path, old: str = "", new: str = "") -> Path:
     assert old in TINY
-    return _write(tmp_path / "tiny.toml", TINY.replace(old, new) if old else TINY)
+    return write(tmp_path / "tiny.toml", TINY.replace(old, new) if old else TINY)
 
 
 def _refused(path: Path, pattern: str, build: dict[str, Any] | None = None) -> str:
@@ -69,10 +64,10 @@ def test_only_the_cases_that_run_count_for_t_end(tmp_path: Path) -> None:
         't_end_s = 7.0\nmax_lateral_accel_mps2 = 6.0\ngrid_zip = ["car_speed_kmh", "ttc_s"]',
     )
     text = text.replace("car_speed_kmh = [20, 50]", "car_speed_kmh = [10, 60]\nttc_s = [4.0, 9.0]")
-    path = _write(tmp_path / "zip.toml", text.replace("[case]", "[case]\nradius_m = 5.0"))
+    path = write(tmp_path / "zip.toml", text.replace("[case]", "[case]\nradius_m = 5.0"))
     assert [c.ttc_s for c in load_scenario(path).cases()] == [4.0, 4.0]
     crossed = text.replace('\ngrid_zip = ["car_speed_kmh", "ttc_s"]', "")
-    _refused(_write(path, crossed.replace("[case]", "[case]\nradius_m = 5.0")), r"= 9 s, of the")
+    _refused(write(path, crossed.replace("[case]", "[case]\nradius_m = 5.0")), r"= 9 s, of the")
 
 
 def test_load_time_checks_do_not_build_the_grid(tmp_path: Path) -> None:
@@ -85,11 +80,11 @@ def test_load_time_checks_do_not_build_the_grid(tmp_path: Path) -> None:
     grid = "".join(f"{k} = {v}\n" for k, v in axes.items())
     text = TINY.replace("[grid]\ncar_speed_kmh = [20, 50]\n", f"[grid]\n{grid}")
     t0 = time.perf_counter()
-    sc = load_scenario(_write(tmp_path / "huge.toml", text.replace("7.0", "12.0")))
+    sc = load_scenario(write(tmp_path / "huge.toml", text.replace("7.0", "12.0")))
     assert time.perf_counter() - t0 < 5.0
     assert next(sc.iter_cases()).ttc_s == 2.0
     with pytest.raises(ConfigError, match=r"= 3\.98 s, of the cases with ttc_s=3\.98"):
-        load_scenario(_write(tmp_path / "huge.toml", text.replace("7.0", "3.98")))
+        load_scenario(write(tmp_path / "huge.toml", text.replace("7.0", "3.98")))
 
 
 @pytest.mark.parametrize(
@@ -155,13 +150,13 @@ ZIPPED = TINY.replace(
     ],
 )
 def test_repeated_run_ids_are_refused(tmp_path: Path, text: str, pattern: str) -> None:
-    msg = _refused(_write(tmp_path / "tiny.toml", text), pattern)
+    msg = _refused(write(tmp_path / "tiny.toml", text), pattern)
     assert "[0]" in msg and "counted twice" in msg
 
 
 def test_grid_zip_repeats_single_values_but_not_tuples(tmp_path: Path) -> None:
     text = ZIPPED.replace("[4.0, 5.0, 4.0]", "[4, 5, 6]")  # 20 km/h twice, in distinct tuples
-    sc = load_scenario(_write(tmp_path / "zip.toml", text))
+    sc = load_scenario(write(tmp_path / "zip.toml", text))
     ids = [sc.case_id(c) for c in sc.cases()]
     assert len(ids) == len(set(ids)) == 6
 
@@ -177,10 +172,10 @@ def test_an_empty_grid_product_is_refused(tmp_path: Path) -> None:
     text = TINY.replace('net = "straight"', 'net = "curve_r{radius_m}"').replace(
         "[grid]", "[grid]\nradius_m = [5.0, 10.0]"
     )
-    path = _write(tmp_path / "c.toml", text)
+    path = write(tmp_path / "c.toml", text)
     assert load_scenario(path).cases()  # no limit: every case
     limited = text.replace("t_end_s = 7.0", "t_end_s = 7.0\nmax_lateral_accel_mps2 = 1.0")
-    _refused(_write(path, limited), r"key 'max_lateral_accel_mps2' = 1 m/s\^2 drops every case")
+    _refused(write(path, limited), r"key 'max_lateral_accel_mps2' = 1 m/s\^2 drops every case")
 
 
 # ----------------------------------------------------------------------------- vehicle profiles
@@ -212,7 +207,7 @@ def test_shipped_profiles_are_complete_and_every_key_is_required(tmp_path: Path,
     keys = _dotted_keys(tomllib.loads(text))
     assert "limits.v_max_mps" in keys and load_profile(name).limits.v_max_mps == 70.0
     for dotted in keys:
-        path = _write(tmp_path / f"{dotted}.toml", _without(text, dotted))
+        path = write(tmp_path / f"{dotted}.toml", _without(text, dotted))
         if dotted == "description":  # free text: may be left out
             assert load_profile(path).description == ""
             continue
@@ -224,10 +219,8 @@ def test_shipped_profiles_are_complete_and_every_key_is_required(tmp_path: Path,
 
 
 def test_a_base_profile_fills_the_missing_keys_recursively(tmp_path: Path) -> None:
-    a = _write(
-        tmp_path / "a.toml", 'base = "carmaker_demo"\nname = "a"\n[braking]\ngamma_s = 1.3\n'
-    )
-    b = _write(
+    a = write(tmp_path / "a.toml", 'base = "carmaker_demo"\nname = "a"\n[braking]\ngamma_s = 1.3\n')
+    b = write(
         tmp_path / "sub" / "b.toml", 'base = "../a.toml"\nname = "b"\n[limits]\nv_max_mps = 40\n'
     )
     demo, pa, pb = load_profile("carmaker_demo"), load_profile(a), load_profile(b)
@@ -239,17 +232,17 @@ def test_a_base_profile_fills_the_missing_keys_recursively(tmp_path: Path) -> No
 
 
 def test_bad_bases_are_refused(tmp_path: Path) -> None:
-    a = _write(tmp_path / "a.toml", 'base = "b.toml"\nname = "a"\n')
-    _write(tmp_path / "b.toml", 'base = "a.toml"\nname = "b"\n')
+    a = write(tmp_path / "a.toml", 'base = "b.toml"\nname = "a"\n')
+    write(tmp_path / "b.toml", 'base = "a.toml"\nname = "b"\n')
     with pytest.raises(ConfigError, match=r"key 'base' in .*b\.toml makes a cycle: .*a\.toml$"):
         load_profile(a)
-    gone = _write(tmp_path / "c.toml", 'base = "nowhere.toml"\n')
+    gone = write(tmp_path / "c.toml", 'base = "nowhere.toml"\n')
     with pytest.raises(ConfigError, match=rf"key 'base' in {re.escape(str(gone))}: file not"):
         load_profile(gone)
-    typo = _write(tmp_path / "d.toml", 'base = "carmaker"\n')
+    typo = write(tmp_path / "d.toml", 'base = "carmaker"\n')
     with pytest.raises(ConfigError, match=r"key 'base' in .*d\.toml: unknown profile 'carmaker'"):
         load_profile(typo)
-    wrong = _write(tmp_path / "e.toml", "base = 3\n")
+    wrong = write(tmp_path / "e.toml", "base = 3\n")
     with pytest.raises(ConfigError, match=r"key 'base' must be a string in .*e\.toml"):
         load_profile(wrong)
 
@@ -258,17 +251,17 @@ def test_a_relative_profile_path_is_taken_from_the_scenario_file(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     folder = tmp_path / "study"
-    _write(folder / "wide.toml", 'base = "sumo_ego"\nname = "wide"\n[geometry]\nhalf_width_m = 1\n')
+    write(folder / "wide.toml", 'base = "sumo_ego"\nname = "wide"\n[geometry]\nhalf_width_m = 1\n')
     text = TINY.replace("ped_speed_mps = 1.5", "ped_speed_mps = 1.5\nimpact_pct = 100.0")
     wide = load_scenario(
-        _write(folder / "s.toml", text.replace('profile = "sumo_ego"', 'profile = "wide.toml"'))
+        write(folder / "s.toml", text.replace('profile = "sumo_ego"', 'profile = "wide.toml"'))
     )
     monkeypatch.chdir(tmp_path)  # not the scenario's folder
     assert wide.vehicle_profile().name == "wide"
-    base = load_scenario(_write(folder / "base.toml", text))
+    base = load_scenario(write(folder / "base.toml", text))
     case = wide.cases()[0]  # the near side: the pedestrian's path meets the car's left edge
     (_, _, [p_wide]), (_, _, [p_base]) = build_case(wide, case), build_case(base, case)
     # impact_pct = 100: the path is half_width_m left of the lane centre (1.0 vs 0.75 m).
     assert math.hypot(p_wide.x0_m - p_base.x0_m, p_wide.y0_m - p_base.y0_m) == pytest.approx(0.25)
     with pytest.raises(ConfigError, match=r"key 'profile' in .*s\.toml: file not found"):
-        load_scenario(_write(folder / "s.toml", text.replace('"sumo_ego"', '"gone.toml"')))
+        load_scenario(write(folder / "s.toml", text.replace('"sumo_ego"', '"gone.toml"')))

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from helpers import cli, write
 from tiny_scenario import TINY_ONE_SIDE as TINY
 
 from iwb import batch
@@ -34,48 +35,33 @@ def built() -> None:
     nets.build_all()
 
 
-def _write(path: Path, text: str) -> Path:
-    path.write_text(text)
-    return path
-
-
-def _cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "iwb.cli", *args],
-        capture_output=True,
-        text=True,
-        cwd=cwd,
-        check=False,
-    )
-
-
 def test_finished_runs_are_reused_only_when_their_inputs_match(tmp_path: Path) -> None:
     """Editing t_end_s, the profile or the net file redoes the runs; the table then holds the
     new rows only, and the manifest's row hash follows the table."""
-    path = _write(tmp_path / "tiny.toml", TINY)
+    path = write(tmp_path / "tiny.toml", TINY)
     table = tmp_path / "t.csv"
     first = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     assert (first.done, first.skipped, first.rows) == (4, 0, 4)
     same = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     assert (same.done, same.skipped) == (0, 4) and same.rows_sha256 == first.rows_sha256
     # 1. A scenario-level setting: a t_end_s that ends the runs before the conflict.
-    _write(path, TINY.replace("t_end_s = 7.0", "t_end_s = 6.0"))
+    write(path, TINY.replace("t_end_s = 7.0", "t_end_s = 6.0"))
     edited = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     assert (edited.done, edited.skipped, edited.rows) == (4, 0, 4)
     assert edited.rows_sha256 != first.rows_sha256
     # 2. The profile's contents (same name of file, another value).
     profile = (ROOT / "iwb" / "profiles" / "sumo_ego.toml").read_text()
-    prof_path = _write(tmp_path / "ego.toml", profile)
+    prof_path = write(tmp_path / "ego.toml", profile)
     text = TINY.replace('profile = "sumo_ego"', f'profile = "{prof_path}"')
-    _write(path, text)
+    write(path, text)
     run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
-    _write(prof_path, profile.replace("m_curve_m = 0.2", "m_curve_m = 0.25"))
+    write(prof_path, profile.replace("m_curve_m = 0.2", "m_curve_m = 0.25"))
     again = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     assert again.done == 4
     # 3. The net file's bytes.
     net = tmp_path / "straight.net.xml"
     net.write_bytes(nets.net_path("straight").read_bytes())
-    _write(path, text.replace('net = "straight"', f'net = "{net}"'))
+    write(path, text.replace('net = "straight"', f'net = "{net}"'))
     run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     net.write_bytes(net.read_bytes().replace(b'speed="36.11112"', b'speed="36.11111"', 1))
     rerun = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
@@ -90,7 +76,7 @@ def test_finished_runs_are_reused_only_when_their_inputs_match(tmp_path: Path) -
 
 def test_manifest_is_the_same_bytes_when_nothing_changed(tmp_path: Path) -> None:
     """No git describe (it changes with every commit and marks later manifests -dirty)."""
-    path = _write(tmp_path / "tiny.toml", TINY)
+    path = write(tmp_path / "tiny.toml", TINY)
     table = tmp_path / "t.csv"
     rep = run_batch(specs_for(load_scenario(path)), table, workers=2, progress=False)
     a = write_manifest(table, path, rep).read_bytes()
@@ -101,7 +87,7 @@ def test_manifest_is_the_same_bytes_when_nothing_changed(tmp_path: Path) -> None
 
 def test_a_second_batch_on_the_same_table_is_refused(tmp_path: Path) -> None:
     table = tmp_path / "t.csv"
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))
     with (tmp_path / "t.journal.lock").open("a") as held:
         fcntl.flock(held.fileno(), fcntl.LOCK_EX)
         with pytest.raises(BatchError, match=r"another batch is writing .*t\.csv's journal"):
@@ -112,14 +98,14 @@ def test_a_second_batch_on_the_same_table_is_refused(tmp_path: Path) -> None:
 def test_table_temp_files_are_unique(tmp_path: Path) -> None:
     """A stale or foreign ``<table>.tmp`` (here a directory) does not break the batch."""
     (tmp_path / "t.csv.tmp").mkdir()
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))[:2]
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))[:2]
     rep = run_batch(specs, tmp_path / "t.csv", workers=1, progress=False)
     assert rep.rows == 2 and not list(tmp_path.glob(".t.csv.*.tmp"))
 
 
 def test_unreadable_journal_lines_are_skipped_and_counted(tmp_path: Path) -> None:
     table = tmp_path / "t.csv"
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))[:2]
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))[:2]
     journal_path(table).write_bytes(b'\xff\xfe not utf-8\n[1, 2]\n42\n{"no": "run id"}\n')
     rep = run_batch(specs, table, workers=1, progress=False)
     assert rep.bad_journal_lines == 4 and rep.rows == 2
@@ -129,7 +115,7 @@ def test_unreadable_journal_lines_are_skipped_and_counted(tmp_path: Path) -> Non
 def test_unwritable_and_full_output_are_one_line_errors(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))[:1]
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))[:1]
     blocker = tmp_path / "a_file"
     blocker.write_text("")
     with pytest.raises(
@@ -146,10 +132,10 @@ def test_unwritable_and_full_output_are_one_line_errors(
 
 
 def test_cli_reports_bad_journal_lines_and_refuses_huge_grids(tmp_path: Path) -> None:
-    path = _write(tmp_path / "tiny.toml", TINY.replace("[20, 50]", "[20]"))
+    path = write(tmp_path / "tiny.toml", TINY.replace("[20, 50]", "[20]"))
     table = tmp_path / "t.csv"
     journal_path(table).write_bytes(b"\xff\n")
-    proc = _cli("batch", str(path), "--out", str(table), "--quiet", "--workers", "1")
+    proc = cli("batch", str(path), "--out", str(table), "--quiet", "--workers", "1")
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr.strip().splitlines() == [
         f"iwb: warning: 1 unreadable line(s) in {journal_path(table)} ignored (their runs were "
@@ -162,9 +148,9 @@ def test_cli_reports_bad_journal_lines_and_refuses_huge_grids(tmp_path: Path) ->
     ttcs = ", ".join(f"{2.0 + i * 0.02:.2f}" for i in range(100))
     huge = TINY.replace("car_speed_kmh = [20, 50]", f"car_speed_kmh = [{grid}]")
     huge += f"ped_speed_mps = [{speeds}]\nttc_s = [{ttcs}]\n"
-    big = _write(tmp_path / "huge.toml", huge.replace("t_end_s = 7.0", "t_end_s = 12.0"))
+    big = write(tmp_path / "huge.toml", huge.replace("t_end_s = 7.0", "t_end_s = 12.0"))
     t0 = time.perf_counter()
-    proc = _cli("batch", str(big), "--out", str(tmp_path / "h.csv"), "--quiet")
+    proc = cli("batch", str(big), "--out", str(tmp_path / "h.csv"), "--quiet")
     assert proc.returncode == 2
     assert proc.stderr.strip() == (
         "iwb: error: 2,000,000 runs, roughly 27.8 h on 2 worker(s): more than 20,000 runs; "
@@ -184,7 +170,7 @@ def test_runs_are_generated_lazily(tmp_path: Path) -> None:
     huge = TINY.replace("car_speed_kmh = [20, 50]", f"car_speed_kmh = [{grid}]")
     huge += f"ped_speed_mps = [{speeds}]\nttc_s = [{ttcs}]\n"
     sc = load_scenario(
-        _write(tmp_path / "huge.toml", huge.replace("t_end_s = 7.0", "t_end_s = 12.0"))
+        write(tmp_path / "huge.toml", huge.replace("t_end_s = 7.0", "t_end_s = 12.0"))
     )
     assert batch.count_runs(sc) == 2_000_000
     tracemalloc.start()
@@ -212,7 +198,7 @@ def _batch_proc(path: Path, table: Path) -> subprocess.Popen[str]:
 
 def test_ctrl_c_stops_in_one_line_and_resumes(tmp_path: Path) -> None:
     text = TINY.replace("car_speed_kmh = [20, 50]", "car_speed_kmh = [10, 20, 30, 40, 50, 60]")
-    path = _write(tmp_path / "tiny.toml", text.replace("t_end_s = 7.0", "t_end_s = 9.0"))
+    path = write(tmp_path / "tiny.toml", text.replace("t_end_s = 7.0", "t_end_s = 9.0"))
     table = tmp_path / "t.csv"
     proc = _batch_proc(path, table)
     deadline = time.monotonic() + 120
@@ -239,7 +225,7 @@ def test_dask_workers_need_no_client_paths_and_lost_workers_end_the_batch(
     (tmp_path / "sc").mkdir()
     net = tmp_path / "sc" / "road.net.xml"
     net.write_bytes(nets.net_path("straight").read_bytes())
-    _write(tmp_path / "sc" / "tiny.toml", TINY.replace('"straight"', '"road.net.xml"'))
+    write(tmp_path / "sc" / "tiny.toml", TINY.replace('"straight"', '"road.net.xml"'))
     with LocalCluster(
         n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster:
@@ -253,7 +239,7 @@ def test_dask_workers_need_no_client_paths_and_lost_workers_end_the_batch(
         more = TINY.replace("[20, 50]", "[10, 20, 30, 40, 50, 60]").replace(
             '"straight"', '"road.net.xml"'
         )
-        _write(tmp_path / "sc" / "more.toml", more.replace('"tiny"', '"more"'))
+        write(tmp_path / "sc" / "more.toml", more.replace('"tiny"', '"more"'))
         journal = journal_path(tmp_path / "m.csv")
 
         def kill_workers() -> None:

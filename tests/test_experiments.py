@@ -13,6 +13,7 @@ from typing import Any
 
 import pandas as pd
 import pytest
+from helpers import write
 from tiny_scenario import TINY
 
 from iwb.batch import (
@@ -37,11 +38,6 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="module", autouse=True)
 def built() -> None:
     nets.build_all()
-
-
-def _write(path: Path, text: str) -> Path:
-    path.write_text(text)
-    return path
 
 
 # ----------------------------------------------------------------------------- scenario files
@@ -94,7 +90,7 @@ def test_scenario_errors_name_key_and_file(
     tmp_path: Path, old: str, new: str, pattern: str
 ) -> None:
     assert old in TINY
-    path = _write(tmp_path / "tiny.toml", TINY.replace(old, new))
+    path = write(tmp_path / "tiny.toml", TINY.replace(old, new))
     with pytest.raises(ConfigError, match=pattern) as err:
         load_scenario(path)
     assert "\n" not in str(err.value)
@@ -102,21 +98,21 @@ def test_scenario_errors_name_key_and_file(
 
 
 def test_scenario_missing_net_malformed_toml_and_short_route(tmp_path: Path) -> None:
-    sc = load_scenario(_write(tmp_path / "a.toml", TINY.replace('"straight"', '"nowhere"')))
+    sc = load_scenario(write(tmp_path / "a.toml", TINY.replace('"straight"', '"nowhere"')))
     with pytest.raises(ConfigError, match=r"net '.*nowhere\.net\.xml' not found"):
         build_case(sc, sc.cases()[0])
     with pytest.raises(ConfigError, match="malformed TOML"):
-        load_scenario(_write(tmp_path / "b.toml", "name = [unclosed"))
+        load_scenario(write(tmp_path / "b.toml", "name = [unclosed"))
     with pytest.raises(ConfigError, match="file not found"):
         load_scenario(tmp_path / "missing.toml")
-    short = load_scenario(_write(tmp_path / "c.toml", TINY.replace("260.0", "20.0")))
+    short = load_scenario(write(tmp_path / "c.toml", TINY.replace("260.0", "20.0")))
     with pytest.raises(ConfigError, match="before its route begins"):
         build_case(short, short.cases()[1])
 
 
 def test_case_geometry_is_a_collision_course(tmp_path: Path) -> None:
     """Without a system every case collides, at about ttc_s, at the cruise speed."""
-    sc = load_scenario(_write(tmp_path / "tiny.toml", TINY))
+    sc = load_scenario(write(tmp_path / "tiny.toml", TINY))
     for case in sc.cases():
         row = outcome_row(run_case(sc, case, "none", seed=1))
         assert row["collision"] == 1
@@ -128,7 +124,7 @@ def test_case_geometry_is_a_collision_course(tmp_path: Path) -> None:
 
 
 def test_small_grid_end_to_end_and_deterministic(tmp_path: Path) -> None:
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))
     a = run_batch(specs, tmp_path / "a.csv", workers=2, progress=False)
     run_batch(specs, tmp_path / "b.csv", workers=1, progress=False)
     assert (a.total, a.done, a.failed) == (8, 8, 0)
@@ -150,7 +146,7 @@ def test_small_grid_end_to_end_and_deterministic(tmp_path: Path) -> None:
 def test_failed_run_is_recorded_and_batch_goes_on(tmp_path: Path) -> None:
     # At 50 km/h the ego would have to start before the route begins: that case fails.
     text = TINY.replace("260.0", "40.0")
-    path = _write(tmp_path / "tiny.toml", text)
+    path = write(tmp_path / "tiny.toml", text)
     specs = specs_for(load_scenario(path))
     rep = run_batch(specs, tmp_path / "t.csv", workers=2, progress=False)
     df = pd.read_csv(tmp_path / "t.csv")
@@ -188,7 +184,7 @@ def _segfault_on_left(spec: RunSpec) -> dict[str, Any]:
 
 
 def test_worker_crash_is_isolated_and_recorded(tmp_path: Path) -> None:
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))
     rep = run_batch(specs, tmp_path / "t.csv", workers=2, progress=False, runner=_segfault_on_left)
     df = pd.read_csv(tmp_path / "t.csv")
     crashed = df[df.status == "error"]
@@ -200,7 +196,7 @@ def test_worker_crash_is_isolated_and_recorded(tmp_path: Path) -> None:
 
 def test_resume_after_sigkill_loses_nothing_finished(tmp_path: Path) -> None:
     text = TINY.replace("car_speed_kmh = [20, 50]", "car_speed_kmh = [10, 20, 30, 40, 50, 60]")
-    path = _write(tmp_path / "tiny.toml", text)
+    path = write(tmp_path / "tiny.toml", text)
     table = tmp_path / "t.csv"
     journal = journal_path(table)
     cmd = [
@@ -243,7 +239,7 @@ def test_resume_after_sigkill_loses_nothing_finished(tmp_path: Path) -> None:
 def test_dask_local_cluster_gives_the_same_table(tmp_path: Path) -> None:
     from dask.distributed import LocalCluster
 
-    specs = specs_for(load_scenario(_write(tmp_path / "tiny.toml", TINY)))[:4]
+    specs = specs_for(load_scenario(write(tmp_path / "tiny.toml", TINY)))[:4]
     run_batch(specs, tmp_path / "local.csv", workers=2, progress=False)
     with LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
@@ -276,7 +272,7 @@ def test_validation_pipeline_on_small_grids(tmp_path: Path) -> None:
         )
         text = text.replace("change_angle_deg = [0.0, 60.0, 120.0]", "change_angle_deg = [60.0]")
         text = text.replace("car_speed_kmh = [10, 15, 20, 25, 30, 35, 40]", "car_speed_kmh = [20]")
-        _write(sc_dir / f"{name}.toml", text)
+        write(sc_dir / f"{name}.toml", text)
     out = tmp_path / "results"
     reports = run_validation(out, workers=2, progress=False, scenarios_dir=sc_dir)
     assert all(r.failed == 0 for r in reports.values())
@@ -324,7 +320,7 @@ def test_calibration_reproduces_the_shipped_profile(tmp_path: Path) -> None:
 
 
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
-    bad = _write(tmp_path / "bad.toml", TINY.replace('"straight"', "42"))
+    bad = write(tmp_path / "bad.toml", TINY.replace('"straight"', "42"))
     for argv in (["batch", str(tmp_path / "missing.toml")], ["batch", str(bad)]):
         proc = subprocess.run(
             [sys.executable, "-m", "iwb.cli", *argv],
@@ -339,7 +335,7 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
 
 
 def test_unreachable_dask_scheduler_is_a_clear_error(tmp_path: Path) -> None:
-    path = _write(tmp_path / "tiny.toml", TINY)
+    path = write(tmp_path / "tiny.toml", TINY)
     proc = subprocess.run(
         [
             sys.executable,

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from helpers import edit_profile
 
 from iwb import study as iwb_study
 from iwb.core.params import ConfigError
@@ -259,18 +260,6 @@ def test_penetration_study_writes_tables_and_failed_runs_are_recorded(tmp_path: 
 OUTPUTS = ("sims.csv", "levels.csv", "SUMMARY.md")
 
 
-def _edited_profile(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The ego profile as edited by hand (gamma_s 1.1 -> 3.0), for the units' keys."""
-    edited = tmp_path / "sumo_ego_edited.toml"
-    edited.write_text('base = "sumo_ego"\n[braking]\ngamma_s = 3.0\n')
-    real = iwb_study.profile_file
-    monkeypatch.setattr(
-        iwb_study,
-        "profile_file",
-        lambda ref, rel=None: edited if ref == "sumo_ego" else real(ref, rel),
-    )
-
-
 def test_penetration_study_reruns_exactly_the_simulations_whose_inputs_changed(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -295,7 +284,7 @@ def test_penetration_study_reruns_exactly_the_simulations_whose_inputs_changed(
     assert (rep.reused, rep.ran) == (0, 1)
     assert pd.read_csv(tmp_path / "sims.csv").t_end_s.tolist() == [5.4]
     # the profile edited: run again
-    _edited_profile(tmp_path, monkeypatch)
+    edit_profile(tmp_path, monkeypatch)
     _, rep = study.run_study_report(tmp_path, size=size, workers=1)
     assert (rep.reused, rep.ran) == (0, 1)
     keys = [json.loads((p / "key.json").read_text()) for p in (tmp_path / "runs").iterdir()]

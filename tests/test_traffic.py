@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from helpers import edit_profile
 
-from iwb import study as iwb_study
 from iwb.experiments import traffic
 from iwb.experiments.traffic import (
     FULL,
@@ -100,14 +100,7 @@ def test_suite_reruns_exactly_the_simulations_whose_inputs_changed(
     ]
     assert {f: (tmp_path / f).read_bytes() for f in OUTPUTS} == first
     # the ego profile edited (gamma_s 1.1 -> 3.0): every simulation again
-    edited = tmp_path / "edited.toml"
-    edited.write_text('base = "sumo_ego"\n[braking]\ngamma_s = 3.0\n')
-    real = iwb_study.profile_file
-    monkeypatch.setattr(
-        iwb_study,
-        "profile_file",
-        lambda ref, rel=None: edited if ref == "sumo_ego" else real(ref, rel),
-    )
+    edit_profile(tmp_path, monkeypatch)
     _, rep = traffic.run_traffic_report(tmp_path, size=TINY, workers=2)
     assert (rep.reused, rep.ran, rep.others) == (0, 2, 2)
 
