@@ -42,7 +42,7 @@ import pandas as pd
 
 from iwb.batch import BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
-from iwb.experiments.ncap_points import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
+from iwb.experiments.ncap_protocol import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import batches_line
 
