@@ -26,6 +26,7 @@ import csv
 import dataclasses
 import json
 import math
+import re
 import resource
 import statistics
 import tempfile
@@ -42,7 +43,15 @@ from iwb.core.controller import IWBController
 from iwb.core.params import STEP_S, IWBConfig, load_profile
 from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps
+from iwb.experiments.markdown import (
+    ReadmeError,
+    md_table,
+    read_results,
+    section_link,
+    us,
+)
 from iwb.scenario import load_scenario
+from iwb.study import Study
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
@@ -375,6 +384,149 @@ def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.cs
         w.writerows(table)
     print(f"wrote {out}")
     return 0
+
+
+TARGETS = {
+    "predictor_1ped": "<= 25 us",
+    "predictor_100ped": "<= 1 ms",
+    "closed_loop": "<= 3x",
+    "batch": "< 30 s with 2",
+    "intersection": "> 1x",
+    "robust_1ped": "<= 30 us",
+    "probability": "<= 100 us",
+}
+
+
+def _unit_number(unit: str, pattern: str, block: str) -> str:
+    m = re.search(pattern, unit)
+    if m is None:
+        raise ReadmeError(f"generated:{block}: unit {unit!r} does not match {pattern!r}")
+    return m.group(1)
+
+
+def readme_block(results_dir: Path) -> str:
+    """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
+    b = "bench"
+    df = read_results(results_dir, "bench/bench.csv", b).set_index("metric")
+
+    def v(name: str) -> float:
+        if name not in df.index:
+            raise ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
+        return float(df.value[name])
+
+    def unit(name: str) -> str:
+        v(name)
+        return str(df.unit[name])
+
+    def on(n: int) -> int:
+        return round(v(f"predictor_numba_{n}ped_information_on"))
+
+    run_s = _unit_number(unit("closed_loop_iwb_wall"), r"per (\S+) s run", b)
+    grid = _unit_number(unit("batch_scenario1_1w_wall"), r"for (\d+) runs", b)
+    rng = _unit_number(unit("intersection_iwb_in_range_median"), r"within (\S+) m", b)
+    t = TARGETS
+    rows = [
+        [
+            "predictor, 1 pedestrian on a collision course (all 3 modules)",
+            f"**{us(v('predictor_numba_1ped_median'))} us** median "
+            f"(p95 {round(v('predictor_numba_1ped_p95')):,})",
+            f"{us(v('predictor_numpy_1ped_median'))} us",
+            t["predictor_1ped"],
+        ],
+        [
+            f"predictor, 10 pedestrians ({on(10)} pass Information)",
+            f"{us(v('predictor_numba_10ped_median'))} us",
+            f"{us(v('predictor_numpy_10ped_median'))} us",
+            "",
+        ],
+        [
+            f"predictor, 100 pedestrians ({on(100)} pass Information, the rest culled)",
+            f"**{us(v('predictor_numba_100ped_median'))} us** "
+            f"(p95 {round(v('predictor_numba_100ped_p95')):,})",
+            f"{us(v('predictor_numpy_100ped_median'))} us",
+            t["predictor_100ped"],
+        ],
+        [
+            f"closed loop, scenario-1 run of {run_s} s, IWB attached / detached",
+            f"**{v('closed_loop_ratio'):.2f}x** (IWB run "
+            f"{v('closed_loop_iwb_real_time_factor'):.0f}x faster than real time)",
+            "",
+            t["closed_loop"],
+        ],
+        [
+            f"scenario-1 grid, {grid} runs",
+            f"{v('batch_scenario1_1w_wall'):.1f} s with 1 worker, "
+            f"**{v('batch_scenario1_2w_wall'):.1f} s with 2** "
+            f"(speed-up {v('batch_speedup_2w'):.2f})",
+            "",
+            t["batch"],
+        ],
+        [
+            "peak memory of a batch worker",
+            f"{v('batch_worker_peak_rss'):.0f} MiB max RSS",
+            "",
+            "",
+        ],
+        [
+            f"busy intersection: {round(v('intersection_iwb_walkers'))} SUMO walkers at the start "
+            f"(median {round(v('intersection_iwb_in_range_median'))} within {rng} m), ego "
+            "turning left, IWB every SUMO step",
+            f"**{v('intersection_iwb_real_time_factor'):.1f}x faster than real time** "
+            f"({v('intersection_none_real_time_factor'):.1f}x without IWB)",
+            "",
+            t["intersection"],
+        ],
+    ]
+    if "iwb_robust_1ped_median" in df.index:
+        rows.append(
+            [
+                "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
+                "IWB on the same state",
+                f"**{us(v('iwb_robust_1ped_median'))} us** (IWB "
+                f"{us(v('iwb_1ped_median'))} us, "
+                f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+                "",
+                t["robust_1ped"],
+            ]
+        )
+        for label in ("straight", "turn"):
+            rows.append(
+                [
+                    f"collision probability, 512 draws, {label} prediction",
+                    f"**{us(v(f'collision_probability_{label}_median'))} us** per "
+                    f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
+                    f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
+                    "",
+                    t["probability"],
+                ]
+            )
+    head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
+    return md_table(head, rows)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: the predictor's median step time with 100 pedestrians."""
+    bench = read_results(results_dir, "bench/bench.csv", "headline").set_index("metric")
+    if "predictor_numba_100ped_median" not in bench.index:
+        return []
+    return [
+        [
+            "predictor, 100 pedestrians, median per step",
+            f"{us(float(bench.value['predictor_numba_100ped_median']))} us "
+            f"(target {TARGETS['predictor_100ped']})",
+            section_link("Performance"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="bench",
+    make="bench",
+    folder="bench",
+    blocks={"bench": readme_block},
+    headline=headline_rows,
+)
+"""The performance figures."""
 
 
 if __name__ == "__main__":

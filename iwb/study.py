@@ -55,6 +55,7 @@ from iwb.batch import (
 )
 from iwb.core.params import ConfigError, load_profile, profile_file
 from iwb.scenario import Case, Scenario
+from iwb.tables import Table
 
 T = TypeVar("T")
 P = ParamSpec("P")
@@ -243,6 +244,29 @@ def write_atomic(path: Path, data: str | bytes) -> None:
 def to_csv_atomic(df: Any, path: Path, **kwargs: Any) -> None:
     """``df.to_csv(path, index=False, lineterminator="\\n", **kwargs)``, written atomically."""
     write_atomic(path, df.to_csv(None, index=False, lineterminator="\n", **kwargs))
+
+
+@dataclass(frozen=True, eq=False)
+class Study:
+    """The one shape of a study of :mod:`iwb.experiments` (docs/README.md "Results"): its
+    ``name``, the ``make`` target that runs it, the ``folder`` of its files under
+    ``results/``, the ``tables`` it writes (schemas declared next to their writers), the
+    ``blocks`` of results/README.md it renders (marker name -> markdown of ``results_dir``) and
+    its ``headline`` rows of README.md's table (result, figure, link)."""
+
+    name: str
+    make: str
+    folder: str
+    tables: tuple[Table, ...] = ()
+    blocks: Mapping[str, Callable[[Path], str]] = field(default_factory=dict)
+    headline: Callable[[Path], list[list[str]]] | None = None
+
+    def table(self, name: str) -> Table:
+        """The schema of the table file ``name``."""
+        for t in self.tables:
+            if t.name == name:
+                return t
+        raise KeyError(f"study {self.name} writes no table {name}")
 
 
 class FolderStore:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 PKG = Path(__file__).resolve().parents[1] / "iwb"
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("iwb.core", "iwb.paths"),
+    ("iwb.core", "iwb.paths", "iwb.tables"),
     ("iwb.sumo",),
     ("iwb.scenario",),
     ("iwb.cases",),

@@ -51,9 +51,15 @@ from iwb.batch import (
     run_key,
     sumo_version,
 )
+from iwb.experiments.markdown import (
+    md_table,
+    paragraphs,
+    read_json,
+    read_results,
+)
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
-from iwb.study import batch_line, study_lock, study_main, to_csv_atomic, write_atomic
+from iwb.study import Study, batch_line, study_lock, study_main, to_csv_atomic, write_atomic
 
 OUT_DIR = project_dir("results") / "doe"
 T_END_S = 10.0
@@ -429,6 +435,64 @@ def main(argv: list[str] | None = None) -> int:
     run_doe(out, size, workers=a.workers, scheduler=a.scheduler, dask=a.dask, progress=not a.quiet)
     print((out / "SUMMARY.md").read_text())
     return 0
+
+
+def readme_block(results_dir: Path) -> str:
+    """The design-of-experiments study (doe/): sizes, outcome and sensitivity indices."""
+    b = "doe"
+    man = read_json(results_dir, "doe/manifest.json", b)
+    lhs = read_results(results_dir, "doe/lhs.csv", b)
+    idx = read_results(results_dir, "doe/indices.csv", b)
+    ok = lhs[lhs.status == "ok"]
+    hit = ok[ok.collision == 1]
+    head = (
+        f"Latin hypercube of {man['lhs_runs']:,} runs and a Saltelli design of N = "
+        f"{man['sobol_n']} ({man['sobol_runs']:,} distinct runs), seed {man['seed']} "
+        f"(`results/doe/`). LHS: {len(ok):,} runs ok, {len(lhs) - len(ok)} failed; IWB "
+        f"collides in {len(hit):,} ({len(hit) / max(len(ok), 1):.1%}; impact speed median "
+        f"{hit.impact_speed_kmh.median():.1f}, max {hit.impact_speed_kmh.max():.1f} km/h; "
+        f"{int((hit.min_distance_run_m > -0.01).sum()):,} of them grazes, overlap < 1 cm), "
+        f"contacts {int(ok.contact.sum()):,}. Indices (RBD-FAST S1 and delta from the LHS, "
+        "Sobol S1 / ST +- 95 % from the Saltelli design):"
+    )
+    rows = []
+    for (out, f), g in idx.groupby(["output", "factor"], sort=False):
+        fast = g[g.method == "rbd_fast"].iloc[0]
+        sob = g[g.method == "sobol"].iloc[0]
+        rows.append(
+            [
+                str(out),
+                str(f),
+                f"{fast.S1:.3f}",
+                "" if pd.isna(fast.delta) else f"{fast.delta:.3f}",
+                f"{sob.S1:.3f} +- {sob.S1_conf:.3f}",
+                f"{sob.ST:.3f} +- {sob.ST_conf:.3f}",
+            ]
+        )
+    sob = idx[idx.method == "sobol"]
+    loose = sob[(sob.ST_conf > sob.ST.abs()) | (sob.S1_conf > sob.S1.abs())]
+    loose_outputs = sorted(set(loose.output))
+    tail = (
+        "Sobol estimates whose 95 % interval is wider than the estimate itself are not resolved "
+        f"at N = {man['sobol_n']}: {len(loose)} of {len(sob)}"
+        + (f" (outputs: {', '.join(loose_outputs)})" if loose_outputs else "")
+        + ". An output that is 0 in most runs (the impact speed) needs the moment-independent "
+        "delta, or a much larger N."
+    )
+    return paragraphs(
+        head,
+        md_table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows),
+        tail,
+    )
+
+
+STUDY = Study(
+    name="doe",
+    make="doe",
+    folder="doe",
+    blocks={"doe": readme_block},
+)
+"""Design of experiments and sensitivity indices."""
 
 
 if __name__ == "__main__":

@@ -35,9 +35,18 @@ import pandas as pd
 from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
+from iwb.experiments.markdown import (
+    md_table,
+    num,
+    paragraphs,
+    read_results,
+    results_file,
+    section_link,
+)
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
+    Study,
     Unit,
     UnitReport,
     common_inputs,
@@ -535,6 +544,105 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(summary_markdown(lv, size, report.failed))
     print(report.line())
     return 0
+
+
+FLEET_OVERHEAD_PCT = 50.0
+"""Target: IWB on the fleet adds at most this much [%] to SUMO's own step time."""
+
+
+def readme_block(results_dir: Path) -> str:
+    """The penetration study (``make fleet``, results/fleet/levels.csv and sims.csv): the
+    contact targets and the per-level table; the scale figures from bench/bench.csv when
+    ``make bench`` measured them."""
+    b = "fleet"
+    lv = read_results(results_dir, "fleet/levels.csv", b)
+    sims = read_results(results_dir, "fleet/sims.csv", b)
+    md = results_file(results_dir, "fleet/SUMMARY.md", b).read_text()
+    head_line = next((ln for ln in md.splitlines() if ln.startswith("Study:")), "")
+    rows = []
+    for net, g in lv.groupby("network", sort=True):
+        g = g.sort_values("penetration")
+        m = g.contacts_per_1000vkm_mean.to_numpy()
+        hi = g.contacts_per_1000vkm_max.to_numpy()
+        rises = [
+            f"{100 * a:g} -> {100 * c:g} %"
+            for a, c, x, y, top in zip(
+                g.penetration[:-1], g.penetration[1:], m[:-1], m[1:], hi[:-1], strict=True
+            )
+            if y > x and y > top
+        ]
+        zero = g[g.penetration == 0.0].iloc[0]
+        full = g.iloc[-1]
+        rows.append(
+            [
+                f"contacts while moving fall with penetration, {net}",
+                "monotonic within the seed spread",
+                f"{num(zero.contacts_per_1000vkm_mean)} -> {num(full.contacts_per_1000vkm_mean)} "
+                f"per 1000 vkm ({int(zero.contacts_moving)} -> {int(full.contacts_moving)} "
+                f"contacts, 0 -> {100 * full.penetration:g} %)",
+                "no contacts at any level in this window (nothing to fall)"
+                if not g.contacts_moving.any()
+                else "met"
+                if not rises
+                else "missed: rises " + ", ".join(rises),
+            ]
+        )
+    bench = results_dir / "bench" / "bench.csv"
+    if bench.exists():
+        bf = pd.read_csv(bench).set_index("metric")
+        for net, pct in (("intersection", "100pct"), ("braunschweig", "25pct")):
+            key = f"fleet_{net}_{pct}_overhead"
+            if key in bf.index:
+                over = float(bf.value[key])
+                bare = float(bf.value[f"fleet_{net}_bare_step"])
+                iwb = float(bf.value[f"fleet_{net}_{pct}_iwb_step"])
+                ssm = float(bf.value[f"fleet_{net}_{pct}_ssm_step"])
+                n_eq = float(bf.value[f"fleet_{net}_{pct}_equipped"])
+                n_p = float(bf.value[f"fleet_{net}_persons"])
+                rows.append(
+                    [
+                        f"IWB's cost over bare SUMO, {net}, {pct[:-3]} % equipped "
+                        f"({n_eq:.0f} equipped cars, {n_p:.0f} persons on average; make bench)",
+                        f"<= +{num(FLEET_OVERHEAD_PCT)} %",
+                        f"+{over:.0f} % ({bare:.2f} -> {iwb:.2f} ms per step; with the SSM "
+                        f"{ssm:.2f} ms)",
+                        "met" if over <= FLEET_OVERHEAD_PCT else "missed",
+                    ]
+                )
+    n_fail = md.count("\n- ")
+    return paragraphs(
+        f"{head_line} {len(sims)} simulations ({n_fail} failed). Targets:",
+        md_table(["target", "goal", "measured", ""], rows),
+        "Per level (`results/fleet/levels.csv`; per simulation in `sims.csv`):",
+        "\n".join(level_table_markdown(lv)),
+    )
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: contacts while moving, no car and every car equipped."""
+    lv = read_results(results_dir, "fleet/levels.csv", "headline")
+    fl = []
+    for net, g in lv.groupby("network", sort=True):
+        g = g.sort_values("penetration")
+        lo, hi = g.iloc[0], g.iloc[-1]
+        fl.append(f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}")
+    return [
+        [
+            "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
+            "; ".join(fl),
+            section_link("Fleets"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="fleet",
+    make="fleet",
+    folder="fleet",
+    blocks={"fleet": readme_block},
+    headline=headline_rows,
+)
+"""Fleets: penetration levels of equipped cars."""
 
 
 if __name__ == "__main__":

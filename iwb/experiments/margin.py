@@ -26,10 +26,17 @@ import pandas as pd
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import profile_file
 from iwb.experiments import doe, falsify
+from iwb.experiments.markdown import (
+    md_table,
+    num,
+    paragraphs,
+    read_results,
+)
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Scenario, load_scenario
 from iwb.study import (
     JournalStore,
+    Study,
     Unit,
     common_inputs,
     run_units,
@@ -167,6 +174,41 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     print(run_margins(a.out, workers=a.workers).to_string(index=False))
     return 0
+
+
+def readme_block(results_dir: Path) -> str:
+    """The straight-road margin study (falsify/margin.csv)."""
+    m = read_results(results_dir, "falsify/margin.csv", "margin")
+    groups = list(dict.fromkeys(m.group))
+    margins = sorted(set(m.margin_m))
+    rows = []
+    for g in groups:
+        by = m[m.group == g].set_index("margin_m")
+        n = int(by.runs.iloc[0])
+        if g == "near misses":
+            cells = [f"{int(by.activations[x])} activations" for x in margins]
+        else:
+            cells = [
+                f"{int(by.collisions[x])} hit ({by.mean_impact_kmh[x]:.1f} km/h)" for x in margins
+            ]
+        rows.append([f"{g} ({n})", *cells])
+    return paragraphs(
+        md_table(["runs", *[f"m_straight_m = {num(x)} m" for x in margins]], rows),
+        "`make margin`, `results/falsify/margin.csv`: the same cases with IWB and the profile's "
+        "straight-road margin (0: the thesis's model, the committed results); collisions and "
+        "their mean impact speed, and brake activations on all Euro NCAP near-miss cases "
+        "(valid or not: the phantom-braking table counts only those the unassisted car passes "
+        "at >= 0.5 m).",
+    )
+
+
+STUDY = Study(
+    name="margin",
+    make="margin",
+    folder="falsify",
+    blocks={"margin": readme_block},
+)
+"""The straight-road margin study."""
 
 
 if __name__ == "__main__":

@@ -24,9 +24,16 @@ from pathlib import Path
 import pandas as pd
 
 from iwb.batch import BatchReport, model_version, run_batch, specs_for, split_run_id, sumo_version
+from iwb.experiments.markdown import (
+    md_table,
+    paragraphs,
+    read_json,
+    read_results,
+    section_link,
+)
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
-from iwb.study import batches_line, study_lock, to_csv_atomic, write_atomic
+from iwb.study import Study, batches_line, study_lock, to_csv_atomic, write_atomic
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
@@ -211,3 +218,90 @@ def summary_markdown(summary: pd.DataFrame) -> str:
         lines.append(f"| {scen} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str]]:
+    df = read_results(results_dir, "ncap/summary.csv", block)
+    return df, list(dict.fromkeys(df.controller))
+
+
+def readme_block(results_dir: Path) -> str:
+    """Run count and the avoided / speed reduction / minimum distance table per test."""
+    b = "ncap"
+    df, ctrls = _ncap_summary(results_dir, b)
+    man = read_json(results_dir, "ncap/summary.manifest.json", b)
+    tests = df[df.near_miss_valid.isna()]
+    rows = []
+    for scen, g in tests.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        cells = [
+            f"{r.avoided_pct[c]:.0f} % / {r.mean_speed_reduction_kmh[c]:.1f} / "
+            f"{r.mean_min_distance_m[c]:.2f}"
+            for c in ctrls
+        ]
+        rows.append([f"{scen} ({int(g.tests.iloc[0])})", *cells])
+    runs = (
+        f"{man['runs']} runs, {man['failed']} failed; `results/ncap/<scenario>.csv`, "
+        "`summary.csv`, `SUMMARY.md`, `ncap.png`; Euro NCAP 2026 colours and points below. "
+        "CPTA counts only full avoidance."
+    )
+    caption = (
+        "Avoided % / mean impact-speed reduction [km/h] / mean minimum distance [m] "
+        "(negative: hit):"
+    )
+    return paragraphs(runs, caption, md_table(["scenario", *ctrls], rows))
+
+
+def phantom_block(results_dir: Path) -> str:
+    """Near-miss activations per controller and the TTC thresholds that brake at the kerb."""
+    b = "phantom"
+    df, ctrls = _ncap_summary(results_dir, b)
+    nm = df[df.near_miss_valid.notna()]
+    rows = []
+    for scen, g in nm.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        cells = [
+            f"{int(r.activations[c])} / {int(r.near_miss_valid[c])} "
+            f"({r.mean_speed_loss_kmh[c]:.1f})"
+            for c in ctrls
+        ]
+        rows.append([str(scen), *cells])
+    kerb = nm[(nm.scenario == "nearmiss_kerb") & (nm.activations > 0)]
+    ttc = [c[3:] for c in kerb.controller if c.startswith("ttc")]
+    thr = f" ({' s and '.join(ttc)} s thresholds)" if ttc else ""
+    text = (
+        "IWB avoids every test with the smallest margins (it brakes as late as its prediction "
+        "allows) and never brakes in a near miss; the TTC rules avoid every test but brake for a "
+        f"pedestrian stopping at the kerb{thr}; the Autoware-style rule reacts only to "
+        "pedestrians already in the corridor, so it misses fast far-side crossers and brakes for "
+        "pedestrians that have just crossed ahead."
+    )
+    return paragraphs(md_table(["near miss", *ctrls], rows), text)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: brake activations on the valid near misses."""
+    summ = read_results(results_dir, "ncap/summary.csv", "headline")
+    nm = summ[summ.near_miss_valid.notna()]
+    by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
+    return [
+        [
+            "brake activations on valid near misses (phantom braking)",
+            ", ".join(
+                f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"
+                for c, r in by.iterrows()
+                if c != "none"
+            ),
+            section_link("Phantom braking"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="ncap",
+    make="ncap",
+    folder="ncap",
+    blocks={"ncap": readme_block, "phantom": phantom_block},
+    headline=headline_rows,
+)
+"""The Euro NCAP pedestrian suite and its near misses."""

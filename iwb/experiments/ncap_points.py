@@ -30,10 +30,17 @@ the 50-80 km/h CPLA rows, the second CPTA direction, night tests, robustness lay
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
 from iwb.experiments import ncap_layers
+from iwb.experiments.markdown import (
+    md_table,
+    num,
+    read_results,
+    section_link,
+)
 from iwb.experiments.ncap_protocol import (
     COLOURS,
     EXTENDED_BANDS,
@@ -48,6 +55,7 @@ from iwb.experiments.ncap_protocol import (
     extended_points,
     standard_points,
 )
+from iwb.study import Study
 
 __all__ = [
     "COLOURS",
@@ -278,6 +286,140 @@ def main() -> int:
     pts = score_dir(RESULTS_DIR / "ncap", RESULTS_DIR / "robustness" / "runs.csv")
     print(pts[pts["matrix"] == "total"].to_string(index=False))
     return 0
+
+
+def readme_block(results_dir: Path) -> str:
+    """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv) and the
+    sensing-noise layer (ncap/noise_layer.csv)."""
+    b = "ncap-points"
+    pts = read_results(results_dir, "ncap/points.csv", b)
+    ctrls = list(dict.fromkeys(pts.controller))
+    rows = []
+    for mat, g in pts.groupby("matrix", sort=False):
+        r = g.set_index("controller")
+        rob = "robustness_points" in g.columns
+        cells = [
+            f"{r.standard_points[c]:.3g} + {r.extended_points[c]:.3g}"
+            + (f" + {r.robustness_points[c]:.3g}" if rob else "")
+            if c in r.index
+            else ""
+            for c in ctrls
+        ]
+        r0 = g.iloc[0]
+        bold = "**" if mat == "total" else ""
+        avail = f"{num(r0.standard_max)} + {num(r0.extended_max)}"
+        if rob:
+            avail += f" + {r0.robustness_simulable_max:.3g} (of {r0.robustness_max:.3g})"
+        rows.append(
+            [
+                f"{bold}{mat}{bold}" + ("" if r0.in_total else " (not counted)"),
+                avail,
+                *cells,
+            ]
+        )
+    out = [
+        md_table(["matrix", "available", *ctrls], rows),
+        "",
+        "Standard + extended range points (colour bands, cell scores and available points of "
+        "Euro NCAP's rating calculator 2026; the simulated colour is the prediction and every "
+        "verification passes; `results/ncap/points.csv`, each cell in `cells.csv`). What the "
+        "suite does not cover of the protocol's matrices: `iwb/experiments/ncap_points.py`.",
+    ]
+    judged_path = results_dir / "ncap" / "layers.csv"
+    if judged_path.exists():
+        ls = ncap_layers.summary(pd.read_csv(judged_path))
+        lc = [c for c in ctrls if c in set(ls.controller)]
+        lrows = []
+        for (scen, var), g in ls.groupby(["scenario", "variant"], sort=False):
+            r = g.set_index("controller")
+            tag = "" if bool(g["counts"].iloc[0]) else " (mirror)"
+            lrows.append(
+                [f"{scen}: {var}{tag}", str(int(r.cells.iloc[0]))]
+                + [f"{int(r.passed[c])}" if c in r.index else "" for c in lc]
+            )
+        out += [
+            "",
+            "Robustness layers (`results/ncap/layers.csv`; every standard-range cell with each "
+            "perturbation; cells passing the calculator's criterion: +3 km/h and start -25 % not "
+            "red, -2 km/h and heading same or better than the standard cell within 2 km/h; a "
+            "layer earns 1/10 of the matrix's robustness points when all its cells pass, only "
+            "with >= 50 % of the standard points; mirrored headings outside the points):",
+            "",
+            md_table(["scenario: variant", "cells", *lc], lrows),
+        ]
+    layer_path = results_dir / "ncap" / "noise_layer.csv"
+    if layer_path.exists():
+        layer = pd.read_csv(layer_path)
+        lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
+        lrows = []
+        for cell, g in layer.groupby("cell", sort=False):
+            r = g.set_index("controller")
+            lrows.append(
+                [str(cell), str(int(r.runs.iloc[0]))]
+                + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
+            )
+        out += [
+            "",
+            "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
+            "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
+            "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
+            "",
+            md_table(["perception cell", "runs", *lc], lrows),
+        ]
+    fcw_path = results_dir / "ncap" / "fcw.csv"
+    if fcw_path.exists():
+        fc = pd.read_csv(fcw_path)
+        frows = [
+            [
+                f"{num(r.car_speed_kmh)} km/h, {num(r.impact_pct)} %",
+                f"{r.ttc_at_warning_s:.2f} s",
+                str(r.fcw_colour),
+                "avoids" if r.driver_avoids else f"hits at {num(r.driver_impact_rel_kmh)} km/h",
+            ]
+            for r in fc.itertuples()
+        ]
+        out += [
+            "",
+            "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
+            "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
+            "brakes at 4 m/s^2):",
+            "",
+            md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
+        ]
+    return "\n".join(out)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: the Euro NCAP 2026 total per controller."""
+    pts = read_results(results_dir, "ncap/points.csv", "headline")
+    tot = pts[pts.matrix == "total"]
+    rob = "robustness_points" in tot.columns
+
+    def total(r: Any) -> float:
+        return float(r.standard_points + r.extended_points + (r.robustness_points if rob else 0))
+
+    r0 = tot.iloc[0]
+    avail = float(r0.standard_max + r0.extended_max)
+    sim = avail + float(r0.robustness_simulable_max if rob else 0)
+    full = avail + float(r0.robustness_max if rob else 0)
+    return [
+        [
+            "Euro NCAP 2026 points (standard + extended + robustness), of "
+            f"{sim:.3g} simulable ({full:.3g} in the protocol)",
+            ", ".join(f"{r.controller} {total(r):.3g}" for r in tot.itertuples()),
+            section_link("Euro NCAP 2026 points"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="ncap_points",
+    make="ncap",
+    folder="ncap",
+    blocks={"ncap-points": readme_block},
+    headline=headline_rows,
+)
+"""Euro NCAP 2026 points of the suite's tables."""
 
 
 if __name__ == "__main__":

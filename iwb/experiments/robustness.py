@@ -48,11 +48,18 @@ from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
+from iwb.experiments.markdown import (
+    md_table,
+    num,
+    read_results,
+    section_link,
+)
 from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
 from iwb.study import (
     JournalStore,
+    Study,
     Unit,
     UnitReport,
     common_inputs,
@@ -633,6 +640,129 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     print(report.line(), file=sys.stderr)
     return 1 if failed else 0
+
+
+CALIBRATION_TOL = 0.05
+"""The collision probability's calibration target: |contact fraction - p| per bin."""
+
+
+MIN_BIN_STEPS = 200
+"""Reliability bins with fewer steps are shown but not judged."""
+
+
+def readme_block(results_dir: Path) -> str:
+    """``make robustness``: the targets (iwb_robust inside the envelope, the breakdown of
+    every controller, the calibration of the collision probability) and the headline table
+    (avoided % and phantom activations per perception cell and controller)."""
+    b = "robustness"
+    sm = read_results(results_dir, "robustness/summary.csv", b)
+    brk = read_results(results_dir, "robustness/breakdown.csv", b)
+    rel = read_results(results_dir, "robustness/reliability.csv", b)
+    runs = read_results(results_dir, "robustness/runs.csv", b)
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    col, acc = int(tgt.collisions.sum()), int(tgt.accident_runs.sum())
+    ph, nm = int(tgt.phantom_activations.sum()), int(tgt.near_miss_runs.sum())
+
+    def verdict(ok: bool, miss: str) -> str:
+        return "met" if ok else f"missed: {miss}"
+
+    rows = [
+        [
+            "iwb_robust collisions, latency <= 100 ms, sigma <= 0.3 m, 20 Hz",
+            "0",
+            f"{col} of {acc} accident runs",
+            verdict(col == 0, f"{col} collisions"),
+        ],
+        [
+            "iwb_robust activations on valid near misses, same cells",
+            "0",
+            f"{ph} of {nm} runs",
+            verdict(ph == 0, f"{ph} activations"),
+        ],
+    ]
+    cal = rel[rel.population == "calibration"]
+    judged = cal[cal.steps >= MIN_BIN_STEPS].dropna(subset=["mean_p"])
+    gap = (judged.contact_fraction - judged.mean_p).abs()
+    worst = judged.loc[gap.idxmax()] if len(judged) else None
+    if worst is not None:
+        g = float(gap.max())
+        rows.append(
+            [
+                "collision probability calibrated (constant-velocity pedestrians, bins with "
+                f">= {MIN_BIN_STEPS} steps)",
+                f"+-{num(CALIBRATION_TOL)}",
+                f"worst bin {worst.bin}: p {worst.mean_p:.3f}, contact fraction "
+                f"{worst.contact_fraction:.3f} ({int(worst.steps):,} steps)",
+                verdict(g <= CALIBRATION_TOL, f"{g:.3f} off"),
+            ]
+        )
+    for _, r in brk.iterrows():
+        lat = r.first_latency_with_collision_ms
+        sig = r.first_sigma_with_collision_m
+        rows.append(
+            [
+                f"{r.controller}: smallest latency / sigma with a collision",
+                "",
+                f"latency: {'none up to 300 ms' if pd.isna(lat) else f'{num(lat)} ms'}; "
+                f"sigma: {'none up to 0.5 m' if pd.isna(sig) else f'{num(sig)} m'}",
+                "",
+            ]
+        )
+    out = [md_table(["target", "goal", "measured", ""], rows), ""]
+    ctrls = [c for c in dict.fromkeys(sm.controller) if c != "none"]
+    head = ["cell", "source", "latency", "sigma", "rate", "p_det", *ctrls]
+    table = []
+    for cell, g in sm.groupby("cell", sort=False):
+        r0 = g.iloc[0]
+        by = g.set_index("controller")
+        cells = [
+            f"{by.avoided_pct[c]:g} % ({int(by.phantom_activations[c])})" if c in by.index else ""
+            for c in ctrls
+        ]
+        table.append(
+            [
+                str(cell),
+                str(r0.source),
+                f"{num(r0.latency_ms)} ms",
+                f"{num(r0.sigma_m)} m",
+                f"{num(r0.rate_hz)} Hz",
+                num(r0.p_detect),
+                *cells,
+            ]
+        )
+    seeds = int(runs.noise_seed.max())
+    n_acc = int(sm.accident_runs.max())
+    n_nm = int(sm.near_miss_runs.max())
+    out.append(
+        f"Accident runs avoided (activations on valid near misses), {len(runs):,} SUMO runs, "
+        f"up to {n_acc} accident and {n_nm} valid near-miss runs per cell and controller "
+        f"({seeds} noise seeds per noisy cell):"
+    )
+    out += ["", md_table(head, table)]
+    return "\n".join(out)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: iwb_robust's collisions inside the target envelope."""
+    sm = read_results(results_dir, "robustness/summary.csv", "headline")
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    return [
+        [
+            "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
+            f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
+            section_link("Imperfect knowledge"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="robustness",
+    make="robustness",
+    folder="robustness",
+    blocks={"robustness": readme_block},
+    headline=headline_rows,
+)
+"""Imperfect knowledge: perception cells x controllers."""
 
 
 if __name__ == "__main__":

@@ -35,9 +35,18 @@ import pandas as pd
 from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.experiments.markdown import (
+    md_table,
+    num,
+    paragraphs,
+    read_results,
+    results_file,
+    section_link,
+)
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
+    Study,
     Unit,
     UnitReport,
     common_inputs,
@@ -527,6 +536,128 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(summary_markdown(summary, size, report.failed))
     print(report.line())
     return 0
+
+
+UNWARRANTED_PER_H = 2.0
+"""Target: unwarranted activations per hour of driving with the route-aware prediction."""
+
+
+def readme_block(results_dir: Path) -> str:
+    """The real-traffic targets (measured, met or missed by how much) and the per-controller
+    table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
+    b = "traffic"
+    df = read_results(results_dir, "traffic/summary.csv", b)
+    md = results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
+    suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
+    df["where"] = df.network + " / " + df.ped_model
+
+    def verdict(value: float, target: float) -> str:
+        return "met" if value <= target else f"missed by {num(value - target)}"
+
+    rows = []
+    for where, g in df.groupby("where", sort=True):
+        r = g.set_index("controller")
+        if "iwb_route" in r.index:
+            u = float(r.unwarranted_per_h["iwb_route"])
+            rows.append(
+                [
+                    f"unwarranted activations per hour, iwb_route, {where}",
+                    f"<= {num(UNWARRANTED_PER_H)}",
+                    f"{num(u)} ({int(r.unwarranted['iwb_route'])} in {r.hours['iwb_route']:.2f} h)",
+                    verdict(u, UNWARRANTED_PER_H),
+                ]
+            )
+        for c in ("iwb", "iwb_route"):
+            if c in r.index:
+                f = int(r.frontal_contacts[c])
+                rows.append(
+                    [
+                        f"frontal contacts while moving, {c}, {where}",
+                        "0",
+                        f"{f} (all contacts while moving: {int(r.contacts_moving[c])}; "
+                        f"unassisted: {int(r.contacts_moving['none'])})",
+                        verdict(f, 0),
+                    ]
+                )
+        if "none" in r.index:
+            v = int(r.vehicle_collisions["none"])
+            rows.append(
+                [f"unassisted ego collisions with vehicles, {where}", "0", str(v), verdict(v, 0)]
+            )
+    clamped = int(df.clamped_steps.sum())
+    rows.append(
+        [
+            "steps with a pedestrian estimate above the controller's bound (all runs)",
+            "0",
+            str(clamped),
+            verdict(clamped, 0),
+        ]
+    )
+    head = ["target", "goal", "measured", ""]
+    per = []
+    for where, g in df.groupby("where", sort=True):
+        for _, r in g.iterrows():
+            per.append(
+                [
+                    str(where),
+                    str(r.controller),
+                    f"{int(r.egos)} ({int(r.not_left)})",
+                    f"{r.hours:.2f}",
+                    str(int(r.activations)),
+                    f"{int(r.unwarranted)} ({num(float(r.unwarranted_per_h))}/h)",
+                    f"{int(r.contacts_moving)} / {int(r.frontal_contacts)}",
+                    num(float(r.max_impact_kmh)),
+                    str(int(r.vehicle_collisions)),
+                    num(float(r.time_lost_s_per_h)),
+                ]
+            )
+    per_head = [
+        "network / walkers",
+        "controller",
+        "egos (not left)",
+        "hours",
+        "activations",
+        "unwarranted",
+        "contacts / frontal",
+        "max impact km/h",
+        "vehicle collisions",
+        "time lost s/h",
+    ]
+    return paragraphs(
+        f"{suite} Targets:",
+        md_table(head, rows),
+        "Per controller (`results/traffic/summary.csv`, one row per ego in `egos.csv`):",
+        md_table(per_head, per),
+    )
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: frontal contacts while moving per network and controller."""
+    tr = read_results(results_dir, "traffic/summary.csv", "headline")
+    tr["where"] = tr.network + " / " + tr.ped_model
+    cells = []
+    for where, g in tr.groupby("where", sort=True):
+        r = g.set_index("controller").frontal_contacts
+        cells.append(
+            f"{where} {' / '.join(str(int(r[c])) for c in ('iwb', 'iwb_route', 'none') if c in r)}"
+        )
+    return [
+        [
+            "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
+            "; ".join(cells),
+            section_link("Real SUMO traffic"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="traffic",
+    make="traffic",
+    folder="traffic",
+    blocks={"traffic": readme_block},
+    headline=headline_rows,
+)
+"""Egos in real SUMO traffic."""
 
 
 if __name__ == "__main__":

@@ -1,0 +1,102 @@
+"""Other measurements (``make soundness``, ``make demo``): the README block of the soundness
+check's escape counts and the SUMO-free point-mass demo; the tables are written by
+:mod:`iwb.soundness` and :mod:`iwb.experiments.validation`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from iwb.experiments.markdown import (
+    ReadmeError,
+    md_table,
+    num,
+    read_results,
+    section_link,
+)
+from iwb.study import Study
+
+
+def readme_block(results_dir: Path) -> str:
+    """Soundness escape counts and the SUMO-free point-mass demo."""
+    b = "other"
+    snd = read_results(results_dir, "soundness/summary.csv", b).set_index("mode")
+    pm = read_results(results_dir, "pointmass/scenario1_pointmass.csv", b)
+    rows = []
+    for mode, label, what in (
+        ("sound", "sound region", "colliding pairs"),
+        ("thesis", "thesis polygons", "pairs"),
+    ):
+        if mode not in snd.index:
+            raise ReadmeError(f"generated:{b}: mode {mode} missing from soundness/summary.csv")
+        r = snd.loc[mode]
+        esc = int(r.escapes)
+        share = f" ({esc / int(r.pairs) * 100:.2f} %)" if esc else ""
+        rows.append(
+            [
+                f"`make soundness`, {label}",
+                f"{int(r.pairs):,} {what}: **{esc:,}** escapes{share}, "
+                f"{int(r.slice_escapes):,} k*-slice escapes",
+            ]
+        )
+    rob_path = results_dir / "soundness" / "robust.csv"
+    if rob_path.is_file():
+        rob = pd.read_csv(rob_path).set_index("mode")
+        for mode, label in (
+            ("robust", "robust region on late, noisy observations"),
+            ("sound_on_observations", "plain sound region, same observations"),
+        ):
+            r = rob.loc[mode]
+            rows.append(
+                [
+                    f"`make soundness`, {label}",
+                    f"{int(r.pairs):,} colliding pairs: **{int(r.escapes):,}** escapes, "
+                    f"{int(r.slice_escapes):,} k*-slice escapes",
+                ]
+            )
+    rows.append(
+        [
+            "power of the soundness check",
+            "sampled contacts come within millimetres of the sound k*-slice boundary, and the "
+            "region shrunk slightly is caught (a test)",
+        ]
+    )
+    iwb, none = pm[pm.controller == "iwb"], pm[pm.controller == "none"]
+    lo, hi = iwb.loc[iwb.min_distance_m.idxmin()], iwb.loc[iwb.min_distance_m.idxmax()]
+    rows.append(
+        [
+            f"`make demo` (point mass, {len(iwb)} cases)",
+            f"contacts: {int(iwb.contact.sum())} with IWB, {int(none.contact.sum())} "
+            f"without; min distance {lo.min_distance_m:.2f} m ({num(lo.v_car_kmh)} km/h) to "
+            f"{hi.min_distance_m:.2f} m ({num(hi.v_car_kmh)} km/h, {num(hi.v_ped_mps)} m/s "
+            "pedestrian)",
+        ]
+    )
+    return md_table(["what", "figure"], rows)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: the colliding pairs the sound region misses."""
+    b = "headline"
+    snd = read_results(results_dir, "soundness/summary.csv", b).set_index("mode")
+    if "sound" not in snd.index:
+        raise ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
+    s = snd.loc["sound"]
+    return [
+        [
+            "sound Information region: colliding pairs it misses",
+            f"{int(s.escapes):,} of {int(s.pairs):,}",
+            section_link("Other measurements"),
+        ]
+    ]
+
+
+STUDY = Study(
+    name="other",
+    make="soundness",
+    folder="soundness",
+    blocks={"other": readme_block},
+    headline=headline_rows,
+)
+"""Soundness escape counts and the point-mass demo."""
