@@ -57,6 +57,7 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import attach
 from iwb.sumo.run import run_closed_loop
+from iwb.tables import Table
 
 Row = tuple[str, float, str]
 
@@ -352,6 +353,17 @@ PARTS: dict[str, Callable[[], list[Row]]] = {
 }
 
 
+BENCH_TABLE = Table(
+    "bench.csv",
+    {
+        "metric": "str",
+        "value": "float",
+        "unit": "str",
+    },
+)
+"""One row per metric."""
+
+
 def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.csv")) -> int:
     """``python -m iwb.bench [--only PART]``: all parts, or one part whose rows replace its
     old rows in ``out``."""
@@ -407,7 +419,7 @@ def _unit_number(unit: str, pattern: str, block: str) -> str:
 def readme_block(results_dir: Path) -> str:
     """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
     b = "bench"
-    df = read_results(results_dir, "bench/bench.csv", b).set_index("metric")
+    df = read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
 
     def v(name: str) -> float:
         if name not in df.index:
@@ -506,7 +518,9 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the predictor's median step time with 100 pedestrians."""
-    bench = read_results(results_dir, "bench/bench.csv", "headline").set_index("metric")
+    bench = read_results(results_dir, "bench/bench.csv", "headline", BENCH_TABLE).set_index(
+        "metric"
+    )
     if "predictor_numba_100ped_median" not in bench.index:
         return []
     return [
@@ -523,6 +537,7 @@ STUDY = Study(
     name="bench",
     make="bench",
     folder="bench",
+    tables=(BENCH_TABLE,),
     blocks={"bench": readme_block},
     headline=headline_rows,
 )

@@ -19,9 +19,14 @@ from typing import TYPE_CHECKING, Any, Literal
 if TYPE_CHECKING:
     import pandas as pd
 
-Kind = Literal["str", "int", "float", "bool"]
-"""A column's kind: ``str`` (any text; pandas infers numbers where every value is one),
-``int`` (integers, float only where a value is missing), ``float`` (numbers), ``bool``."""
+Kind = Literal["str", "text", "int", "float", "bool"]
+"""A column's kind: ``str`` (text; pandas infers numbers where every value is one, as in any
+``pd.read_csv``), ``text`` (always read as text: names that may look like numbers), ``int``
+(integers; pandas' float where a value is missing), ``float`` (numbers), ``bool``."""
+Missing = Literal["pandas", "empty", "none"]
+"""How a table spells a missing value: ``pandas`` (pandas' defaults: empty, ``NA``, ``nan``,
+...), ``empty`` (only an empty cell; ``None`` or ``NA`` stay text) or ``none`` (nothing is
+missing: an empty cell is the empty text)."""
 
 
 class TableError(ValueError):
@@ -30,55 +35,56 @@ class TableError(ValueError):
 
 @dataclass(frozen=True, eq=False)
 class Table:
-    """A CSV table's schema: ``name`` (file name in its study's folder), ``columns`` (name ->
-    kind, in the writer's order), ``optional`` (columns written only sometimes), ``more``
-    (other columns allowed, e.g. a per-run table's per-slot columns), ``missing``: ``"pandas"``
-    (pandas' default spellings of a missing value) or ``"empty"`` (only an empty cell), and
-    ``text`` (every column read as text, nothing missing: a unit's row file)."""
+    """A CSV table's schema: ``name`` (its file name in its study's folder), ``columns`` (name
+    -> kind, in the writer's order), ``optional`` (columns written only sometimes), ``more``
+    (further columns allowed, e.g. per-slot columns) and how it spells a missing value."""
 
     name: str
     columns: Mapping[str, Kind]
     optional: frozenset[str] = field(default_factory=frozenset)
     more: bool = False
-    missing: Literal["pandas", "empty"] = "pandas"
-    text: bool = False
+    missing: Missing = "pandas"
 
     def read(self, path: Path) -> pd.DataFrame:
         """The table at ``path`` (:func:`read_table`)."""
         return read_table(path, self)
 
-    def with_columns(self, name: str, first: Mapping[str, Kind], last: Mapping[str, Kind]) -> Table:
-        """A table named ``name`` with ``first`` before and ``last`` after these columns."""
-        cols: dict[str, Kind] = {**first, **self.columns, **last}
-        return Table(name, cols, self.optional, self.more, self.missing, self.text)
-
 
 def _options(table: Table) -> dict[str, Any]:
-    if table.text:
-        return {"dtype": str, "keep_default_na": False}
+    opts: dict[str, Any] = {}
     if table.missing == "empty":
-        return {"keep_default_na": False, "na_values": [""]}
-    return {}
+        opts = {"keep_default_na": False, "na_values": [""]}
+    elif table.missing == "none":
+        opts = {"keep_default_na": False}
+    text = {c: str for c, kind in table.columns.items() if kind == "text"}
+    if text:
+        opts["dtype"] = text
+    return opts
 
 
 def _matches(col: pd.Series, kind: Kind) -> bool:
-    """Whether pandas' inferred column fits ``kind`` (an all-missing column fits any)."""
-    k = col.dtype.kind
+    """Whether a column read by pandas holds values of ``kind`` (missing values aside; an empty
+    text counts as missing)."""
+    import pandas as pd
+
     values = col.dropna()
-    if kind == "str" or values.empty:
+    if col.dtype.kind not in "iufb":
+        values = values[values.astype(str) != ""]
+    if kind in ("str", "text") or values.empty:
         return True
-    if kind == "float":
-        return k in "iuf"
-    if kind == "int":
-        return k in "iu" or (k == "f" and bool((values == values.round()).all()))
-    return k == "b" or set(values.astype(str)) <= {"True", "False"}
+    if kind == "bool":
+        return col.dtype.kind == "b" or set(values.astype(str)) <= {"True", "False"}
+    nums = pd.to_numeric(values, errors="coerce") if values.dtype.kind not in "iuf" else values
+    if nums.dtype.kind == "b" or bool(nums.isna().any()):
+        return False
+    return kind == "float" or bool((nums == nums.round()).all())
 
 
 def read_table(path: Path, table: Table) -> pd.DataFrame:
-    """Read the CSV at ``path`` as ``table``: pandas' inference with the table's missing-value
-    options, then every required column present, no unknown one (unless ``table.more``) and
-    each column of its kind (:class:`TableError` otherwise). The values and dtypes are those of
-    ``pd.read_csv`` with the same options."""
+    """Read the CSV at ``path`` as ``table``: ``pd.read_csv`` with the table's missing-value
+    spelling and its ``text`` columns as text, then every required column present, no unknown
+    one (unless ``table.more``) and each column's values of its kind (:class:`TableError`
+    otherwise). Nothing is converted: the values and dtypes are ``pd.read_csv``'s."""
     import pandas as pd
 
     df = pd.read_csv(path, **_options(table))
@@ -89,8 +95,7 @@ def read_table(path: Path, table: Table) -> pd.DataFrame:
         unknown = [c for c in df.columns if c not in table.columns]
         if unknown:
             raise TableError(f"{path}: columns {unknown} not in table {table.name}")
-    if not table.text:
-        for c, kind in table.columns.items():
-            if c in df.columns and not _matches(df[c], kind):
-                raise TableError(f"{path}: column {c} of table {table.name} is not {kind}")
+    for c, kind in table.columns.items():
+        if c in df.columns and not _matches(df[c], kind):
+            raise TableError(f"{path}: column {c} of table {table.name} is not {kind}")
     return df

@@ -49,6 +49,7 @@ from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import Study
 from iwb.sumo import nets
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
+from iwb.tables import Table
 
 SPEEDS_KMH = (10, 20, 30, 40, 50, 60)
 CURVE_SPEEDS_KMH = (10, 30, 50, 60)
@@ -270,6 +271,66 @@ peak_decel_mps2 = {bm.peak_decel_mps2!r}
 """
 
 
+STRAIGHT_TABLE = Table(
+    "braking_straight.csv",
+    {
+        "speed_kmh": "int",
+        "v_mps": "float",
+        "braking_distance_m": "float",
+        "decel_mps2": "float",
+        "thesis_distance_m": "float",
+        "thesis_decel_mps2": "float",
+        "rel_diff_distance": "float",
+        "fit_decel_mps2": "float",
+    },
+)
+"""Straight-road braking per speed against thesis Table 3.1."""
+
+CURVE_TABLE = Table(
+    "braking_curve.csv",
+    {
+        "speed_kmh": "int",
+        "radius_m": "float",
+        "ay_mps2": "float",
+        "delta_rad": "float",
+        "braking_distance_m": "float",
+        "straight_distance_m": "float",
+        "gamma_c": "float",
+    },
+)
+"""Curve braking per speed and radius (gamma_c)."""
+
+SLOPES_TABLE = Table(
+    "curve_slopes.csv",
+    {
+        "speed_kmh": "int",
+        "v_mps": "float",
+        "slope_per_rad": "float",
+        "points": "int",
+        "thesis_slope_per_rad": "float",
+        "fit_slope_per_rad": "float",
+    },
+)
+"""Slopes of gamma_c over the steering angle per speed."""
+
+FOS_TABLE = Table(
+    "factor_of_safety.csv",
+    {
+        "road": "str",
+        "radius_m": "float",
+        "speed_kmh": "float",
+        "speed_at_brake_kmh": "float",
+        "a_cc_mps2": "float",
+        "distance_m": "float",
+        "a_req_mps2": "float",
+        "ratio_acc_areq": "float",
+        "collision": "int",
+        "min_distance_m": "float",
+    },
+)
+"""The factor-of-safety runs (a_cc / a_req)."""
+
+
 def run_calibration(out_dir: Path, *, install: bool = False) -> str:
     """Run all three calibration tests, write the tables, the plot, the profile and a summary;
     returns the summary (markdown)."""
@@ -363,10 +424,10 @@ def calibration_summary(
 def readme_block(results_dir: Path) -> str:
     """Straight-braking table, cubic fit, curve slopes and factor of safety."""
     b = "calibration"
-    st = read_results(results_dir, "calibration/braking_straight.csv", b)
-    curve = read_results(results_dir, "calibration/braking_curve.csv", b)
-    slopes = read_results(results_dir, "calibration/curve_slopes.csv", b)
-    fos = read_results(results_dir, "calibration/factor_of_safety.csv", b)
+    st = read_results(results_dir, "calibration/braking_straight.csv", b, STRAIGHT_TABLE)
+    curve = read_results(results_dir, "calibration/braking_curve.csv", b, CURVE_TABLE)
+    slopes = read_results(results_dir, "calibration/curve_slopes.csv", b, SLOPES_TABLE)
+    fos = read_results(results_dir, "calibration/factor_of_safety.csv", b, FOS_TABLE)
     prof = read_toml(results_dir, "calibration/sumo_ego.toml", b)
     summary = results_file(results_dir, "calibration/SUMMARY.md", b).read_text()
     m = re.search(r"Cubic fit .*\(thesis: ([^)]*)\)", summary)
@@ -411,6 +472,7 @@ STUDY = Study(
     name="calibration",
     make="calibrate",
     folder="calibration",
+    tables=(STRAIGHT_TABLE, CURVE_TABLE, SLOPES_TABLE, FOS_TABLE),
     blocks={"calibration": readme_block},
 )
 """The SUMO ego's braking calibration (thesis section 3.1)."""

@@ -43,6 +43,7 @@ import numpy.typing as npt
 import pandas as pd
 
 from iwb.batch import (
+    RUN_TABLE,
     BatchReport,
     RunSpec,
     make_run_id,
@@ -60,6 +61,7 @@ from iwb.experiments.markdown import (
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
 from iwb.study import Study, batch_line, study_lock, study_main, to_csv_atomic, write_atomic
+from iwb.tables import Table
 
 OUT_DIR = project_dir("results") / "doe"
 T_END_S = 10.0
@@ -306,12 +308,19 @@ def dask_cluster(workers: int) -> Iterator[str]:
         yield str(cluster.scheduler_address)
 
 
+LHS_TABLE = dataclasses.replace(RUN_TABLE, name="lhs.csv", missing="empty")
+"""The Latin hypercube's runs (a batch table; only an empty cell is missing)."""
+SOBOL_TABLE = dataclasses.replace(RUN_TABLE, name="sobol.csv", missing="empty")
+"""The Saltelli design's runs."""
+DESIGN_TABLES = {t.name: t for t in (LHS_TABLE, SOBOL_TABLE)}
+
+
 def _run(
     specs: list[RunSpec], table: Path, workers: int, scheduler: str | None, progress: bool
 ) -> tuple[pd.DataFrame, BatchReport]:
     report = run_batch(specs, table, workers=workers, scheduler=scheduler, progress=progress)
     print(batch_line(f"doe {table.stem}", report), flush=True)
-    return pd.read_csv(table, keep_default_na=False, na_values=[""]), report
+    return DESIGN_TABLES[table.name].read(table), report
 
 
 def summary_markdown(
@@ -373,6 +382,23 @@ def run_doe(
         raise ValueError(f"the Saltelli base sample N must be a power of 2, got {size.sobol_n}")
     with study_lock(out_dir, "doe"):
         return _run_doe(out_dir, size, workers, scheduler, dask, progress)
+
+
+INDICES_TABLE = Table(
+    "indices.csv",
+    {
+        "output": "str",
+        "factor": "str",
+        "method": "str",
+        "S1": "float",
+        "S1_conf": "float",
+        "ST": "float",
+        "ST_conf": "float",
+        "delta": "float",
+        "delta_conf": "float",
+    },
+)
+"""Sensitivity indices per output, factor and method."""
 
 
 def _run_doe(
@@ -441,8 +467,8 @@ def readme_block(results_dir: Path) -> str:
     """The design-of-experiments study (doe/): sizes, outcome and sensitivity indices."""
     b = "doe"
     man = read_json(results_dir, "doe/manifest.json", b)
-    lhs = read_results(results_dir, "doe/lhs.csv", b)
-    idx = read_results(results_dir, "doe/indices.csv", b)
+    lhs = read_results(results_dir, "doe/lhs.csv", b, LHS_TABLE)
+    idx = read_results(results_dir, "doe/indices.csv", b, INDICES_TABLE)
     ok = lhs[lhs.status == "ok"]
     hit = ok[ok.collision == 1]
     head = (
@@ -490,6 +516,7 @@ STUDY = Study(
     name="doe",
     make="doe",
     folder="doe",
+    tables=(LHS_TABLE, SOBOL_TABLE, INDICES_TABLE),
     blocks={"doe": readme_block},
 )
 """Design of experiments and sensitivity indices."""

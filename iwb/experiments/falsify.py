@@ -41,6 +41,7 @@ import pandas as pd
 
 from iwb.batch import (
     COLUMNS,
+    RUN_TABLE,
     InterruptedBatchError,
     RunSpec,
     _Journal,
@@ -79,6 +80,7 @@ from iwb.study import (
     to_csv_atomic,
     write_atomic,
 )
+from iwb.tables import Table
 
 OUT_DIR = project_dir("results") / "falsify"
 BUDGET = 2000
@@ -172,6 +174,22 @@ def _suggest(trial: Any) -> tuple[Any, ...]:
     return tuple(out)
 
 
+TPE_TABLE = dataclasses.replace(
+    RUN_TABLE,
+    name="tpe.csv",
+    columns={"trial": "int", **RUN_TABLE.columns, "badness": "float"},
+    missing="empty",
+)
+"""The TPE search's runs in trial order (a batch table with the trial and the badness)."""
+RANDOM_TABLE = dataclasses.replace(
+    RUN_TABLE,
+    name="random.csv",
+    columns={**RUN_TABLE.columns, "draw": "int", "badness": "float"},
+    missing="empty",
+)
+"""The random search's runs in draw order."""
+
+
 def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
     """The optuna TPE search: ``budget`` runs in batches of :data:`BATCH`; rows in trial order
     (``tpe.csv``). Finished runs are journalled by key and reused when the same search runs
@@ -262,7 +280,7 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     specs = design_specs(points, "falsify_random", FACTORS, t_end_s=t_end_of)
     report = run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
     print(batch_line("falsify random", report), flush=True)
-    df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
+    df = RANDOM_TABLE.read(out_dir / "random.csv")
     keys = [point_key(p, FACTORS) for p in points]
     first = {k: i for i, k in reversed(list(enumerate(keys)))}
     df = df.assign(draw=[first[values_of(r)] for _, r in df.iterrows()])
@@ -532,6 +550,43 @@ def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, budget:
     return "\n".join(lines) + "\n"
 
 
+WORST_TABLE = Table(
+    "worst.csv",
+    {
+        "case": "str",
+        "method": "str",
+        "rank": "int",
+        "index": "int",
+        "car_speed_kmh": "float",
+        "ped_speed_mps": "float",
+        "ped_side": "str",
+        "ped_heading_deg": "float",
+        "impact_pct": "float",
+        "ped_delay_s": "float",
+        "ttc_s": "float",
+        "change_ttc_s": "float",
+        "change_speed_mps": "float",
+        "change_angle_deg": "float",
+        "badness": "float",
+        "collision": "int",
+        "impact_speed_kmh": "float",
+        "min_distance_run_m": "float",
+        "t_brake_s": "float",
+        "t_contact_s": "float",
+        "t_change_s": "float",
+        "oracle_collision": "int",
+        "oracle_impact_speed_kmh": "float",
+        "none_collision": "int",
+        "none_impact_speed_kmh": "float",
+        "onsets_tried": "int",
+        "onsets_avoiding": "int",
+        "best_onset_impact_kmh": "float",
+        "verdict": "str",
+    },
+)
+"""The worst cases per method, explained."""
+
+
 def run_falsify(
     out_dir: Path = OUT_DIR, *, budget: int = BUDGET, seed: int = 1, workers: int = 2
 ) -> pd.DataFrame:
@@ -583,11 +638,11 @@ def readme_block(results_dir: Path) -> str:
     """The falsification study (falsify/): both methods' worst and the explained cases."""
     b = "falsify"
     man = read_json(results_dir, "falsify/manifest.json", b)
-    worst = read_results(results_dir, "falsify/worst.csv", b)
+    worst = read_results(results_dir, "falsify/worst.csv", b, WORST_TABLE)
     rows = []
     best = {}
     for method in ("tpe", "random"):
-        t = read_results(results_dir, f"falsify/{method}.csv", b)
+        t = read_results(results_dir, f"falsify/{method}.csv", b, STUDY.table(f"{method}.csv"))
         ok = t[t.status == "ok"]
         top = float(ok.badness.max())
         best[method] = top
@@ -649,6 +704,7 @@ STUDY = Study(
     name="falsify",
     make="falsify",
     folder="falsify",
+    tables=(TPE_TABLE, RANDOM_TABLE, WORST_TABLE),
     blocks={"falsify": readme_block},
 )
 """Falsification: search for the worst cases."""

@@ -21,7 +21,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from iwb.batch import RUN_TABLE
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.tables import Table
 
 FCW_TTC_S = 1.7
 REACTION_S = 1.2
@@ -69,11 +71,27 @@ def evaluate(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values(["car_speed_kmh", "impact_pct"], kind="stable")
 
 
+FCW_TABLE = Table(
+    "fcw.csv",
+    {
+        "car_speed_kmh": "float",
+        "impact_pct": "float",
+        "t_warning_s": "float",
+        "ttc_at_warning_s": "float",
+        "fcw_colour": "str",
+        "driver_avoids": "bool",
+        "driver_impact_rel_kmh": "float",
+        "aeb_avoided": "bool",
+    },
+)
+"""The FCW cells of CPLA 50-80 km/h."""
+
+
 def write(out_dir: Path) -> pd.DataFrame | None:
     """``fcw.csv`` from ``cpla_fcw.csv`` in ``out_dir`` (None when that table is missing)."""
     path = out_dir / "cpla_fcw.csv"
     if not path.exists():
         return None
-    df = evaluate(pd.read_csv(path))
+    df = evaluate(RUN_TABLE.read(path))
     df.to_csv(out_dir / "fcw.csv", index=False, lineterminator="\n")
     return df

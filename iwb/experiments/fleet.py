@@ -33,6 +33,7 @@ from typing import Any
 import pandas as pd
 
 from iwb.batch import BatchError, file_sha256
+from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
 from iwb.experiments.markdown import (
@@ -63,6 +64,7 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
 from iwb.sumo.plugin import DEFAULT_PROFILE
+from iwb.tables import Table
 
 OUT_DIR = project_dir("results") / "fleet"
 LEVELS = (0.0, 0.10, 0.25, 0.50, 1.0)
@@ -198,6 +200,86 @@ def _trips(path: Path, fleet: FleetPlugin) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values("vehicle", kind="stable").reset_index(drop=True)
 
 
+TRIPS_TABLE = Table(
+    "trips.csv",
+    {
+        "vehicle": "text",
+        "vtype": "str",
+        "vclass": "str",
+        "equipped": "bool",
+        "blind": "bool",
+        "depart_s": "float",
+        "arrived": "bool",
+        "route_m": "float",
+        "duration_s": "float",
+        "time_loss_s": "float",
+    },
+    missing="none",
+)
+"""A simulation's trips."""
+
+EQUIPPED_TABLE = Table(
+    "equipped.csv",
+    {
+        "vehicle": "text",
+        "vtype": "str",
+        "blind": "bool",
+        "t_depart_s": "float",
+        "equipped_s": "float",
+        "end_reason": "str",
+        "activations": "int",
+        "activation_times_s": "str",
+        "triggers": "str",
+        "contacts": "int",
+        "contact_speeds_kmh": "str",
+        "clamped_steps": "int",
+        "notices": "int",
+    },
+    missing="none",
+)
+"""A simulation's equipped cars."""
+
+ENCOUNTERS_TABLE = Table(
+    "encounters.csv",
+    {
+        "ego": "text",
+        "foe": "text",
+        "begin_s": "float",
+        "end_s": "float",
+        "min_distance_m": "float",
+        "t_min_distance_s": "float",
+        "min_distance_x_m": "float",
+        "min_distance_y_m": "float",
+        "min_ttc_s": "float",
+        "t_min_ttc_s": "str",
+        "min_ttc_x_m": "str",
+        "min_ttc_y_m": "str",
+        "min_ttc_speed_mps": "str",
+        "max_drac_mps2": "str",
+        "t_max_drac_s": "str",
+        "max_drac_x_m": "str",
+        "max_drac_y_m": "str",
+        "max_drac_speed_mps": "str",
+        "pet_s": "float",
+        "t_pet_s": "str",
+        "pet_x_m": "str",
+        "pet_y_m": "str",
+        "contact": "bool",
+        "t_contact_s": "str",
+        "impact_speed_mps": "str",
+        "sumo_contact": "bool",
+        "t_sumo_contact_s": "str",
+        "sumo_impact_speed_mps": "str",
+        "activations": "int",
+        "t_activations_s": "str",
+        "equipped": "bool",
+        "conflict": "bool",
+    },
+    missing="none",
+)
+"""A simulation's SSM encounters."""
+
+
 def run_simulation(fr: FleetRun, out: Path) -> dict[str, Any]:
     """One simulation; writes ``out/{trips,equipped,encounters}.csv`` and ``ssm.xml``;
     returns its summary row (without the unwarranted count, which needs the 0 % run)."""
@@ -271,6 +353,37 @@ ROW_FILE = "row.csv"
 """A simulation's summary row in its unit folder."""
 
 
+ROW_TABLE = Table(
+    "row.csv",
+    {
+        "network": "str",
+        "seed": "int",
+        "penetration": "float",
+        "t_begin_s": "float",
+        "t_end_s": "float",
+        "controller": "str",
+        "blind_share": "float",
+        "vehicles": "int",
+        "cars": "int",
+        "equipped": "int",
+        "vehicle_km": "float",
+        "equipped_h": "float",
+        "encounters": "int",
+        "ssm_conflicts": "int",
+        "contacts_moving": "int",
+        "max_impact_kmh": "float",
+        "conflicts": "int",
+        "sumo_contacts": "int",
+        "sumo_contacts_found": "int",
+        "activations": "int",
+        "mean_time_loss_s": "float",
+        "mean_time_loss_equipped_s": "float",
+        "ttc_threshold_s": "float",
+    },
+)
+"""A simulation's summary row in its unit folder."""
+
+
 def _run_one(args: tuple[FleetRun, Path]) -> dict[str, Any]:
     """One simulation into folder ``out`` (a worker): its files and ``row.csv``; returns the
     row with ``status`` and ``error``."""
@@ -302,12 +415,12 @@ def unwarranted(
     out = []
     missing = Path("/nonexistent")
     for fr in runs:
-        eq = _read(folders[fr] / "equipped.csv")
+        eq = _read(folders[fr] / "equipped.csv", EQUIPPED_TABLE)
         twin = FleetRun(
             fr.network, fr.seed, 0.0, fr.t_begin_s, fr.t_end_s, fr.blind_share, fr.controller
         )
         twin_dir = folders.get(twin, missing)
-        enc0 = _read(twin_dir / "encounters.csv")
+        enc0 = _read(twin_dir / "encounters.csv", ENCOUNTERS_TABLE)
         near = set()
         if not enc0.empty:
             close = enc0[enc0.min_distance_m.astype(float) <= WARRANTED_M]
@@ -320,13 +433,12 @@ def unwarranted(
     return sims.assign(unwarranted=out)
 
 
-def _read(path: Path) -> pd.DataFrame:
+def _read(path: Path, table: Table) -> pd.DataFrame:
+    """A simulation's table file ``path`` (empty when there is none or it holds no header)."""
     if not path.exists() or path.stat().st_size == 0:
         return pd.DataFrame()
     try:
-        return pd.read_csv(
-            path, keep_default_na=False, dtype={"vehicle": str, "ego": str, "foe": str}
-        )
+        return table.read(path)
     except pd.errors.EmptyDataError:
         return pd.DataFrame()
 
@@ -408,6 +520,74 @@ def run_study(
     return run_study_report(out_dir, size=size, workers=workers, scheduler=scheduler)[0]
 
 
+SIMS_TABLE = Table(
+    "sims.csv",
+    {
+        "network": "str",
+        "seed": "int",
+        "penetration": "float",
+        "t_begin_s": "float",
+        "t_end_s": "float",
+        "controller": "str",
+        "blind_share": "float",
+        "vehicles": "int",
+        "cars": "int",
+        "equipped": "int",
+        "vehicle_km": "float",
+        "equipped_h": "float",
+        "encounters": "int",
+        "ssm_conflicts": "int",
+        "contacts_moving": "int",
+        "max_impact_kmh": "float",
+        "conflicts": "int",
+        "sumo_contacts": "int",
+        "sumo_contacts_found": "int",
+        "activations": "int",
+        "mean_time_loss_s": "float",
+        "mean_time_loss_equipped_s": "float",
+        "ttc_threshold_s": "float",
+        "unwarranted": "int",
+        "contacts_per_1000vkm": "float",
+        "conflicts_per_1000vkm": "float",
+        "activations_per_eq_h": "float",
+        "unwarranted_per_eq_h": "float",
+    },
+)
+"""One row per simulation."""
+
+LEVELS_TABLE = Table(
+    "levels.csv",
+    {
+        "network": "str",
+        "penetration": "float",
+        "seeds": "int",
+        "vehicle_km": "float",
+        "equipped_h": "float",
+        "contacts_moving": "int",
+        "conflicts": "int",
+        "activations": "int",
+        "unwarranted": "int",
+        "sumo_contacts": "int",
+        "contacts_per_1000vkm_mean": "float",
+        "contacts_per_1000vkm_min": "float",
+        "contacts_per_1000vkm_max": "float",
+        "conflicts_per_1000vkm_mean": "float",
+        "conflicts_per_1000vkm_min": "float",
+        "conflicts_per_1000vkm_max": "float",
+        "activations_per_eq_h_mean": "float",
+        "activations_per_eq_h_min": "float",
+        "activations_per_eq_h_max": "float",
+        "unwarranted_per_eq_h_mean": "float",
+        "unwarranted_per_eq_h_min": "float",
+        "unwarranted_per_eq_h_max": "float",
+        "mean_time_loss_s_mean": "float",
+        "mean_time_loss_s_min": "float",
+        "mean_time_loss_s_max": "float",
+    },
+)
+"""Per network and penetration level."""
+
+
 def run_study_report(
     out_dir: Path = OUT_DIR,
     *,
@@ -436,7 +616,7 @@ def run_study_report(
         done = [u for u, row in zip(todo, report.rows, strict=True) if row.get("status") == "ok"]
         if not done:
             raise BatchError(f"no simulation finished ({report.failed[0]})")
-        frames = [pd.read_csv(store.folder(u) / ROW_FILE) for u in done]
+        frames = [ROW_TABLE.read(store.folder(u) / ROW_FILE) for u in done]
         folders = {u.task: store.folder(u) for u in done}
         table = pd.concat(frames, ignore_index=True)
         table = rates(unwarranted(table, [u.task for u in done], folders))
@@ -555,8 +735,8 @@ def readme_block(results_dir: Path) -> str:
     contact targets and the per-level table; the scale figures from bench/bench.csv when
     ``make bench`` measured them."""
     b = "fleet"
-    lv = read_results(results_dir, "fleet/levels.csv", b)
-    sims = read_results(results_dir, "fleet/sims.csv", b)
+    lv = read_results(results_dir, "fleet/levels.csv", b, LEVELS_TABLE)
+    sims = read_results(results_dir, "fleet/sims.csv", b, SIMS_TABLE)
     md = results_file(results_dir, "fleet/SUMMARY.md", b).read_text()
     head_line = next((ln for ln in md.splitlines() if ln.startswith("Study:")), "")
     rows = []
@@ -589,7 +769,7 @@ def readme_block(results_dir: Path) -> str:
         )
     bench = results_dir / "bench" / "bench.csv"
     if bench.exists():
-        bf = pd.read_csv(bench).set_index("metric")
+        bf = BENCH_TABLE.read(bench).set_index("metric")
         for net, pct in (("intersection", "100pct"), ("braunschweig", "25pct")):
             key = f"fleet_{net}_{pct}_overhead"
             if key in bf.index:
@@ -620,7 +800,7 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: contacts while moving, no car and every car equipped."""
-    lv = read_results(results_dir, "fleet/levels.csv", "headline")
+    lv = read_results(results_dir, "fleet/levels.csv", "headline", LEVELS_TABLE)
     fl = []
     for net, g in lv.groupby("network", sort=True):
         g = g.sort_values("penetration")
@@ -639,6 +819,7 @@ STUDY = Study(
     name="fleet",
     make="fleet",
     folder="fleet",
+    tables=(TRIPS_TABLE, EQUIPPED_TABLE, ENCOUNTERS_TABLE, ROW_TABLE, SIMS_TABLE, LEVELS_TABLE),
     blocks={"fleet": readme_block},
     headline=headline_rows,
 )

@@ -45,6 +45,7 @@ from iwb.study import (
     study_main,
     to_csv_atomic,
 )
+from iwb.tables import Table
 
 OUT = project_dir("results") / "falsify" / "margin.csv"
 MARGINS = (0.0, 0.1, 0.2, 0.3)
@@ -85,12 +86,12 @@ def _run(task: Task) -> dict[str, Any]:
 def tasks(profile: Path) -> list[tuple[str, str, Scenario, Any]]:
     """Every run of one margin (its profile file)."""
     out: list[tuple[str, str, Scenario, Any]] = []
-    worst = pd.read_csv(project_dir("results") / "falsify" / "worst.csv")
+    worst = falsify.WORST_TABLE.read(project_dir("results") / "falsify" / "worst.csv")
     for _, w in worst[worst["collision"] == 1].iterrows():
         sc = falsify.case_scenario(falsify.values_of(w), str(w["case"]), ("iwb",))
         sc = dataclasses.replace(sc, profile=str(profile))
         out.append(("falsify worst", str(w["case"]), sc, sc.case))
-    lhs = pd.read_csv(project_dir("results") / "doe" / "lhs.csv")
+    lhs = doe.LHS_TABLE.read(project_dir("results") / "doe" / "lhs.csv")
     for spec in doe.design_specs(
         doe.design_values(lhs[(lhs["status"] == "ok") & (lhs["collision"] == 1)]), "doe_lhs"
     ):
@@ -116,6 +117,21 @@ def unit_inputs(task: Task) -> dict[str, Any]:
         "scenario": scenario_inputs(sc, case, "iwb", sc.seed),
         **common_inputs("iwb.experiments.margin"),
     }
+
+
+MARGIN_TABLE = Table(
+    "margin.csv",
+    {
+        "group": "str",
+        "margin_m": "float",
+        "runs": "int",
+        "collisions": "int",
+        "mean_impact_kmh": "float",
+        "activations": "int",
+        "failed": "int",
+    },
+)
+"""Per group and margin."""
 
 
 def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
@@ -178,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def readme_block(results_dir: Path) -> str:
     """The straight-road margin study (falsify/margin.csv)."""
-    m = read_results(results_dir, "falsify/margin.csv", "margin")
+    m = read_results(results_dir, "falsify/margin.csv", "margin", MARGIN_TABLE)
     groups = list(dict.fromkeys(m.group))
     margins = sorted(set(m.margin_m))
     rows = []
@@ -206,6 +222,7 @@ STUDY = Study(
     name="margin",
     make="margin",
     folder="falsify",
+    tables=(MARGIN_TABLE,),
     blocks={"margin": readme_block},
 )
 """The straight-road margin study."""

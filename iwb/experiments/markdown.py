@@ -16,6 +16,8 @@ from typing import Any
 
 import pandas as pd
 
+from iwb.tables import Table
+
 RESULTS_TEMPLATE = Path(__file__).with_name("results_template.md")
 """The prose of results/README.md, with an empty marked block for every study's block."""
 RESULTS_README = "results/README.md"
@@ -33,8 +35,9 @@ def results_file(results_dir: Path, rel: str, block: str) -> Path:
     return path
 
 
-def read_results(results_dir: Path, rel: str, block: str) -> pd.DataFrame:
-    return pd.read_csv(results_file(results_dir, rel, block))
+def read_results(results_dir: Path, rel: str, block: str, table: Table) -> pd.DataFrame:
+    """The committed table ``rel`` under ``results_dir``, read as ``table``."""
+    return table.read(results_file(results_dir, rel, block))
 
 
 def read_json(results_dir: Path, rel: str, block: str) -> dict[str, Any]:

@@ -23,7 +23,15 @@ from pathlib import Path
 
 import pandas as pd
 
-from iwb.batch import BatchReport, model_version, run_batch, specs_for, split_run_id, sumo_version
+from iwb.batch import (
+    RUN_TABLE,
+    BatchReport,
+    model_version,
+    run_batch,
+    specs_for,
+    split_run_id,
+    sumo_version,
+)
 from iwb.experiments.markdown import (
     md_table,
     paragraphs,
@@ -34,6 +42,7 @@ from iwb.experiments.markdown import (
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study, batches_line, study_lock, to_csv_atomic, write_atomic
+from iwb.tables import Table
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
@@ -61,6 +70,24 @@ def run_ncap(
     and ``ncap.png``."""
     with study_lock(out_dir, "ncap"):
         return _run_ncap(out_dir, workers, scheduler, progress, scenarios_dir, names)
+
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    {
+        "scenario": "str",
+        "controller": "str",
+        "tests": "int",
+        "failed_runs": "int",
+        "avoided_pct": "float",
+        "mean_speed_reduction_kmh": "float",
+        "mean_min_distance_m": "float",
+        "near_miss_valid": "int",
+        "activations": "int",
+        "mean_speed_loss_kmh": "float",
+    },
+)
+"""Per scenario and controller: tests, avoided, near-miss activations."""
 
 
 def _run_ncap(
@@ -130,7 +157,7 @@ def summarise(out_dir: Path, names: tuple[str, ...] = TESTS + NEAR_MISSES) -> pd
         path = out_dir / f"{name}.csv"
         if not path.exists():
             continue
-        df = pd.read_csv(path)
+        df = RUN_TABLE.read(path)
         ok = df[df["status"] == "ok"]
         failed = int((df["status"] != "ok").sum())
         if name in NEAR_MISSES:
@@ -221,7 +248,7 @@ def summary_markdown(summary: pd.DataFrame) -> str:
 
 
 def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str]]:
-    df = read_results(results_dir, "ncap/summary.csv", block)
+    df = read_results(results_dir, "ncap/summary.csv", block, SUMMARY_TABLE)
     return df, list(dict.fromkeys(df.controller))
 
 
@@ -281,7 +308,7 @@ def phantom_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: brake activations on the valid near misses."""
-    summ = read_results(results_dir, "ncap/summary.csv", "headline")
+    summ = read_results(results_dir, "ncap/summary.csv", "headline", SUMMARY_TABLE)
     nm = summ[summ.near_miss_valid.notna()]
     by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
     return [
@@ -301,6 +328,7 @@ STUDY = Study(
     name="ncap",
     make="ncap",
     folder="ncap",
+    tables=(RUN_TABLE, SUMMARY_TABLE),
     blocks={"ncap": readme_block, "phantom": phantom_block},
     headline=headline_rows,
 )

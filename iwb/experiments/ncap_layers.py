@@ -40,11 +40,12 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.batch import BatchReport, run_batch, specs_for
+from iwb.batch import RUN_TABLE, BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
 from iwb.experiments.ncap_protocol import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import batches_line
+from iwb.tables import Table
 
 SAME_OR_BETTER_TOL_KMH = 2.0
 """The calculator's tolerance on the relative impact speed for "same or better"."""
@@ -209,15 +210,35 @@ def judge(standard: pd.DataFrame, layer: pd.DataFrame, scen: str, variant: Varia
     return pd.DataFrame(rows)
 
 
+LAYERS_TABLE = Table(
+    "layers.csv",
+    {
+        "scenario": "str",
+        "layer": "str",
+        "variant": "str",
+        "criterion": "str",
+        "counts": "bool",
+        "controller": "str",
+        "car_speed_kmh": "float",
+        "impact_pct": "float",
+        "standard_colour": "str",
+        "colour": "str",
+        "impact_rel_kmh": "float",
+        "passed": "bool",
+    },
+)
+"""Every judged robustness-layer cell."""
+
+
 def layer_table(out_dir: Path) -> pd.DataFrame:
     """Every judged layer cell of the committed tables in ``out_dir`` (``layers.csv``)."""
     frames = []
     for scen, variants in LAYERS.items():
-        std = pd.read_csv(out_dir / f"{scen}.csv")
+        std = RUN_TABLE.read(out_dir / f"{scen}.csv")
         for var in variants:
             path = out_dir / "layers" / f"{scen}_{var.name}.csv"
             if path.exists():
-                frames.append(judge(std, pd.read_csv(path), scen, var))
+                frames.append(judge(std, RUN_TABLE.read(path), scen, var))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 
 

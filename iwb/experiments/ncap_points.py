@@ -34,7 +34,8 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.experiments import ncap_layers
+from iwb.batch import RUN_TABLE
+from iwb.experiments import fcw, ncap_layers
 from iwb.experiments.markdown import (
     md_table,
     num,
@@ -55,7 +56,9 @@ from iwb.experiments.ncap_protocol import (
     extended_points,
     standard_points,
 )
+from iwb.experiments.robustness import RUNS_TABLE
 from iwb.study import Study
+from iwb.tables import Table
 
 __all__ = [
     "COLOURS",
@@ -252,6 +255,62 @@ def points_markdown(pts: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+CELLS_TABLE = Table(
+    "cells.csv",
+    {
+        "scenario": "str",
+        "controller": "str",
+        "car_speed_kmh": "float",
+        "impact_pct": "float",
+        "impact_rel_kmh": "float",
+        "colour": "str",
+        "range": "str",
+    },
+)
+"""Every coloured cell of the suite."""
+
+POINTS_TABLE = Table(
+    "points.csv",
+    {
+        "matrix": "str",
+        "scenarios": "str",
+        "controller": "str",
+        "cells": "int",
+        "green": "int",
+        "yellow": "int",
+        "orange": "int",
+        "brown": "int",
+        "red": "int",
+        "standard_points": "float",
+        "standard_max": "float",
+        "extended_points": "float",
+        "extended_max": "float",
+        "in_total": "bool",
+        "robustness_points": "float",
+        "robustness_simulable_max": "float",
+        "robustness_max": "float",
+    },
+    optional=frozenset({"robustness_points", "robustness_simulable_max", "robustness_max"}),
+)
+"""Points per protocol matrix and controller."""
+
+NOISE_TABLE = Table(
+    "noise_layer.csv",
+    {
+        "cell": "str",
+        "controller": "str",
+        "runs": "int",
+        "green": "int",
+        "yellow": "int",
+        "orange": "int",
+        "brown": "int",
+        "red": "int",
+        "score_share": "float",
+    },
+)
+"""The sensing-noise layer per perception cell and controller."""
+
+
 def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
     """Colour every cell of the suite's tables in ``out_dir`` -> ``cells.csv``, ``points.csv``
     and ``ncap_colours.png`` (and ``noise_layer.csv`` from ``robust_runs``, the robustness
@@ -260,11 +319,11 @@ def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
     for scen in (*MATRICES, *EXTRA):
         path = out_dir / f"{scen}.csv"
         if path.exists():
-            frames.append(cells(pd.read_csv(path), scen))
+            frames.append(cells(RUN_TABLE.read(path), scen))
     all_cells = pd.concat(frames, ignore_index=True)
     all_cells.to_csv(out_dir / "cells.csv", index=False, lineterminator="\n")
     if robust_runs is not None and robust_runs.exists():
-        layer = noise_layer(pd.read_csv(robust_runs))
+        layer = noise_layer(RUNS_TABLE.read(robust_runs))
         layer.to_csv(out_dir / "noise_layer.csv", index=False, lineterminator="\n")
     pts = points(all_cells)
     if (out_dir / "layers").is_dir():
@@ -292,7 +351,7 @@ def readme_block(results_dir: Path) -> str:
     """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv) and the
     sensing-noise layer (ncap/noise_layer.csv)."""
     b = "ncap-points"
-    pts = read_results(results_dir, "ncap/points.csv", b)
+    pts = read_results(results_dir, "ncap/points.csv", b, POINTS_TABLE)
     ctrls = list(dict.fromkeys(pts.controller))
     rows = []
     for mat, g in pts.groupby("matrix", sort=False):
@@ -327,7 +386,7 @@ def readme_block(results_dir: Path) -> str:
     ]
     judged_path = results_dir / "ncap" / "layers.csv"
     if judged_path.exists():
-        ls = ncap_layers.summary(pd.read_csv(judged_path))
+        ls = ncap_layers.summary(ncap_layers.LAYERS_TABLE.read(judged_path))
         lc = [c for c in ctrls if c in set(ls.controller)]
         lrows = []
         for (scen, var), g in ls.groupby(["scenario", "variant"], sort=False):
@@ -349,7 +408,7 @@ def readme_block(results_dir: Path) -> str:
         ]
     layer_path = results_dir / "ncap" / "noise_layer.csv"
     if layer_path.exists():
-        layer = pd.read_csv(layer_path)
+        layer = NOISE_TABLE.read(layer_path)
         lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
         lrows = []
         for cell, g in layer.groupby("cell", sort=False):
@@ -368,7 +427,7 @@ def readme_block(results_dir: Path) -> str:
         ]
     fcw_path = results_dir / "ncap" / "fcw.csv"
     if fcw_path.exists():
-        fc = pd.read_csv(fcw_path)
+        fc = fcw.FCW_TABLE.read(fcw_path)
         frows = [
             [
                 f"{num(r.car_speed_kmh)} km/h, {num(r.impact_pct)} %",
@@ -391,7 +450,7 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the Euro NCAP 2026 total per controller."""
-    pts = read_results(results_dir, "ncap/points.csv", "headline")
+    pts = read_results(results_dir, "ncap/points.csv", "headline", POINTS_TABLE)
     tot = pts[pts.matrix == "total"]
     rob = "robustness_points" in tot.columns
 
@@ -416,6 +475,7 @@ STUDY = Study(
     name="ncap_points",
     make="ncap",
     folder="ncap",
+    tables=(CELLS_TABLE, POINTS_TABLE, NOISE_TABLE, ncap_layers.LAYERS_TABLE, fcw.FCW_TABLE),
     blocks={"ncap-points": readme_block},
     headline=headline_rows,
 )

@@ -6,8 +6,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pandas as pd
-
 from iwb.experiments.markdown import (
     ReadmeError,
     md_table,
@@ -16,13 +14,56 @@ from iwb.experiments.markdown import (
     section_link,
 )
 from iwb.study import Study
+from iwb.tables import Table
+
+SOUNDNESS_TABLE = Table(
+    "summary.csv",
+    {
+        "mode": "str",
+        "pairs": "int",
+        "escapes": "int",
+        "slice_escapes": "int",
+        "seed": "int",
+        "profile": "str",
+    },
+)
+"""Escape counts per mode."""
+
+ROBUST_SOUNDNESS_TABLE = Table(
+    "robust.csv",
+    {
+        "mode": "str",
+        "pairs": "int",
+        "escapes": "int",
+        "slice_escapes": "int",
+        "seed": "int",
+        "profile": "str",
+    },
+)
+"""Escape counts on late, noisy observations."""
+
+POINTMASS_TABLE = Table(
+    "scenario1_pointmass.csv",
+    {
+        "v_car_kmh": "int",
+        "v_ped_mps": "float",
+        "controller": "str",
+        "braked": "int",
+        "t_brake_s": "float",
+        "speed_at_brake_kmh": "int",
+        "min_distance_m": "float",
+        "contact": "int",
+        "impact_speed_kmh": "float",
+    },
+)
+"""The SUMO-free point-mass demo."""
 
 
 def readme_block(results_dir: Path) -> str:
     """Soundness escape counts and the SUMO-free point-mass demo."""
     b = "other"
-    snd = read_results(results_dir, "soundness/summary.csv", b).set_index("mode")
-    pm = read_results(results_dir, "pointmass/scenario1_pointmass.csv", b)
+    snd = read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index("mode")
+    pm = read_results(results_dir, "pointmass/scenario1_pointmass.csv", b, POINTMASS_TABLE)
     rows = []
     for mode, label, what in (
         ("sound", "sound region", "colliding pairs"),
@@ -42,7 +83,7 @@ def readme_block(results_dir: Path) -> str:
         )
     rob_path = results_dir / "soundness" / "robust.csv"
     if rob_path.is_file():
-        rob = pd.read_csv(rob_path).set_index("mode")
+        rob = ROBUST_SOUNDNESS_TABLE.read(rob_path).set_index("mode")
         for mode, label in (
             ("robust", "robust region on late, noisy observations"),
             ("sound_on_observations", "plain sound region, same observations"),
@@ -79,7 +120,7 @@ def readme_block(results_dir: Path) -> str:
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the colliding pairs the sound region misses."""
     b = "headline"
-    snd = read_results(results_dir, "soundness/summary.csv", b).set_index("mode")
+    snd = read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index("mode")
     if "sound" not in snd.index:
         raise ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
     s = snd.loc["sound"]
@@ -96,6 +137,7 @@ STUDY = Study(
     name="other",
     make="soundness",
     folder="soundness",
+    tables=(SOUNDNESS_TABLE, ROBUST_SOUNDNESS_TABLE, POINTMASS_TABLE),
     blocks={"other": readme_block},
     headline=headline_rows,
 )

@@ -11,7 +11,17 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from matplotlib.figure import Figure
 
-from iwb.experiments import THESIS_BRAKING_M
+from iwb.batch import RUN_TABLE
+from iwb.experiments import (
+    THESIS_BRAKING_M,
+    calibration,
+    doe,
+    falsify,
+    fleet,
+    ncap,
+    ncap_points,
+    traffic,
+)
 
 
 def _save(fig: Figure, path: Path) -> None:
@@ -24,7 +34,7 @@ def _save(fig: Figure, path: Path) -> None:
 def scenario1_plot(table: Path, out: Path) -> None:
     """Like thesis Fig. 4.3: IWB's minimum distance during braking vs car speed, one series
     per pedestrian speed, near and far side; the thesis's 10 %-of-d_b bound."""
-    df = pd.read_csv(table)
+    df = RUN_TABLE.read(table)
     df = df[(df["controller"] == "iwb") & (df["status"] == "ok")]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     speeds = sorted(df["ped_speed_mps"].unique())
@@ -52,7 +62,7 @@ def scenario1_plot(table: Path, out: Path) -> None:
 
 def scenario2_plot(table: Path, out: Path) -> None:
     """Like thesis Fig. 4.5: minimum distance vs radius, one series per car speed."""
-    df = pd.read_csv(table)
+    df = RUN_TABLE.read(table)
     df = df[(df["controller"] == "iwb") & (df["status"] == "ok")]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     speeds = sorted(df["car_speed_kmh"].unique())
@@ -78,7 +88,7 @@ def scenario2_plot(table: Path, out: Path) -> None:
 
 def sudden_plot(table: Path, out: Path) -> None:
     """Impact speed without a system vs with IWB, per case; unavoidable cases marked."""
-    df = pd.read_csv(table)
+    df = RUN_TABLE.read(table)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for unav, g in df.groupby("unavoidable"):
         ax.scatter(
@@ -112,9 +122,9 @@ def validation_plots(out_dir: Path) -> None:
 def calibration_plot(out_dir: Path) -> None:
     """Left: braking deceleration vs speed, SUMO vs thesis Table 3.1 and the cubic fit. Right:
     gamma_c vs steering angle per speed with the per-speed lines."""
-    straight = pd.read_csv(out_dir / "braking_straight.csv")
-    curves = pd.read_csv(out_dir / "braking_curve.csv")
-    slopes = pd.read_csv(out_dir / "curve_slopes.csv")
+    straight = calibration.STRAIGHT_TABLE.read(out_dir / "braking_straight.csv")
+    curves = calibration.CURVE_TABLE.read(out_dir / "braking_curve.csv")
+    slopes = calibration.SLOPES_TABLE.read(out_dir / "curve_slopes.csv")
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     a.plot(straight["speed_kmh"], straight["decel_mps2"], "o-", label="SUMO ego")
     a.plot(straight["speed_kmh"], straight["thesis_decel_mps2"], "s--", label="thesis Table 3.1")
@@ -139,7 +149,7 @@ def calibration_plot(out_dir: Path) -> None:
 
 def ncap_plot(summary_csv: Path, out: Path) -> None:
     """Left: avoided % per Euro NCAP scenario and controller; right: near-miss activations."""
-    df = pd.read_csv(summary_csv)
+    df = ncap.SUMMARY_TABLE.read(summary_csv)
     near = df["near_miss_valid"].notna() & (df["near_miss_valid"].astype(str) != "")
     tests, misses = df[~near], df[near]
     ctrls = list(dict.fromkeys(df["controller"]))
@@ -171,7 +181,7 @@ def ncap_plot(summary_csv: Path, out: Path) -> None:
 def traffic_plot(summary_csv: Path, out: Path) -> None:
     """Left: unwarranted activations per hour of driving; right: contacts while moving; per
     network / pedestrian model and controller (``make traffic``)."""
-    df = pd.read_csv(summary_csv)
+    df = traffic.SUMMARY_TABLE.read(summary_csv)
     df["where"] = df["network"] + " / " + df["ped_model"]
     ctrls = list(dict.fromkeys(df["controller"]))
     places = list(dict.fromkeys(df["where"]))
@@ -259,7 +269,7 @@ def reliability_plot(rel: pd.DataFrame, out: Path) -> None:
 def fleet_plot(sims_csv: Path, out: Path) -> None:
     """Each measure of the penetration study against the share of equipped cars: one line per
     network (mean over seeds), each seed as a dot (``make fleet``)."""
-    df = pd.read_csv(sims_csv)
+    df = fleet.SIMS_TABLE.read(sims_csv)
     panels = (
         ("contacts_per_1000vkm", "contacts while moving / 1000 vehicle-km"),
         ("conflicts_per_1000vkm", "conflicts / 1000 vehicle-km"),
@@ -295,7 +305,7 @@ def ncap_colour_plot(cells_csv: Path, out: Path) -> None:
     controller, each cell in its protocol colour, standard-range cells framed (``make ncap``)."""
     from matplotlib.patches import Rectangle
 
-    df = pd.read_csv(cells_csv)
+    df = ncap_points.CELLS_TABLE.read(cells_csv)
     scens = list(dict.fromkeys(df["scenario"]))
     ctrls = list(dict.fromkeys(df["controller"]))
     fig, axes = plt.subplots(
@@ -336,9 +346,9 @@ def doe_plot(lhs_csv: Path, indices_csv: Path, out: Path) -> None:
     """Design of experiments (``make doe``): min distance and impact speed of every LHS run
     against each factor, and the sensitivity indices per output (RBD-FAST S1, delta, Sobol S1
     and ST)."""
-    df = pd.read_csv(lhs_csv)
+    df = doe.LHS_TABLE.read(lhs_csv)
     df = df[df["status"] == "ok"]
-    idx = pd.read_csv(indices_csv)
+    idx = doe.INDICES_TABLE.read(indices_csv)
     factors = list(dict.fromkeys(idx["factor"]))
     fig, axes = plt.subplots(3, len(factors), figsize=(3.0 * len(factors), 9))
     hit = df["collision"] == 1
@@ -384,8 +394,12 @@ def falsify_plot(tpe_csv: Path, random_csv: Path, out: Path) -> None:
     optuna TPE vs random sampling, and each run's badness (impact speed km/h if it collided,
     else minus the min distance m)."""
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
-    for i, (name, path) in enumerate((("optuna TPE", tpe_csv), ("random", random_csv))):
-        df = pd.read_csv(path)
+    runs = (
+        ("optuna TPE", tpe_csv, falsify.TPE_TABLE),
+        ("random", random_csv, falsify.RANDOM_TABLE),
+    )
+    for i, (name, path, table) in enumerate(runs):
+        df = table.read(path)
         y = df["badness"].fillna(-1e9).cummax()
         a.plot(range(1, len(y) + 1), y, color=f"C{i}", label=name)
         b.scatter(range(1, len(df) + 1), df["badness"], s=3, alpha=0.4, color=f"C{i}", label=name)

@@ -71,6 +71,7 @@ from iwb.study import (
     write_atomic,
 )
 from iwb.sumo.run import run_closed_loop
+from iwb.tables import Table
 
 OUT_DIR = project_dir("results") / "robustness"
 CONTROLLERS = ("iwb", "iwb_robust", "ttc1.0", "ttc1.5", "ttc2.0", "rss", "none")
@@ -592,6 +593,87 @@ def summary_markdown(
     return "\n".join(head)
 
 
+RUNS_TABLE = Table(
+    "runs.csv",
+    {
+        "population": "str",
+        "scenario": "str",
+        "case": "str",
+        "car_speed_kmh": "float",
+        "controller": "str",
+        "cell": "str",
+        "source": "str",
+        "latency_ms": "int",
+        "sigma_m": "float",
+        "rate_hz": "float",
+        "p_detect": "float",
+        "actuation_delay_ms": "int",
+        "noise_seed": "int",
+        "status": "str",
+        "error": "str",
+        "braked": "int",
+        "t_brake_s": "float",
+        "speed_at_brake_kmh": "int",
+        "min_distance_run_m": "float",
+        "contact": "int",
+        "collision": "int",
+        "impact_speed_kmh": "float",
+        "end_reason": "str",
+        "p_at_onset": "float",
+        "p_max": "float",
+    },
+    more=True,
+)
+"""One row per run (and per-slot columns n0, h0, s0, ... of the tracked pedestrians)."""
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    {
+        "cell": "str",
+        "source": "str",
+        "latency_ms": "int",
+        "sigma_m": "float",
+        "rate_hz": "float",
+        "p_detect": "float",
+        "actuation_delay_ms": "int",
+        "controller": "str",
+        "accident_runs": "int",
+        "collisions": "int",
+        "avoided_pct": "float",
+        "mean_impact_kmh": "float",
+        "mean_min_distance_m": "float",
+        "near_miss_runs": "int",
+        "phantom_activations": "int",
+        "mean_p_at_onset": "float",
+        "failed_runs": "int",
+    },
+)
+"""Per perception cell and controller."""
+
+BREAKDOWN_TABLE = Table(
+    "breakdown.csv",
+    {
+        "controller": "str",
+        "first_latency_with_collision_ms": "int",
+        "first_sigma_with_collision_m": "float",
+    },
+)
+"""Per controller: the smallest latency and sigma with a collision."""
+
+RELIABILITY_TABLE = Table(
+    "reliability.csv",
+    {
+        "population": "str",
+        "bin": "str",
+        "steps": "int",
+        "runs": "int",
+        "mean_p": "float",
+        "contact_fraction": "float",
+    },
+)
+"""Reliability bins of the collision probability."""
+
+
 def write_outputs(df: pd.DataFrame, out_dir: Path) -> None:
     out_dir.mkdir(parents=True, exist_ok=True)
     to_csv_atomic(df, out_dir / "runs.csv")
@@ -655,10 +737,10 @@ def readme_block(results_dir: Path) -> str:
     every controller, the calibration of the collision probability) and the headline table
     (avoided % and phantom activations per perception cell and controller)."""
     b = "robustness"
-    sm = read_results(results_dir, "robustness/summary.csv", b)
-    brk = read_results(results_dir, "robustness/breakdown.csv", b)
-    rel = read_results(results_dir, "robustness/reliability.csv", b)
-    runs = read_results(results_dir, "robustness/runs.csv", b)
+    sm = read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
+    brk = read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
+    rel = read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
+    runs = read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
     tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
     col, acc = int(tgt.collisions.sum()), int(tgt.accident_runs.sum())
     ph, nm = int(tgt.phantom_activations.sum()), int(tgt.near_miss_runs.sum())
@@ -744,7 +826,7 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: iwb_robust's collisions inside the target envelope."""
-    sm = read_results(results_dir, "robustness/summary.csv", "headline")
+    sm = read_results(results_dir, "robustness/summary.csv", "headline", SUMMARY_TABLE)
     tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
     return [
         [
@@ -759,6 +841,7 @@ STUDY = Study(
     name="robustness",
     make="robustness",
     folder="robustness",
+    tables=(RUNS_TABLE, SUMMARY_TABLE, BREAKDOWN_TABLE, RELIABILITY_TABLE),
     blocks={"robustness": readme_block},
     headline=headline_rows,
 )

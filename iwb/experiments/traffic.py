@@ -62,6 +62,7 @@ from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
+from iwb.tables import Table
 
 OUT_DIR = project_dir("results") / "traffic"
 CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
@@ -353,6 +354,31 @@ def units(size: SuiteSize = QUICK) -> list[Unit[TrafficRun]]:
     return [Unit(label(tr), tr, unit_inputs(tr)) for tr in suite(size)]
 
 
+EGO_ROWS_TABLE = Table(
+    "egos.csv",
+    {
+        "network": "text",
+        "ped_model": "text",
+        "seed": "text",
+        "controller": "text",
+        "ego": "text",
+        "drive_s": "text",
+        "end_reason": "text",
+        "activations": "text",
+        "triggers": "text",
+        "contacts_moving": "text",
+        "frontal_contacts": "text",
+        "impact_speeds_kmh": "text",
+        "contact_peds": "text",
+        "vehicle_collisions": "text",
+        "clamped_steps": "text",
+        "near_peds": "text",
+    },
+    missing="none",
+)
+"""One simulation's rows (its unit folder), read as text."""
+
+
 def _run_one(args: tuple[TrafficRun, Path]) -> dict[str, Any]:
     """Run one simulation and write its rows to ``folder/egos.csv`` (a worker); returns its
     status row (a failure is an error line, no rows)."""
@@ -387,7 +413,7 @@ def run_traffic_report(
             todo, store, _run_one, name="traffic", noun="simulations", workers=workers, verbose=True
         )
         frames = [
-            pd.read_csv(store.folder(u) / ROWS_FILE, dtype=str, keep_default_na=False)
+            EGO_ROWS_TABLE.read(store.folder(u) / ROWS_FILE)
             for u, row in zip(todo, report.rows, strict=True)
             if row.get("status") == "ok"
         ]
@@ -395,6 +421,55 @@ def run_traffic_report(
             raise BatchError(f"no simulation finished ({report.failed[0]})")
         summary = _write_tables(out_dir, frames, size, report.failed)
     return summary, report
+
+
+EGOS_TABLE = Table(
+    "egos.csv",
+    {
+        "network": "str",
+        "ped_model": "str",
+        "seed": "int",
+        "controller": "str",
+        "ego": "str",
+        "drive_s": "float",
+        "end_reason": "str",
+        "activations": "int",
+        "triggers": "str",
+        "contacts_moving": "int",
+        "frontal_contacts": "int",
+        "impact_speeds_kmh": "str",
+        "contact_peds": "str",
+        "vehicle_collisions": "int",
+        "clamped_steps": "int",
+        "near_peds": "str",
+        "warranted": "int",
+        "time_lost_s": "float",
+    },
+)
+"""One row per ego of the suite."""
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    {
+        "network": "str",
+        "ped_model": "str",
+        "controller": "str",
+        "egos": "int",
+        "not_left": "int",
+        "hours": "float",
+        "activations": "int",
+        "warranted": "int",
+        "unwarranted": "int",
+        "unwarranted_per_h": "float",
+        "contacts_moving": "int",
+        "frontal_contacts": "int",
+        "max_impact_kmh": "float",
+        "vehicle_collisions": "int",
+        "clamped_steps": "int",
+        "time_lost_s_per_h": "float",
+    },
+)
+"""Per network, walkers and controller."""
 
 
 def _write_tables(
@@ -546,7 +621,7 @@ def readme_block(results_dir: Path) -> str:
     """The real-traffic targets (measured, met or missed by how much) and the per-controller
     table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
     b = "traffic"
-    df = read_results(results_dir, "traffic/summary.csv", b)
+    df = read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
     md = results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
     suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
     df["where"] = df.network + " / " + df.ped_model
@@ -633,7 +708,7 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: frontal contacts while moving per network and controller."""
-    tr = read_results(results_dir, "traffic/summary.csv", "headline")
+    tr = read_results(results_dir, "traffic/summary.csv", "headline", SUMMARY_TABLE)
     tr["where"] = tr.network + " / " + tr.ped_model
     cells = []
     for where, g in tr.groupby("where", sort=True):
@@ -654,6 +729,7 @@ STUDY = Study(
     name="traffic",
     make="traffic",
     folder="traffic",
+    tables=(EGO_ROWS_TABLE, EGOS_TABLE, SUMMARY_TABLE),
     blocks={"traffic": readme_block},
     headline=headline_rows,
 )

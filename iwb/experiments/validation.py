@@ -17,8 +17,8 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.batch import BatchReport, model_version, run_batch, specs_for, sumo_version
-from iwb.experiments import THESIS_BRAKING_M
+from iwb.batch import RUN_TABLE, BatchReport, model_version, run_batch, specs_for, sumo_version
+from iwb.experiments import THESIS_BRAKING_M, calibration
 from iwb.experiments.markdown import (
     collisions_of,
     md_table,
@@ -34,6 +34,7 @@ from iwb.experiments.markdown import (
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study
+from iwb.tables import Table
 
 RESULTS_DIR = project_dir("results")
 
@@ -57,7 +58,7 @@ def write_manifest(table: Path, scenario_path: Path, report: BatchReport) -> Pat
     (:mod:`iwb.batch`), and the row counts. Content-based, so a re-run that changes nothing
     writes the same bytes."""
     sc = load_scenario(scenario_path)
-    df = pd.read_csv(table)
+    df = RUN_TABLE.read(table)
     manifest = {
         "table": table.name,
         "scenario": sc.name,
@@ -114,11 +115,32 @@ def run_validation(
 # ----------------------------------------------------------------------------- analysis
 
 
+COMPARISON_TABLE = Table(
+    "sudden_changes_comparison.csv",
+    {
+        "car_speed_kmh": "float",
+        "ped_speed_mps": "float",
+        "change_ttc_s": "float",
+        "change_speed_mps": "float",
+        "change_angle_deg": "float",
+        "collision_iwb": "int",
+        "collision_none": "int",
+        "collision_oracle": "int",
+        "impact_speed_kmh_iwb": "float",
+        "impact_speed_kmh_none": "float",
+        "impact_speed_kmh_oracle": "float",
+        "unavoidable": "int",
+        "mitigation_kmh": "float",
+    },
+)
+"""Sudden changes: IWB, the unassisted car and the oracle per case."""
+
+
 def sudden_comparison(table: Path) -> pd.DataFrame:
     """One row per sudden-change case: collision and impact speed without a system, with IWB
     and with the oracle; ``unavoidable`` = the oracle (full braking at the instant of the
     change) still collides; ``mitigation_kmh`` = impact speed none - IWB."""
-    df = pd.read_csv(table)
+    df = RUN_TABLE.read(table)
     df = df[df["status"] == "ok"]
     keys = [
         "car_speed_kmh",
@@ -153,7 +175,7 @@ def summary_markdown(out_dir: Path) -> str:
     lines = ["# Validation in SUMO (thesis chapter 4)", ""]
     s1 = out_dir / "scenario1_min_distance.csv"
     if s1.exists():
-        df = pd.read_csv(s1)
+        df = RUN_TABLE.read(s1)
         c_iwb, n_iwb = _collisions(df, "iwb")
         c_none, n_none = _collisions(df, "none")
         failed = int(df["status"].ne("ok").sum())
@@ -176,7 +198,7 @@ def summary_markdown(out_dir: Path) -> str:
         lines.append("")
     sc = out_dir / "sudden_changes_comparison.csv"
     if sc.exists():
-        cmp_ = pd.read_csv(sc)
+        cmp_ = COMPARISON_TABLE.read(sc)
         n = len(cmp_)
         none_c = int(cmp_["collision_none"].sum())
         iwb_c = int(cmp_["collision_iwb"].sum())
@@ -199,7 +221,7 @@ def summary_markdown(out_dir: Path) -> str:
         lines.append("")
     s2 = out_dir / "scenario2_min_distance.csv"
     if s2.exists():
-        df = pd.read_csv(s2)
+        df = RUN_TABLE.read(s2)
         c_iwb, n_iwb = _collisions(df, "iwb")
         c_none, n_none = _collisions(df, "none")
         lines += [
@@ -229,11 +251,13 @@ def summary_markdown(out_dir: Path) -> str:
 def readme_block(results_dir: Path) -> str:
     """Validation table (scenario 1, sudden changes, scenario 2) and the scenario-1 notes."""
     b = "validation"
-    s1 = read_results(results_dir, "scenario1_min_distance.csv", b)
-    sc = read_results(results_dir, "sudden_changes.csv", b)
-    cmp_ = read_results(results_dir, "sudden_changes_comparison.csv", b)
-    s2 = read_results(results_dir, "scenario2_min_distance.csv", b)
-    straight = read_results(results_dir, "calibration/braking_straight.csv", b)
+    s1 = read_results(results_dir, "scenario1_min_distance.csv", b, RUN_TABLE)
+    sc = read_results(results_dir, "sudden_changes.csv", b, RUN_TABLE)
+    cmp_ = read_results(results_dir, "sudden_changes_comparison.csv", b, COMPARISON_TABLE)
+    s2 = read_results(results_dir, "scenario2_min_distance.csv", b, RUN_TABLE)
+    straight = read_results(
+        results_dir, "calibration/braking_straight.csv", b, calibration.STRAIGHT_TABLE
+    )
     prof = read_toml(results_dir, "calibration/sumo_ego.toml", b)
     man = read_json(results_dir, "scenario1_min_distance.manifest.json", b)
     cases = sum(len(d[d.controller == "iwb"]) for d in (s1, sc, s2))
@@ -373,7 +397,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
         ("sudden_changes.csv", "sudden changes (thesis 4.2)"),
         ("scenario2_min_distance.csv", "scenario 2, curves"),
     ):
-        df = read_results(results_dir, rel, "headline")
+        df = read_results(results_dir, rel, "headline", RUN_TABLE)
         rows.append(
             [
                 f"collisions without -> with IWB, {what}",
@@ -389,6 +413,7 @@ STUDY = Study(
     name="validation",
     make="experiment",
     folder="",
+    tables=(RUN_TABLE, COMPARISON_TABLE),
     blocks={"validation": readme_block},
     headline=headline_rows,
 )
