@@ -45,9 +45,9 @@ from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps
 from iwb.experiments.markdown import (
     ReadmeError,
+    headline,
     md_table,
     read_results,
-    section_link,
     us,
 )
 from iwb.scenario import load_scenario
@@ -523,14 +523,12 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     )
     if "predictor_numba_100ped_median" not in bench.index:
         return []
-    return [
-        [
-            "predictor, 100 pedestrians, median per step",
-            f"{us(float(bench.value['predictor_numba_100ped_median']))} us "
-            f"(target {TARGETS['predictor_100ped']})",
-            section_link("Performance"),
-        ]
-    ]
+    return headline(
+        "predictor, 100 pedestrians, median per step",
+        f"{us(float(bench.value['predictor_numba_100ped_median']))} us "
+        f"(target {TARGETS['predictor_100ped']})",
+        "Performance",
+    )
 
 
 STUDY = Study(

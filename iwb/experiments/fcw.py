@@ -23,6 +23,7 @@ import pandas as pd
 
 from iwb.batch import RUN_TABLE
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.experiments.markdown import captioned, md_table, num
 from iwb.tables import Table
 
 FCW_TTC_S = 1.7
@@ -95,3 +96,24 @@ def write(out_dir: Path) -> pd.DataFrame | None:
     df = evaluate(RUN_TABLE.read(path))
     df.to_csv(out_dir / "fcw.csv", index=False, lineterminator="\n")
     return df
+
+
+def readme_part(path: Path) -> list[str]:
+    """results/README.md's FCW table (TTC at the warning, colour, the warned driver per cell)
+    from ``fcw.csv`` at ``path``."""
+    fc = FCW_TABLE.read(path)
+    frows = [
+        [
+            f"{num(r.car_speed_kmh)} km/h, {num(r.impact_pct)} %",
+            f"{r.ttc_at_warning_s:.2f} s",
+            str(r.fcw_colour),
+            "avoids" if r.driver_avoids else f"hits at {num(r.driver_impact_rel_kmh)} km/h",
+        ]
+        for r in fc.itertuples()
+    ]
+    return captioned(
+        "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
+        "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
+        "brakes at 4 m/s^2):",
+        md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
+    )

@@ -37,12 +37,12 @@ from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
 from iwb.experiments.markdown import (
+    headline,
     md_table,
     num,
     paragraphs,
     read_results,
     results_file,
-    section_link,
 )
 from iwb.paths import project_dir
 from iwb.study import (
@@ -806,13 +806,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
         g = g.sort_values("penetration")
         lo, hi = g.iloc[0], g.iloc[-1]
         fl.append(f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}")
-    return [
-        [
-            "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
-            "; ".join(fl),
-            section_link("Fleets"),
-        ]
-    ]
+    return headline(
+        "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
+        "; ".join(fl),
+        "Fleets",
+    )
 
 
 STUDY = Study(

@@ -101,6 +101,16 @@ def us(x: float) -> str:
     return f"{x:.1f}" if x < 100 else f"{round(x):,}"
 
 
+def captioned(caption: str, table: str) -> list[str]:
+    """Lines of a block part: a blank line, the caption, a blank line, the table."""
+    return ["", caption, "", table]
+
+
+def headline(result: str, figure: str, section: str) -> list[list[str]]:
+    """README.md's headline row (result, figure, link to results/README.md's ``section``)."""
+    return [[result, figure, section_link(section)]]
+
+
 def slug(heading: str) -> str:
     """GitHub's anchor of a markdown heading (lower case, punctuation dropped, spaces -> -)."""
     text = re.sub(r"[^\w\- ]", "", heading.strip().lstrip("#").strip().lower())

@@ -33,11 +33,11 @@ from iwb.batch import (
     sumo_version,
 )
 from iwb.experiments.markdown import (
+    headline,
     md_table,
     paragraphs,
     read_json,
     read_results,
-    section_link,
 )
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
@@ -311,17 +311,15 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     summ = read_results(results_dir, "ncap/summary.csv", "headline", SUMMARY_TABLE)
     nm = summ[summ.near_miss_valid.notna()]
     by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
-    return [
-        [
-            "brake activations on valid near misses (phantom braking)",
-            ", ".join(
-                f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"
-                for c, r in by.iterrows()
-                if c != "none"
-            ),
-            section_link("Phantom braking"),
-        ]
-    ]
+    return headline(
+        "brake activations on valid near misses (phantom braking)",
+        ", ".join(
+            f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"
+            for c, r in by.iterrows()
+            if c != "none"
+        ),
+        "Phantom braking",
+    )
 
 
 STUDY = Study(

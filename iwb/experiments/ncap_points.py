@@ -37,10 +37,11 @@ import pandas as pd
 from iwb.batch import RUN_TABLE
 from iwb.experiments import fcw, ncap_layers
 from iwb.experiments.markdown import (
+    captioned,
+    headline,
     md_table,
     num,
     read_results,
-    section_link,
 )
 from iwb.experiments.ncap_protocol import (
     COLOURS,
@@ -347,12 +348,9 @@ def main() -> int:
     return 0
 
 
-def readme_block(results_dir: Path) -> str:
-    """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv) and the
-    sensing-noise layer (ncap/noise_layer.csv)."""
-    b = "ncap-points"
-    pts = read_results(results_dir, "ncap/points.csv", b, POINTS_TABLE)
-    ctrls = list(dict.fromkeys(pts.controller))
+def _points_table(pts: pd.DataFrame, ctrls: list[str]) -> str:
+    """Standard + extended (+ robustness) points per matrix and controller, and what is
+    available."""
     rows = []
     for mat, g in pts.groupby("matrix", sort=False):
         r = g.set_index("controller")
@@ -376,75 +374,49 @@ def readme_block(results_dir: Path) -> str:
                 *cells,
             ]
         )
+    return md_table(["matrix", "available", *ctrls], rows)
+
+
+def _noise_part(path: Path) -> list[str]:
+    """The sensing-noise layer's mean cell score per perception cell (``noise_layer.csv``)."""
+    layer = NOISE_TABLE.read(path)
+    lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
+    lrows = []
+    for cell, g in layer.groupby("cell", sort=False):
+        r = g.set_index("controller")
+        lrows.append(
+            [str(cell), str(int(r.runs.iloc[0]))]
+            + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
+        )
+    return captioned(
+        "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
+        "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
+        "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
+        md_table(["perception cell", "runs", *lc], lrows),
+    )
+
+
+def readme_block(results_dir: Path) -> str:
+    """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv), the
+    robustness layers (ncap/layers.csv), the sensing-noise layer (ncap/noise_layer.csv) and
+    the FCW cells (ncap/fcw.csv), each when present."""
+    pts = read_results(results_dir, "ncap/points.csv", "ncap-points", POINTS_TABLE)
+    ctrls = list(dict.fromkeys(pts.controller))
     out = [
-        md_table(["matrix", "available", *ctrls], rows),
+        _points_table(pts, ctrls),
         "",
         "Standard + extended range points (colour bands, cell scores and available points of "
         "Euro NCAP's rating calculator 2026; the simulated colour is the prediction and every "
         "verification passes; `results/ncap/points.csv`, each cell in `cells.csv`). What the "
         "suite does not cover of the protocol's matrices: `iwb/experiments/ncap_points.py`.",
     ]
-    judged_path = results_dir / "ncap" / "layers.csv"
-    if judged_path.exists():
-        ls = ncap_layers.summary(ncap_layers.LAYERS_TABLE.read(judged_path))
-        lc = [c for c in ctrls if c in set(ls.controller)]
-        lrows = []
-        for (scen, var), g in ls.groupby(["scenario", "variant"], sort=False):
-            r = g.set_index("controller")
-            tag = "" if bool(g["counts"].iloc[0]) else " (mirror)"
-            lrows.append(
-                [f"{scen}: {var}{tag}", str(int(r.cells.iloc[0]))]
-                + [f"{int(r.passed[c])}" if c in r.index else "" for c in lc]
-            )
-        out += [
-            "",
-            "Robustness layers (`results/ncap/layers.csv`; every standard-range cell with each "
-            "perturbation; cells passing the calculator's criterion: +3 km/h and start -25 % not "
-            "red, -2 km/h and heading same or better than the standard cell within 2 km/h; a "
-            "layer earns 1/10 of the matrix's robustness points when all its cells pass, only "
-            "with >= 50 % of the standard points; mirrored headings outside the points):",
-            "",
-            md_table(["scenario: variant", "cells", *lc], lrows),
-        ]
-    layer_path = results_dir / "ncap" / "noise_layer.csv"
-    if layer_path.exists():
-        layer = NOISE_TABLE.read(layer_path)
-        lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
-        lrows = []
-        for cell, g in layer.groupby("cell", sort=False):
-            r = g.set_index("controller")
-            lrows.append(
-                [str(cell), str(int(r.runs.iloc[0]))]
-                + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
-            )
-        out += [
-            "",
-            "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
-            "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
-            "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
-            "",
-            md_table(["perception cell", "runs", *lc], lrows),
-        ]
-    fcw_path = results_dir / "ncap" / "fcw.csv"
-    if fcw_path.exists():
-        fc = fcw.FCW_TABLE.read(fcw_path)
-        frows = [
-            [
-                f"{num(r.car_speed_kmh)} km/h, {num(r.impact_pct)} %",
-                f"{r.ttc_at_warning_s:.2f} s",
-                str(r.fcw_colour),
-                "avoids" if r.driver_avoids else f"hits at {num(r.driver_impact_rel_kmh)} km/h",
-            ]
-            for r in fc.itertuples()
-        ]
-        out += [
-            "",
-            "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
-            "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
-            "brakes at 4 m/s^2):",
-            "",
-            md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
-        ]
+    folder = results_dir / "ncap"
+    if (folder / ncap_layers.LAYERS_TABLE.name).exists():
+        out += ncap_layers.readme_part(folder / ncap_layers.LAYERS_TABLE.name, ctrls)
+    if (folder / NOISE_TABLE.name).exists():
+        out += _noise_part(folder / NOISE_TABLE.name)
+    if (folder / fcw.FCW_TABLE.name).exists():
+        out += fcw.readme_part(folder / fcw.FCW_TABLE.name)
     return "\n".join(out)
 
 
@@ -461,14 +433,12 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     avail = float(r0.standard_max + r0.extended_max)
     sim = avail + float(r0.robustness_simulable_max if rob else 0)
     full = avail + float(r0.robustness_max if rob else 0)
-    return [
-        [
-            "Euro NCAP 2026 points (standard + extended + robustness), of "
-            f"{sim:.3g} simulable ({full:.3g} in the protocol)",
-            ", ".join(f"{r.controller} {total(r):.3g}" for r in tot.itertuples()),
-            section_link("Euro NCAP 2026 points"),
-        ]
-    ]
+    return headline(
+        "Euro NCAP 2026 points (standard + extended + robustness), of "
+        f"{sim:.3g} simulable ({full:.3g} in the protocol)",
+        ", ".join(f"{r.controller} {total(r):.3g}" for r in tot.itertuples()),
+        "Euro NCAP 2026 points",
+    )
 
 
 STUDY = Study(

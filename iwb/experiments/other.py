@@ -8,10 +8,10 @@ from pathlib import Path
 
 from iwb.experiments.markdown import (
     ReadmeError,
+    headline,
     md_table,
     num,
     read_results,
-    section_link,
 )
 from iwb.study import Study
 from iwb.tables import Table
@@ -124,13 +124,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     if "sound" not in snd.index:
         raise ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
     s = snd.loc["sound"]
-    return [
-        [
-            "sound Information region: colliding pairs it misses",
-            f"{int(s.escapes):,} of {int(s.pairs):,}",
-            section_link("Other measurements"),
-        ]
-    ]
+    return headline(
+        "sound Information region: colliding pairs it misses",
+        f"{int(s.escapes):,} of {int(s.pairs):,}",
+        "Other measurements",
+    )
 
 
 STUDY = Study(

@@ -49,10 +49,10 @@ from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
 from iwb.experiments.markdown import (
+    headline,
     md_table,
     num,
     read_results,
-    section_link,
 )
 from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
@@ -828,13 +828,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: iwb_robust's collisions inside the target envelope."""
     sm = read_results(results_dir, "robustness/summary.csv", "headline", SUMMARY_TABLE)
     tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
-    return [
-        [
-            "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
-            f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
-            section_link("Imperfect knowledge"),
-        ]
-    ]
+    return headline(
+        "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
+        f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
+        "Imperfect knowledge",
+    )
 
 
 STUDY = Study(

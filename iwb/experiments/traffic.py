@@ -36,12 +36,12 @@ from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.experiments.markdown import (
+    headline,
     md_table,
     num,
     paragraphs,
     read_results,
     results_file,
-    section_link,
 )
 from iwb.paths import project_dir
 from iwb.study import (
@@ -716,13 +716,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
         cells.append(
             f"{where} {' / '.join(str(int(r[c])) for c in ('iwb', 'iwb_route', 'none') if c in r)}"
         )
-    return [
-        [
-            "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
-            "; ".join(cells),
-            section_link("Real SUMO traffic"),
-        ]
-    ]
+    return headline(
+        "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
+        "; ".join(cells),
+        "Real SUMO traffic",
+    )
 
 
 STUDY = Study(
