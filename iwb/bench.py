@@ -416,28 +416,19 @@ def _unit_number(unit: str, pattern: str, block: str) -> str:
     return m.group(1)
 
 
-def readme_block(results_dir: Path) -> str:
-    """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
-    b = "bench"
-    df = read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
+Metric = Callable[[str], float]
+"""A bench.csv metric's value by name."""
 
-    def v(name: str) -> float:
-        if name not in df.index:
-            raise ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
-        return float(df.value[name])
 
-    def unit(name: str) -> str:
-        v(name)
-        return str(df.unit[name])
+def _on(v: Metric, n: int) -> int:
+    """How many of ``n`` pedestrians pass the Information module."""
+    return round(v(f"predictor_numba_{n}ped_information_on"))
 
-    def on(n: int) -> int:
-        return round(v(f"predictor_numba_{n}ped_information_on"))
 
-    run_s = _unit_number(unit("closed_loop_iwb_wall"), r"per (\S+) s run", b)
-    grid = _unit_number(unit("batch_scenario1_1w_wall"), r"for (\d+) runs", b)
-    rng = _unit_number(unit("intersection_iwb_in_range_median"), r"within (\S+) m", b)
+def _predictor_rows(v: Metric) -> list[list[str]]:
+    """The predictor's step time with 1, 10 and 100 pedestrians, compiled and numpy."""
     t = TARGETS
-    rows = [
+    return [
         [
             "predictor, 1 pedestrian on a collision course (all 3 modules)",
             f"**{us(v('predictor_numba_1ped_median'))} us** median "
@@ -446,18 +437,25 @@ def readme_block(results_dir: Path) -> str:
             t["predictor_1ped"],
         ],
         [
-            f"predictor, 10 pedestrians ({on(10)} pass Information)",
+            f"predictor, 10 pedestrians ({_on(v, 10)} pass Information)",
             f"{us(v('predictor_numba_10ped_median'))} us",
             f"{us(v('predictor_numpy_10ped_median'))} us",
             "",
         ],
         [
-            f"predictor, 100 pedestrians ({on(100)} pass Information, the rest culled)",
+            f"predictor, 100 pedestrians ({_on(v, 100)} pass Information, the rest culled)",
             f"**{us(v('predictor_numba_100ped_median'))} us** "
             f"(p95 {round(v('predictor_numba_100ped_p95')):,})",
             f"{us(v('predictor_numpy_100ped_median'))} us",
             t["predictor_100ped"],
         ],
+    ]
+
+
+def _loop_rows(v: Metric, run_s: str, grid: str, rng: str) -> list[list[str]]:
+    """The closed loop, the batch grid, a worker's memory and the busy intersection."""
+    t = TARGETS
+    return [
         [
             f"closed loop, scenario-1 run of {run_s} s, IWB attached / detached",
             f"**{v('closed_loop_ratio'):.2f}x** (IWB run "
@@ -489,29 +487,57 @@ def readme_block(results_dir: Path) -> str:
             t["intersection"],
         ],
     ]
-    if "iwb_robust_1ped_median" in df.index:
+
+
+def _robust_rows(v: Metric) -> list[list[str]]:
+    """iwb_robust beside IWB and the collision probability's cost."""
+    t = TARGETS
+    rows: list[list[str]] = []
+    rows.append(
+        [
+            "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
+            "IWB on the same state",
+            f"**{us(v('iwb_robust_1ped_median'))} us** (IWB "
+            f"{us(v('iwb_1ped_median'))} us, "
+            f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+            "",
+            t["robust_1ped"],
+        ]
+    )
+    for label in ("straight", "turn"):
         rows.append(
             [
-                "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
-                "IWB on the same state",
-                f"**{us(v('iwb_robust_1ped_median'))} us** (IWB "
-                f"{us(v('iwb_1ped_median'))} us, "
-                f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+                f"collision probability, 512 draws, {label} prediction",
+                f"**{us(v(f'collision_probability_{label}_median'))} us** per "
+                f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
+                f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
                 "",
-                t["robust_1ped"],
+                t["probability"],
             ]
         )
-        for label in ("straight", "turn"):
-            rows.append(
-                [
-                    f"collision probability, 512 draws, {label} prediction",
-                    f"**{us(v(f'collision_probability_{label}_median'))} us** per "
-                    f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
-                    f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
-                    "",
-                    t["probability"],
-                ]
-            )
+    return rows
+
+
+def readme_block(results_dir: Path) -> str:
+    """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
+    b = "bench"
+    df = read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
+
+    def v(name: str) -> float:
+        if name not in df.index:
+            raise ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
+        return float(df.value[name])
+
+    def unit(name: str) -> str:
+        v(name)
+        return str(df.unit[name])
+
+    run_s = _unit_number(unit("closed_loop_iwb_wall"), r"per (\S+) s run", b)
+    grid = _unit_number(unit("batch_scenario1_1w_wall"), r"for (\d+) runs", b)
+    rng = _unit_number(unit("intersection_iwb_in_range_median"), r"within (\S+) m", b)
+    rows = _predictor_rows(v) + _loop_rows(v, run_s, grid, rng)
+    if "iwb_robust_1ped_median" in df.index:
+        rows += _robust_rows(v)
     head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
     return md_table(head, rows)
 
