@@ -732,15 +732,9 @@ MIN_BIN_STEPS = 200
 """Reliability bins with fewer steps are shown but not judged."""
 
 
-def readme_block(results_dir: Path) -> str:
-    """``make robustness``: the targets (iwb_robust inside the envelope, the breakdown of
-    every controller, the calibration of the collision probability) and the headline table
-    (avoided % and phantom activations per perception cell and controller)."""
-    b = "robustness"
-    sm = read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
-    brk = read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
-    rel = read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
-    runs = read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
+def _target_rows(sm: pd.DataFrame, rel: pd.DataFrame, brk: pd.DataFrame) -> list[list[str]]:
+    """The targets: iwb_robust inside the envelope, the calibration of the collision
+    probability, and every controller's breakdown."""
     tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
     col, acc = int(tgt.collisions.sum()), int(tgt.accident_runs.sum())
     ph, nm = int(tgt.phantom_activations.sum()), int(tgt.near_miss_runs.sum())
@@ -790,7 +784,11 @@ def readme_block(results_dir: Path) -> str:
                 "",
             ]
         )
-    out = [md_table(["target", "goal", "measured", ""], rows), ""]
+    return rows
+
+
+def _cell_table(sm: pd.DataFrame) -> str:
+    """Avoided % (phantom activations) per perception cell and controller."""
     ctrls = [c for c in dict.fromkeys(sm.controller) if c != "none"]
     head = ["cell", "source", "latency", "sigma", "rate", "p_det", *ctrls]
     table = []
@@ -812,6 +810,19 @@ def readme_block(results_dir: Path) -> str:
                 *cells,
             ]
         )
+    return md_table(head, table)
+
+
+def readme_block(results_dir: Path) -> str:
+    """``make robustness``: the targets (iwb_robust inside the envelope, the breakdown of
+    every controller, the calibration of the collision probability) and the headline table
+    (avoided % and phantom activations per perception cell and controller)."""
+    b = "robustness"
+    sm = read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
+    brk = read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
+    rel = read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
+    runs = read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
+    out = [md_table(["target", "goal", "measured", ""], _target_rows(sm, rel, brk)), ""]
     seeds = int(runs.noise_seed.max())
     n_acc = int(sm.accident_runs.max())
     n_nm = int(sm.near_miss_runs.max())
@@ -820,7 +831,7 @@ def readme_block(results_dir: Path) -> str:
         f"up to {n_acc} accident and {n_nm} valid near-miss runs per cell and controller "
         f"({seeds} noise seeds per noisy cell):"
     )
-    out += ["", md_table(head, table)]
+    out += ["", _cell_table(sm)]
     return "\n".join(out)
 
 
