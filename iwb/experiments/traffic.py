@@ -617,18 +617,13 @@ UNWARRANTED_PER_H = 2.0
 """Target: unwarranted activations per hour of driving with the route-aware prediction."""
 
 
-def readme_block(results_dir: Path) -> str:
-    """The real-traffic targets (measured, met or missed by how much) and the per-controller
-    table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
-    b = "traffic"
-    df = read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
-    md = results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
-    suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
-    df["where"] = df.network + " / " + df.ped_model
+def _verdict(value: float, target: float) -> str:
+    """``met`` or by how much a target is missed."""
+    return "met" if value <= target else f"missed by {num(value - target)}"
 
-    def verdict(value: float, target: float) -> str:
-        return "met" if value <= target else f"missed by {num(value - target)}"
 
+def _target_rows(df: pd.DataFrame) -> list[list[str]]:
+    """The real-traffic targets per network and walkers (``df``: the summary with ``where``)."""
     rows = []
     for where, g in df.groupby("where", sort=True):
         r = g.set_index("controller")
@@ -639,7 +634,7 @@ def readme_block(results_dir: Path) -> str:
                     f"unwarranted activations per hour, iwb_route, {where}",
                     f"<= {num(UNWARRANTED_PER_H)}",
                     f"{num(u)} ({int(r.unwarranted['iwb_route'])} in {r.hours['iwb_route']:.2f} h)",
-                    verdict(u, UNWARRANTED_PER_H),
+                    _verdict(u, UNWARRANTED_PER_H),
                 ]
             )
         for c in ("iwb", "iwb_route"):
@@ -651,13 +646,13 @@ def readme_block(results_dir: Path) -> str:
                         "0",
                         f"{f} (all contacts while moving: {int(r.contacts_moving[c])}; "
                         f"unassisted: {int(r.contacts_moving['none'])})",
-                        verdict(f, 0),
+                        _verdict(f, 0),
                     ]
                 )
         if "none" in r.index:
             v = int(r.vehicle_collisions["none"])
             rows.append(
-                [f"unassisted ego collisions with vehicles, {where}", "0", str(v), verdict(v, 0)]
+                [f"unassisted ego collisions with vehicles, {where}", "0", str(v), _verdict(v, 0)]
             )
     clamped = int(df.clamped_steps.sum())
     rows.append(
@@ -665,10 +660,14 @@ def readme_block(results_dir: Path) -> str:
             "steps with a pedestrian estimate above the controller's bound (all runs)",
             "0",
             str(clamped),
-            verdict(clamped, 0),
+            _verdict(clamped, 0),
         ]
     )
-    head = ["target", "goal", "measured", ""]
+    return rows
+
+
+def _per_controller(df: pd.DataFrame) -> list[list[str]]:
+    """One row per network / walkers and controller of the summary."""
     per = []
     for where, g in df.groupby("where", sort=True):
         for _, r in g.iterrows():
@@ -686,6 +685,18 @@ def readme_block(results_dir: Path) -> str:
                     num(float(r.time_lost_s_per_h)),
                 ]
             )
+    return per
+
+
+def readme_block(results_dir: Path) -> str:
+    """The real-traffic targets (measured, met or missed by how much) and the per-controller
+    table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
+    b = "traffic"
+    df = read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
+    md = results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
+    suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
+    df["where"] = df.network + " / " + df.ped_model
+    head = ["target", "goal", "measured", ""]
     per_head = [
         "network / walkers",
         "controller",
@@ -700,9 +711,9 @@ def readme_block(results_dir: Path) -> str:
     ]
     return paragraphs(
         f"{suite} Targets:",
-        md_table(head, rows),
+        md_table(head, _target_rows(df)),
         "Per controller (`results/traffic/summary.csv`, one row per ego in `egos.csv`):",
-        md_table(per_head, per),
+        md_table(per_head, _per_controller(df)),
     )
 
 
