@@ -406,13 +406,13 @@ def verdict(iwb_hit: bool, t_change_s: float, sweep: list[dict[str, Any]]) -> st
     return f"avoidable only by braking before the sudden change (by {max(avoid):.2f} s)"
 
 
-def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.DataFrame:
-    """Write the worst :data:`TOP_K` distinct cases of each method as scenario files and
-    explain each: re-run with the oracle, without a system and with full braking from every
-    onset of a :data:`ONSET_STEP_S` grid up to IWB's contact (``worst.csv``)."""
-    cases_dir = out_dir / "cases"
-    cases_dir.mkdir(parents=True, exist_ok=True)
-    picked: list[tuple[str, int, pd.Series]] = []
+Picked = list[tuple[str, int, pd.Series]]
+"""The worst distinct runs: (method, rank, run row)."""
+
+
+def _pick_worst(runs: dict[str, pd.DataFrame]) -> Picked:
+    """The :data:`TOP_K` worst distinct runs of each method, worst first."""
+    picked: Picked = []
     for method, df in runs.items():
         ok = df[df["status"] == "ok"].sort_values("badness", ascending=False, kind="stable")
         seen: set[tuple[Any, ...]] = set()
@@ -424,7 +424,12 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
             picked.append((method, len(seen), r))
             if len(seen) == TOP_K:
                 break
-    ts = base_scenario().config.ts_s
+    return picked
+
+
+def _variants(picked: Picked, ts: float) -> list[Variant]:
+    """Each picked case with the oracle, without a system and, if IWB collided, with full
+    braking from every onset of the :data:`ONSET_STEP_S` grid up to its contact."""
     variants = []
     for method, rank, r in picked:
         name, vals = f"{method}_{rank:02d}", values_of(r)
@@ -435,6 +440,78 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
                 Variant(name, vals, onset_s=round(max(k * ONSET_STEP_S, ts), 2))
                 for k in range(n_onsets + 1)
             ]
+    return variants
+
+
+def _worst_row(
+    method: str, rank: int, r: pd.Series, results: list[dict[str, Any]]
+) -> dict[str, Any]:
+    """One row of ``worst.csv``: the run, its verdict and its explanations' outcomes."""
+    name = f"{method}_{rank:02d}"
+    mine = [x for x in results if x["case"] == name]
+    o = next(x for x in mine if x["controller"] == "oracle")
+    n = next(x for x in mine if x["controller"] == "none")
+    sweep = [x for x in mine if x["controller"] == "brake"]
+    hit = int(r["collision"]) == 1
+    case = case_scenario(values_of(r), name, ("iwb",)).case
+    why = verdict(hit, case.t_change_s, sweep)
+    best = min(
+        (
+            float(x["impact_speed_kmh"]) if int(x["collision"]) else 0.0
+            for x in sweep
+            if x.get("status") == "ok"
+        ),
+        default=math.nan,
+    )
+    return {
+        "case": name,
+        "method": method,
+        "rank": rank,
+        "index": int(r["trial"] if method == "tpe" else r["draw"]),
+        **{f.name: r[f.name] for f in FACTORS},
+        "badness": r["badness"],
+        "collision": int(r["collision"]),
+        "impact_speed_kmh": r["impact_speed_kmh"] if hit else 0.0,
+        "min_distance_run_m": r["min_distance_run_m"],
+        "t_brake_s": r["t_brake_s"],
+        "t_contact_s": r["t_contact_s"],
+        "t_change_s": case.t_change_s if math.isfinite(case.t_change_s) else None,
+        "oracle_collision": int(o.get("collision") or 0),
+        "oracle_impact_speed_kmh": o.get("impact_speed_kmh")
+        if int(o.get("collision") or 0)
+        else 0.0,
+        "none_collision": int(n.get("collision") or 0),
+        "none_impact_speed_kmh": n.get("impact_speed_kmh") if int(n.get("collision") or 0) else 0.0,
+        "onsets_tried": len(sweep),
+        "onsets_avoiding": sum(
+            1 for x in sweep if x.get("status") == "ok" and int(x["collision"]) == 0
+        ),
+        "best_onset_impact_kmh": best,
+        "verdict": why,
+    }
+
+
+def _case_header(name: str, method: str, w: dict[str, Any]) -> list[str]:
+    """The comment lines of a worst case's scenario file: where it was found, how to
+    reproduce it, IWB's outcome and the verdict."""
+    return [
+        f"{name}: found by {method} ({'trial' if method == 'tpe' else 'draw'} "
+        f"{w['index']}) in iwb.experiments.falsify; reproduce with",
+        f"  iwb run results/falsify/cases/{name}.toml --controller iwb",
+        f"IWB: collision {w['collision']}, impact speed {w['impact_speed_kmh']} km/h, "
+        f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
+        f"verdict: {w['verdict']}",
+    ]
+
+
+def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.DataFrame:
+    """Write the worst :data:`TOP_K` distinct cases of each method as scenario files and
+    explain each: re-run with the oracle, without a system and with full braking from every
+    onset of a :data:`ONSET_STEP_S` grid up to IWB's contact (``worst.csv``)."""
+    cases_dir = out_dir / "cases"
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    picked = _pick_worst(runs)
+    variants = _variants(picked, base_scenario().config.ts_s)
     units = [Unit(f"{v.case}|{v.controller}|{v.onset_s:g}", v, variant_inputs(v)) for v in variants]
     report = run_units(
         units,
@@ -447,62 +524,12 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
     results = report.rows
     rows = []
     for method, rank, r in picked:
-        name = f"{method}_{rank:02d}"
-        mine = [x for x in results if x["case"] == name]
-        o = next(x for x in mine if x["controller"] == "oracle")
-        n = next(x for x in mine if x["controller"] == "none")
-        sweep = [x for x in mine if x["controller"] == "brake"]
-        hit = int(r["collision"]) == 1
-        case = case_scenario(values_of(r), name, ("iwb",)).case
-        why = verdict(hit, case.t_change_s, sweep)
-        best = min(
-            (
-                float(x["impact_speed_kmh"]) if int(x["collision"]) else 0.0
-                for x in sweep
-                if x.get("status") == "ok"
-            ),
-            default=math.nan,
+        w = _worst_row(method, rank, r, results)
+        rows.append(w)
+        name = w["case"]
+        write_atomic(
+            cases_dir / f"{name}.toml", case_toml(values_of(r), _case_header(name, method, w))
         )
-        rows.append(
-            {
-                "case": name,
-                "method": method,
-                "rank": rank,
-                "index": int(r["trial"] if method == "tpe" else r["draw"]),
-                **{f.name: r[f.name] for f in FACTORS},
-                "badness": r["badness"],
-                "collision": int(r["collision"]),
-                "impact_speed_kmh": r["impact_speed_kmh"] if hit else 0.0,
-                "min_distance_run_m": r["min_distance_run_m"],
-                "t_brake_s": r["t_brake_s"],
-                "t_contact_s": r["t_contact_s"],
-                "t_change_s": case.t_change_s if math.isfinite(case.t_change_s) else None,
-                "oracle_collision": int(o.get("collision") or 0),
-                "oracle_impact_speed_kmh": o.get("impact_speed_kmh")
-                if int(o.get("collision") or 0)
-                else 0.0,
-                "none_collision": int(n.get("collision") or 0),
-                "none_impact_speed_kmh": n.get("impact_speed_kmh")
-                if int(n.get("collision") or 0)
-                else 0.0,
-                "onsets_tried": len(sweep),
-                "onsets_avoiding": sum(
-                    1 for x in sweep if x.get("status") == "ok" and int(x["collision"]) == 0
-                ),
-                "best_onset_impact_kmh": best,
-                "verdict": why,
-            }
-        )
-        w = rows[-1]
-        header = [
-            f"{name}: found by {method} ({'trial' if method == 'tpe' else 'draw'} "
-            f"{w['index']}) in iwb.experiments.falsify; reproduce with",
-            f"  iwb run results/falsify/cases/{name}.toml --controller iwb",
-            f"IWB: collision {w['collision']}, impact speed {w['impact_speed_kmh']} km/h, "
-            f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
-            f"verdict: {why}",
-        ]
-        write_atomic(cases_dir / f"{name}.toml", case_toml(values_of(r), header))
     print(report.line(), flush=True)
     return pd.DataFrame(rows)
 
