@@ -652,6 +652,52 @@ def _keyed(specs: Specs, keys: dict[int, str]) -> Iterator[RunSpec]:
         yield spec
 
 
+def _count_todo(
+    specs: Specs,
+    known: int | None,
+    recorded: set[str],
+    done_ok: set[tuple[str, Any]],
+    keys: dict[int, str] | None,
+    progress: bool,
+    label: str,
+) -> int:
+    """How many runs of ``specs`` (``known`` of them, if known) are not finished with their
+    key in the journal: all of them for a fresh journal, else each looked up (its key, hashed
+    for the look-up, kept in ``keys`` by position when the runs are generated anew)."""
+    if known is not None and not recorded:  # a fresh journal: nothing to look up
+        return known
+    todo_n = 0
+    looked_up = _shown(_iterate(specs), known, progress, f"{label}: journal look-up")
+    for i, s in enumerate(looked_up):
+        if s.run_id in recorded:  # only runs with a record can be done
+            if keys is not None:
+                keys[i] = s.key
+            todo_n += (s.run_id, s.key) not in done_ok
+        else:
+            todo_n += 1
+    return todo_n
+
+
+def _stopped_error(
+    exc: BaseException, table: Path, rows: Iterable[RunSpec], finished: str
+) -> BatchError:
+    """The one-line error of a batch stopped by ``exc`` (Ctrl-C or a BatchError) after
+    ``finished`` runs ("n of m"); what finished is written to ``table`` too when possible (the
+    journal has it either way)."""
+    journal = journal_path(table)
+    try:
+        n_rows, _ = write_table(table, rows, _read_journal(journal)[0])
+        written = f"; {n_rows} finished rows in {table}"
+    except BatchError:  # e.g. a full disk: the journal has the runs
+        written = ""
+    if isinstance(exc, BatchError):
+        return BatchError(f"{exc}{written}")
+    return InterruptedBatchError(
+        f"interrupted: {finished} runs finished now, kept in {journal} "
+        f"with the earlier ones{written}; run the same command again to resume"
+    )
+
+
 def run_batch(
     specs: Specs,
     table: Path,
@@ -682,18 +728,8 @@ def run_batch(
         keys: dict[int, str] = {}
         remember = not isinstance(specs, Sequence)
         known = None if callable(specs) else len(specs)
-        if known is not None and not recorded:  # a fresh journal: nothing to look up
-            todo_n = known
-        else:
-            todo_n = 0
-            looked_up = _shown(_iterate(specs), known, progress, f"{label}: journal look-up")
-            for i, s in enumerate(looked_up):
-                if s.run_id in recorded:  # only runs with a record can be done
-                    if remember:
-                        keys[i] = s.key
-                    todo_n += (s.run_id, s.key) not in done_ok
-                else:
-                    todo_n += 1
+        todo_keys = keys if remember else None
+        todo_n = _count_todo(specs, known, recorded, done_ok, todo_keys, progress, label)
         counts = {"total": 0, "skipped": 0}
 
         def rows_of() -> Iterable[RunSpec]:  # the runs, for the table
@@ -727,18 +763,7 @@ def run_batch(
                 bar.update(1)
         except (KeyboardInterrupt, BatchError) as exc:
             _stop(results, log, bar)
-            # What finished goes into the table too (the journal has it either way).
-            try:
-                n_rows, _ = write_table(table, rows_of(), _read_journal(journal)[0])
-                rows = f"; {n_rows} finished rows in {table}"
-            except BatchError:  # e.g. a full disk: the journal has the runs
-                rows = ""
-            if isinstance(exc, BatchError):
-                raise BatchError(f"{exc}{rows}") from None
-            raise InterruptedBatchError(
-                f"interrupted: {finished} of {todo_n} runs finished now, kept in {journal} "
-                f"with the earlier ones{rows}; run the same command again to resume"
-            ) from None
+            raise _stopped_error(exc, table, rows_of(), f"{finished} of {todo_n}") from None
         finally:
             _stop(results, log, bar)
         n_rows, digest = write_table(table, rows_of(), _read_journal(journal)[0])
