@@ -21,6 +21,7 @@ from iwb.experiments import (
     ncap,
     ncap_points,
     traffic,
+    validation,
 )
 
 
@@ -88,7 +89,7 @@ def scenario2_plot(table: Path, out: Path) -> None:
 
 def sudden_plot(table: Path, out: Path) -> None:
     """Impact speed without a system vs with IWB, per case; unavoidable cases marked."""
-    df = RUN_TABLE.read(table)
+    df = validation.COMPARISON_TABLE.read(table)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for unav, g in df.groupby("unavoidable"):
         ax.scatter(
