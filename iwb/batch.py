@@ -58,7 +58,7 @@ from typing import Any, TypeVar
 
 from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario
-from iwb.tables import Kind, Table
+from iwb.tables import Kind, Table, schema
 
 T = TypeVar("T")
 DASK_CONNECT_TIMEOUT_S = 10
@@ -102,47 +102,17 @@ def split_run_id(run_id: str) -> tuple[str, str, str]:
 
 KEY_COLUMNS = ("run_id", "scenario", "controller", *CASE_FIELDS, "seed", "status", "error")
 COLUMNS = (*KEY_COLUMNS, *RESULT_COLUMNS)
-RUN_KINDS: dict[str, Kind] = {
-    "run_id": "str",
-    "scenario": "str",
-    "controller": "str",
-    "car_speed_kmh": "float",
-    "ped_speed_mps": "float",
-    "ped_side": "str",
-    "ttc_s": "float",
-    "conflict_s_m": "float",
-    "conflict_angle_deg": "float",
-    "impact_offset_m": "float",
-    "impact_pct": "float",
-    "ped_walk": "str",
-    "ped_heading_deg": "float",
-    "ped_lateral_start_m": "float",
-    "ped_accel_m": "float",
-    "ped_delay_s": "float",
-    "ped_stop_lateral_m": "float",
-    "radius_m": "float",
-    "change_ttc_s": "float",
-    "change_speed_mps": "float",
-    "change_angle_deg": "float",
-    "seed": "int",
-    "status": "str",
-    "error": "str",
-    "braked": "int",
-    "t_brake_s": "float",
-    "speed_at_brake_kmh": "float",
-    "min_distance_m": "float",
-    "min_distance_run_m": "float",
-    "contact": "int",
-    "collision": "int",
-    "impact_speed_kmh": "float",
-    "min_speed_kmh": "float",
-    "t_information_s": "float",
-    "t_warning_s": "float",
-    "t_contact_s": "float",
-    "t_stop_s": "float",
-    "end_reason": "str",
-    "placement_error_m": "float",
-}
+RUN_KINDS: dict[str, Kind] = schema(
+    "run_id:str scenario:str controller:str car_speed_kmh:float ped_speed_mps:float ped_side:str "
+    "ttc_s:float conflict_s_m:float conflict_angle_deg:float impact_offset_m:float "
+    "impact_pct:float ped_walk:str ped_heading_deg:float ped_lateral_start_m:float "
+    "ped_accel_m:float ped_delay_s:float ped_stop_lateral_m:float radius_m:float "
+    "change_ttc_s:float change_speed_mps:float change_angle_deg:float seed:int status:str "
+    "error:str braked:int t_brake_s:float speed_at_brake_kmh:float min_distance_m:float "
+    "min_distance_run_m:float contact:int collision:int impact_speed_kmh:float min_speed_kmh:float "
+    "t_information_s:float t_warning_s:float t_contact_s:float t_stop_s:float end_reason:str "
+    "placement_error_m:float"
+)
 """The kind of every column of a run table (a new column needs one here)."""
 RUN_TABLE = Table("<scenario>.csv", {c: RUN_KINDS[c] for c in COLUMNS})
 """A tidy run table (:func:`write_table`): one row per run, :data:`COLUMNS`; a study's copy

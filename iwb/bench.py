@@ -57,7 +57,7 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import attach
 from iwb.sumo.run import run_closed_loop
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 Row = tuple[str, float, str]
 
@@ -355,11 +355,7 @@ PARTS: dict[str, Callable[[], list[Row]]] = {
 
 BENCH_TABLE = Table(
     "bench.csv",
-    {
-        "metric": "str",
-        "value": "float",
-        "unit": "str",
-    },
+    schema("metric:str value:float unit:str"),
 )
 """One row per metric."""
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, cast
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -27,6 +27,21 @@ Missing = Literal["pandas", "empty", "none"]
 """How a table spells a missing value: ``pandas`` (pandas' defaults: empty, ``NA``, ``nan``,
 ...), ``empty`` (only an empty cell; ``None`` or ``NA`` stay text) or ``none`` (nothing is
 missing: an empty cell is the empty text)."""
+
+
+KINDS: frozenset[str] = frozenset({"str", "text", "int", "float", "bool"})
+
+
+def schema(spec: str) -> dict[str, Kind]:
+    """Columns from ``"name:kind name:kind ..."`` (whitespace-separated, in the writer's
+    order; :data:`Kind`)."""
+    cols: dict[str, Kind] = {}
+    for item in spec.split():
+        name, _, kind = item.partition(":")
+        if kind not in KINDS or name in cols:
+            raise ValueError(f"bad column {item!r} in a table schema")
+        cols[name] = cast(Kind, kind)
+    return cols
 
 
 class TableError(ValueError):

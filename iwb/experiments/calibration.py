@@ -49,7 +49,7 @@ from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import Study
 from iwb.sumo import nets
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 SPEEDS_KMH = (10, 20, 30, 40, 50, 60)
 CURVE_SPEEDS_KMH = (10, 30, 50, 60)
@@ -273,60 +273,38 @@ peak_decel_mps2 = {bm.peak_decel_mps2!r}
 
 STRAIGHT_TABLE = Table(
     "braking_straight.csv",
-    {
-        "speed_kmh": "int",
-        "v_mps": "float",
-        "braking_distance_m": "float",
-        "decel_mps2": "float",
-        "thesis_distance_m": "float",
-        "thesis_decel_mps2": "float",
-        "rel_diff_distance": "float",
-        "fit_decel_mps2": "float",
-    },
+    schema(
+        "speed_kmh:float v_mps:float braking_distance_m:float decel_mps2:float "
+        "thesis_distance_m:float thesis_decel_mps2:float rel_diff_distance:float "
+        "fit_decel_mps2:float"
+    ),
 )
 """Straight-road braking per speed against thesis Table 3.1."""
 
 CURVE_TABLE = Table(
     "braking_curve.csv",
-    {
-        "speed_kmh": "int",
-        "radius_m": "float",
-        "ay_mps2": "float",
-        "delta_rad": "float",
-        "braking_distance_m": "float",
-        "straight_distance_m": "float",
-        "gamma_c": "float",
-    },
+    schema(
+        "speed_kmh:float radius_m:float ay_mps2:float delta_rad:float braking_distance_m:float "
+        "straight_distance_m:float gamma_c:float"
+    ),
 )
 """Curve braking per speed and radius (gamma_c)."""
 
 SLOPES_TABLE = Table(
     "curve_slopes.csv",
-    {
-        "speed_kmh": "int",
-        "v_mps": "float",
-        "slope_per_rad": "float",
-        "points": "int",
-        "thesis_slope_per_rad": "float",
-        "fit_slope_per_rad": "float",
-    },
+    schema(
+        "speed_kmh:float v_mps:float slope_per_rad:float points:int thesis_slope_per_rad:float "
+        "fit_slope_per_rad:float"
+    ),
 )
 """Slopes of gamma_c over the steering angle per speed."""
 
 FOS_TABLE = Table(
     "factor_of_safety.csv",
-    {
-        "road": "str",
-        "radius_m": "float",
-        "speed_kmh": "float",
-        "speed_at_brake_kmh": "float",
-        "a_cc_mps2": "float",
-        "distance_m": "float",
-        "a_req_mps2": "float",
-        "ratio_acc_areq": "float",
-        "collision": "int",
-        "min_distance_m": "float",
-    },
+    schema(
+        "road:str radius_m:float speed_kmh:float speed_at_brake_kmh:float a_cc_mps2:float "
+        "distance_m:float a_req_mps2:float ratio_acc_areq:float collision:int min_distance_m:float"
+    ),
 )
 """The factor-of-safety runs (a_cc / a_req)."""
 

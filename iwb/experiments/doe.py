@@ -61,7 +61,7 @@ from iwb.experiments.markdown import (
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
 from iwb.study import Study, batch_line, study_lock, study_main, to_csv_atomic, write_atomic
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "doe"
 T_END_S = 10.0
@@ -386,17 +386,10 @@ def run_doe(
 
 INDICES_TABLE = Table(
     "indices.csv",
-    {
-        "output": "str",
-        "factor": "str",
-        "method": "str",
-        "S1": "float",
-        "S1_conf": "float",
-        "ST": "float",
-        "ST_conf": "float",
-        "delta": "float",
-        "delta_conf": "float",
-    },
+    schema(
+        "output:str factor:str method:str S1:float S1_conf:float ST:float ST_conf:float "
+        "delta:float delta_conf:float"
+    ),
 )
 """Sensitivity indices per output, factor and method."""
 

@@ -80,7 +80,7 @@ from iwb.study import (
     to_csv_atomic,
     write_atomic,
 )
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "falsify"
 BUDGET = 2000
@@ -579,37 +579,15 @@ def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, budget:
 
 WORST_TABLE = Table(
     "worst.csv",
-    {
-        "case": "str",
-        "method": "str",
-        "rank": "int",
-        "index": "int",
-        "car_speed_kmh": "float",
-        "ped_speed_mps": "float",
-        "ped_side": "str",
-        "ped_heading_deg": "float",
-        "impact_pct": "float",
-        "ped_delay_s": "float",
-        "ttc_s": "float",
-        "change_ttc_s": "float",
-        "change_speed_mps": "float",
-        "change_angle_deg": "float",
-        "badness": "float",
-        "collision": "int",
-        "impact_speed_kmh": "float",
-        "min_distance_run_m": "float",
-        "t_brake_s": "float",
-        "t_contact_s": "float",
-        "t_change_s": "float",
-        "oracle_collision": "int",
-        "oracle_impact_speed_kmh": "float",
-        "none_collision": "int",
-        "none_impact_speed_kmh": "float",
-        "onsets_tried": "int",
-        "onsets_avoiding": "int",
-        "best_onset_impact_kmh": "float",
-        "verdict": "str",
-    },
+    schema(
+        "case:str method:str rank:int index:int car_speed_kmh:float ped_speed_mps:float "
+        "ped_side:str ped_heading_deg:float impact_pct:float ped_delay_s:float ttc_s:float "
+        "change_ttc_s:float change_speed_mps:float change_angle_deg:float badness:float "
+        "collision:int impact_speed_kmh:float min_distance_run_m:float t_brake_s:float "
+        "t_contact_s:float t_change_s:float oracle_collision:int oracle_impact_speed_kmh:float "
+        "none_collision:int none_impact_speed_kmh:float onsets_tried:int onsets_avoiding:int "
+        "best_onset_impact_kmh:float verdict:str"
+    ),
 )
 """The worst cases per method, explained."""
 

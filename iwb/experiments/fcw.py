@@ -24,7 +24,7 @@ import pandas as pd
 from iwb.batch import RUN_TABLE
 from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.experiments.markdown import captioned, md_table, num
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 FCW_TTC_S = 1.7
 REACTION_S = 1.2
@@ -74,16 +74,10 @@ def evaluate(table: pd.DataFrame) -> pd.DataFrame:
 
 FCW_TABLE = Table(
     "fcw.csv",
-    {
-        "car_speed_kmh": "float",
-        "impact_pct": "float",
-        "t_warning_s": "float",
-        "ttc_at_warning_s": "float",
-        "fcw_colour": "str",
-        "driver_avoids": "bool",
-        "driver_impact_rel_kmh": "float",
-        "aeb_avoided": "bool",
-    },
+    schema(
+        "car_speed_kmh:float impact_pct:float t_warning_s:float ttc_at_warning_s:float "
+        "fcw_colour:str driver_avoids:bool driver_impact_rel_kmh:float aeb_avoided:bool"
+    ),
 )
 """The FCW cells of CPLA 50-80 km/h."""
 

@@ -64,7 +64,7 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
 from iwb.sumo.plugin import DEFAULT_PROFILE
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "fleet"
 LEVELS = (0.0, 0.10, 0.25, 0.50, 1.0)
@@ -202,79 +202,37 @@ def _trips(path: Path, fleet: FleetPlugin) -> pd.DataFrame:
 
 TRIPS_TABLE = Table(
     "trips.csv",
-    {
-        "vehicle": "text",
-        "vtype": "str",
-        "vclass": "str",
-        "equipped": "bool",
-        "blind": "bool",
-        "depart_s": "float",
-        "arrived": "bool",
-        "route_m": "float",
-        "duration_s": "float",
-        "time_loss_s": "float",
-    },
+    schema(
+        "vehicle:text vtype:str vclass:str equipped:bool blind:bool depart_s:float arrived:bool "
+        "route_m:float duration_s:float time_loss_s:float"
+    ),
     missing="none",
 )
 """A simulation's trips."""
 
 EQUIPPED_TABLE = Table(
     "equipped.csv",
-    {
-        "vehicle": "text",
-        "vtype": "str",
-        "blind": "bool",
-        "t_depart_s": "float",
-        "equipped_s": "float",
-        "end_reason": "str",
-        "activations": "int",
-        "activation_times_s": "str",
-        "triggers": "str",
-        "contacts": "int",
-        "contact_speeds_kmh": "str",
-        "clamped_steps": "int",
-        "notices": "int",
-    },
+    schema(
+        "vehicle:text vtype:str blind:bool t_depart_s:float equipped_s:float end_reason:str "
+        "activations:int activation_times_s:str triggers:str contacts:int contact_speeds_kmh:str "
+        "clamped_steps:int notices:int"
+    ),
     missing="none",
 )
 """A simulation's equipped cars."""
 
 ENCOUNTERS_TABLE = Table(
     "encounters.csv",
-    {
-        "ego": "text",
-        "foe": "text",
-        "begin_s": "float",
-        "end_s": "float",
-        "min_distance_m": "float",
-        "t_min_distance_s": "float",
-        "min_distance_x_m": "float",
-        "min_distance_y_m": "float",
-        "min_ttc_s": "float",
-        "t_min_ttc_s": "str",
-        "min_ttc_x_m": "str",
-        "min_ttc_y_m": "str",
-        "min_ttc_speed_mps": "str",
-        "max_drac_mps2": "str",
-        "t_max_drac_s": "str",
-        "max_drac_x_m": "str",
-        "max_drac_y_m": "str",
-        "max_drac_speed_mps": "str",
-        "pet_s": "float",
-        "t_pet_s": "str",
-        "pet_x_m": "str",
-        "pet_y_m": "str",
-        "contact": "bool",
-        "t_contact_s": "str",
-        "impact_speed_mps": "str",
-        "sumo_contact": "bool",
-        "t_sumo_contact_s": "str",
-        "sumo_impact_speed_mps": "str",
-        "activations": "int",
-        "t_activations_s": "str",
-        "equipped": "bool",
-        "conflict": "bool",
-    },
+    schema(
+        "ego:text foe:text begin_s:float end_s:float min_distance_m:float t_min_distance_s:float "
+        "min_distance_x_m:float min_distance_y_m:float min_ttc_s:float t_min_ttc_s:float "
+        "min_ttc_x_m:float min_ttc_y_m:float min_ttc_speed_mps:float max_drac_mps2:float "
+        "t_max_drac_s:float max_drac_x_m:float max_drac_y_m:float max_drac_speed_mps:float "
+        "pet_s:float t_pet_s:float pet_x_m:float pet_y_m:float contact:bool t_contact_s:float "
+        "impact_speed_mps:float sumo_contact:bool t_sumo_contact_s:float "
+        "sumo_impact_speed_mps:float activations:int t_activations_s:str equipped:bool "
+        "conflict:bool"
+    ),
     missing="none",
 )
 """A simulation's SSM encounters."""
@@ -355,31 +313,13 @@ ROW_FILE = "row.csv"
 
 ROW_TABLE = Table(
     "row.csv",
-    {
-        "network": "str",
-        "seed": "int",
-        "penetration": "float",
-        "t_begin_s": "float",
-        "t_end_s": "float",
-        "controller": "str",
-        "blind_share": "float",
-        "vehicles": "int",
-        "cars": "int",
-        "equipped": "int",
-        "vehicle_km": "float",
-        "equipped_h": "float",
-        "encounters": "int",
-        "ssm_conflicts": "int",
-        "contacts_moving": "int",
-        "max_impact_kmh": "float",
-        "conflicts": "int",
-        "sumo_contacts": "int",
-        "sumo_contacts_found": "int",
-        "activations": "int",
-        "mean_time_loss_s": "float",
-        "mean_time_loss_equipped_s": "float",
-        "ttc_threshold_s": "float",
-    },
+    schema(
+        "network:str seed:int penetration:float t_begin_s:float t_end_s:float controller:str "
+        "blind_share:float vehicles:int cars:int equipped:int vehicle_km:float equipped_h:float "
+        "encounters:int ssm_conflicts:int contacts_moving:int max_impact_kmh:float conflicts:int "
+        "sumo_contacts:int sumo_contacts_found:int activations:int mean_time_loss_s:float "
+        "mean_time_loss_equipped_s:float ttc_threshold_s:float"
+    ),
 )
 """A simulation's summary row in its unit folder."""
 
@@ -522,68 +462,31 @@ def run_study(
 
 SIMS_TABLE = Table(
     "sims.csv",
-    {
-        "network": "str",
-        "seed": "int",
-        "penetration": "float",
-        "t_begin_s": "float",
-        "t_end_s": "float",
-        "controller": "str",
-        "blind_share": "float",
-        "vehicles": "int",
-        "cars": "int",
-        "equipped": "int",
-        "vehicle_km": "float",
-        "equipped_h": "float",
-        "encounters": "int",
-        "ssm_conflicts": "int",
-        "contacts_moving": "int",
-        "max_impact_kmh": "float",
-        "conflicts": "int",
-        "sumo_contacts": "int",
-        "sumo_contacts_found": "int",
-        "activations": "int",
-        "mean_time_loss_s": "float",
-        "mean_time_loss_equipped_s": "float",
-        "ttc_threshold_s": "float",
-        "unwarranted": "int",
-        "contacts_per_1000vkm": "float",
-        "conflicts_per_1000vkm": "float",
-        "activations_per_eq_h": "float",
-        "unwarranted_per_eq_h": "float",
-    },
+    schema(
+        "network:str seed:int penetration:float t_begin_s:float t_end_s:float controller:str "
+        "blind_share:float vehicles:int cars:int equipped:int vehicle_km:float equipped_h:float "
+        "encounters:int ssm_conflicts:int contacts_moving:int max_impact_kmh:float conflicts:int "
+        "sumo_contacts:int sumo_contacts_found:int activations:int mean_time_loss_s:float "
+        "mean_time_loss_equipped_s:float ttc_threshold_s:float unwarranted:int "
+        "contacts_per_1000vkm:float conflicts_per_1000vkm:float activations_per_eq_h:float "
+        "unwarranted_per_eq_h:float"
+    ),
 )
 """One row per simulation."""
 
 LEVELS_TABLE = Table(
     "levels.csv",
-    {
-        "network": "str",
-        "penetration": "float",
-        "seeds": "int",
-        "vehicle_km": "float",
-        "equipped_h": "float",
-        "contacts_moving": "int",
-        "conflicts": "int",
-        "activations": "int",
-        "unwarranted": "int",
-        "sumo_contacts": "int",
-        "contacts_per_1000vkm_mean": "float",
-        "contacts_per_1000vkm_min": "float",
-        "contacts_per_1000vkm_max": "float",
-        "conflicts_per_1000vkm_mean": "float",
-        "conflicts_per_1000vkm_min": "float",
-        "conflicts_per_1000vkm_max": "float",
-        "activations_per_eq_h_mean": "float",
-        "activations_per_eq_h_min": "float",
-        "activations_per_eq_h_max": "float",
-        "unwarranted_per_eq_h_mean": "float",
-        "unwarranted_per_eq_h_min": "float",
-        "unwarranted_per_eq_h_max": "float",
-        "mean_time_loss_s_mean": "float",
-        "mean_time_loss_s_min": "float",
-        "mean_time_loss_s_max": "float",
-    },
+    schema(
+        "network:str penetration:float seeds:int vehicle_km:float equipped_h:float "
+        "contacts_moving:int conflicts:int activations:int unwarranted:int sumo_contacts:int "
+        "contacts_per_1000vkm_mean:float contacts_per_1000vkm_min:float "
+        "contacts_per_1000vkm_max:float conflicts_per_1000vkm_mean:float "
+        "conflicts_per_1000vkm_min:float conflicts_per_1000vkm_max:float "
+        "activations_per_eq_h_mean:float activations_per_eq_h_min:float "
+        "activations_per_eq_h_max:float unwarranted_per_eq_h_mean:float "
+        "unwarranted_per_eq_h_min:float unwarranted_per_eq_h_max:float mean_time_loss_s_mean:float "
+        "mean_time_loss_s_min:float mean_time_loss_s_max:float"
+    ),
 )
 """Per network and penetration level."""
 

@@ -45,7 +45,7 @@ from iwb.study import (
     study_main,
     to_csv_atomic,
 )
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT = project_dir("results") / "falsify" / "margin.csv"
 MARGINS = (0.0, 0.1, 0.2, 0.3)
@@ -121,15 +121,10 @@ def unit_inputs(task: Task) -> dict[str, Any]:
 
 MARGIN_TABLE = Table(
     "margin.csv",
-    {
-        "group": "str",
-        "margin_m": "float",
-        "runs": "int",
-        "collisions": "int",
-        "mean_impact_kmh": "float",
-        "activations": "int",
-        "failed": "int",
-    },
+    schema(
+        "group:str margin_m:float runs:int collisions:int mean_impact_kmh:float activations:int "
+        "failed:int"
+    ),
 )
 """Per group and margin."""
 

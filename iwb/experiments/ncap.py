@@ -42,7 +42,7 @@ from iwb.experiments.markdown import (
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study, batches_line, study_lock, to_csv_atomic, write_atomic
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
@@ -74,18 +74,11 @@ def run_ncap(
 
 SUMMARY_TABLE = Table(
     "summary.csv",
-    {
-        "scenario": "str",
-        "controller": "str",
-        "tests": "int",
-        "failed_runs": "int",
-        "avoided_pct": "float",
-        "mean_speed_reduction_kmh": "float",
-        "mean_min_distance_m": "float",
-        "near_miss_valid": "int",
-        "activations": "int",
-        "mean_speed_loss_kmh": "float",
-    },
+    schema(
+        "scenario:str controller:str tests:int failed_runs:int avoided_pct:float "
+        "mean_speed_reduction_kmh:float mean_min_distance_m:float near_miss_valid:int "
+        "activations:int mean_speed_loss_kmh:float"
+    ),
 )
 """Per scenario and controller: tests, avoided, near-miss activations."""
 

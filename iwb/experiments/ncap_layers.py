@@ -46,7 +46,7 @@ from iwb.experiments.markdown import captioned, md_table
 from iwb.experiments.ncap_protocol import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import batches_line
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 SAME_OR_BETTER_TOL_KMH = 2.0
 """The calculator's tolerance on the relative impact speed for "same or better"."""
@@ -213,20 +213,11 @@ def judge(standard: pd.DataFrame, layer: pd.DataFrame, scen: str, variant: Varia
 
 LAYERS_TABLE = Table(
     "layers.csv",
-    {
-        "scenario": "str",
-        "layer": "str",
-        "variant": "str",
-        "criterion": "str",
-        "counts": "bool",
-        "controller": "str",
-        "car_speed_kmh": "float",
-        "impact_pct": "float",
-        "standard_colour": "str",
-        "colour": "str",
-        "impact_rel_kmh": "float",
-        "passed": "bool",
-    },
+    schema(
+        "scenario:str layer:str variant:str criterion:str counts:bool controller:str "
+        "car_speed_kmh:float impact_pct:float standard_colour:str colour:str impact_rel_kmh:float "
+        "passed:bool"
+    ),
 )
 """Every judged robustness-layer cell."""
 

@@ -59,7 +59,7 @@ from iwb.experiments.ncap_protocol import (
 )
 from iwb.experiments.robustness import RUNS_TABLE
 from iwb.study import Study
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 __all__ = [
     "COLOURS",
@@ -258,56 +258,31 @@ def points_markdown(pts: pd.DataFrame) -> str:
 
 CELLS_TABLE = Table(
     "cells.csv",
-    {
-        "scenario": "str",
-        "controller": "str",
-        "car_speed_kmh": "float",
-        "impact_pct": "float",
-        "impact_rel_kmh": "float",
-        "colour": "str",
-        "range": "str",
-    },
+    schema(
+        "scenario:str controller:str car_speed_kmh:float impact_pct:float impact_rel_kmh:float "
+        "colour:str range:str"
+    ),
 )
 """Every coloured cell of the suite."""
 
 POINTS_TABLE = Table(
     "points.csv",
-    {
-        "matrix": "str",
-        "scenarios": "str",
-        "controller": "str",
-        "cells": "int",
-        "green": "int",
-        "yellow": "int",
-        "orange": "int",
-        "brown": "int",
-        "red": "int",
-        "standard_points": "float",
-        "standard_max": "float",
-        "extended_points": "float",
-        "extended_max": "float",
-        "in_total": "bool",
-        "robustness_points": "float",
-        "robustness_simulable_max": "float",
-        "robustness_max": "float",
-    },
+    schema(
+        "matrix:str scenarios:str controller:str cells:int green:int yellow:int orange:int "
+        "brown:int red:int standard_points:float standard_max:float extended_points:float "
+        "extended_max:float in_total:bool robustness_points:float robustness_simulable_max:float "
+        "robustness_max:float"
+    ),
     optional=frozenset({"robustness_points", "robustness_simulable_max", "robustness_max"}),
 )
 """Points per protocol matrix and controller."""
 
 NOISE_TABLE = Table(
     "noise_layer.csv",
-    {
-        "cell": "str",
-        "controller": "str",
-        "runs": "int",
-        "green": "int",
-        "yellow": "int",
-        "orange": "int",
-        "brown": "int",
-        "red": "int",
-        "score_share": "float",
-    },
+    schema(
+        "cell:str controller:str runs:int green:int yellow:int orange:int brown:int red:int "
+        "score_share:float"
+    ),
 )
 """The sensing-noise layer per perception cell and controller."""
 

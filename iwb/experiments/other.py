@@ -14,47 +14,26 @@ from iwb.experiments.markdown import (
     read_results,
 )
 from iwb.study import Study
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 SOUNDNESS_TABLE = Table(
     "summary.csv",
-    {
-        "mode": "str",
-        "pairs": "int",
-        "escapes": "int",
-        "slice_escapes": "int",
-        "seed": "int",
-        "profile": "str",
-    },
+    schema("mode:str pairs:int escapes:int slice_escapes:int seed:int profile:str"),
 )
 """Escape counts per mode."""
 
 ROBUST_SOUNDNESS_TABLE = Table(
     "robust.csv",
-    {
-        "mode": "str",
-        "pairs": "int",
-        "escapes": "int",
-        "slice_escapes": "int",
-        "seed": "int",
-        "profile": "str",
-    },
+    schema("mode:str pairs:int escapes:int slice_escapes:int seed:int profile:str"),
 )
 """Escape counts on late, noisy observations."""
 
 POINTMASS_TABLE = Table(
     "scenario1_pointmass.csv",
-    {
-        "v_car_kmh": "int",
-        "v_ped_mps": "float",
-        "controller": "str",
-        "braked": "int",
-        "t_brake_s": "float",
-        "speed_at_brake_kmh": "int",
-        "min_distance_m": "float",
-        "contact": "int",
-        "impact_speed_kmh": "float",
-    },
+    schema(
+        "v_car_kmh:float v_ped_mps:float controller:str braked:int t_brake_s:float "
+        "speed_at_brake_kmh:float min_distance_m:float contact:int impact_speed_kmh:float"
+    ),
 )
 """The SUMO-free point-mass demo."""
 

@@ -71,7 +71,7 @@ from iwb.study import (
     write_atomic,
 )
 from iwb.sumo.run import run_closed_loop
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "robustness"
 CONTROLLERS = ("iwb", "iwb_robust", "ttc1.0", "ttc1.5", "ttc2.0", "rss", "none")
@@ -595,81 +595,39 @@ def summary_markdown(
 
 RUNS_TABLE = Table(
     "runs.csv",
-    {
-        "population": "str",
-        "scenario": "str",
-        "case": "str",
-        "car_speed_kmh": "float",
-        "controller": "str",
-        "cell": "str",
-        "source": "str",
-        "latency_ms": "int",
-        "sigma_m": "float",
-        "rate_hz": "float",
-        "p_detect": "float",
-        "actuation_delay_ms": "int",
-        "noise_seed": "int",
-        "status": "str",
-        "error": "str",
-        "braked": "int",
-        "t_brake_s": "float",
-        "speed_at_brake_kmh": "int",
-        "min_distance_run_m": "float",
-        "contact": "int",
-        "collision": "int",
-        "impact_speed_kmh": "float",
-        "end_reason": "str",
-        "p_at_onset": "float",
-        "p_max": "float",
-    },
+    schema(
+        "population:str scenario:str case:str car_speed_kmh:float controller:str cell:str "
+        "source:str latency_ms:float sigma_m:float rate_hz:float p_detect:float "
+        "actuation_delay_ms:float noise_seed:int status:str error:str braked:int t_brake_s:float "
+        "speed_at_brake_kmh:float min_distance_run_m:float contact:int collision:int "
+        "impact_speed_kmh:float end_reason:str p_at_onset:float p_max:float"
+    ),
     more=True,
 )
 """One row per run (and per-slot columns n0, h0, s0, ... of the tracked pedestrians)."""
 
 SUMMARY_TABLE = Table(
     "summary.csv",
-    {
-        "cell": "str",
-        "source": "str",
-        "latency_ms": "int",
-        "sigma_m": "float",
-        "rate_hz": "float",
-        "p_detect": "float",
-        "actuation_delay_ms": "int",
-        "controller": "str",
-        "accident_runs": "int",
-        "collisions": "int",
-        "avoided_pct": "float",
-        "mean_impact_kmh": "float",
-        "mean_min_distance_m": "float",
-        "near_miss_runs": "int",
-        "phantom_activations": "int",
-        "mean_p_at_onset": "float",
-        "failed_runs": "int",
-    },
+    schema(
+        "cell:str source:str latency_ms:float sigma_m:float rate_hz:float p_detect:float "
+        "actuation_delay_ms:float controller:str accident_runs:int collisions:int "
+        "avoided_pct:float mean_impact_kmh:float mean_min_distance_m:float near_miss_runs:int "
+        "phantom_activations:int mean_p_at_onset:float failed_runs:int"
+    ),
 )
 """Per perception cell and controller."""
 
 BREAKDOWN_TABLE = Table(
     "breakdown.csv",
-    {
-        "controller": "str",
-        "first_latency_with_collision_ms": "int",
-        "first_sigma_with_collision_m": "float",
-    },
+    schema(
+        "controller:str first_latency_with_collision_ms:float first_sigma_with_collision_m:float"
+    ),
 )
 """Per controller: the smallest latency and sigma with a collision."""
 
 RELIABILITY_TABLE = Table(
     "reliability.csv",
-    {
-        "population": "str",
-        "bin": "str",
-        "steps": "int",
-        "runs": "int",
-        "mean_p": "float",
-        "contact_fraction": "float",
-    },
+    schema("population:str bin:str steps:int runs:int mean_p:float contact_fraction:float"),
 )
 """Reliability bins of the collision probability."""
 

@@ -62,7 +62,7 @@ from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "traffic"
 CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
@@ -356,24 +356,12 @@ def units(size: SuiteSize = QUICK) -> list[Unit[TrafficRun]]:
 
 EGO_ROWS_TABLE = Table(
     "egos.csv",
-    {
-        "network": "text",
-        "ped_model": "text",
-        "seed": "text",
-        "controller": "text",
-        "ego": "text",
-        "drive_s": "text",
-        "end_reason": "text",
-        "activations": "text",
-        "triggers": "text",
-        "contacts_moving": "text",
-        "frontal_contacts": "text",
-        "impact_speeds_kmh": "text",
-        "contact_peds": "text",
-        "vehicle_collisions": "text",
-        "clamped_steps": "text",
-        "near_peds": "text",
-    },
+    schema(
+        "network:text ped_model:text seed:text controller:text ego:text drive_s:text "
+        "end_reason:text activations:text triggers:text contacts_moving:text frontal_contacts:text "
+        "impact_speeds_kmh:text contact_peds:text vehicle_collisions:text clamped_steps:text "
+        "near_peds:text"
+    ),
     missing="none",
 )
 """One simulation's rows (its unit folder), read as text."""
@@ -425,49 +413,23 @@ def run_traffic_report(
 
 EGOS_TABLE = Table(
     "egos.csv",
-    {
-        "network": "str",
-        "ped_model": "str",
-        "seed": "int",
-        "controller": "str",
-        "ego": "str",
-        "drive_s": "float",
-        "end_reason": "str",
-        "activations": "int",
-        "triggers": "str",
-        "contacts_moving": "int",
-        "frontal_contacts": "int",
-        "impact_speeds_kmh": "str",
-        "contact_peds": "str",
-        "vehicle_collisions": "int",
-        "clamped_steps": "int",
-        "near_peds": "str",
-        "warranted": "int",
-        "time_lost_s": "float",
-    },
+    schema(
+        "network:str ped_model:str seed:int controller:str ego:str drive_s:float end_reason:str "
+        "activations:int triggers:str contacts_moving:int frontal_contacts:int "
+        "impact_speeds_kmh:str contact_peds:str vehicle_collisions:int clamped_steps:int "
+        "near_peds:str warranted:int time_lost_s:float"
+    ),
 )
 """One row per ego of the suite."""
 
 SUMMARY_TABLE = Table(
     "summary.csv",
-    {
-        "network": "str",
-        "ped_model": "str",
-        "controller": "str",
-        "egos": "int",
-        "not_left": "int",
-        "hours": "float",
-        "activations": "int",
-        "warranted": "int",
-        "unwarranted": "int",
-        "unwarranted_per_h": "float",
-        "contacts_moving": "int",
-        "frontal_contacts": "int",
-        "max_impact_kmh": "float",
-        "vehicle_collisions": "int",
-        "clamped_steps": "int",
-        "time_lost_s_per_h": "float",
-    },
+    schema(
+        "network:str ped_model:str controller:str egos:int not_left:int hours:float "
+        "activations:int warranted:int unwarranted:int unwarranted_per_h:float contacts_moving:int "
+        "frontal_contacts:int max_impact_kmh:float vehicle_collisions:int clamped_steps:int "
+        "time_lost_s_per_h:float"
+    ),
 )
 """Per network, walkers and controller."""
 

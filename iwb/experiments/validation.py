@@ -34,7 +34,7 @@ from iwb.experiments.markdown import (
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study
-from iwb.tables import Table
+from iwb.tables import Table, schema
 
 RESULTS_DIR = project_dir("results")
 
@@ -117,21 +117,12 @@ def run_validation(
 
 COMPARISON_TABLE = Table(
     "sudden_changes_comparison.csv",
-    {
-        "car_speed_kmh": "float",
-        "ped_speed_mps": "float",
-        "change_ttc_s": "float",
-        "change_speed_mps": "float",
-        "change_angle_deg": "float",
-        "collision_iwb": "int",
-        "collision_none": "int",
-        "collision_oracle": "int",
-        "impact_speed_kmh_iwb": "float",
-        "impact_speed_kmh_none": "float",
-        "impact_speed_kmh_oracle": "float",
-        "unavoidable": "int",
-        "mitigation_kmh": "float",
-    },
+    schema(
+        "car_speed_kmh:float ped_speed_mps:float change_ttc_s:float change_speed_mps:float "
+        "change_angle_deg:float collision_iwb:int collision_none:int collision_oracle:int "
+        "impact_speed_kmh_iwb:float impact_speed_kmh_none:float impact_speed_kmh_oracle:float "
+        "unavoidable:int mitigation_kmh:float"
+    ),
 )
 """Sudden changes: IWB, the unassisted car and the oracle per case."""
 
