@@ -43,13 +43,7 @@ from iwb.core.controller import IWBController
 from iwb.core.params import STEP_S, IWBConfig, load_profile
 from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps
-from iwb.experiments.markdown import (
-    ReadmeError,
-    headline,
-    md_table,
-    read_results,
-    us,
-)
+from iwb.experiments import markdown as md
 from iwb.scenario import load_scenario
 from iwb.study import Study
 from iwb.sumo import nets
@@ -408,7 +402,7 @@ TARGETS = {
 def _unit_number(unit: str, pattern: str, block: str) -> str:
     m = re.search(pattern, unit)
     if m is None:
-        raise ReadmeError(f"generated:{block}: unit {unit!r} does not match {pattern!r}")
+        raise md.ReadmeError(f"generated:{block}: unit {unit!r} does not match {pattern!r}")
     return m.group(1)
 
 
@@ -427,22 +421,22 @@ def _predictor_rows(v: Metric) -> list[list[str]]:
     return [
         [
             "predictor, 1 pedestrian on a collision course (all 3 modules)",
-            f"**{us(v('predictor_numba_1ped_median'))} us** median "
+            f"**{md.us(v('predictor_numba_1ped_median'))} us** median "
             f"(p95 {round(v('predictor_numba_1ped_p95')):,})",
-            f"{us(v('predictor_numpy_1ped_median'))} us",
+            f"{md.us(v('predictor_numpy_1ped_median'))} us",
             t["predictor_1ped"],
         ],
         [
             f"predictor, 10 pedestrians ({_on(v, 10)} pass Information)",
-            f"{us(v('predictor_numba_10ped_median'))} us",
-            f"{us(v('predictor_numpy_10ped_median'))} us",
+            f"{md.us(v('predictor_numba_10ped_median'))} us",
+            f"{md.us(v('predictor_numpy_10ped_median'))} us",
             "",
         ],
         [
             f"predictor, 100 pedestrians ({_on(v, 100)} pass Information, the rest culled)",
-            f"**{us(v('predictor_numba_100ped_median'))} us** "
+            f"**{md.us(v('predictor_numba_100ped_median'))} us** "
             f"(p95 {round(v('predictor_numba_100ped_p95')):,})",
-            f"{us(v('predictor_numpy_100ped_median'))} us",
+            f"{md.us(v('predictor_numpy_100ped_median'))} us",
             t["predictor_100ped"],
         ],
     ]
@@ -493,8 +487,8 @@ def _robust_rows(v: Metric) -> list[list[str]]:
         [
             "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
             "IWB on the same state",
-            f"**{us(v('iwb_robust_1ped_median'))} us** (IWB "
-            f"{us(v('iwb_1ped_median'))} us, "
+            f"**{md.us(v('iwb_robust_1ped_median'))} us** (IWB "
+            f"{md.us(v('iwb_1ped_median'))} us, "
             f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
             "",
             t["robust_1ped"],
@@ -504,7 +498,7 @@ def _robust_rows(v: Metric) -> list[list[str]]:
         rows.append(
             [
                 f"collision probability, 512 draws, {label} prediction",
-                f"**{us(v(f'collision_probability_{label}_median'))} us** per "
+                f"**{md.us(v(f'collision_probability_{label}_median'))} us** per "
                 f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
                 f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
                 "",
@@ -517,11 +511,11 @@ def _robust_rows(v: Metric) -> list[list[str]]:
 def readme_block(results_dir: Path) -> str:
     """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
     b = "bench"
-    df = read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
+    df = md.read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
 
     def v(name: str) -> float:
         if name not in df.index:
-            raise ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
+            raise md.ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
         return float(df.value[name])
 
     def unit(name: str) -> str:
@@ -535,19 +529,19 @@ def readme_block(results_dir: Path) -> str:
     if "iwb_robust_1ped_median" in df.index:
         rows += _robust_rows(v)
     head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
-    return md_table(head, rows)
+    return md.md_table(head, rows)
 
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the predictor's median step time with 100 pedestrians."""
-    bench = read_results(results_dir, "bench/bench.csv", "headline", BENCH_TABLE).set_index(
+    bench = md.read_results(results_dir, "bench/bench.csv", "headline", BENCH_TABLE).set_index(
         "metric"
     )
     if "predictor_numba_100ped_median" not in bench.index:
         return []
-    return headline(
+    return md.headline(
         "predictor, 100 pedestrians, median per step",
-        f"{us(float(bench.value['predictor_numba_100ped_median']))} us "
+        f"{md.us(float(bench.value['predictor_numba_100ped_median']))} us "
         f"(target {TARGETS['predictor_100ped']})",
         "Performance",
     )

@@ -34,16 +34,7 @@ from iwb.core.params import AY_EPS_MPS2, STEP_S, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.experiments import THESIS_BRAKING_M
-from iwb.experiments.markdown import (
-    ReadmeError,
-    md_table,
-    num,
-    paragraphs,
-    read_results,
-    read_toml,
-    results_file,
-    span,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_root
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import Study
@@ -402,15 +393,17 @@ def calibration_summary(
 def readme_block(results_dir: Path) -> str:
     """Straight-braking table, cubic fit, curve slopes and factor of safety."""
     b = "calibration"
-    st = read_results(results_dir, "calibration/braking_straight.csv", b, STRAIGHT_TABLE)
-    curve = read_results(results_dir, "calibration/braking_curve.csv", b, CURVE_TABLE)
-    slopes = read_results(results_dir, "calibration/curve_slopes.csv", b, SLOPES_TABLE)
-    fos = read_results(results_dir, "calibration/factor_of_safety.csv", b, FOS_TABLE)
-    prof = read_toml(results_dir, "calibration/sumo_ego.toml", b)
-    summary = results_file(results_dir, "calibration/SUMMARY.md", b).read_text()
+    st = md.read_results(results_dir, "calibration/braking_straight.csv", b, STRAIGHT_TABLE)
+    curve = md.read_results(results_dir, "calibration/braking_curve.csv", b, CURVE_TABLE)
+    slopes = md.read_results(results_dir, "calibration/curve_slopes.csv", b, SLOPES_TABLE)
+    fos = md.read_results(results_dir, "calibration/factor_of_safety.csv", b, FOS_TABLE)
+    prof = md.read_toml(results_dir, "calibration/sumo_ego.toml", b)
+    summary = md.results_file(results_dir, "calibration/SUMMARY.md", b).read_text()
     m = re.search(r"Cubic fit .*\(thesis: ([^)]*)\)", summary)
     if m is None:
-        raise ReadmeError(f"generated:{b}: no thesis cubic in {results_dir}/calibration/SUMMARY.md")
+        raise md.ReadmeError(
+            f"generated:{b}: no thesis cubic in {results_dir}/calibration/SUMMARY.md"
+        )
     thesis_cubic = m.group(1)
     bm = prof["brake_model"]
     c3, c2, c1, c0 = (float(c) for c in prof["braking"]["cubic"])
@@ -419,7 +412,7 @@ def readme_block(results_dir: Path) -> str:
         return f"{'-' if c < 0 else '+'} {abs(c):.6g}{suffix}"
 
     fit = f"{c3:.6g} v^3 {term(c2, ' v^2')} {term(c1, ' v')} {term(c0, '')}"
-    head = ["km/h", *(num(v) for v in st.speed_kmh)]
+    head = ["km/h", *(md.num(v) for v in st.speed_kmh)]
     rows = [
         ["SUMO braking distance [m]", *(f"{d:.3f}" for d in st.braking_distance_m)],
         ["thesis Table 3.1 [m]", *(f"{d:.3f}" for d in st.thesis_distance_m)],
@@ -428,22 +421,23 @@ def readme_block(results_dir: Path) -> str:
     ratio = slopes.slope_per_rad / slopes.thesis_slope_per_rad
     text = (
         f"Cubic fit a_b(v) = {fit} (thesis {thesis_cubic}). Curve braking (ring roads "
-        f"R = {span(curve.radius_m)} m, v^2/R <= {num(prof['limits']['ay_max_mps2'])} m/s^2): "
+        f"R = {md.span(curve.radius_m)} m, "
+        f"v^2/R <= {md.num(prof['limits']['ay_max_mps2'])} m/s^2): "
         f"slopes of gamma_c over the steering angle "
         f"{' / '.join(f'{s:.3f}' for s in slopes.slope_per_rad)} per rad at "
-        f"{' / '.join(num(v) for v in slopes.speed_kmh)} km/h, "
+        f"{' / '.join(md.num(v) for v in slopes.speed_kmh)} km/h, "
         f"{ratio.min() * 100:.1f} % to {ratio.max() * 100:.1f} % of the thesis's "
         f"{' / '.join(f'{s:.3f}' for s in slopes.thesis_slope_per_rad)}: in SUMO the only curve "
         f"effect is the friction circle, and gamma_c - 1 then grows with (v^2/R)^2, not linearly "
         f"in delta. Factor of safety: {len(fos)} runs with a stationary pedestrian, worst "
         f"a_cc / a_req = {fos.ratio_acc_areq.max():.4f} -> gamma_s = "
-        f"{num(prof['braking']['gamma_s'])}, as in the thesis."
+        f"{md.num(prof['braking']['gamma_s'])}, as in the thesis."
     )
     intro = (
-        f"Calibration of the SUMO ego (brake model: {num(bm['jerk_mps3'])} m/s^3 ramp to "
-        f"{num(bm['peak_decel_mps2'])} m/s^2, friction circle):"
+        f"Calibration of the SUMO ego (brake model: {md.num(bm['jerk_mps3'])} m/s^3 ramp to "
+        f"{md.num(bm['peak_decel_mps2'])} m/s^2, friction circle):"
     )
-    return paragraphs(intro, md_table(head, rows), text)
+    return md.paragraphs(intro, md.md_table(head, rows), text)
 
 
 STUDY = Study(

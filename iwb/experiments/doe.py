@@ -52,12 +52,7 @@ from iwb.batch import (
     run_key,
     sumo_version,
 )
-from iwb.experiments.markdown import (
-    md_table,
-    paragraphs,
-    read_json,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, id_value, load_scenario
 from iwb.study import Study, batch_line, study_lock, study_main, to_csv_atomic, write_atomic
@@ -459,9 +454,9 @@ def main(argv: list[str] | None = None) -> int:
 def readme_block(results_dir: Path) -> str:
     """The design-of-experiments study (doe/): sizes, outcome and sensitivity indices."""
     b = "doe"
-    man = read_json(results_dir, "doe/manifest.json", b)
-    lhs = read_results(results_dir, "doe/lhs.csv", b, LHS_TABLE)
-    idx = read_results(results_dir, "doe/indices.csv", b, INDICES_TABLE)
+    man = md.read_json(results_dir, "doe/manifest.json", b)
+    lhs = md.read_results(results_dir, "doe/lhs.csv", b, LHS_TABLE)
+    idx = md.read_results(results_dir, "doe/indices.csv", b, INDICES_TABLE)
     ok = lhs[lhs.status == "ok"]
     hit = ok[ok.collision == 1]
     head = (
@@ -498,9 +493,9 @@ def readme_block(results_dir: Path) -> str:
         + ". An output that is 0 in most runs (the impact speed) needs the moment-independent "
         "delta, or a much larger N."
     )
-    return paragraphs(
+    return md.paragraphs(
         head,
-        md_table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows),
+        md.md_table(["output", "factor", "RBD-FAST S1", "delta", "Sobol S1", "Sobol ST"], rows),
         tail,
     )
 

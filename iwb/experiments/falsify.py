@@ -56,14 +56,8 @@ from iwb.batch import (
     run_tasks,
     sumo_version,
 )
+from iwb.experiments import markdown as md
 from iwb.experiments.doe import Factor, design_specs, point_key, row_key, scale
-from iwb.experiments.markdown import (
-    md_table,
-    num,
-    paragraphs,
-    read_json,
-    read_results,
-)
 from iwb.paths import project_dir
 from iwb.scenario import CASE_FIELDS, SCENARIOS_DIR, Case, Scenario, load_scenario
 from iwb.study import (
@@ -642,12 +636,12 @@ def main(argv: list[str] | None = None) -> int:
 def readme_block(results_dir: Path) -> str:
     """The falsification study (falsify/): both methods' worst and the explained cases."""
     b = "falsify"
-    man = read_json(results_dir, "falsify/manifest.json", b)
-    worst = read_results(results_dir, "falsify/worst.csv", b, WORST_TABLE)
+    man = md.read_json(results_dir, "falsify/manifest.json", b)
+    worst = md.read_results(results_dir, "falsify/worst.csv", b, WORST_TABLE)
     rows = []
     best = {}
     for method in ("tpe", "random"):
-        t = read_results(results_dir, f"falsify/{method}.csv", b, STUDY.table(f"{method}.csv"))
+        t = md.read_results(results_dir, f"falsify/{method}.csv", b, STUDY.table(f"{method}.csv"))
         ok = t[t.status == "ok"]
         top = float(ok.badness.max())
         best[method] = top
@@ -671,27 +665,27 @@ def readme_block(results_dir: Path) -> str:
     wrows = [
         [
             f"[{r.case}](falsify/cases/{r.case}.toml)",
-            f"{num(r.car_speed_kmh)} km/h, {num(r.ped_speed_mps)} m/s {r.ped_side}",
-            f"{num(r.change_ttc_s)} s before: {num(r.change_speed_mps)} m/s, "
-            f"{num(r.change_angle_deg)} deg",
+            f"{md.num(r.car_speed_kmh)} km/h, {md.num(r.ped_speed_mps)} m/s {r.ped_side}",
+            f"{md.num(r.change_ttc_s)} s before: {md.num(r.change_speed_mps)} m/s, "
+            f"{md.num(r.change_angle_deg)} deg",
             f"{r.impact_speed_kmh:.1f}" if r.collision else f"miss {r.min_distance_run_m:.2f} m",
             f"{r.best_onset_impact_kmh:.1f}" if pd.notna(r.best_onset_impact_kmh) else "",
             str(r.verdict),
         ]
         for r in worst[worst["rank"] <= 3].itertuples()
     ]
-    return paragraphs(
+    return md.paragraphs(
         f"Budget {man['budget']:,} runs per method, seed {man['seed']} (`results/falsify/`). "
         f"Target (the search finds a case at least as bad as the worst of the random runs): "
         f"**{'met' if met else 'missed'}** ({best['tpe']:.2f} vs {best['random']:.2f}; badness = "
         "impact speed km/h if hit, else minus the min distance m):",
-        md_table(
+        md.md_table(
             ["method", "runs ok", "collisions", "worst badness", "found at run", "verdict"], rows
         ),
         f"The three worst per method (all {len(worst)} in `worst.csv`; of its collisions: "
         f"{counts}). Best onset: the lowest impact speed of full braking from any onset on a "
         "0.2 s grid (0: some onset avoids it):",
-        md_table(
+        md.md_table(
             [
                 "case",
                 "car, pedestrian",

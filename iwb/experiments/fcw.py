@@ -23,7 +23,7 @@ import pandas as pd
 
 from iwb.batch import RUN_TABLE
 from iwb.core.units import kmh_to_mps, mps_to_kmh
-from iwb.experiments.markdown import captioned, md_table, num
+from iwb.experiments import markdown as md
 from iwb.tables import Table, schema
 
 FCW_TTC_S = 1.7
@@ -98,16 +98,16 @@ def readme_part(path: Path) -> list[str]:
     fc = FCW_TABLE.read(path)
     frows = [
         [
-            f"{num(r.car_speed_kmh)} km/h, {num(r.impact_pct)} %",
+            f"{md.num(r.car_speed_kmh)} km/h, {md.num(r.impact_pct)} %",
             f"{r.ttc_at_warning_s:.2f} s",
             str(r.fcw_colour),
-            "avoids" if r.driver_avoids else f"hits at {num(r.driver_impact_rel_kmh)} km/h",
+            "avoids" if r.driver_avoids else f"hits at {md.num(r.driver_impact_rel_kmh)} km/h",
         ]
         for r in fc.itertuples()
     ]
-    return captioned(
+    return md.captioned(
         "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
         "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
         "brakes at 4 m/s^2):",
-        md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
+        md.md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
     )

@@ -36,14 +36,7 @@ from iwb.batch import BatchError, file_sha256
 from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
-from iwb.experiments.markdown import (
-    headline,
-    md_table,
-    num,
-    paragraphs,
-    read_results,
-    results_file,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
@@ -638,10 +631,10 @@ def readme_block(results_dir: Path) -> str:
     contact targets and the per-level table; the scale figures from bench/bench.csv when
     ``make bench`` measured them."""
     b = "fleet"
-    lv = read_results(results_dir, "fleet/levels.csv", b, LEVELS_TABLE)
-    sims = read_results(results_dir, "fleet/sims.csv", b, SIMS_TABLE)
-    md = results_file(results_dir, "fleet/SUMMARY.md", b).read_text()
-    head_line = next((ln for ln in md.splitlines() if ln.startswith("Study:")), "")
+    lv = md.read_results(results_dir, "fleet/levels.csv", b, LEVELS_TABLE)
+    sims = md.read_results(results_dir, "fleet/sims.csv", b, SIMS_TABLE)
+    summary = md.results_file(results_dir, "fleet/SUMMARY.md", b).read_text()
+    head_line = next((ln for ln in summary.splitlines() if ln.startswith("Study:")), "")
     rows = []
     for net, g in lv.groupby("network", sort=True):
         g = g.sort_values("penetration")
@@ -660,7 +653,8 @@ def readme_block(results_dir: Path) -> str:
             [
                 f"contacts while moving fall with penetration, {net}",
                 "monotonic within the seed spread",
-                f"{num(zero.contacts_per_1000vkm_mean)} -> {num(full.contacts_per_1000vkm_mean)} "
+                f"{md.num(zero.contacts_per_1000vkm_mean)} -> "
+                f"{md.num(full.contacts_per_1000vkm_mean)} "
                 f"per 1000 vkm ({int(zero.contacts_moving)} -> {int(full.contacts_moving)} "
                 f"contacts, 0 -> {100 * full.penetration:g} %)",
                 "no contacts at any level in this window (nothing to fall)"
@@ -686,16 +680,16 @@ def readme_block(results_dir: Path) -> str:
                     [
                         f"IWB's cost over bare SUMO, {net}, {pct[:-3]} % equipped "
                         f"({n_eq:.0f} equipped cars, {n_p:.0f} persons on average; make bench)",
-                        f"<= +{num(FLEET_OVERHEAD_PCT)} %",
+                        f"<= +{md.num(FLEET_OVERHEAD_PCT)} %",
                         f"+{over:.0f} % ({bare:.2f} -> {iwb:.2f} ms per step; with the SSM "
                         f"{ssm:.2f} ms)",
                         "met" if over <= FLEET_OVERHEAD_PCT else "missed",
                     ]
                 )
-    n_fail = md.count("\n- ")
-    return paragraphs(
+    n_fail = summary.count("\n- ")
+    return md.paragraphs(
         f"{head_line} {len(sims)} simulations ({n_fail} failed). Targets:",
-        md_table(["target", "goal", "measured", ""], rows),
+        md.md_table(["target", "goal", "measured", ""], rows),
         "Per level (`results/fleet/levels.csv`; per simulation in `sims.csv`):",
         "\n".join(level_table_markdown(lv)),
     )
@@ -703,13 +697,13 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: contacts while moving, no car and every car equipped."""
-    lv = read_results(results_dir, "fleet/levels.csv", "headline", LEVELS_TABLE)
+    lv = md.read_results(results_dir, "fleet/levels.csv", "headline", LEVELS_TABLE)
     fl = []
     for net, g in lv.groupby("network", sort=True):
         g = g.sort_values("penetration")
         lo, hi = g.iloc[0], g.iloc[-1]
         fl.append(f"{net} {int(lo.contacts_moving)} -> {int(hi.contacts_moving)}")
-    return headline(
+    return md.headline(
         "fleet: contacts while moving, no car -> every car equipped (sum over seeds)",
         "; ".join(fl),
         "Fleets",

@@ -26,12 +26,7 @@ import pandas as pd
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import profile_file
 from iwb.experiments import doe, falsify
-from iwb.experiments.markdown import (
-    md_table,
-    num,
-    paragraphs,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Scenario, load_scenario
 from iwb.study import (
@@ -189,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def readme_block(results_dir: Path) -> str:
     """The straight-road margin study (falsify/margin.csv)."""
-    m = read_results(results_dir, "falsify/margin.csv", "margin", MARGIN_TABLE)
+    m = md.read_results(results_dir, "falsify/margin.csv", "margin", MARGIN_TABLE)
     groups = list(dict.fromkeys(m.group))
     margins = sorted(set(m.margin_m))
     rows = []
@@ -203,8 +198,8 @@ def readme_block(results_dir: Path) -> str:
                 f"{int(by.collisions[x])} hit ({by.mean_impact_kmh[x]:.1f} km/h)" for x in margins
             ]
         rows.append([f"{g} ({n})", *cells])
-    return paragraphs(
-        md_table(["runs", *[f"m_straight_m = {num(x)} m" for x in margins]], rows),
+    return md.paragraphs(
+        md.md_table(["runs", *[f"m_straight_m = {md.num(x)} m" for x in margins]], rows),
         "`make margin`, `results/falsify/margin.csv`: the same cases with IWB and the profile's "
         "straight-road margin (0: the thesis's model, the committed results); collisions and "
         "their mean impact speed, and brake activations on all Euro NCAP near-miss cases "

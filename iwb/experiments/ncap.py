@@ -32,13 +32,7 @@ from iwb.batch import (
     split_run_id,
     sumo_version,
 )
-from iwb.experiments.markdown import (
-    headline,
-    md_table,
-    paragraphs,
-    read_json,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study, batches_line, study_lock, to_csv_atomic, write_atomic
@@ -241,7 +235,7 @@ def summary_markdown(summary: pd.DataFrame) -> str:
 
 
 def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str]]:
-    df = read_results(results_dir, "ncap/summary.csv", block, SUMMARY_TABLE)
+    df = md.read_results(results_dir, "ncap/summary.csv", block, SUMMARY_TABLE)
     return df, list(dict.fromkeys(df.controller))
 
 
@@ -249,7 +243,7 @@ def readme_block(results_dir: Path) -> str:
     """Run count and the avoided / speed reduction / minimum distance table per test."""
     b = "ncap"
     df, ctrls = _ncap_summary(results_dir, b)
-    man = read_json(results_dir, "ncap/summary.manifest.json", b)
+    man = md.read_json(results_dir, "ncap/summary.manifest.json", b)
     tests = df[df.near_miss_valid.isna()]
     rows = []
     for scen, g in tests.groupby("scenario", sort=False):
@@ -269,7 +263,7 @@ def readme_block(results_dir: Path) -> str:
         "Avoided % / mean impact-speed reduction [km/h] / mean minimum distance [m] "
         "(negative: hit):"
     )
-    return paragraphs(runs, caption, md_table(["scenario", *ctrls], rows))
+    return md.paragraphs(runs, caption, md.md_table(["scenario", *ctrls], rows))
 
 
 def phantom_block(results_dir: Path) -> str:
@@ -296,15 +290,15 @@ def phantom_block(results_dir: Path) -> str:
         "pedestrians already in the corridor, so it misses fast far-side crossers and brakes for "
         "pedestrians that have just crossed ahead."
     )
-    return paragraphs(md_table(["near miss", *ctrls], rows), text)
+    return md.paragraphs(md.md_table(["near miss", *ctrls], rows), text)
 
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: brake activations on the valid near misses."""
-    summ = read_results(results_dir, "ncap/summary.csv", "headline", SUMMARY_TABLE)
+    summ = md.read_results(results_dir, "ncap/summary.csv", "headline", SUMMARY_TABLE)
     nm = summ[summ.near_miss_valid.notna()]
     by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
-    return headline(
+    return md.headline(
         "brake activations on valid near misses (phantom braking)",
         ", ".join(
             f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"

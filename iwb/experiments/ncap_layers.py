@@ -42,7 +42,7 @@ import pandas as pd
 
 from iwb.batch import RUN_TABLE, BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
-from iwb.experiments.markdown import captioned, md_table
+from iwb.experiments import markdown as md
 from iwb.experiments.ncap_protocol import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import batches_line
@@ -299,11 +299,11 @@ def readme_part(path: Path, ctrls: list[str]) -> list[str]:
             [f"{scen}: {var}{tag}", str(int(r.cells.iloc[0]))]
             + [f"{int(r.passed[c])}" if c in r.index else "" for c in lc]
         )
-    return captioned(
+    return md.captioned(
         "Robustness layers (`results/ncap/layers.csv`; every standard-range cell with each "
         "perturbation; cells passing the calculator's criterion: +3 km/h and start -25 % not "
         "red, -2 km/h and heading same or better than the standard cell within 2 km/h; a "
         "layer earns 1/10 of the matrix's robustness points when all its cells pass, only "
         "with >= 50 % of the standard points; mirrored headings outside the points):",
-        md_table(["scenario: variant", "cells", *lc], lrows),
+        md.md_table(["scenario: variant", "cells", *lc], lrows),
     )

@@ -36,13 +36,7 @@ import pandas as pd
 
 from iwb.batch import RUN_TABLE
 from iwb.experiments import fcw, ncap_layers
-from iwb.experiments.markdown import (
-    captioned,
-    headline,
-    md_table,
-    num,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.experiments.ncap_protocol import (
     COLOURS,
     EXTENDED_BANDS,
@@ -339,7 +333,7 @@ def _points_table(pts: pd.DataFrame, ctrls: list[str]) -> str:
         ]
         r0 = g.iloc[0]
         bold = "**" if mat == "total" else ""
-        avail = f"{num(r0.standard_max)} + {num(r0.extended_max)}"
+        avail = f"{md.num(r0.standard_max)} + {md.num(r0.extended_max)}"
         if rob:
             avail += f" + {r0.robustness_simulable_max:.3g} (of {r0.robustness_max:.3g})"
         rows.append(
@@ -349,7 +343,7 @@ def _points_table(pts: pd.DataFrame, ctrls: list[str]) -> str:
                 *cells,
             ]
         )
-    return md_table(["matrix", "available", *ctrls], rows)
+    return md.md_table(["matrix", "available", *ctrls], rows)
 
 
 def _noise_part(path: Path) -> list[str]:
@@ -363,11 +357,11 @@ def _noise_part(path: Path) -> list[str]:
             [str(cell), str(int(r.runs.iloc[0]))]
             + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
         )
-    return captioned(
+    return md.captioned(
         "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
         "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
         "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
-        md_table(["perception cell", "runs", *lc], lrows),
+        md.md_table(["perception cell", "runs", *lc], lrows),
     )
 
 
@@ -375,7 +369,7 @@ def readme_block(results_dir: Path) -> str:
     """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv), the
     robustness layers (ncap/layers.csv), the sensing-noise layer (ncap/noise_layer.csv) and
     the FCW cells (ncap/fcw.csv), each when present."""
-    pts = read_results(results_dir, "ncap/points.csv", "ncap-points", POINTS_TABLE)
+    pts = md.read_results(results_dir, "ncap/points.csv", "ncap-points", POINTS_TABLE)
     ctrls = list(dict.fromkeys(pts.controller))
     out = [
         _points_table(pts, ctrls),
@@ -397,7 +391,7 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the Euro NCAP 2026 total per controller."""
-    pts = read_results(results_dir, "ncap/points.csv", "headline", POINTS_TABLE)
+    pts = md.read_results(results_dir, "ncap/points.csv", "headline", POINTS_TABLE)
     tot = pts[pts.matrix == "total"]
     rob = "robustness_points" in tot.columns
 
@@ -408,7 +402,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     avail = float(r0.standard_max + r0.extended_max)
     sim = avail + float(r0.robustness_simulable_max if rob else 0)
     full = avail + float(r0.robustness_max if rob else 0)
-    return headline(
+    return md.headline(
         "Euro NCAP 2026 points (standard + extended + robustness), of "
         f"{sim:.3g} simulable ({full:.3g} in the protocol)",
         ", ".join(f"{r.controller} {total(r):.3g}" for r in tot.itertuples()),

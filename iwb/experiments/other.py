@@ -6,13 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from iwb.experiments.markdown import (
-    ReadmeError,
-    headline,
-    md_table,
-    num,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.study import Study
 from iwb.tables import Table, schema
 
@@ -41,15 +35,17 @@ POINTMASS_TABLE = Table(
 def readme_block(results_dir: Path) -> str:
     """Soundness escape counts and the SUMO-free point-mass demo."""
     b = "other"
-    snd = read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index("mode")
-    pm = read_results(results_dir, "pointmass/scenario1_pointmass.csv", b, POINTMASS_TABLE)
+    snd = md.read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index(
+        "mode"
+    )
+    pm = md.read_results(results_dir, "pointmass/scenario1_pointmass.csv", b, POINTMASS_TABLE)
     rows = []
     for mode, label, what in (
         ("sound", "sound region", "colliding pairs"),
         ("thesis", "thesis polygons", "pairs"),
     ):
         if mode not in snd.index:
-            raise ReadmeError(f"generated:{b}: mode {mode} missing from soundness/summary.csv")
+            raise md.ReadmeError(f"generated:{b}: mode {mode} missing from soundness/summary.csv")
         r = snd.loc[mode]
         esc = int(r.escapes)
         share = f" ({esc / int(r.pairs) * 100:.2f} %)" if esc else ""
@@ -88,22 +84,24 @@ def readme_block(results_dir: Path) -> str:
         [
             f"`make demo` (point mass, {len(iwb)} cases)",
             f"contacts: {int(iwb.contact.sum())} with IWB, {int(none.contact.sum())} "
-            f"without; min distance {lo.min_distance_m:.2f} m ({num(lo.v_car_kmh)} km/h) to "
-            f"{hi.min_distance_m:.2f} m ({num(hi.v_car_kmh)} km/h, {num(hi.v_ped_mps)} m/s "
+            f"without; min distance {lo.min_distance_m:.2f} m ({md.num(lo.v_car_kmh)} km/h) to "
+            f"{hi.min_distance_m:.2f} m ({md.num(hi.v_car_kmh)} km/h, {md.num(hi.v_ped_mps)} m/s "
             "pedestrian)",
         ]
     )
-    return md_table(["what", "figure"], rows)
+    return md.md_table(["what", "figure"], rows)
 
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: the colliding pairs the sound region misses."""
     b = "headline"
-    snd = read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index("mode")
+    snd = md.read_results(results_dir, "soundness/summary.csv", b, SOUNDNESS_TABLE).set_index(
+        "mode"
+    )
     if "sound" not in snd.index:
-        raise ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
+        raise md.ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
     s = snd.loc["sound"]
-    return headline(
+    return md.headline(
         "sound Information region: colliding pairs it misses",
         f"{int(s.escapes):,} of {int(s.pairs):,}",
         "Other measurements",

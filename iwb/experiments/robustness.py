@@ -48,12 +48,7 @@ from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
-from iwb.experiments.markdown import (
-    headline,
-    md_table,
-    num,
-    read_results,
-)
+from iwb.experiments import markdown as md
 from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
@@ -724,7 +719,7 @@ def _target_rows(sm: pd.DataFrame, rel: pd.DataFrame, brk: pd.DataFrame) -> list
             [
                 "collision probability calibrated (constant-velocity pedestrians, bins with "
                 f">= {MIN_BIN_STEPS} steps)",
-                f"+-{num(CALIBRATION_TOL)}",
+                f"+-{md.num(CALIBRATION_TOL)}",
                 f"worst bin {worst.bin}: p {worst.mean_p:.3f}, contact fraction "
                 f"{worst.contact_fraction:.3f} ({int(worst.steps):,} steps)",
                 verdict(g <= CALIBRATION_TOL, f"{g:.3f} off"),
@@ -737,8 +732,8 @@ def _target_rows(sm: pd.DataFrame, rel: pd.DataFrame, brk: pd.DataFrame) -> list
             [
                 f"{r.controller}: smallest latency / sigma with a collision",
                 "",
-                f"latency: {'none up to 300 ms' if pd.isna(lat) else f'{num(lat)} ms'}; "
-                f"sigma: {'none up to 0.5 m' if pd.isna(sig) else f'{num(sig)} m'}",
+                f"latency: {'none up to 300 ms' if pd.isna(lat) else f'{md.num(lat)} ms'}; "
+                f"sigma: {'none up to 0.5 m' if pd.isna(sig) else f'{md.num(sig)} m'}",
                 "",
             ]
         )
@@ -761,14 +756,14 @@ def _cell_table(sm: pd.DataFrame) -> str:
             [
                 str(cell),
                 str(r0.source),
-                f"{num(r0.latency_ms)} ms",
-                f"{num(r0.sigma_m)} m",
-                f"{num(r0.rate_hz)} Hz",
-                num(r0.p_detect),
+                f"{md.num(r0.latency_ms)} ms",
+                f"{md.num(r0.sigma_m)} m",
+                f"{md.num(r0.rate_hz)} Hz",
+                md.num(r0.p_detect),
                 *cells,
             ]
         )
-    return md_table(head, table)
+    return md.md_table(head, table)
 
 
 def readme_block(results_dir: Path) -> str:
@@ -776,11 +771,11 @@ def readme_block(results_dir: Path) -> str:
     every controller, the calibration of the collision probability) and the headline table
     (avoided % and phantom activations per perception cell and controller)."""
     b = "robustness"
-    sm = read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
-    brk = read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
-    rel = read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
-    runs = read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
-    out = [md_table(["target", "goal", "measured", ""], _target_rows(sm, rel, brk)), ""]
+    sm = md.read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
+    brk = md.read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
+    rel = md.read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
+    runs = md.read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
+    out = [md.md_table(["target", "goal", "measured", ""], _target_rows(sm, rel, brk)), ""]
     seeds = int(runs.noise_seed.max())
     n_acc = int(sm.accident_runs.max())
     n_nm = int(sm.near_miss_runs.max())
@@ -795,9 +790,9 @@ def readme_block(results_dir: Path) -> str:
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: iwb_robust's collisions inside the target envelope."""
-    sm = read_results(results_dir, "robustness/summary.csv", "headline", SUMMARY_TABLE)
+    sm = md.read_results(results_dir, "robustness/summary.csv", "headline", SUMMARY_TABLE)
     tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
-    return headline(
+    return md.headline(
         "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
         f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
         "Imperfect knowledge",

@@ -35,14 +35,7 @@ import pandas as pd
 from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.units import kmh_to_mps, mps_to_kmh
-from iwb.experiments.markdown import (
-    headline,
-    md_table,
-    num,
-    paragraphs,
-    read_results,
-    results_file,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
@@ -581,7 +574,7 @@ UNWARRANTED_PER_H = 2.0
 
 def _verdict(value: float, target: float) -> str:
     """``met`` or by how much a target is missed."""
-    return "met" if value <= target else f"missed by {num(value - target)}"
+    return "met" if value <= target else f"missed by {md.num(value - target)}"
 
 
 def _target_rows(df: pd.DataFrame) -> list[list[str]]:
@@ -594,8 +587,9 @@ def _target_rows(df: pd.DataFrame) -> list[list[str]]:
             rows.append(
                 [
                     f"unwarranted activations per hour, iwb_route, {where}",
-                    f"<= {num(UNWARRANTED_PER_H)}",
-                    f"{num(u)} ({int(r.unwarranted['iwb_route'])} in {r.hours['iwb_route']:.2f} h)",
+                    f"<= {md.num(UNWARRANTED_PER_H)}",
+                    f"{md.num(u)} ({int(r.unwarranted['iwb_route'])} in "
+                    f"{r.hours['iwb_route']:.2f} h)",
                     _verdict(u, UNWARRANTED_PER_H),
                 ]
             )
@@ -640,11 +634,11 @@ def _per_controller(df: pd.DataFrame) -> list[list[str]]:
                     f"{int(r.egos)} ({int(r.not_left)})",
                     f"{r.hours:.2f}",
                     str(int(r.activations)),
-                    f"{int(r.unwarranted)} ({num(float(r.unwarranted_per_h))}/h)",
+                    f"{int(r.unwarranted)} ({md.num(float(r.unwarranted_per_h))}/h)",
                     f"{int(r.contacts_moving)} / {int(r.frontal_contacts)}",
-                    num(float(r.max_impact_kmh)),
+                    md.num(float(r.max_impact_kmh)),
                     str(int(r.vehicle_collisions)),
-                    num(float(r.time_lost_s_per_h)),
+                    md.num(float(r.time_lost_s_per_h)),
                 ]
             )
     return per
@@ -654,9 +648,9 @@ def readme_block(results_dir: Path) -> str:
     """The real-traffic targets (measured, met or missed by how much) and the per-controller
     table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
     b = "traffic"
-    df = read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
-    md = results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
-    suite = next((ln for ln in md.splitlines() if ln.startswith("Suite:")), "")
+    df = md.read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
+    summary = md.results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
+    suite = next((ln for ln in summary.splitlines() if ln.startswith("Suite:")), "")
     df["where"] = df.network + " / " + df.ped_model
     head = ["target", "goal", "measured", ""]
     per_head = [
@@ -671,17 +665,17 @@ def readme_block(results_dir: Path) -> str:
         "vehicle collisions",
         "time lost s/h",
     ]
-    return paragraphs(
+    return md.paragraphs(
         f"{suite} Targets:",
-        md_table(head, _target_rows(df)),
+        md.md_table(head, _target_rows(df)),
         "Per controller (`results/traffic/summary.csv`, one row per ego in `egos.csv`):",
-        md_table(per_head, _per_controller(df)),
+        md.md_table(per_head, _per_controller(df)),
     )
 
 
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline row: frontal contacts while moving per network and controller."""
-    tr = read_results(results_dir, "traffic/summary.csv", "headline", SUMMARY_TABLE)
+    tr = md.read_results(results_dir, "traffic/summary.csv", "headline", SUMMARY_TABLE)
     tr["where"] = tr.network + " / " + tr.ped_model
     cells = []
     for where, g in tr.groupby("where", sort=True):
@@ -689,7 +683,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
         cells.append(
             f"{where} {' / '.join(str(int(r[c])) for c in ('iwb', 'iwb_route', 'none') if c in r)}"
         )
-    return headline(
+    return md.headline(
         "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
         "; ".join(cells),
         "Real SUMO traffic",

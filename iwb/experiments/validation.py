@@ -19,18 +19,7 @@ import pandas as pd
 
 from iwb.batch import RUN_TABLE, BatchReport, model_version, run_batch, specs_for, sumo_version
 from iwb.experiments import THESIS_BRAKING_M, calibration
-from iwb.experiments.markdown import (
-    collisions_of,
-    md_table,
-    num,
-    paragraphs,
-    read_json,
-    read_results,
-    read_toml,
-    section_link,
-    span,
-    uniq,
-)
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, load_scenario
 from iwb.study import Study
@@ -242,15 +231,15 @@ def summary_markdown(out_dir: Path) -> str:
 def readme_block(results_dir: Path) -> str:
     """Validation table (scenario 1, sudden changes, scenario 2) and the scenario-1 notes."""
     b = "validation"
-    s1 = read_results(results_dir, "scenario1_min_distance.csv", b, RUN_TABLE)
-    sc = read_results(results_dir, "sudden_changes.csv", b, RUN_TABLE)
-    cmp_ = read_results(results_dir, "sudden_changes_comparison.csv", b, COMPARISON_TABLE)
-    s2 = read_results(results_dir, "scenario2_min_distance.csv", b, RUN_TABLE)
-    straight = read_results(
+    s1 = md.read_results(results_dir, "scenario1_min_distance.csv", b, RUN_TABLE)
+    sc = md.read_results(results_dir, "sudden_changes.csv", b, RUN_TABLE)
+    cmp_ = md.read_results(results_dir, "sudden_changes_comparison.csv", b, COMPARISON_TABLE)
+    s2 = md.read_results(results_dir, "scenario2_min_distance.csv", b, RUN_TABLE)
+    straight = md.read_results(
         results_dir, "calibration/braking_straight.csv", b, calibration.STRAIGHT_TABLE
     )
-    prof = read_toml(results_dir, "calibration/sumo_ego.toml", b)
-    man = read_json(results_dir, "scenario1_min_distance.manifest.json", b)
+    prof = md.read_toml(results_dir, "calibration/sumo_ego.toml", b)
+    man = md.read_json(results_dir, "scenario1_min_distance.manifest.json", b)
     cases = sum(len(d[d.controller == "iwb"]) for d in (s1, sc, s2))
     head = [
         "experiment",
@@ -264,12 +253,12 @@ def readme_block(results_dir: Path) -> str:
         f"the distracted driver (`none`) on the same {cases} cases:"
     )
     rows = _validation_rows(s1, sc, cmp_, s2)
-    return paragraphs(intro, md_table(head, rows), _validation_notes(s1, s2, straight, prof))
+    return md.paragraphs(intro, md.md_table(head, rows), _validation_notes(s1, s2, straight, prof))
 
 
 def _sudden_cell(sc: pd.DataFrame, cmp_: pd.DataFrame) -> str:
     """IWB's collisions in the sudden-change cases, with how many were unavoidable."""
-    n_iwb, n_sc = collisions_of(sc, "iwb")
+    n_iwb, n_sc = md.collisions_of(sc, "iwb")
     hit = cmp_[cmp_.collision_iwb == 1]
     unavoidable = int(hit.unavoidable.sum())
     if n_iwb == 0:
@@ -294,32 +283,33 @@ def _validation_rows(
     lo2, hi2 = i2.loc[i2.min_distance_m.idxmin()], i2.loc[i2.min_distance_m.idxmax()]
     return [
         [
-            f"scenario 1, straight road (car {span(i1.car_speed_kmh)} km/h x pedestrian "
-            f"{span(i1.ped_speed_mps)} m/s x near/far side)",
+            f"scenario 1, straight road (car {md.span(i1.car_speed_kmh)} km/h x pedestrian "
+            f"{md.span(i1.ped_speed_mps)} m/s x near/far side)",
             str(len(s1)),
-            "{}/{}".format(*collisions_of(s1, "none")),
-            "**{}/{}**".format(*collisions_of(s1, "iwb")),
-            f"{lo1.min_distance_m:.2f} m ({num(lo1.car_speed_kmh)} km/h) ... "
-            f"{hi1.min_distance_m:.2f} m ({num(hi1.car_speed_kmh)} km/h)",
+            "{}/{}".format(*md.collisions_of(s1, "none")),
+            "**{}/{}**".format(*md.collisions_of(s1, "iwb")),
+            f"{lo1.min_distance_m:.2f} m ({md.num(lo1.car_speed_kmh)} km/h) ... "
+            f"{hi1.min_distance_m:.2f} m ({md.num(hi1.car_speed_kmh)} km/h)",
         ],
         [
-            f"sudden changes (speed {'/'.join(num(v) for v in uniq(cmp_.change_speed_mps))} "
-            f"m/s, turn {'/'.join(num(v) for v in uniq(cmp_.change_angle_deg))} deg, "
-            f"{' or '.join(f'{v:.1f}' for v in uniq(cmp_.change_ttc_s))} s before the conflict)",
+            f"sudden changes (speed {'/'.join(md.num(v) for v in md.uniq(cmp_.change_speed_mps))} "
+            f"m/s, turn {'/'.join(md.num(v) for v in md.uniq(cmp_.change_angle_deg))} deg, "
+            f"{' or '.join(f'{v:.1f}' for v in md.uniq(cmp_.change_ttc_s))} s before the conflict)",
             str(len(sc)),
-            "{}/{}".format(*collisions_of(sc, "none")),
+            "{}/{}".format(*md.collisions_of(sc, "none")),
             _sudden_cell(sc, cmp_),
             "",
         ],
         [
-            f"scenario 2, ring curves R = {span(i2.radius_m)} m, pedestrian "
-            f"{'/'.join(num(v) for v in uniq(i2.ped_speed_mps))} m/s",
+            f"scenario 2, ring curves R = {md.span(i2.radius_m)} m, pedestrian "
+            f"{'/'.join(md.num(v) for v in md.uniq(i2.ped_speed_mps))} m/s",
             str(len(s2)),
-            "{}/{}".format(*collisions_of(s2, "none")),
-            "**{}/{}**".format(*collisions_of(s2, "iwb")),
-            f"{lo2.min_distance_m:.2f} m (R = {num(lo2.radius_m)}, {num(lo2.car_speed_kmh)} km/h)"
-            f" ... {hi2.min_distance_m:.2f} m (R = {num(hi2.radius_m)}, "
-            f"{num(hi2.car_speed_kmh)} km/h)",
+            "{}/{}".format(*md.collisions_of(s2, "none")),
+            "**{}/{}**".format(*md.collisions_of(s2, "iwb")),
+            f"{lo2.min_distance_m:.2f} m (R = {md.num(lo2.radius_m)}, "
+            f"{md.num(lo2.car_speed_kmh)} km/h)"
+            f" ... {hi2.min_distance_m:.2f} m (R = {md.num(hi2.radius_m)}, "
+            f"{md.num(hi2.car_speed_kmh)} km/h)",
         ],
     ]
 
@@ -333,7 +323,8 @@ def _validation_notes(
     by_v = i1.groupby("car_speed_kmh").min_distance_m
     stats = pd.DataFrame({"min": by_v.min(), "median": by_v.median(), "max": by_v.max()})
     parts = [
-        f"{num(v)}{' km/h' if k == 0 else ':'} {r['min']:.3f} / {r['median']:.3f} / {r['max']:.3f}"
+        f"{md.num(v)}{' km/h' if k == 0 else ':'} "
+        f"{r['min']:.3f} / {r['median']:.3f} / {r['max']:.3f}"
         for k, (v, r) in enumerate(stats.iterrows())
     ]
     bound = straight.set_index("speed_kmh").thesis_distance_m * (gamma_s - 1.0)
@@ -347,34 +338,34 @@ def _validation_notes(
     )
     d_fast, d_slow = float(fast.min_distance_m.min()), float(slow.min_distance_m.max())
     t_fast, t_slow = float(fast.t_brake_s.max()), float(slow.t_brake_s.min())
-    v_slow, v_fast = num(slow.ped_speed_mps.iloc[0]), num(fast.ped_speed_mps.iloc[0])
+    v_slow, v_fast = md.num(slow.ped_speed_mps.iloc[0]), md.num(fast.ped_speed_mps.iloc[0])
     reserve = f"{(gamma_s - 1.0) * 100:.0f} %"
     thesis_at = [v for v in (40.0, 60.0) if v in bound.index]
-    thesis_txt = " and ".join(f"< {bound[v]:.2f} m at {num(v)} km/h" for v in thesis_at)
+    thesis_txt = " and ".join(f"< {bound[v]:.2f} m at {md.num(v)} km/h" for v in thesis_at)
     if over_v.empty:
         exceed = "ours stay within that bound at every car speed"
     else:
         exceed = (
             "ours exceed that bound for pedestrians up to "
-            f"{' / '.join(num(x) for x in over_v)} m/s at "
-            f"{' / '.join(num(v) for v in over_v.index)} km/h"
+            f"{' / '.join(md.num(x) for x in over_v)} m/s at "
+            f"{' / '.join(md.num(v) for v in over_v.index)} km/h"
         )
     later = "later" if t_fast > t_slow else "no later"
     i2_pos = "all positive" if float(i2.min_distance_m.min()) > 0 else "not all positive"
     notes = (
         f"Scenario 1 per car speed (min / median / max of the minimum distance, m): "
         f"{'; '.join(parts)}. The thesis found {thesis_txt} ({reserve} of the braking distance, "
-        f"from gamma_s = {num(gamma_s)}); {exceed}, and unlike the thesis's they depend on the "
+        f"from gamma_s = {md.num(gamma_s)}); {exceed}, and unlike the thesis's they depend on the "
         f"pedestrian's speed (fast pedestrians leave {d_fast:.2f} m, slow ones up to "
-        f"{d_slow:.2f} m at {num(v_top)} km/h). The reason, from the per-step logs at "
-        f"{num(v_top)} km/h: a {v_slow} m/s pedestrian is still in the lane when the car stops, "
+        f"{d_slow:.2f} m at {md.num(v_top)} km/h). The reason, from the per-step logs at "
+        f"{md.num(v_top)} km/h: a {v_slow} m/s pedestrian is still in the lane when the car stops, "
         f"so the gap is the {reserve} braking reserve of gamma_s ({d_slow:.2f} m at standstill); "
         f"a {v_fast} m/s pedestrian crosses in front of the car while it is still braking, IWB "
         f"triggers {later} ({t_fast:.2f} s instead of {t_slow:.2f} s) because its Braking "
         f"prediction already misses the passing pedestrian, and the closest approach "
         f"({d_fast:.2f} m) happens then, before the car stops. Scenario 2's distances grow with "
         f"speed and, for the pedestrian from outside the curve, with the radius; {i2_pos} with "
-        f"the {num(prof['m_curve_m'])} m cornering margin."
+        f"the {md.num(prof['m_curve_m'])} m cornering margin."
     )
     return notes
 
@@ -382,18 +373,18 @@ def _validation_notes(
 def headline_rows(results_dir: Path) -> list[list[str]]:
     """README.md's headline rows: collisions without and with IWB per validation grid."""
     rows = []
-    val = section_link("Validation")
+    val = md.section_link("Validation")
     for rel, what in (
         ("scenario1_min_distance.csv", "scenario 1, straight road"),
         ("sudden_changes.csv", "sudden changes (thesis 4.2)"),
         ("scenario2_min_distance.csv", "scenario 2, curves"),
     ):
-        df = read_results(results_dir, rel, "headline", RUN_TABLE)
+        df = md.read_results(results_dir, rel, "headline", RUN_TABLE)
         rows.append(
             [
                 f"collisions without -> with IWB, {what}",
-                "{}/{}".format(*collisions_of(df, "none"))
-                + " -> **{}/{}**".format(*collisions_of(df, "iwb")),
+                "{}/{}".format(*md.collisions_of(df, "none"))
+                + " -> **{}/{}**".format(*md.collisions_of(df, "iwb")),
                 val,
             ]
         )
