@@ -548,12 +548,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="bench",
-    make="bench",
-    folder="bench",
-    tables=(BENCH_TABLE,),
-    blocks={"bench": readme_block},
-    headline=headline_rows,
+    "bench", tables=(BENCH_TABLE,), blocks={"bench": readme_block}, headline=headline_rows
 )
 """The performance figures."""
 

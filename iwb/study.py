@@ -248,18 +248,24 @@ def to_csv_atomic(df: Any, path: Path, **kwargs: Any) -> None:
 
 @dataclass(frozen=True, eq=False)
 class Study:
-    """The one shape of a study of :mod:`iwb.experiments` (docs/README.md "Results"): its
-    ``name``, the ``make`` target that runs it, the ``folder`` of its files under
-    ``results/``, the ``tables`` it writes (schemas declared next to their writers), the
-    ``blocks`` of results/README.md it renders (marker name -> markdown of ``results_dir``) and
-    its ``headline`` rows of README.md's table (result, figure, link)."""
+    """The one shape of a study of :mod:`iwb.experiments` (docs/README.md "Layout"): its
+    ``name``, the ``tables`` it writes (schemas declared next to their writers), the ``blocks``
+    of results/README.md it renders (marker name -> markdown of a results folder), its
+    ``headline`` rows of README.md's table (result, figure, link), the ``make`` target that
+    runs it and the ``folder`` of its files under ``results/`` (both default to the name;
+    ``"."``: ``results/`` itself)."""
 
     name: str
-    make: str
-    folder: str
     tables: tuple[Table, ...] = ()
     blocks: Mapping[str, Callable[[Path], str]] = field(default_factory=dict)
     headline: Callable[[Path], list[list[str]]] | None = None
+    make: str = ""
+    folder: str = ""
+
+    def __post_init__(self) -> None:
+        for attr in ("make", "folder"):  # both default to the name
+            if not getattr(self, attr):
+                object.__setattr__(self, attr, self.name)
 
     def table(self, name: str) -> Table:
         """The schema of the table file ``name``."""

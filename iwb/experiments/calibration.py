@@ -393,10 +393,8 @@ def calibration_summary(
 def readme_block(results_dir: Path) -> str:
     """Straight-braking table, cubic fit, curve slopes and factor of safety."""
     b = "calibration"
-    st = md.read_results(results_dir, "calibration/braking_straight.csv", b, STRAIGHT_TABLE)
-    curve = md.read_results(results_dir, "calibration/braking_curve.csv", b, CURVE_TABLE)
-    slopes = md.read_results(results_dir, "calibration/curve_slopes.csv", b, SLOPES_TABLE)
-    fos = md.read_results(results_dir, "calibration/factor_of_safety.csv", b, FOS_TABLE)
+    tables = (STRAIGHT_TABLE, CURVE_TABLE, SLOPES_TABLE, FOS_TABLE)
+    st, curve, slopes, fos = md.read_tables(results_dir, "calibration", b, *tables)
     prof = md.read_toml(results_dir, "calibration/sumo_ego.toml", b)
     summary = md.results_file(results_dir, "calibration/SUMMARY.md", b).read_text()
     m = re.search(r"Cubic fit .*\(thesis: ([^)]*)\)", summary)
@@ -441,10 +439,9 @@ def readme_block(results_dir: Path) -> str:
 
 
 STUDY = Study(
-    name="calibration",
-    make="calibrate",
-    folder="calibration",
+    "calibration",
     tables=(STRAIGHT_TABLE, CURVE_TABLE, SLOPES_TABLE, FOS_TABLE),
     blocks={"calibration": readme_block},
+    make="calibrate",
 )
 """The SUMO ego's braking calibration (thesis section 3.1)."""

@@ -308,6 +308,14 @@ LHS_TABLE = dataclasses.replace(RUN_TABLE, name="lhs.csv", missing="empty")
 SOBOL_TABLE = dataclasses.replace(RUN_TABLE, name="sobol.csv", missing="empty")
 """The Saltelli design's runs."""
 DESIGN_TABLES = {t.name: t for t in (LHS_TABLE, SOBOL_TABLE)}
+INDICES_TABLE = Table(
+    "indices.csv",
+    schema(
+        "output:str factor:str method:str S1:float S1_conf:float ST:float ST_conf:float "
+        "delta:float delta_conf:float"
+    ),
+)
+"""Sensitivity indices per output, factor and method."""
 
 
 def _run(
@@ -377,16 +385,6 @@ def run_doe(
         raise ValueError(f"the Saltelli base sample N must be a power of 2, got {size.sobol_n}")
     with study_lock(out_dir, "doe"):
         return _run_doe(out_dir, size, workers, scheduler, dask, progress)
-
-
-INDICES_TABLE = Table(
-    "indices.csv",
-    schema(
-        "output:str factor:str method:str S1:float S1_conf:float ST:float ST_conf:float "
-        "delta:float delta_conf:float"
-    ),
-)
-"""Sensitivity indices per output, factor and method."""
 
 
 def _run_doe(
@@ -500,13 +498,7 @@ def readme_block(results_dir: Path) -> str:
     )
 
 
-STUDY = Study(
-    name="doe",
-    make="doe",
-    folder="doe",
-    tables=(LHS_TABLE, SOBOL_TABLE, INDICES_TABLE),
-    blocks={"doe": readme_block},
-)
+STUDY = Study("doe", tables=(LHS_TABLE, SOBOL_TABLE, INDICES_TABLE), blocks={"doe": readme_block})
 """Design of experiments and sensitivity indices."""
 
 

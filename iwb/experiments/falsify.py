@@ -700,11 +700,7 @@ def readme_block(results_dir: Path) -> str:
 
 
 STUDY = Study(
-    name="falsify",
-    make="falsify",
-    folder="falsify",
-    tables=(TPE_TABLE, RANDOM_TABLE, WORST_TABLE),
-    blocks={"falsify": readme_block},
+    "falsify", tables=(TPE_TABLE, RANDOM_TABLE, WORST_TABLE), blocks={"falsify": readme_block}
 )
 """Falsification: search for the worst cases."""
 

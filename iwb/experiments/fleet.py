@@ -711,9 +711,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="fleet",
-    make="fleet",
-    folder="fleet",
+    "fleet",
     tables=(TRIPS_TABLE, EQUIPPED_TABLE, ENCOUNTERS_TABLE, ROW_TABLE, SIMS_TABLE, LEVELS_TABLE),
     blocks={"fleet": readme_block},
     headline=headline_rows,

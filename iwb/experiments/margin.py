@@ -208,13 +208,7 @@ def readme_block(results_dir: Path) -> str:
     )
 
 
-STUDY = Study(
-    name="margin",
-    make="margin",
-    folder="falsify",
-    tables=(MARGIN_TABLE,),
-    blocks={"margin": readme_block},
-)
+STUDY = Study("margin", tables=(MARGIN_TABLE,), blocks={"margin": readme_block}, folder="falsify")
 """The straight-road margin study."""
 
 

@@ -40,6 +40,11 @@ def read_results(results_dir: Path, rel: str, block: str, table: Table) -> pd.Da
     return table.read(results_file(results_dir, rel, block))
 
 
+def read_tables(results_dir: Path, folder: str, block: str, *tables: Table) -> list[pd.DataFrame]:
+    """The committed ``tables`` of the study folder ``folder`` under ``results_dir``."""
+    return [read_results(results_dir, f"{folder}/{t.name}", block, t) for t in tables]
+
+
 def read_json(results_dir: Path, rel: str, block: str) -> dict[str, Any]:
     data: dict[str, Any] = json.loads(results_file(results_dir, rel, block).read_text())
     return data

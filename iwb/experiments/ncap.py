@@ -19,7 +19,9 @@ per cell, scenario and controller: :mod:`iwb.experiments.ncap_points` (``cells.c
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -239,21 +241,35 @@ def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str
     return df, list(dict.fromkeys(df.controller))
 
 
+def _scenario_rows(
+    df: pd.DataFrame,
+    ctrls: list[str],
+    label: Callable[[Any, pd.DataFrame], str],
+    cell: Callable[[pd.DataFrame, str], str],
+) -> list[list[str]]:
+    """One table row per scenario of ``df`` (in order): its ``label`` and a ``cell`` per
+    controller (of the scenario's rows indexed by controller)."""
+    rows = []
+    for scen, g in df.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        rows.append([label(scen, g), *(cell(r, c) for c in ctrls)])
+    return rows
+
+
 def readme_block(results_dir: Path) -> str:
     """Run count and the avoided / speed reduction / minimum distance table per test."""
     b = "ncap"
     df, ctrls = _ncap_summary(results_dir, b)
     man = md.read_json(results_dir, "ncap/summary.manifest.json", b)
-    tests = df[df.near_miss_valid.isna()]
-    rows = []
-    for scen, g in tests.groupby("scenario", sort=False):
-        r = g.set_index("controller")
-        cells = [
+    rows = _scenario_rows(
+        df[df.near_miss_valid.isna()],
+        ctrls,
+        lambda scen, g: f"{scen} ({int(g.tests.iloc[0])})",
+        lambda r, c: (
             f"{r.avoided_pct[c]:.0f} % / {r.mean_speed_reduction_kmh[c]:.1f} / "
             f"{r.mean_min_distance_m[c]:.2f}"
-            for c in ctrls
-        ]
-        rows.append([f"{scen} ({int(g.tests.iloc[0])})", *cells])
+        ),
+    )
     runs = (
         f"{man['runs']} runs, {man['failed']} failed; `results/ncap/<scenario>.csv`, "
         "`summary.csv`, `SUMMARY.md`, `ncap.png`; Euro NCAP 2026 colours and points below. "
@@ -271,15 +287,15 @@ def phantom_block(results_dir: Path) -> str:
     b = "phantom"
     df, ctrls = _ncap_summary(results_dir, b)
     nm = df[df.near_miss_valid.notna()]
-    rows = []
-    for scen, g in nm.groupby("scenario", sort=False):
-        r = g.set_index("controller")
-        cells = [
+    rows = _scenario_rows(
+        nm,
+        ctrls,
+        lambda scen, g: str(scen),
+        lambda r, c: (
             f"{int(r.activations[c])} / {int(r.near_miss_valid[c])} "
             f"({r.mean_speed_loss_kmh[c]:.1f})"
-            for c in ctrls
-        ]
-        rows.append([str(scen), *cells])
+        ),
+    )
     kerb = nm[(nm.scenario == "nearmiss_kerb") & (nm.activations > 0)]
     ttc = [c[3:] for c in kerb.controller if c.startswith("ttc")]
     thr = f" ({' s and '.join(ttc)} s thresholds)" if ttc else ""
@@ -310,9 +326,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="ncap",
-    make="ncap",
-    folder="ncap",
+    "ncap",
     tables=(RUN_TABLE, SUMMARY_TABLE),
     blocks={"ncap": readme_block, "phantom": phantom_block},
     headline=headline_rows,

@@ -411,12 +411,12 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="ncap_points",
-    make="ncap",
-    folder="ncap",
+    "ncap_points",
     tables=(CELLS_TABLE, POINTS_TABLE, NOISE_TABLE, ncap_layers.LAYERS_TABLE, fcw.FCW_TABLE),
     blocks={"ncap-points": readme_block},
     headline=headline_rows,
+    make="ncap",
+    folder="ncap",
 )
 """Euro NCAP 2026 points of the suite's tables."""
 

@@ -109,11 +109,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="other",
-    make="soundness",
-    folder="soundness",
+    "other",
     tables=(SOUNDNESS_TABLE, ROBUST_SOUNDNESS_TABLE, POINTMASS_TABLE),
     blocks={"other": readme_block},
     headline=headline_rows,
+    make="soundness",
+    folder="soundness",
 )
 """Soundness escape counts and the point-mass demo."""

@@ -771,10 +771,8 @@ def readme_block(results_dir: Path) -> str:
     every controller, the calibration of the collision probability) and the headline table
     (avoided % and phantom activations per perception cell and controller)."""
     b = "robustness"
-    sm = md.read_results(results_dir, "robustness/summary.csv", b, SUMMARY_TABLE)
-    brk = md.read_results(results_dir, "robustness/breakdown.csv", b, BREAKDOWN_TABLE)
-    rel = md.read_results(results_dir, "robustness/reliability.csv", b, RELIABILITY_TABLE)
-    runs = md.read_results(results_dir, "robustness/runs.csv", b, RUNS_TABLE)
+    tables = (SUMMARY_TABLE, BREAKDOWN_TABLE, RELIABILITY_TABLE, RUNS_TABLE)
+    sm, brk, rel, runs = md.read_tables(results_dir, "robustness", b, *tables)
     out = [md.md_table(["target", "goal", "measured", ""], _target_rows(sm, rel, brk)), ""]
     seeds = int(runs.noise_seed.max())
     n_acc = int(sm.accident_runs.max())
@@ -800,9 +798,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="robustness",
-    make="robustness",
-    folder="robustness",
+    "robustness",
     tables=(RUNS_TABLE, SUMMARY_TABLE, BREAKDOWN_TABLE, RELIABILITY_TABLE),
     blocks={"robustness": readme_block},
     headline=headline_rows,

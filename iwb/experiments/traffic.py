@@ -691,9 +691,7 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="traffic",
-    make="traffic",
-    folder="traffic",
+    "traffic",
     tables=(EGO_ROWS_TABLE, EGOS_TABLE, SUMMARY_TABLE),
     blocks={"traffic": readme_block},
     headline=headline_rows,

@@ -392,11 +392,11 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
 
 
 STUDY = Study(
-    name="validation",
-    make="experiment",
-    folder="",
+    "validation",
     tables=(RUN_TABLE, COMPARISON_TABLE),
     blocks={"validation": readme_block},
     headline=headline_rows,
+    make="experiment",
+    folder=".",
 )
 """The validation grids of thesis chapter 4 (scenarios 1 and 2, sudden changes)."""
