@@ -1,8 +1,8 @@
 """The column schema of every CSV table a study writes, and the one loader that reads them back.
 
-A :class:`Table` is declared next to the code that writes it (docs/README.md "Results"): its
-file name, its columns in the writer's order with their kind (``"str"``, ``"int"``,
-``"float"``, ``"bool"``), which columns a writer adds only sometimes, and how missing values
+A :class:`Table` is declared next to the code that writes it (docs/README.md "Layout"): its
+file name, its columns in the writer's order with their kind (:data:`Kind`, written
+``schema("name:kind ...")``), which columns a writer adds only sometimes, and how missing values
 are spelled. :func:`read_table` reads a file with the table's options and checks the columns
 against the schema; it never converts a column (an integer column with a missing value stays
 pandas' float, as ``pd.read_csv`` makes it), so what is read is what the writer meant and the

@@ -1,5 +1,5 @@
 """Markdown for the generated blocks of README.md and results/README.md (docs/README.md
-"Results"): reading a study's committed files under ``results/`` (a missing one is a
+"Layout"): reading a study's committed files under ``results/`` (a missing one is a
 :class:`ReadmeError` naming the block) and the few formats every block shares. Each study renders
 its own blocks with these (its ``readme_block``); :mod:`iwb.experiments.readme` only loops over
 the studies."""
@@ -16,7 +16,7 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.tables import Table
+from iwb.tables import Table, TableError
 
 RESULTS_TEMPLATE = Path(__file__).with_name("results_template.md")
 """The prose of results/README.md, with an empty marked block for every study's block."""
@@ -29,6 +29,7 @@ class ReadmeError(Exception):
 
 
 def results_file(results_dir: Path, rel: str, block: str) -> Path:
+    """``results_dir / rel``; a missing file is a :class:`ReadmeError` naming ``block``."""
     path = results_dir / rel
     if not path.is_file():
         raise ReadmeError(f"generated:{block}: results file {path} is missing")
@@ -36,8 +37,12 @@ def results_file(results_dir: Path, rel: str, block: str) -> Path:
 
 
 def read_results(results_dir: Path, rel: str, block: str, table: Table) -> pd.DataFrame:
-    """The committed table ``rel`` under ``results_dir``, read as ``table``."""
-    return table.read(results_file(results_dir, rel, block))
+    """The committed table ``rel`` under ``results_dir``, read as ``table`` (one that does not
+    match its schema is a :class:`ReadmeError` too)."""
+    try:
+        return table.read(results_file(results_dir, rel, block))
+    except TableError as exc:
+        raise ReadmeError(f"generated:{block}: {exc}") from None
 
 
 def read_tables(results_dir: Path, folder: str, block: str, *tables: Table) -> list[pd.DataFrame]:
@@ -46,11 +51,13 @@ def read_tables(results_dir: Path, folder: str, block: str, *tables: Table) -> l
 
 
 def read_json(results_dir: Path, rel: str, block: str) -> dict[str, Any]:
+    """The committed JSON file ``rel`` (a manifest)."""
     data: dict[str, Any] = json.loads(results_file(results_dir, rel, block).read_text())
     return data
 
 
 def read_toml(results_dir: Path, rel: str, block: str) -> dict[str, Any]:
+    """The committed TOML file ``rel`` (a calibrated profile)."""
     with results_file(results_dir, rel, block).open("rb") as fh:
         return tomllib.load(fh)
 
@@ -61,14 +68,18 @@ def num(x: float) -> str:
 
 
 def span(values: pd.Series) -> str:
+    """``min..max`` of ``values`` in :func:`num` form."""
     return f"{num(values.min())}..{num(values.max())}"
 
 
 def uniq(values: pd.Series) -> list[float]:
+    """The distinct values, sorted, as floats."""
     return sorted(float(v) for v in values.unique())
 
 
 def md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """A markdown table (an empty cell is a single space)."""
+
     def line(cells: Sequence[str]) -> str:
         return "|" + "|".join(f" {c} " if c else " " for c in cells) + "|"
 
@@ -76,6 +87,7 @@ def md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 
 
 def collisions_of(df: pd.DataFrame, controller: str) -> tuple[int, int]:
+    """(collisions, runs) of ``controller`` in a run table."""
     sub = df[df.controller == controller]
     return int(sub.collision.sum()), len(sub)
 

@@ -101,11 +101,8 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     if "sound" not in snd.index:
         raise md.ReadmeError(f"generated:{b}: mode sound missing from soundness/summary.csv")
     s = snd.loc["sound"]
-    return md.headline(
-        "sound Information region: colliding pairs it misses",
-        f"{int(s.escapes):,} of {int(s.pairs):,}",
-        "Other measurements",
-    )
+    what = "sound Information region: colliding pairs it misses"
+    return md.headline(what, f"{int(s.escapes):,} of {int(s.pairs):,}", "Other measurements")
 
 
 STUDY = Study(

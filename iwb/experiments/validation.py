@@ -274,6 +274,15 @@ def _sudden_cell(sc: pd.DataFrame, cmp_: pd.DataFrame) -> str:
     )
 
 
+def _counts(df: pd.DataFrame) -> list[str]:
+    """Runs, collisions without IWB and (bold) with IWB of a validation grid."""
+    return [
+        str(len(df)),
+        "{}/{}".format(*md.collisions_of(df, "none")),
+        "**{}/{}**".format(*md.collisions_of(df, "iwb")),
+    ]
+
+
 def _validation_rows(
     s1: pd.DataFrame, sc: pd.DataFrame, cmp_: pd.DataFrame, s2: pd.DataFrame
 ) -> list[list[str]]:
@@ -285,9 +294,7 @@ def _validation_rows(
         [
             f"scenario 1, straight road (car {md.span(i1.car_speed_kmh)} km/h x pedestrian "
             f"{md.span(i1.ped_speed_mps)} m/s x near/far side)",
-            str(len(s1)),
-            "{}/{}".format(*md.collisions_of(s1, "none")),
-            "**{}/{}**".format(*md.collisions_of(s1, "iwb")),
+            *_counts(s1),
             f"{lo1.min_distance_m:.2f} m ({md.num(lo1.car_speed_kmh)} km/h) ... "
             f"{hi1.min_distance_m:.2f} m ({md.num(hi1.car_speed_kmh)} km/h)",
         ],
@@ -303,9 +310,7 @@ def _validation_rows(
         [
             f"scenario 2, ring curves R = {md.span(i2.radius_m)} m, pedestrian "
             f"{'/'.join(md.num(v) for v in md.uniq(i2.ped_speed_mps))} m/s",
-            str(len(s2)),
-            "{}/{}".format(*md.collisions_of(s2, "none")),
-            "**{}/{}**".format(*md.collisions_of(s2, "iwb")),
+            *_counts(s2),
             f"{lo2.min_distance_m:.2f} m (R = {md.num(lo2.radius_m)}, "
             f"{md.num(lo2.car_speed_kmh)} km/h)"
             f" ... {hi2.min_distance_m:.2f} m (R = {md.num(hi2.radius_m)}, "
