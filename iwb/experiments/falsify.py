@@ -274,7 +274,8 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     specs = design_specs(points, "falsify_random", FACTORS, t_end_s=t_end_of)
     report = run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
     print(batch_line("falsify random", report), flush=True)
-    df = RANDOM_TABLE.read(out_dir / "random.csv")
+    batch_table = dataclasses.replace(RANDOM_TABLE, columns=RUN_TABLE.columns)  # before draw
+    df = batch_table.read(out_dir / "random.csv")
     keys = [point_key(p, FACTORS) for p in points]
     first = {k: i for i, k in reversed(list(enumerate(keys)))}
     df = df.assign(draw=[first[values_of(r)] for _, r in df.iterrows()])
