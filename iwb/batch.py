@@ -58,6 +58,7 @@ from typing import Any, TypeVar
 
 from iwb.cases import RESULT_COLUMNS, outcome_row, run_case
 from iwb.scenario import CASE_FIELDS, Case, Scenario
+from iwb.tables import Kind, Table, schema
 
 T = TypeVar("T")
 DASK_CONNECT_TIMEOUT_S = 10
@@ -101,6 +102,21 @@ def split_run_id(run_id: str) -> tuple[str, str, str]:
 
 KEY_COLUMNS = ("run_id", "scenario", "controller", *CASE_FIELDS, "seed", "status", "error")
 COLUMNS = (*KEY_COLUMNS, *RESULT_COLUMNS)
+RUN_KINDS: dict[str, Kind] = schema(
+    "run_id:str scenario:str controller:str car_speed_kmh:float ped_speed_mps:float ped_side:str "
+    "ttc_s:float conflict_s_m:float conflict_angle_deg:float impact_offset_m:float "
+    "impact_pct:float ped_walk:str ped_heading_deg:float ped_lateral_start_m:float "
+    "ped_accel_m:float ped_delay_s:float ped_stop_lateral_m:float radius_m:float "
+    "change_ttc_s:float change_speed_mps:float change_angle_deg:float seed:int status:str "
+    "error:str braked:int t_brake_s:float speed_at_brake_kmh:float min_distance_m:float "
+    "min_distance_run_m:float contact:int collision:int impact_speed_kmh:float min_speed_kmh:float "
+    "t_information_s:float t_warning_s:float t_contact_s:float t_stop_s:float end_reason:str "
+    "placement_error_m:float"
+)
+"""The kind of every column of a run table (a new column needs one here)."""
+RUN_TABLE = Table("<scenario>.csv", {c: RUN_KINDS[c] for c in COLUMNS})
+"""A tidy run table (:func:`write_table`): one row per run, :data:`COLUMNS`; a study's copy
+under another name: ``dataclasses.replace(RUN_TABLE, name=...)``."""
 
 
 @dataclass(frozen=True, slots=True, init=False)
@@ -606,6 +622,52 @@ def _keyed(specs: Specs, keys: dict[int, str]) -> Iterator[RunSpec]:
         yield spec
 
 
+def _count_todo(
+    specs: Specs,
+    known: int | None,
+    recorded: set[str],
+    done_ok: set[tuple[str, Any]],
+    keys: dict[int, str] | None,
+    progress: bool,
+    label: str,
+) -> int:
+    """How many runs of ``specs`` (``known`` of them, if known) are not finished with their
+    key in the journal: all of them for a fresh journal, else each looked up (its key, hashed
+    for the look-up, kept in ``keys`` by position when the runs are generated anew)."""
+    if known is not None and not recorded:  # a fresh journal: nothing to look up
+        return known
+    todo_n = 0
+    looked_up = _shown(_iterate(specs), known, progress, f"{label}: journal look-up")
+    for i, s in enumerate(looked_up):
+        if s.run_id in recorded:  # only runs with a record can be done
+            if keys is not None:
+                keys[i] = s.key
+            todo_n += (s.run_id, s.key) not in done_ok
+        else:
+            todo_n += 1
+    return todo_n
+
+
+def _stopped_error(
+    exc: BaseException, table: Path, rows: Iterable[RunSpec], finished: str
+) -> BatchError:
+    """The one-line error of a batch stopped by ``exc`` (Ctrl-C or a BatchError) after
+    ``finished`` runs ("n of m"); what finished is written to ``table`` too when possible (the
+    journal has it either way)."""
+    journal = journal_path(table)
+    try:
+        n_rows, _ = write_table(table, rows, _read_journal(journal)[0])
+        written = f"; {n_rows} finished rows in {table}"
+    except BatchError:  # e.g. a full disk: the journal has the runs
+        written = ""
+    if isinstance(exc, BatchError):
+        return BatchError(f"{exc}{written}")
+    return InterruptedBatchError(
+        f"interrupted: {finished} runs finished now, kept in {journal} "
+        f"with the earlier ones{written}; run the same command again to resume"
+    )
+
+
 def run_batch(
     specs: Specs,
     table: Path,
@@ -636,18 +698,8 @@ def run_batch(
         keys: dict[int, str] = {}
         remember = not isinstance(specs, Sequence)
         known = None if callable(specs) else len(specs)
-        if known is not None and not recorded:  # a fresh journal: nothing to look up
-            todo_n = known
-        else:
-            todo_n = 0
-            looked_up = _shown(_iterate(specs), known, progress, f"{label}: journal look-up")
-            for i, s in enumerate(looked_up):
-                if s.run_id in recorded:  # only runs with a record can be done
-                    if remember:
-                        keys[i] = s.key
-                    todo_n += (s.run_id, s.key) not in done_ok
-                else:
-                    todo_n += 1
+        todo_keys = keys if remember else None
+        todo_n = _count_todo(specs, known, recorded, done_ok, todo_keys, progress, label)
         counts = {"total": 0, "skipped": 0}
 
         def rows_of() -> Iterable[RunSpec]:  # the runs, for the table
@@ -681,18 +733,7 @@ def run_batch(
                 bar.update(1)
         except (KeyboardInterrupt, BatchError) as exc:
             _stop(results, log, bar)
-            # What finished goes into the table too (the journal has it either way).
-            try:
-                n_rows, _ = write_table(table, rows_of(), _read_journal(journal)[0])
-                rows = f"; {n_rows} finished rows in {table}"
-            except BatchError:  # e.g. a full disk: the journal has the runs
-                rows = ""
-            if isinstance(exc, BatchError):
-                raise BatchError(f"{exc}{rows}") from None
-            raise InterruptedBatchError(
-                f"interrupted: {finished} of {todo_n} runs finished now, kept in {journal} "
-                f"with the earlier ones{rows}; run the same command again to resume"
-            ) from None
+            raise _stopped_error(exc, table, rows_of(), f"{finished} of {todo_n}") from None
         finally:
             _stop(results, log, bar)
         n_rows, digest = write_table(table, rows_of(), _read_journal(journal)[0])

@@ -26,6 +26,7 @@ import csv
 import dataclasses
 import json
 import math
+import re
 import resource
 import statistics
 import tempfile
@@ -42,12 +43,15 @@ from iwb.core.controller import IWBController
 from iwb.core.params import STEP_S, IWBConfig, load_profile
 from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps
+from iwb.experiments import markdown as md
 from iwb.scenario import load_scenario
+from iwb.study import Study
 from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import attach
 from iwb.sumo.run import run_closed_loop
+from iwb.tables import Table, schema
 
 Row = tuple[str, float, str]
 
@@ -343,6 +347,13 @@ PARTS: dict[str, Callable[[], list[Row]]] = {
 }
 
 
+BENCH_TABLE = Table(
+    "bench.csv",
+    schema("metric:str value:float unit:str"),
+)
+"""One row per metric."""
+
+
 def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.csv")) -> int:
     """``python -m iwb.bench [--only PART]``: all parts, or one part whose rows replace its
     old rows in ``out``."""
@@ -375,6 +386,171 @@ def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.cs
         w.writerows(table)
     print(f"wrote {out}")
     return 0
+
+
+TARGETS = {
+    "predictor_1ped": "<= 25 us",
+    "predictor_100ped": "<= 1 ms",
+    "closed_loop": "<= 3x",
+    "batch": "< 30 s with 2",
+    "intersection": "> 1x",
+    "robust_1ped": "<= 30 us",
+    "probability": "<= 100 us",
+}
+
+
+def _unit_number(unit: str, pattern: str, block: str) -> str:
+    m = re.search(pattern, unit)
+    if m is None:
+        raise md.ReadmeError(f"generated:{block}: unit {unit!r} does not match {pattern!r}")
+    return m.group(1)
+
+
+Metric = Callable[[str], float]
+"""A bench.csv metric's value by name."""
+
+
+def _on(v: Metric, n: int) -> int:
+    """How many of ``n`` pedestrians pass the Information module."""
+    return round(v(f"predictor_numba_{n}ped_information_on"))
+
+
+def _predictor_rows(v: Metric) -> list[list[str]]:
+    """The predictor's step time with 1, 10 and 100 pedestrians, compiled and numpy."""
+    t = TARGETS
+    return [
+        [
+            "predictor, 1 pedestrian on a collision course (all 3 modules)",
+            f"**{md.us(v('predictor_numba_1ped_median'))} us** median "
+            f"(p95 {round(v('predictor_numba_1ped_p95')):,})",
+            f"{md.us(v('predictor_numpy_1ped_median'))} us",
+            t["predictor_1ped"],
+        ],
+        [
+            f"predictor, 10 pedestrians ({_on(v, 10)} pass Information)",
+            f"{md.us(v('predictor_numba_10ped_median'))} us",
+            f"{md.us(v('predictor_numpy_10ped_median'))} us",
+            "",
+        ],
+        [
+            f"predictor, 100 pedestrians ({_on(v, 100)} pass Information, the rest culled)",
+            f"**{md.us(v('predictor_numba_100ped_median'))} us** "
+            f"(p95 {round(v('predictor_numba_100ped_p95')):,})",
+            f"{md.us(v('predictor_numpy_100ped_median'))} us",
+            t["predictor_100ped"],
+        ],
+    ]
+
+
+def _loop_rows(v: Metric, run_s: str, grid: str, rng: str) -> list[list[str]]:
+    """The closed loop, the batch grid, a worker's memory and the busy intersection."""
+    t = TARGETS
+    return [
+        [
+            f"closed loop, scenario-1 run of {run_s} s, IWB attached / detached",
+            f"**{v('closed_loop_ratio'):.2f}x** (IWB run "
+            f"{v('closed_loop_iwb_real_time_factor'):.0f}x faster than real time)",
+            "",
+            t["closed_loop"],
+        ],
+        [
+            f"scenario-1 grid, {grid} runs",
+            f"{v('batch_scenario1_1w_wall'):.1f} s with 1 worker, "
+            f"**{v('batch_scenario1_2w_wall'):.1f} s with 2** "
+            f"(speed-up {v('batch_speedup_2w'):.2f})",
+            "",
+            t["batch"],
+        ],
+        [
+            "peak memory of a batch worker",
+            f"{v('batch_worker_peak_rss'):.0f} MiB max RSS",
+            "",
+            "",
+        ],
+        [
+            f"busy intersection: {round(v('intersection_iwb_walkers'))} SUMO walkers at the start "
+            f"(median {round(v('intersection_iwb_in_range_median'))} within {rng} m), ego "
+            "turning left, IWB every SUMO step",
+            f"**{v('intersection_iwb_real_time_factor'):.1f}x faster than real time** "
+            f"({v('intersection_none_real_time_factor'):.1f}x without IWB)",
+            "",
+            t["intersection"],
+        ],
+    ]
+
+
+def _robust_rows(v: Metric) -> list[list[str]]:
+    """iwb_robust beside IWB and the collision probability's cost."""
+    t = TARGETS
+    rows: list[list[str]] = []
+    rows.append(
+        [
+            "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
+            "IWB on the same state",
+            f"**{md.us(v('iwb_robust_1ped_median'))} us** (IWB "
+            f"{md.us(v('iwb_1ped_median'))} us, "
+            f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+            "",
+            t["robust_1ped"],
+        ]
+    )
+    for label in ("straight", "turn"):
+        rows.append(
+            [
+                f"collision probability, 512 draws, {label} prediction",
+                f"**{md.us(v(f'collision_probability_{label}_median'))} us** per "
+                f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
+                f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
+                "",
+                t["probability"],
+            ]
+        )
+    return rows
+
+
+def readme_block(results_dir: Path) -> str:
+    """Performance table from ``bench/bench.csv`` (targets: :data:`TARGETS`)."""
+    b = "bench"
+    df = md.read_results(results_dir, "bench/bench.csv", b, BENCH_TABLE).set_index("metric")
+
+    def v(name: str) -> float:
+        if name not in df.index:
+            raise md.ReadmeError(f"generated:{b}: metric {name} missing from bench/bench.csv")
+        return float(df.value[name])
+
+    def unit(name: str) -> str:
+        v(name)
+        return str(df.unit[name])
+
+    run_s = _unit_number(unit("closed_loop_iwb_wall"), r"per (\S+) s run", b)
+    grid = _unit_number(unit("batch_scenario1_1w_wall"), r"for (\d+) runs", b)
+    rng = _unit_number(unit("intersection_iwb_in_range_median"), r"within (\S+) m", b)
+    rows = _predictor_rows(v) + _loop_rows(v, run_s, grid, rng)
+    if "iwb_robust_1ped_median" in df.index:
+        rows += _robust_rows(v)
+    head = ["figure", "compiled kernels (default)", 'pure numpy (`kernel = "numpy"`)', "target"]
+    return md.md_table(head, rows)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: the predictor's median step time with 100 pedestrians."""
+    bench = md.read_results(results_dir, "bench/bench.csv", "headline", BENCH_TABLE).set_index(
+        "metric"
+    )
+    if "predictor_numba_100ped_median" not in bench.index:
+        return []
+    return md.headline(
+        "predictor, 100 pedestrians, median per step",
+        f"{md.us(float(bench.value['predictor_numba_100ped_median']))} us "
+        f"(target {TARGETS['predictor_100ped']})",
+        "Performance",
+    )
+
+
+STUDY = Study(
+    "bench", tables=(BENCH_TABLE,), blocks={"bench": readme_block}, headline=headline_rows
+)
+"""The performance figures."""
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from importlib import resources
 from pathlib import Path
 
@@ -33,10 +34,13 @@ from iwb.core.params import AY_EPS_MPS2, STEP_S, VehicleProfile, load_profile
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.units import kmh_to_mps, mps_to_kmh
 from iwb.experiments import THESIS_BRAKING_M
+from iwb.experiments import markdown as md
 from iwb.paths import project_root
 from iwb.scenario import Case, Scenario, load_scenario
+from iwb.study import Study
 from iwb.sumo import nets
 from iwb.sumo.run import EgoSpec, RunResult, run_closed_loop
+from iwb.tables import Table, schema
 
 SPEEDS_KMH = (10, 20, 30, 40, 50, 60)
 CURVE_SPEEDS_KMH = (10, 30, 50, 60)
@@ -258,6 +262,44 @@ peak_decel_mps2 = {bm.peak_decel_mps2!r}
 """
 
 
+STRAIGHT_TABLE = Table(
+    "braking_straight.csv",
+    schema(
+        "speed_kmh:float v_mps:float braking_distance_m:float decel_mps2:float "
+        "thesis_distance_m:float thesis_decel_mps2:float rel_diff_distance:float "
+        "fit_decel_mps2:float"
+    ),
+)
+"""Straight-road braking per speed against thesis Table 3.1."""
+
+CURVE_TABLE = Table(
+    "braking_curve.csv",
+    schema(
+        "speed_kmh:float radius_m:float ay_mps2:float delta_rad:float braking_distance_m:float "
+        "straight_distance_m:float gamma_c:float"
+    ),
+)
+"""Curve braking per speed and radius (gamma_c)."""
+
+SLOPES_TABLE = Table(
+    "curve_slopes.csv",
+    schema(
+        "speed_kmh:float v_mps:float slope_per_rad:float points:int thesis_slope_per_rad:float "
+        "fit_slope_per_rad:float"
+    ),
+)
+"""Slopes of gamma_c over the steering angle per speed."""
+
+FOS_TABLE = Table(
+    "factor_of_safety.csv",
+    schema(
+        "road:str radius_m:float speed_kmh:float speed_at_brake_kmh:float a_cc_mps2:float "
+        "distance_m:float a_req_mps2:float ratio_acc_areq:float collision:int min_distance_m:float"
+    ),
+)
+"""The factor-of-safety runs (a_cc / a_req)."""
+
+
 def run_calibration(out_dir: Path, *, install: bool = False) -> str:
     """Run all three calibration tests, write the tables, the plot, the profile and a summary;
     returns the summary (markdown)."""
@@ -346,3 +388,60 @@ def calibration_summary(
         "",
     ]
     return "\n".join(lines)
+
+
+def readme_block(results_dir: Path) -> str:
+    """Straight-braking table, cubic fit, curve slopes and factor of safety."""
+    b = "calibration"
+    tables = (STRAIGHT_TABLE, CURVE_TABLE, SLOPES_TABLE, FOS_TABLE)
+    st, curve, slopes, fos = md.read_tables(results_dir, "calibration", b, *tables)
+    prof = md.read_toml(results_dir, "calibration/sumo_ego.toml", b)
+    summary = md.results_file(results_dir, "calibration/SUMMARY.md", b).read_text()
+    m = re.search(r"Cubic fit .*\(thesis: ([^)]*)\)", summary)
+    if m is None:
+        raise md.ReadmeError(
+            f"generated:{b}: no thesis cubic in {results_dir}/calibration/SUMMARY.md"
+        )
+    thesis_cubic = m.group(1)
+    bm = prof["brake_model"]
+    c3, c2, c1, c0 = (float(c) for c in prof["braking"]["cubic"])
+
+    def term(c: float, suffix: str) -> str:
+        return f"{'-' if c < 0 else '+'} {abs(c):.6g}{suffix}"
+
+    fit = f"{c3:.6g} v^3 {term(c2, ' v^2')} {term(c1, ' v')} {term(c0, '')}"
+    head = ["km/h", *(md.num(v) for v in st.speed_kmh)]
+    rows = [
+        ["SUMO braking distance [m]", *(f"{d:.3f}" for d in st.braking_distance_m)],
+        ["thesis Table 3.1 [m]", *(f"{d:.3f}" for d in st.thesis_distance_m)],
+        ["difference", *(f"{r * 100:+.1f} %" for r in st.rel_diff_distance)],
+    ]
+    ratio = slopes.slope_per_rad / slopes.thesis_slope_per_rad
+    text = (
+        f"Cubic fit a_b(v) = {fit} (thesis {thesis_cubic}). Curve braking (ring roads "
+        f"R = {md.span(curve.radius_m)} m, "
+        f"v^2/R <= {md.num(prof['limits']['ay_max_mps2'])} m/s^2): "
+        f"slopes of gamma_c over the steering angle "
+        f"{' / '.join(f'{s:.3f}' for s in slopes.slope_per_rad)} per rad at "
+        f"{' / '.join(md.num(v) for v in slopes.speed_kmh)} km/h, "
+        f"{ratio.min() * 100:.1f} % to {ratio.max() * 100:.1f} % of the thesis's "
+        f"{' / '.join(f'{s:.3f}' for s in slopes.thesis_slope_per_rad)}: in SUMO the only curve "
+        f"effect is the friction circle, and gamma_c - 1 then grows with (v^2/R)^2, not linearly "
+        f"in delta. Factor of safety: {len(fos)} runs with a stationary pedestrian, worst "
+        f"a_cc / a_req = {fos.ratio_acc_areq.max():.4f} -> gamma_s = "
+        f"{md.num(prof['braking']['gamma_s'])}, as in the thesis."
+    )
+    intro = (
+        f"Calibration of the SUMO ego (brake model: {md.num(bm['jerk_mps3'])} m/s^3 ramp to "
+        f"{md.num(bm['peak_decel_mps2'])} m/s^2, friction circle):"
+    )
+    return md.paragraphs(intro, md.md_table(head, rows), text)
+
+
+STUDY = Study(
+    "calibration",
+    tables=(STRAIGHT_TABLE, CURVE_TABLE, SLOPES_TABLE, FOS_TABLE),
+    blocks={"calibration": readme_block},
+    make="calibrate",
+)
+"""The SUMO ego's braking calibration (thesis section 3.1)."""

@@ -41,6 +41,7 @@ import pandas as pd
 
 from iwb.batch import (
     COLUMNS,
+    RUN_TABLE,
     InterruptedBatchError,
     RunSpec,
     _Journal,
@@ -55,11 +56,13 @@ from iwb.batch import (
     run_tasks,
     sumo_version,
 )
+from iwb.experiments import markdown as md
 from iwb.experiments.doe import Factor, design_specs, point_key, row_key, scale
 from iwb.paths import project_dir
 from iwb.scenario import CASE_FIELDS, SCENARIOS_DIR, Case, Scenario, load_scenario
 from iwb.study import (
     JournalStore,
+    Study,
     Unit,
     batch_line,
     close_iterator,
@@ -71,6 +74,7 @@ from iwb.study import (
     to_csv_atomic,
     write_atomic,
 )
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "falsify"
 BUDGET = 2000
@@ -164,6 +168,22 @@ def _suggest(trial: Any) -> tuple[Any, ...]:
     return tuple(out)
 
 
+TPE_TABLE = dataclasses.replace(
+    RUN_TABLE,
+    name="tpe.csv",
+    columns={"trial": "int", **RUN_TABLE.columns, "badness": "float"},
+    missing="empty",
+)
+"""The TPE search's runs in trial order (a batch table with the trial and the badness)."""
+RANDOM_TABLE = dataclasses.replace(
+    RUN_TABLE,
+    name="random.csv",
+    columns={**RUN_TABLE.columns, "draw": "int", "badness": "float"},
+    missing="empty",
+)
+"""The random search's runs in draw order."""
+
+
 def run_tpe(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFrame:
     """The optuna TPE search: ``budget`` runs in batches of :data:`BATCH`; rows in trial order
     (``tpe.csv``). Finished runs are journalled by key and reused when the same search runs
@@ -254,7 +274,8 @@ def run_random(out_dir: Path, budget: int, seed: int, workers: int) -> pd.DataFr
     specs = design_specs(points, "falsify_random", FACTORS, t_end_s=t_end_of)
     report = run_batch(specs, out_dir / "random.csv", workers=workers, progress=False)
     print(batch_line("falsify random", report), flush=True)
-    df = pd.read_csv(out_dir / "random.csv", keep_default_na=False, na_values=[""])
+    batch_table = dataclasses.replace(RANDOM_TABLE, columns=RUN_TABLE.columns)  # before draw
+    df = batch_table.read(out_dir / "random.csv")
     keys = [point_key(p, FACTORS) for p in points]
     first = {k: i for i, k in reversed(list(enumerate(keys)))}
     df = df.assign(draw=[first[values_of(r)] for _, r in df.iterrows()])
@@ -380,13 +401,13 @@ def verdict(iwb_hit: bool, t_change_s: float, sweep: list[dict[str, Any]]) -> st
     return f"avoidable only by braking before the sudden change (by {max(avoid):.2f} s)"
 
 
-def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.DataFrame:
-    """Write the worst :data:`TOP_K` distinct cases of each method as scenario files and
-    explain each: re-run with the oracle, without a system and with full braking from every
-    onset of a :data:`ONSET_STEP_S` grid up to IWB's contact (``worst.csv``)."""
-    cases_dir = out_dir / "cases"
-    cases_dir.mkdir(parents=True, exist_ok=True)
-    picked: list[tuple[str, int, pd.Series]] = []
+Picked = list[tuple[str, int, pd.Series]]
+"""The worst distinct runs: (method, rank, run row)."""
+
+
+def _pick_worst(runs: dict[str, pd.DataFrame]) -> Picked:
+    """The :data:`TOP_K` worst distinct runs of each method, worst first."""
+    picked: Picked = []
     for method, df in runs.items():
         ok = df[df["status"] == "ok"].sort_values("badness", ascending=False, kind="stable")
         seen: set[tuple[Any, ...]] = set()
@@ -398,7 +419,12 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
             picked.append((method, len(seen), r))
             if len(seen) == TOP_K:
                 break
-    ts = base_scenario().config.ts_s
+    return picked
+
+
+def _variants(picked: Picked, ts: float) -> list[Variant]:
+    """Each picked case with the oracle, without a system and, if IWB collided, with full
+    braking from every onset of the :data:`ONSET_STEP_S` grid up to its contact."""
     variants = []
     for method, rank, r in picked:
         name, vals = f"{method}_{rank:02d}", values_of(r)
@@ -409,6 +435,78 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
                 Variant(name, vals, onset_s=round(max(k * ONSET_STEP_S, ts), 2))
                 for k in range(n_onsets + 1)
             ]
+    return variants
+
+
+def _worst_row(
+    method: str, rank: int, r: pd.Series, results: list[dict[str, Any]]
+) -> dict[str, Any]:
+    """One row of ``worst.csv``: the run, its verdict and its explanations' outcomes."""
+    name = f"{method}_{rank:02d}"
+    mine = [x for x in results if x["case"] == name]
+    o = next(x for x in mine if x["controller"] == "oracle")
+    n = next(x for x in mine if x["controller"] == "none")
+    sweep = [x for x in mine if x["controller"] == "brake"]
+    hit = int(r["collision"]) == 1
+    case = case_scenario(values_of(r), name, ("iwb",)).case
+    why = verdict(hit, case.t_change_s, sweep)
+    best = min(
+        (
+            float(x["impact_speed_kmh"]) if int(x["collision"]) else 0.0
+            for x in sweep
+            if x.get("status") == "ok"
+        ),
+        default=math.nan,
+    )
+    return {
+        "case": name,
+        "method": method,
+        "rank": rank,
+        "index": int(r["trial"] if method == "tpe" else r["draw"]),
+        **{f.name: r[f.name] for f in FACTORS},
+        "badness": r["badness"],
+        "collision": int(r["collision"]),
+        "impact_speed_kmh": r["impact_speed_kmh"] if hit else 0.0,
+        "min_distance_run_m": r["min_distance_run_m"],
+        "t_brake_s": r["t_brake_s"],
+        "t_contact_s": r["t_contact_s"],
+        "t_change_s": case.t_change_s if math.isfinite(case.t_change_s) else None,
+        "oracle_collision": int(o.get("collision") or 0),
+        "oracle_impact_speed_kmh": o.get("impact_speed_kmh")
+        if int(o.get("collision") or 0)
+        else 0.0,
+        "none_collision": int(n.get("collision") or 0),
+        "none_impact_speed_kmh": n.get("impact_speed_kmh") if int(n.get("collision") or 0) else 0.0,
+        "onsets_tried": len(sweep),
+        "onsets_avoiding": sum(
+            1 for x in sweep if x.get("status") == "ok" and int(x["collision"]) == 0
+        ),
+        "best_onset_impact_kmh": best,
+        "verdict": why,
+    }
+
+
+def _case_header(name: str, method: str, w: dict[str, Any]) -> list[str]:
+    """The comment lines of a worst case's scenario file: where it was found, how to
+    reproduce it, IWB's outcome and the verdict."""
+    return [
+        f"{name}: found by {method} ({'trial' if method == 'tpe' else 'draw'} "
+        f"{w['index']}) in iwb.experiments.falsify; reproduce with",
+        f"  iwb run results/falsify/cases/{name}.toml --controller iwb",
+        f"IWB: collision {w['collision']}, impact speed {w['impact_speed_kmh']} km/h, "
+        f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
+        f"verdict: {w['verdict']}",
+    ]
+
+
+def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.DataFrame:
+    """Write the worst :data:`TOP_K` distinct cases of each method as scenario files and
+    explain each: re-run with the oracle, without a system and with full braking from every
+    onset of a :data:`ONSET_STEP_S` grid up to IWB's contact (``worst.csv``)."""
+    cases_dir = out_dir / "cases"
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    picked = _pick_worst(runs)
+    variants = _variants(picked, base_scenario().config.ts_s)
     units = [Unit(f"{v.case}|{v.controller}|{v.onset_s:g}", v, variant_inputs(v)) for v in variants]
     report = run_units(
         units,
@@ -421,62 +519,12 @@ def explain(out_dir: Path, runs: dict[str, pd.DataFrame], workers: int) -> pd.Da
     results = report.rows
     rows = []
     for method, rank, r in picked:
-        name = f"{method}_{rank:02d}"
-        mine = [x for x in results if x["case"] == name]
-        o = next(x for x in mine if x["controller"] == "oracle")
-        n = next(x for x in mine if x["controller"] == "none")
-        sweep = [x for x in mine if x["controller"] == "brake"]
-        hit = int(r["collision"]) == 1
-        case = case_scenario(values_of(r), name, ("iwb",)).case
-        why = verdict(hit, case.t_change_s, sweep)
-        best = min(
-            (
-                float(x["impact_speed_kmh"]) if int(x["collision"]) else 0.0
-                for x in sweep
-                if x.get("status") == "ok"
-            ),
-            default=math.nan,
+        w = _worst_row(method, rank, r, results)
+        rows.append(w)
+        name = w["case"]
+        write_atomic(
+            cases_dir / f"{name}.toml", case_toml(values_of(r), _case_header(name, method, w))
         )
-        rows.append(
-            {
-                "case": name,
-                "method": method,
-                "rank": rank,
-                "index": int(r["trial"] if method == "tpe" else r["draw"]),
-                **{f.name: r[f.name] for f in FACTORS},
-                "badness": r["badness"],
-                "collision": int(r["collision"]),
-                "impact_speed_kmh": r["impact_speed_kmh"] if hit else 0.0,
-                "min_distance_run_m": r["min_distance_run_m"],
-                "t_brake_s": r["t_brake_s"],
-                "t_contact_s": r["t_contact_s"],
-                "t_change_s": case.t_change_s if math.isfinite(case.t_change_s) else None,
-                "oracle_collision": int(o.get("collision") or 0),
-                "oracle_impact_speed_kmh": o.get("impact_speed_kmh")
-                if int(o.get("collision") or 0)
-                else 0.0,
-                "none_collision": int(n.get("collision") or 0),
-                "none_impact_speed_kmh": n.get("impact_speed_kmh")
-                if int(n.get("collision") or 0)
-                else 0.0,
-                "onsets_tried": len(sweep),
-                "onsets_avoiding": sum(
-                    1 for x in sweep if x.get("status") == "ok" and int(x["collision"]) == 0
-                ),
-                "best_onset_impact_kmh": best,
-                "verdict": why,
-            }
-        )
-        w = rows[-1]
-        header = [
-            f"{name}: found by {method} ({'trial' if method == 'tpe' else 'draw'} "
-            f"{w['index']}) in iwb.experiments.falsify; reproduce with",
-            f"  iwb run results/falsify/cases/{name}.toml --controller iwb",
-            f"IWB: collision {w['collision']}, impact speed {w['impact_speed_kmh']} km/h, "
-            f"min distance {w['min_distance_run_m']} m, brake at {w['t_brake_s']} s",
-            f"verdict: {why}",
-        ]
-        write_atomic(cases_dir / f"{name}.toml", case_toml(values_of(r), header))
     print(report.line(), flush=True)
     return pd.DataFrame(rows)
 
@@ -524,6 +572,21 @@ def summary_markdown(runs: dict[str, pd.DataFrame], worst: pd.DataFrame, budget:
     return "\n".join(lines) + "\n"
 
 
+WORST_TABLE = Table(
+    "worst.csv",
+    schema(
+        "case:str method:str rank:int index:int car_speed_kmh:float ped_speed_mps:float "
+        "ped_side:str ped_heading_deg:float impact_pct:float ped_delay_s:float ttc_s:float "
+        "change_ttc_s:float change_speed_mps:float change_angle_deg:float badness:float "
+        "collision:int impact_speed_kmh:float min_distance_run_m:float t_brake_s:float "
+        "t_contact_s:float t_change_s:float oracle_collision:int oracle_impact_speed_kmh:float "
+        "none_collision:int none_impact_speed_kmh:float onsets_tried:int onsets_avoiding:int "
+        "best_onset_impact_kmh:float verdict:str"
+    ),
+)
+"""The worst cases per method, explained."""
+
+
 def run_falsify(
     out_dir: Path = OUT_DIR, *, budget: int = BUDGET, seed: int = 1, workers: int = 2
 ) -> pd.DataFrame:
@@ -569,6 +632,78 @@ def main(argv: list[str] | None = None) -> int:
     run_falsify(Path(a.out), budget=a.budget, seed=a.seed, workers=a.workers)
     print((Path(a.out) / "SUMMARY.md").read_text())
     return 0
+
+
+def readme_block(results_dir: Path) -> str:
+    """The falsification study (falsify/): both methods' worst and the explained cases."""
+    b = "falsify"
+    man = md.read_json(results_dir, "falsify/manifest.json", b)
+    worst = md.read_results(results_dir, "falsify/worst.csv", b, WORST_TABLE)
+    rows = []
+    best = {}
+    for method in ("tpe", "random"):
+        t = md.read_results(results_dir, f"falsify/{method}.csv", b, STUDY.table(f"{method}.csv"))
+        ok = t[t.status == "ok"]
+        top = float(ok.badness.max())
+        best[method] = top
+        at = int((ok.badness.cummax() >= top).to_numpy().argmax()) + 1
+        w = worst[(worst.method == method) & (worst["rank"] == 1)].iloc[0]
+        rows.append(
+            [
+                "optuna TPE" if method == "tpe" else "random",
+                f"{len(ok):,}",
+                f"{int(ok.collision.sum()):,}",
+                f"{top:.2f}",
+                f"{at:,}",
+                str(w.verdict),
+            ]
+        )
+    met = best["tpe"] >= best["random"]
+    verdicts = worst[worst.collision == 1].verdict.map(
+        lambda v: str(v).split(":")[0].split(" (")[0]
+    )
+    counts = ", ".join(f"{n} {v}" for v, n in verdicts.value_counts().sort_index().items())
+    wrows = [
+        [
+            f"[{r.case}](falsify/cases/{r.case}.toml)",
+            f"{md.num(r.car_speed_kmh)} km/h, {md.num(r.ped_speed_mps)} m/s {r.ped_side}",
+            f"{md.num(r.change_ttc_s)} s before: {md.num(r.change_speed_mps)} m/s, "
+            f"{md.num(r.change_angle_deg)} deg",
+            f"{r.impact_speed_kmh:.1f}" if r.collision else f"miss {r.min_distance_run_m:.2f} m",
+            f"{r.best_onset_impact_kmh:.1f}" if pd.notna(r.best_onset_impact_kmh) else "",
+            str(r.verdict),
+        ]
+        for r in worst[worst["rank"] <= 3].itertuples()
+    ]
+    return md.paragraphs(
+        f"Budget {man['budget']:,} runs per method, seed {man['seed']} (`results/falsify/`). "
+        f"Target (the search finds a case at least as bad as the worst of the random runs): "
+        f"**{'met' if met else 'missed'}** ({best['tpe']:.2f} vs {best['random']:.2f}; badness = "
+        "impact speed km/h if hit, else minus the min distance m):",
+        md.md_table(
+            ["method", "runs ok", "collisions", "worst badness", "found at run", "verdict"], rows
+        ),
+        f"The three worst per method (all {len(worst)} in `worst.csv`; of its collisions: "
+        f"{counts}). Best onset: the lowest impact speed of full braking from any onset on a "
+        "0.2 s grid (0: some onset avoids it):",
+        md.md_table(
+            [
+                "case",
+                "car, pedestrian",
+                "sudden change",
+                "IWB impact km/h",
+                "best onset km/h",
+                "verdict",
+            ],
+            wrows,
+        ),
+    )
+
+
+STUDY = Study(
+    "falsify", tables=(TPE_TABLE, RANDOM_TABLE, WORST_TABLE), blocks={"falsify": readme_block}
+)
+"""Falsification: search for the worst cases."""
 
 
 if __name__ == "__main__":

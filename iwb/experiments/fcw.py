@@ -21,7 +21,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from iwb.batch import RUN_TABLE
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.experiments import markdown as md
+from iwb.tables import Table, schema
 
 FCW_TTC_S = 1.7
 REACTION_S = 1.2
@@ -69,11 +72,42 @@ def evaluate(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values(["car_speed_kmh", "impact_pct"], kind="stable")
 
 
+FCW_TABLE = Table(
+    "fcw.csv",
+    schema(
+        "car_speed_kmh:float impact_pct:float t_warning_s:float ttc_at_warning_s:float "
+        "fcw_colour:str driver_avoids:bool driver_impact_rel_kmh:float aeb_avoided:bool"
+    ),
+)
+"""The FCW cells of CPLA 50-80 km/h."""
+
+
 def write(out_dir: Path) -> pd.DataFrame | None:
     """``fcw.csv`` from ``cpla_fcw.csv`` in ``out_dir`` (None when that table is missing)."""
     path = out_dir / "cpla_fcw.csv"
     if not path.exists():
         return None
-    df = evaluate(pd.read_csv(path))
+    df = evaluate(RUN_TABLE.read(path))
     df.to_csv(out_dir / "fcw.csv", index=False, lineterminator="\n")
     return df
+
+
+def readme_part(path: Path) -> list[str]:
+    """results/README.md's FCW table (TTC at the warning, colour, the warned driver per cell)
+    from ``fcw.csv`` at ``path``."""
+    fc = FCW_TABLE.read(path)
+    frows = [
+        [
+            f"{md.num(r.car_speed_kmh)} km/h, {md.num(r.impact_pct)} %",
+            f"{r.ttc_at_warning_s:.2f} s",
+            str(r.fcw_colour),
+            "avoids" if r.driver_avoids else f"hits at {md.num(r.driver_impact_rel_kmh)} km/h",
+        ]
+        for r in fc.itertuples()
+    ]
+    return md.captioned(
+        "FCW (IWB's Warning module, CPLA 50-80 km/h, `results/ncap/fcw.csv`; green when "
+        "the warning comes at TTC >= 1.7 s; the protocol's driver reacts 1.2 s after it and "
+        "brakes at 4 m/s^2):",
+        md.md_table(["cell", "TTC at the warning", "FCW", "warned driver"], frows),
+    )

@@ -26,10 +26,12 @@ import pandas as pd
 from iwb.cases import outcome_row, run_case
 from iwb.core.params import profile_file
 from iwb.experiments import doe, falsify
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Scenario, load_scenario
 from iwb.study import (
     JournalStore,
+    Study,
     Unit,
     common_inputs,
     run_units,
@@ -38,6 +40,7 @@ from iwb.study import (
     study_main,
     to_csv_atomic,
 )
+from iwb.tables import Table, schema
 
 OUT = project_dir("results") / "falsify" / "margin.csv"
 MARGINS = (0.0, 0.1, 0.2, 0.3)
@@ -78,12 +81,12 @@ def _run(task: Task) -> dict[str, Any]:
 def tasks(profile: Path) -> list[tuple[str, str, Scenario, Any]]:
     """Every run of one margin (its profile file)."""
     out: list[tuple[str, str, Scenario, Any]] = []
-    worst = pd.read_csv(project_dir("results") / "falsify" / "worst.csv")
+    worst = falsify.WORST_TABLE.read(project_dir("results") / "falsify" / "worst.csv")
     for _, w in worst[worst["collision"] == 1].iterrows():
         sc = falsify.case_scenario(falsify.values_of(w), str(w["case"]), ("iwb",))
         sc = dataclasses.replace(sc, profile=str(profile))
         out.append(("falsify worst", str(w["case"]), sc, sc.case))
-    lhs = pd.read_csv(project_dir("results") / "doe" / "lhs.csv")
+    lhs = doe.LHS_TABLE.read(project_dir("results") / "doe" / "lhs.csv")
     for spec in doe.design_specs(
         doe.design_values(lhs[(lhs["status"] == "ok") & (lhs["collision"] == 1)]), "doe_lhs"
     ):
@@ -109,6 +112,16 @@ def unit_inputs(task: Task) -> dict[str, Any]:
         "scenario": scenario_inputs(sc, case, "iwb", sc.seed),
         **common_inputs("iwb.experiments.margin"),
     }
+
+
+MARGIN_TABLE = Table(
+    "margin.csv",
+    schema(
+        "group:str margin_m:float runs:int collisions:int mean_impact_kmh:float activations:int "
+        "failed:int"
+    ),
+)
+"""Per group and margin."""
 
 
 def run_margins(out: Path = OUT, workers: int = 2) -> pd.DataFrame:
@@ -167,6 +180,36 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     print(run_margins(a.out, workers=a.workers).to_string(index=False))
     return 0
+
+
+def readme_block(results_dir: Path) -> str:
+    """The straight-road margin study (falsify/margin.csv)."""
+    m = md.read_results(results_dir, "falsify/margin.csv", "margin", MARGIN_TABLE)
+    groups = list(dict.fromkeys(m.group))
+    margins = sorted(set(m.margin_m))
+    rows = []
+    for g in groups:
+        by = m[m.group == g].set_index("margin_m")
+        n = int(by.runs.iloc[0])
+        if g == "near misses":
+            cells = [f"{int(by.activations[x])} activations" for x in margins]
+        else:
+            cells = [
+                f"{int(by.collisions[x])} hit ({by.mean_impact_kmh[x]:.1f} km/h)" for x in margins
+            ]
+        rows.append([f"{g} ({n})", *cells])
+    return md.paragraphs(
+        md.md_table(["runs", *[f"m_straight_m = {md.num(x)} m" for x in margins]], rows),
+        "`make margin`, `results/falsify/margin.csv`: the same cases with IWB and the profile's "
+        "straight-road margin (0: the thesis's model, the committed results); collisions and "
+        "their mean impact speed, and brake activations on all Euro NCAP near-miss cases "
+        "(valid or not: the phantom-braking table counts only those the unassisted car passes "
+        "at >= 0.5 m).",
+    )
+
+
+STUDY = Study("margin", tables=(MARGIN_TABLE,), blocks={"margin": readme_block}, folder="falsify")
+"""The straight-road margin study."""
 
 
 if __name__ == "__main__":

@@ -19,14 +19,26 @@ per cell, scenario and controller: :mod:`iwb.experiments.ncap_points` (``cells.c
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
-from iwb.batch import BatchReport, model_version, run_batch, specs_for, split_run_id, sumo_version
+from iwb.batch import (
+    RUN_TABLE,
+    BatchReport,
+    model_version,
+    run_batch,
+    specs_for,
+    split_run_id,
+    sumo_version,
+)
+from iwb.experiments import markdown as md
 from iwb.experiments.validation import RESULTS_DIR
 from iwb.scenario import SCENARIOS_DIR, load_scenario
-from iwb.study import batches_line, study_lock, to_csv_atomic, write_atomic
+from iwb.study import Study, batches_line, study_lock, to_csv_atomic, write_atomic
+from iwb.tables import Table, schema
 
 NCAP_DIR = SCENARIOS_DIR / "ncap"
 TESTS = ("cpna", "cpfa", "cpnco_v2x", "cpnco_onboard", "cpla", "cpta_far", "cpta_near")
@@ -54,6 +66,17 @@ def run_ncap(
     and ``ncap.png``."""
     with study_lock(out_dir, "ncap"):
         return _run_ncap(out_dir, workers, scheduler, progress, scenarios_dir, names)
+
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    schema(
+        "scenario:str controller:str tests:int failed_runs:int avoided_pct:float "
+        "mean_speed_reduction_kmh:float mean_min_distance_m:float near_miss_valid:int "
+        "activations:int mean_speed_loss_kmh:float"
+    ),
+)
+"""Per scenario and controller: tests, avoided, near-miss activations."""
 
 
 def _run_ncap(
@@ -123,7 +146,7 @@ def summarise(out_dir: Path, names: tuple[str, ...] = TESTS + NEAR_MISSES) -> pd
         path = out_dir / f"{name}.csv"
         if not path.exists():
             continue
-        df = pd.read_csv(path)
+        df = RUN_TABLE.read(path)
         ok = df[df["status"] == "ok"]
         failed = int((df["status"] != "ok").sum())
         if name in NEAR_MISSES:
@@ -211,3 +234,101 @@ def summary_markdown(summary: pd.DataFrame) -> str:
         lines.append(f"| {scen} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
+
+
+def _ncap_summary(results_dir: Path, block: str) -> tuple[pd.DataFrame, list[str]]:
+    df = md.read_results(results_dir, "ncap/summary.csv", block, SUMMARY_TABLE)
+    return df, list(dict.fromkeys(df.controller))
+
+
+def _scenario_rows(
+    df: pd.DataFrame,
+    ctrls: list[str],
+    label: Callable[[Any, pd.DataFrame], str],
+    cell: Callable[[pd.DataFrame, str], str],
+) -> list[list[str]]:
+    """One table row per scenario of ``df`` (in order): its ``label`` and a ``cell`` per
+    controller (of the scenario's rows indexed by controller)."""
+    rows = []
+    for scen, g in df.groupby("scenario", sort=False):
+        r = g.set_index("controller")
+        rows.append([label(scen, g), *(cell(r, c) for c in ctrls)])
+    return rows
+
+
+def readme_block(results_dir: Path) -> str:
+    """Run count and the avoided / speed reduction / minimum distance table per test."""
+    b = "ncap"
+    df, ctrls = _ncap_summary(results_dir, b)
+    man = md.read_json(results_dir, "ncap/summary.manifest.json", b)
+    rows = _scenario_rows(
+        df[df.near_miss_valid.isna()],
+        ctrls,
+        lambda scen, g: f"{scen} ({int(g.tests.iloc[0])})",
+        lambda r, c: (
+            f"{r.avoided_pct[c]:.0f} % / {r.mean_speed_reduction_kmh[c]:.1f} / "
+            f"{r.mean_min_distance_m[c]:.2f}"
+        ),
+    )
+    runs = (
+        f"{man['runs']} runs, {man['failed']} failed; `results/ncap/<scenario>.csv`, "
+        "`summary.csv`, `SUMMARY.md`, `ncap.png`; Euro NCAP 2026 colours and points below. "
+        "CPTA counts only full avoidance."
+    )
+    caption = (
+        "Avoided % / mean impact-speed reduction [km/h] / mean minimum distance [m] "
+        "(negative: hit):"
+    )
+    return md.paragraphs(runs, caption, md.md_table(["scenario", *ctrls], rows))
+
+
+def phantom_block(results_dir: Path) -> str:
+    """Near-miss activations per controller and the TTC thresholds that brake at the kerb."""
+    b = "phantom"
+    df, ctrls = _ncap_summary(results_dir, b)
+    nm = df[df.near_miss_valid.notna()]
+    rows = _scenario_rows(
+        nm,
+        ctrls,
+        lambda scen, g: str(scen),
+        lambda r, c: (
+            f"{int(r.activations[c])} / {int(r.near_miss_valid[c])} "
+            f"({r.mean_speed_loss_kmh[c]:.1f})"
+        ),
+    )
+    kerb = nm[(nm.scenario == "nearmiss_kerb") & (nm.activations > 0)]
+    ttc = [c[3:] for c in kerb.controller if c.startswith("ttc")]
+    thr = f" ({' s and '.join(ttc)} s thresholds)" if ttc else ""
+    text = (
+        "IWB avoids every test with the smallest margins (it brakes as late as its prediction "
+        "allows) and never brakes in a near miss; the TTC rules avoid every test but brake for a "
+        f"pedestrian stopping at the kerb{thr}; the Autoware-style rule reacts only to "
+        "pedestrians already in the corridor, so it misses fast far-side crossers and brakes for "
+        "pedestrians that have just crossed ahead."
+    )
+    return md.paragraphs(md.md_table(["near miss", *ctrls], rows), text)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: brake activations on the valid near misses."""
+    summ = md.read_results(results_dir, "ncap/summary.csv", "headline", SUMMARY_TABLE)
+    nm = summ[summ.near_miss_valid.notna()]
+    by = nm.groupby("controller", sort=False)[["activations", "near_miss_valid"]].sum()
+    return md.headline(
+        "brake activations on valid near misses (phantom braking)",
+        ", ".join(
+            f"{c} {int(r.activations)}/{int(r.near_miss_valid)}"
+            for c, r in by.iterrows()
+            if c != "none"
+        ),
+        "Phantom braking",
+    )
+
+
+STUDY = Study(
+    "ncap",
+    tables=(RUN_TABLE, SUMMARY_TABLE),
+    blocks={"ncap": readme_block, "phantom": phantom_block},
+    headline=headline_rows,
+)
+"""The Euro NCAP pedestrian suite and its near misses."""

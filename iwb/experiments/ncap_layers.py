@@ -40,11 +40,13 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.batch import BatchReport, run_batch, specs_for
+from iwb.batch import RUN_TABLE, BatchReport, run_batch, specs_for
 from iwb.core.units import kmh_to_mps
-from iwb.experiments.ncap_points import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
+from iwb.experiments import markdown as md
+from iwb.experiments.ncap_protocol import COLOURS, MATRICES, PED_WALK_KMH, ROBUSTNESS_MAX, colour
 from iwb.scenario import Case, Scenario, load_scenario
 from iwb.study import batches_line
+from iwb.tables import Table, schema
 
 SAME_OR_BETTER_TOL_KMH = 2.0
 """The calculator's tolerance on the relative impact speed for "same or better"."""
@@ -209,15 +211,26 @@ def judge(standard: pd.DataFrame, layer: pd.DataFrame, scen: str, variant: Varia
     return pd.DataFrame(rows)
 
 
+LAYERS_TABLE = Table(
+    "layers.csv",
+    schema(
+        "scenario:str layer:str variant:str criterion:str counts:bool controller:str "
+        "car_speed_kmh:float impact_pct:float standard_colour:str colour:str impact_rel_kmh:float "
+        "passed:bool"
+    ),
+)
+"""Every judged robustness-layer cell."""
+
+
 def layer_table(out_dir: Path) -> pd.DataFrame:
     """Every judged layer cell of the committed tables in ``out_dir`` (``layers.csv``)."""
     frames = []
     for scen, variants in LAYERS.items():
-        std = pd.read_csv(out_dir / f"{scen}.csv")
+        std = RUN_TABLE.read(out_dir / f"{scen}.csv")
         for var in variants:
             path = out_dir / "layers" / f"{scen}_{var.name}.csv"
             if path.exists():
-                frames.append(judge(std, pd.read_csv(path), scen, var))
+                frames.append(judge(std, RUN_TABLE.read(path), scen, var))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 
 
@@ -271,3 +284,26 @@ def summary(layers: pd.DataFrame) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+def readme_part(path: Path, ctrls: list[str]) -> list[str]:
+    """results/README.md's robustness-layer table (cells passed per scenario, variant and
+    controller, from ``layers.csv`` at ``path``), controllers in the order of ``ctrls``."""
+    ls = summary(LAYERS_TABLE.read(path))
+    lc = [c for c in ctrls if c in set(ls.controller)]
+    lrows = []
+    for (scen, var), g in ls.groupby(["scenario", "variant"], sort=False):
+        r = g.set_index("controller")
+        tag = "" if bool(g["counts"].iloc[0]) else " (mirror)"
+        lrows.append(
+            [f"{scen}: {var}{tag}", str(int(r.cells.iloc[0]))]
+            + [f"{int(r.passed[c])}" if c in r.index else "" for c in lc]
+        )
+    return md.captioned(
+        "Robustness layers (`results/ncap/layers.csv`; every standard-range cell with each "
+        "perturbation; cells passing the calculator's criterion: +3 km/h and start -25 % not "
+        "red, -2 km/h and heading same or better than the standard cell within 2 km/h; a "
+        "layer earns 1/10 of the matrix's robustness points when all its cells pass, only "
+        "with >= 50 % of the standard points; mirrored headings outside the points):",
+        md.md_table(["scenario: variant", "cells", *lc], lrows),
+    )

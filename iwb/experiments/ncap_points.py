@@ -29,136 +29,52 @@ the 50-80 km/h CPLA rows, the second CPTA direction, night tests, robustness lay
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
-COLOURS = ("green", "yellow", "orange", "brown", "red")
-STANDARD_SCORE = {"green": 1.0, "yellow": 0.75, "orange": 0.5, "brown": 0.25, "red": 0.0}
-EXTENDED_BANDS = (0.0, 0.5, 0.75, 1.0)
-"""The extended-range share is rounded down to one of these."""
-PED_WALK_KMH = 5.0
-"""The adult pedestrian target's speed [km/h]; in CPLA it walks ahead in the car's direction, so
-the relative impact speed is the car's minus this."""
+from iwb.batch import RUN_TABLE
+from iwb.experiments import fcw, ncap_layers
+from iwb.experiments import markdown as md
+from iwb.experiments.ncap_protocol import (
+    COLOURS,
+    EXTENDED_BANDS,
+    EXTRA,
+    MATRICES,
+    PED_WALK_KMH,
+    ROBUSTNESS_MAX,
+    SPEEDS,
+    STANDARD_SCORE,
+    Matrix,
+    colour,
+    extended_points,
+    standard_points,
+)
+from iwb.experiments.robustness import RUNS_TABLE
+from iwb.study import Study
+from iwb.tables import Table, schema
 
-
-def colour(car_kmh: float, impact_rel_kmh: float, turning: bool = False) -> str:
-    """The protocol's colour of one cell (module docstring): green only when avoided at 10-20
-    km/h and in turning tests; else by the relative impact speed [km/h] at the car's test
-    speed [km/h] (the 50 km/h bands from 50 km/h up)."""
-    if not (math.isfinite(car_kmh) and math.isfinite(impact_rel_kmh)):
-        raise ValueError(f"NCAP cell needs finite speeds, got {car_kmh!r}, {impact_rel_kmh!r}")
-    v = max(impact_rel_kmh, 0.0)
-    if v == 0.0:
-        return "green"
-    if turning or car_kmh < 25.0:
-        return "red"
-    if car_kmh < 35.0:
-        return "brown" if v < 10.0 else "red"
-    if car_kmh < 45.0:
-        return "orange" if v < 10.0 else "brown" if v < 20.0 else "red"
-    return "yellow" if v < 10.0 else "orange" if v < 20.0 else "brown" if v < 30.0 else "red"
-
-
-def standard_points(colours: list[str], available: float) -> float:
-    """Mean standard-range cell score times the available points (0 without cells)."""
-    if not colours:
-        return 0.0
-    return available * sum(STANDARD_SCORE[c] for c in colours) / len(colours)
-
-
-def extended_points(colours: list[str], available: float) -> float:
-    """The share of extended-range cells not red, rounded down to 0/50/75/100 %, times the
-    available points."""
-    if not colours:
-        return 0.0
-    share = sum(c != "red" for c in colours) / len(colours)
-    band = max(b for b in EXTENDED_BANDS if b <= share + 1e-12)
-    return available * band
-
-
-@dataclass(frozen=True, slots=True)
-class Matrix:
-    """How one of our scenarios maps onto a protocol matrix: its standard-range cells
-    ((car km/h, impact %) pairs, or a car speed alone for turning), the available standard and
-    extended points, and whether it is a turning test or a longitudinal one (relative impact
-    speed = car - pedestrian)."""
-
-    protocol: str
-    standard: frozenset[tuple[float, float]]
-    available_standard: float
-    available_extended: float
-    turning: bool = False
-    longitudinal: bool = False
-    note: str = ""
-
-
-SPEEDS = (10.0, 20.0, 30.0, 40.0, 50.0, 60.0)
-MATRICES: dict[str, Matrix] = {
-    "cpna": Matrix(
-        "CPNA day",
-        frozenset((v, p) for v in SPEEDS for p in (25.0, 50.0, 75.0)),
-        0.5,
-        0.0625,
-        note="10-60 km/h x 10..90 %: the whole day matrix",
-    ),
-    "cpfa": Matrix(
-        "CPFA day",
-        frozenset((v, 50.0) for v in SPEEDS),
-        0.5,
-        0.0625,
-        note="10-60 km/h x 10..90 %: the whole day matrix",
-    ),
-    "cpnco_onboard": Matrix(
-        "CPNCO day",
-        frozenset((v, 50.0) for v in SPEEDS),
-        1.0,
-        0.125,
-        note="onboard line of sight (the protocol's test)",
-    ),
-    "cpla": Matrix(
-        "CPLA day",
-        frozenset((v, 50.0) for v in SPEEDS),
-        1.0,
-        0.125,
-        longitudinal=True,
-        note="10-60 km/h x 25/50 % only (no 75/10 % cells, no 50-80 km/h FCW/AEB rows)",
-    ),
-    "cpta_far": Matrix(
-        "CPTA (one direction)",
-        frozenset((v, 50.0) for v in (10.0, 15.0, 20.0)),
-        0.5,
-        0.0625,
-        turning=True,
-        note="farside 10/15/20 km/h standard, 25 km/h extended, 50 % only",
-    ),
-    "cpta_near": Matrix(
-        "CPTA (one direction)",
-        frozenset({(10.0, 50.0)}),
-        0.5,
-        0.0625,
-        turning=True,
-        note="nearside 10 km/h (pooled with cpta_far into one matrix: 1 / 0.125 points)",
-    ),
-}
-"""Our scenarios on the protocol's day matrices. CPNCO with V2X is not a protocol test
-(``cpnco_v2x`` is scored like ``cpnco_onboard`` for comparison, not counted in the total).
-Scenarios of one protocol matrix are pooled: CPTA farside and nearside make the calculator's
-matrix of one turning direction (1 / 0.125 points, its standard cells 10/15/20 km/h farside and
-10 km/h nearside); the opposite direction is not simulated."""
-ROBUSTNESS_MAX = {
-    "CPNA day": 0.125,
-    "CPFA day": 0.125,
-    "CPNCO day": 0.25,
-    "CPLA day": 0.25,
-    "CPTA (one direction)": 0.125,
-}
-"""Robustness points per day matrix in the calculator (``TOTAL_SCORES``; CPTA: per turning
-direction); the layers simulated here: :mod:`iwb.experiments.ncap_layers`."""
-EXTRA = {"cpnco_v2x": "cpnco_onboard"}
-"""Scored like another scenario's matrix but left out of the total."""
+__all__ = [
+    "COLOURS",
+    "EXTENDED_BANDS",
+    "EXTRA",
+    "MATRICES",
+    "PED_WALK_KMH",
+    "ROBUSTNESS_MAX",
+    "SPEEDS",
+    "STANDARD_SCORE",
+    "Matrix",
+    "cells",
+    "colour",
+    "extended_points",
+    "noise_layer",
+    "points",
+    "points_markdown",
+    "score_dir",
+    "standard_points",
+    "with_robustness",
+]
 
 
 def cells(table: pd.DataFrame, scenario: str) -> pd.DataFrame:
@@ -334,6 +250,37 @@ def points_markdown(pts: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+CELLS_TABLE = Table(
+    "cells.csv",
+    schema(
+        "scenario:str controller:str car_speed_kmh:float impact_pct:float impact_rel_kmh:float "
+        "colour:str range:str"
+    ),
+)
+"""Every coloured cell of the suite."""
+
+POINTS_TABLE = Table(
+    "points.csv",
+    schema(
+        "matrix:str scenarios:str controller:str cells:int green:int yellow:int orange:int "
+        "brown:int red:int standard_points:float standard_max:float extended_points:float "
+        "extended_max:float in_total:bool robustness_points:float robustness_simulable_max:float "
+        "robustness_max:float"
+    ),
+    optional=frozenset({"robustness_points", "robustness_simulable_max", "robustness_max"}),
+)
+"""Points per protocol matrix and controller."""
+
+NOISE_TABLE = Table(
+    "noise_layer.csv",
+    schema(
+        "cell:str controller:str runs:int green:int yellow:int orange:int brown:int red:int "
+        "score_share:float"
+    ),
+)
+"""The sensing-noise layer per perception cell and controller."""
+
+
 def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
     """Colour every cell of the suite's tables in ``out_dir`` -> ``cells.csv``, ``points.csv``
     and ``ncap_colours.png`` (and ``noise_layer.csv`` from ``robust_runs``, the robustness
@@ -342,16 +289,14 @@ def score_dir(out_dir: Path, robust_runs: Path | None = None) -> pd.DataFrame:
     for scen in (*MATRICES, *EXTRA):
         path = out_dir / f"{scen}.csv"
         if path.exists():
-            frames.append(cells(pd.read_csv(path), scen))
+            frames.append(cells(RUN_TABLE.read(path), scen))
     all_cells = pd.concat(frames, ignore_index=True)
     all_cells.to_csv(out_dir / "cells.csv", index=False, lineterminator="\n")
     if robust_runs is not None and robust_runs.exists():
-        layer = noise_layer(pd.read_csv(robust_runs))
+        layer = noise_layer(RUNS_TABLE.read(robust_runs))
         layer.to_csv(out_dir / "noise_layer.csv", index=False, lineterminator="\n")
     pts = points(all_cells)
     if (out_dir / "layers").is_dir():
-        from iwb.experiments import ncap_layers
-
         judged = ncap_layers.layer_table(out_dir)
         judged.to_csv(out_dir / "layers.csv", index=False, lineterminator="\n")
         rob = ncap_layers.robustness_points(judged, pts)
@@ -370,6 +315,110 @@ def main() -> int:
     pts = score_dir(RESULTS_DIR / "ncap", RESULTS_DIR / "robustness" / "runs.csv")
     print(pts[pts["matrix"] == "total"].to_string(index=False))
     return 0
+
+
+def _points_table(pts: pd.DataFrame, ctrls: list[str]) -> str:
+    """Standard + extended (+ robustness) points per matrix and controller, and what is
+    available."""
+    rows = []
+    for mat, g in pts.groupby("matrix", sort=False):
+        r = g.set_index("controller")
+        rob = "robustness_points" in g.columns
+        cells = [
+            f"{r.standard_points[c]:.3g} + {r.extended_points[c]:.3g}"
+            + (f" + {r.robustness_points[c]:.3g}" if rob else "")
+            if c in r.index
+            else ""
+            for c in ctrls
+        ]
+        r0 = g.iloc[0]
+        bold = "**" if mat == "total" else ""
+        avail = f"{md.num(r0.standard_max)} + {md.num(r0.extended_max)}"
+        if rob:
+            avail += f" + {r0.robustness_simulable_max:.3g} (of {r0.robustness_max:.3g})"
+        rows.append(
+            [
+                f"{bold}{mat}{bold}" + ("" if r0.in_total else " (not counted)"),
+                avail,
+                *cells,
+            ]
+        )
+    return md.md_table(["matrix", "available", *ctrls], rows)
+
+
+def _noise_part(path: Path) -> list[str]:
+    """The sensing-noise layer's mean cell score per perception cell (``noise_layer.csv``)."""
+    layer = NOISE_TABLE.read(path)
+    lc = [c for c in dict.fromkeys(layer.controller) if c != "none"]
+    lrows = []
+    for cell, g in layer.groupby("cell", sort=False):
+        r = g.set_index("controller")
+        lrows.append(
+            [str(cell), str(int(r.runs.iloc[0]))]
+            + [f"{100 * r.score_share[c]:.0f} %" if c in r.index else "" for c in lc]
+        )
+    return md.captioned(
+        "Sensing-noise layer: the standard-range cells the robustness suite runs (CPNA 20 / "
+        "60 km/h, CPFA 60, CPNCO 20 / 40, all at 50 %) under each perception cell of `make "
+        "robustness`, mean cell score over cells and noise seeds (100 %: all green):",
+        md.md_table(["perception cell", "runs", *lc], lrows),
+    )
+
+
+def readme_block(results_dir: Path) -> str:
+    """Euro NCAP 2026 points per protocol matrix and controller (ncap/points.csv), the
+    robustness layers (ncap/layers.csv), the sensing-noise layer (ncap/noise_layer.csv) and
+    the FCW cells (ncap/fcw.csv), each when present."""
+    pts = md.read_results(results_dir, "ncap/points.csv", "ncap-points", POINTS_TABLE)
+    ctrls = list(dict.fromkeys(pts.controller))
+    out = [
+        _points_table(pts, ctrls),
+        "",
+        "Standard + extended range points (colour bands, cell scores and available points of "
+        "Euro NCAP's rating calculator 2026; the simulated colour is the prediction and every "
+        "verification passes; `results/ncap/points.csv`, each cell in `cells.csv`). What the "
+        "suite does not cover of the protocol's matrices: `iwb/experiments/ncap_points.py`.",
+    ]
+    folder = results_dir / "ncap"
+    if (folder / ncap_layers.LAYERS_TABLE.name).exists():
+        out += ncap_layers.readme_part(folder / ncap_layers.LAYERS_TABLE.name, ctrls)
+    if (folder / NOISE_TABLE.name).exists():
+        out += _noise_part(folder / NOISE_TABLE.name)
+    if (folder / fcw.FCW_TABLE.name).exists():
+        out += fcw.readme_part(folder / fcw.FCW_TABLE.name)
+    return "\n".join(out)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: the Euro NCAP 2026 total per controller."""
+    pts = md.read_results(results_dir, "ncap/points.csv", "headline", POINTS_TABLE)
+    tot = pts[pts.matrix == "total"]
+    rob = "robustness_points" in tot.columns
+
+    def total(r: Any) -> float:
+        return float(r.standard_points + r.extended_points + (r.robustness_points if rob else 0))
+
+    r0 = tot.iloc[0]
+    avail = float(r0.standard_max + r0.extended_max)
+    sim = avail + float(r0.robustness_simulable_max if rob else 0)
+    full = avail + float(r0.robustness_max if rob else 0)
+    return md.headline(
+        "Euro NCAP 2026 points (standard + extended + robustness), of "
+        f"{sim:.3g} simulable ({full:.3g} in the protocol)",
+        ", ".join(f"{r.controller} {total(r):.3g}" for r in tot.itertuples()),
+        "Euro NCAP 2026 points",
+    )
+
+
+STUDY = Study(
+    "ncap_points",
+    tables=(CELLS_TABLE, POINTS_TABLE, NOISE_TABLE, ncap_layers.LAYERS_TABLE, fcw.FCW_TABLE),
+    blocks={"ncap-points": readme_block},
+    headline=headline_rows,
+    make="ncap",
+    folder="ncap",
+)
+"""Euro NCAP 2026 points of the suite's tables."""
 
 
 if __name__ == "__main__":

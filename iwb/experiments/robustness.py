@@ -48,11 +48,13 @@ from iwb.core.registry import RunContext, make_controller
 from iwb.core.robust import RobustIWBController
 from iwb.core.sensing import EgoNoiseSpec, OnboardSpec, SensingSpec, V2XSpec
 from iwb.core.state import EgoState
+from iwb.experiments import markdown as md
 from iwb.experiments.parked import write_parked_cars
 from iwb.paths import project_dir
 from iwb.scenario import SCENARIOS_DIR, Case, Scenario, load_scenario
 from iwb.study import (
     JournalStore,
+    Study,
     Unit,
     UnitReport,
     common_inputs,
@@ -64,6 +66,7 @@ from iwb.study import (
     write_atomic,
 )
 from iwb.sumo.run import run_closed_loop
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "robustness"
 CONTROLLERS = ("iwb", "iwb_robust", "ttc1.0", "ttc1.5", "ttc2.0", "rss", "none")
@@ -577,6 +580,45 @@ def summary_markdown(
     return "\n".join(head)
 
 
+RUNS_TABLE = Table(
+    "runs.csv",
+    schema(
+        "population:str scenario:str case:str car_speed_kmh:float controller:str cell:str "
+        "source:str latency_ms:float sigma_m:float rate_hz:float p_detect:float "
+        "actuation_delay_ms:float noise_seed:int status:str error:str braked:int t_brake_s:float "
+        "speed_at_brake_kmh:float min_distance_run_m:float contact:int collision:int "
+        "impact_speed_kmh:float end_reason:str p_at_onset:float p_max:float"
+    ),
+    more=True,
+)
+"""One row per run (and per-slot columns n0, h0, s0, ... of the tracked pedestrians)."""
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    schema(
+        "cell:str source:str latency_ms:float sigma_m:float rate_hz:float p_detect:float "
+        "actuation_delay_ms:float controller:str accident_runs:int collisions:int "
+        "avoided_pct:float mean_impact_kmh:float mean_min_distance_m:float near_miss_runs:int "
+        "phantom_activations:int mean_p_at_onset:float failed_runs:int"
+    ),
+)
+"""Per perception cell and controller."""
+
+BREAKDOWN_TABLE = Table(
+    "breakdown.csv",
+    schema(
+        "controller:str first_latency_with_collision_ms:float first_sigma_with_collision_m:float"
+    ),
+)
+"""Per controller: the smallest latency and sigma with a collision."""
+
+RELIABILITY_TABLE = Table(
+    "reliability.csv",
+    schema("population:str bin:str steps:int runs:int mean_p:float contact_fraction:float"),
+)
+"""Reliability bins of the collision probability."""
+
+
 def write_outputs(df: pd.DataFrame, out_dir: Path) -> None:
     out_dir.mkdir(parents=True, exist_ok=True)
     to_csv_atomic(df, out_dir / "runs.csv")
@@ -625,6 +667,135 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     print(report.line(), file=sys.stderr)
     return 1 if failed else 0
+
+
+CALIBRATION_TOL = 0.05
+"""The collision probability's calibration target: |contact fraction - p| per bin."""
+
+
+MIN_BIN_STEPS = 200
+"""Reliability bins with fewer steps are shown but not judged."""
+
+
+def _target_rows(sm: pd.DataFrame, rel: pd.DataFrame, brk: pd.DataFrame) -> list[list[str]]:
+    """The targets: iwb_robust inside the envelope, the calibration of the collision
+    probability, and every controller's breakdown."""
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    col, acc = int(tgt.collisions.sum()), int(tgt.accident_runs.sum())
+    ph, nm = int(tgt.phantom_activations.sum()), int(tgt.near_miss_runs.sum())
+
+    def verdict(ok: bool, miss: str) -> str:
+        return "met" if ok else f"missed: {miss}"
+
+    rows = [
+        [
+            "iwb_robust collisions, latency <= 100 ms, sigma <= 0.3 m, 20 Hz",
+            "0",
+            f"{col} of {acc} accident runs",
+            verdict(col == 0, f"{col} collisions"),
+        ],
+        [
+            "iwb_robust activations on valid near misses, same cells",
+            "0",
+            f"{ph} of {nm} runs",
+            verdict(ph == 0, f"{ph} activations"),
+        ],
+    ]
+    cal = rel[rel.population == "calibration"]
+    judged = cal[cal.steps >= MIN_BIN_STEPS].dropna(subset=["mean_p"])
+    gap = (judged.contact_fraction - judged.mean_p).abs()
+    worst = judged.loc[gap.idxmax()] if len(judged) else None
+    if worst is not None:
+        g = float(gap.max())
+        rows.append(
+            [
+                "collision probability calibrated (constant-velocity pedestrians, bins with "
+                f">= {MIN_BIN_STEPS} steps)",
+                f"+-{md.num(CALIBRATION_TOL)}",
+                f"worst bin {worst.bin}: p {worst.mean_p:.3f}, contact fraction "
+                f"{worst.contact_fraction:.3f} ({int(worst.steps):,} steps)",
+                verdict(g <= CALIBRATION_TOL, f"{g:.3f} off"),
+            ]
+        )
+    for _, r in brk.iterrows():
+        lat = r.first_latency_with_collision_ms
+        sig = r.first_sigma_with_collision_m
+        rows.append(
+            [
+                f"{r.controller}: smallest latency / sigma with a collision",
+                "",
+                f"latency: {'none up to 300 ms' if pd.isna(lat) else f'{md.num(lat)} ms'}; "
+                f"sigma: {'none up to 0.5 m' if pd.isna(sig) else f'{md.num(sig)} m'}",
+                "",
+            ]
+        )
+    return rows
+
+
+def _cell_table(sm: pd.DataFrame) -> str:
+    """Avoided % (phantom activations) per perception cell and controller."""
+    ctrls = [c for c in dict.fromkeys(sm.controller) if c != "none"]
+    head = ["cell", "source", "latency", "sigma", "rate", "p_det", *ctrls]
+    table = []
+    for cell, g in sm.groupby("cell", sort=False):
+        r0 = g.iloc[0]
+        by = g.set_index("controller")
+        cells = [
+            f"{by.avoided_pct[c]:g} % ({int(by.phantom_activations[c])})" if c in by.index else ""
+            for c in ctrls
+        ]
+        table.append(
+            [
+                str(cell),
+                str(r0.source),
+                f"{md.num(r0.latency_ms)} ms",
+                f"{md.num(r0.sigma_m)} m",
+                f"{md.num(r0.rate_hz)} Hz",
+                md.num(r0.p_detect),
+                *cells,
+            ]
+        )
+    return md.md_table(head, table)
+
+
+def readme_block(results_dir: Path) -> str:
+    """``make robustness``: the targets (iwb_robust inside the envelope, the breakdown of
+    every controller, the calibration of the collision probability) and the headline table
+    (avoided % and phantom activations per perception cell and controller)."""
+    b = "robustness"
+    tables = (SUMMARY_TABLE, BREAKDOWN_TABLE, RELIABILITY_TABLE, RUNS_TABLE)
+    sm, brk, rel, runs = md.read_tables(results_dir, "robustness", b, *tables)
+    out = [md.md_table(["target", "goal", "measured", ""], _target_rows(sm, rel, brk)), ""]
+    seeds = int(runs.noise_seed.max())
+    n_acc = int(sm.accident_runs.max())
+    n_nm = int(sm.near_miss_runs.max())
+    out.append(
+        f"Accident runs avoided (activations on valid near misses), {len(runs):,} SUMO runs, "
+        f"up to {n_acc} accident and {n_nm} valid near-miss runs per cell and controller "
+        f"({seeds} noise seeds per noisy cell):"
+    )
+    out += ["", _cell_table(sm)]
+    return "\n".join(out)
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: iwb_robust's collisions inside the target envelope."""
+    sm = md.read_results(results_dir, "robustness/summary.csv", "headline", SUMMARY_TABLE)
+    tgt = sm[sm.cell.isin(TARGET_CELLS) & (sm.controller == "iwb_robust")]
+    return md.headline(
+        "iwb_robust collisions, sensor latency <= 100 ms, sigma <= 0.3 m",
+        f"{int(tgt.collisions.sum())} of {int(tgt.accident_runs.sum())} accident runs",
+        "Imperfect knowledge",
+    )
+
+
+STUDY = Study(
+    "robustness",
+    tables=(RUNS_TABLE, SUMMARY_TABLE, BREAKDOWN_TABLE, RELIABILITY_TABLE),
+    blocks={"robustness": readme_block},
+    headline=headline_rows,
+)
+"""Imperfect knowledge: perception cells x controllers."""
 
 
 if __name__ == "__main__":

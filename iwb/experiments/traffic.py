@@ -35,9 +35,11 @@ import pandas as pd
 from iwb.batch import BatchError, file_sha256
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.experiments import markdown as md
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
+    Study,
     Unit,
     UnitReport,
     common_inputs,
@@ -53,6 +55,7 @@ from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
+from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "traffic"
 CONTROLLERS = ("none", "iwb", "iwb_route", "ttc1.5", "rss")
@@ -344,6 +347,19 @@ def units(size: SuiteSize = QUICK) -> list[Unit[TrafficRun]]:
     return [Unit(label(tr), tr, unit_inputs(tr)) for tr in suite(size)]
 
 
+EGO_ROWS_TABLE = Table(
+    "egos.csv",
+    schema(
+        "network:text ped_model:text seed:text controller:text ego:text drive_s:text "
+        "end_reason:text activations:text triggers:text contacts_moving:text frontal_contacts:text "
+        "impact_speeds_kmh:text contact_peds:text vehicle_collisions:text clamped_steps:text "
+        "near_peds:text"
+    ),
+    missing="none",
+)
+"""One simulation's rows (its unit folder), read as text."""
+
+
 def _run_one(args: tuple[TrafficRun, Path]) -> dict[str, Any]:
     """Run one simulation and write its rows to ``folder/egos.csv`` (a worker); returns its
     status row (a failure is an error line, no rows)."""
@@ -378,7 +394,7 @@ def run_traffic_report(
             todo, store, _run_one, name="traffic", noun="simulations", workers=workers, verbose=True
         )
         frames = [
-            pd.read_csv(store.folder(u) / ROWS_FILE, dtype=str, keep_default_na=False)
+            EGO_ROWS_TABLE.read(store.folder(u) / ROWS_FILE)
             for u, row in zip(todo, report.rows, strict=True)
             if row.get("status") == "ok"
         ]
@@ -386,6 +402,29 @@ def run_traffic_report(
             raise BatchError(f"no simulation finished ({report.failed[0]})")
         summary = _write_tables(out_dir, frames, size, report.failed)
     return summary, report
+
+
+EGOS_TABLE = Table(
+    "egos.csv",
+    schema(
+        "network:str ped_model:str seed:int controller:str ego:str drive_s:float end_reason:str "
+        "activations:int triggers:str contacts_moving:int frontal_contacts:int "
+        "impact_speeds_kmh:str contact_peds:str vehicle_collisions:int clamped_steps:int "
+        "near_peds:str warranted:int time_lost_s:float"
+    ),
+)
+"""One row per ego of the suite."""
+
+SUMMARY_TABLE = Table(
+    "summary.csv",
+    schema(
+        "network:str ped_model:str controller:str egos:int not_left:int hours:float "
+        "activations:int warranted:int unwarranted:int unwarranted_per_h:float contacts_moving:int "
+        "frontal_contacts:int max_impact_kmh:float vehicle_collisions:int clamped_steps:int "
+        "time_lost_s_per_h:float"
+    ),
+)
+"""Per network, walkers and controller."""
 
 
 def _write_tables(
@@ -527,6 +566,137 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(summary_markdown(summary, size, report.failed))
     print(report.line())
     return 0
+
+
+UNWARRANTED_PER_H = 2.0
+"""Target: unwarranted activations per hour of driving with the route-aware prediction."""
+
+
+def _verdict(value: float, target: float) -> str:
+    """``met`` or by how much a target is missed."""
+    return "met" if value <= target else f"missed by {md.num(value - target)}"
+
+
+def _target_rows(df: pd.DataFrame) -> list[list[str]]:
+    """The real-traffic targets per network and walkers (``df``: the summary with ``where``)."""
+    rows = []
+    for where, g in df.groupby("where", sort=True):
+        r = g.set_index("controller")
+        if "iwb_route" in r.index:
+            u = float(r.unwarranted_per_h["iwb_route"])
+            rows.append(
+                [
+                    f"unwarranted activations per hour, iwb_route, {where}",
+                    f"<= {md.num(UNWARRANTED_PER_H)}",
+                    f"{md.num(u)} ({int(r.unwarranted['iwb_route'])} in "
+                    f"{r.hours['iwb_route']:.2f} h)",
+                    _verdict(u, UNWARRANTED_PER_H),
+                ]
+            )
+        for c in ("iwb", "iwb_route"):
+            if c in r.index:
+                f = int(r.frontal_contacts[c])
+                rows.append(
+                    [
+                        f"frontal contacts while moving, {c}, {where}",
+                        "0",
+                        f"{f} (all contacts while moving: {int(r.contacts_moving[c])}; "
+                        f"unassisted: {int(r.contacts_moving['none'])})",
+                        _verdict(f, 0),
+                    ]
+                )
+        if "none" in r.index:
+            v = int(r.vehicle_collisions["none"])
+            rows.append(
+                [f"unassisted ego collisions with vehicles, {where}", "0", str(v), _verdict(v, 0)]
+            )
+    clamped = int(df.clamped_steps.sum())
+    rows.append(
+        [
+            "steps with a pedestrian estimate above the controller's bound (all runs)",
+            "0",
+            str(clamped),
+            _verdict(clamped, 0),
+        ]
+    )
+    return rows
+
+
+def _per_controller(df: pd.DataFrame) -> list[list[str]]:
+    """One row per network / walkers and controller of the summary."""
+    per = []
+    for where, g in df.groupby("where", sort=True):
+        for _, r in g.iterrows():
+            per.append(
+                [
+                    str(where),
+                    str(r.controller),
+                    f"{int(r.egos)} ({int(r.not_left)})",
+                    f"{r.hours:.2f}",
+                    str(int(r.activations)),
+                    f"{int(r.unwarranted)} ({md.num(float(r.unwarranted_per_h))}/h)",
+                    f"{int(r.contacts_moving)} / {int(r.frontal_contacts)}",
+                    md.num(float(r.max_impact_kmh)),
+                    str(int(r.vehicle_collisions)),
+                    md.num(float(r.time_lost_s_per_h)),
+                ]
+            )
+    return per
+
+
+def readme_block(results_dir: Path) -> str:
+    """The real-traffic targets (measured, met or missed by how much) and the per-controller
+    table of ``make traffic FULL=1`` (results/traffic/summary.csv)."""
+    b = "traffic"
+    df = md.read_results(results_dir, "traffic/summary.csv", b, SUMMARY_TABLE)
+    summary = md.results_file(results_dir, "traffic/SUMMARY.md", b).read_text()
+    suite = next((ln for ln in summary.splitlines() if ln.startswith("Suite:")), "")
+    df["where"] = df.network + " / " + df.ped_model
+    head = ["target", "goal", "measured", ""]
+    per_head = [
+        "network / walkers",
+        "controller",
+        "egos (not left)",
+        "hours",
+        "activations",
+        "unwarranted",
+        "contacts / frontal",
+        "max impact km/h",
+        "vehicle collisions",
+        "time lost s/h",
+    ]
+    return md.paragraphs(
+        f"{suite} Targets:",
+        md.md_table(head, _target_rows(df)),
+        "Per controller (`results/traffic/summary.csv`, one row per ego in `egos.csv`):",
+        md.md_table(per_head, _per_controller(df)),
+    )
+
+
+def headline_rows(results_dir: Path) -> list[list[str]]:
+    """README.md's headline row: frontal contacts while moving per network and controller."""
+    tr = md.read_results(results_dir, "traffic/summary.csv", "headline", SUMMARY_TABLE)
+    tr["where"] = tr.network + " / " + tr.ped_model
+    cells = []
+    for where, g in tr.groupby("where", sort=True):
+        r = g.set_index("controller").frontal_contacts
+        cells.append(
+            f"{where} {' / '.join(str(int(r[c])) for c in ('iwb', 'iwb_route', 'none') if c in r)}"
+        )
+    return md.headline(
+        "real SUMO traffic: frontal contacts while moving, iwb / iwb_route / unassisted",
+        "; ".join(cells),
+        "Real SUMO traffic",
+    )
+
+
+STUDY = Study(
+    "traffic",
+    tables=(EGO_ROWS_TABLE, EGOS_TABLE, SUMMARY_TABLE),
+    blocks={"traffic": readme_block},
+    headline=headline_rows,
+)
+"""Egos in real SUMO traffic."""
 
 
 if __name__ == "__main__":
