@@ -1,4 +1,5 @@
-"""Helpers shared by the test modules (imported as ``helpers``: pytest puts tests/ on the path)."""
+"""Helpers shared by the test modules (imported as ``helpers``: pytest puts tests/ on the path;
+the tiny scenario and ``write`` are in ``tiny_scenario``)."""
 
 from __future__ import annotations
 
@@ -14,20 +15,18 @@ ROOT = Path(__file__).resolve().parents[1]
 """The checkout's root."""
 
 
-def write(path: Path, text: str) -> Path:
-    """Write ``text`` to ``path``; the path."""
-    path.write_text(text)
-    return path
-
-
-def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    """``python -m iwb.cli *args`` in ``cwd``, output captured, never raising."""
+def cli(
+    *args: str, cwd: Path = ROOT, timeout_s: float | None = None
+) -> subprocess.CompletedProcess[str]:
+    """``python -m iwb.cli *args`` in ``cwd``, output captured, never raising (but after
+    ``timeout_s``)."""
     return subprocess.run(
         [sys.executable, "-m", "iwb.cli", *args],
         capture_output=True,
         text=True,
         cwd=cwd,
         check=False,
+        timeout=timeout_s,
     )
 
 

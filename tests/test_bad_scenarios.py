@@ -12,8 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from helpers import write
-from tiny_scenario import TINY
+from tiny_scenario import TINY, write
 
 import iwb
 from iwb.cases import build_case

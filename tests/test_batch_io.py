@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import os
 import re
-import subprocess
-import sys
 import threading
 import time
 from collections import Counter
@@ -19,6 +17,7 @@ from typing import Any
 
 import pandas as pd
 import pytest
+from helpers import cli as run_cli
 from tiny_scenario import TINY, write
 
 from iwb import batch, cli
@@ -256,23 +255,14 @@ def test_progress_shows_before_the_set_up_hashes_a_key(
 
 def test_an_invalid_scheduler_address_is_one_line(tmp_path: Path) -> None:
     scenario = write(tmp_path / "tiny.toml", TINY)
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "iwb.cli",
-            "batch",
-            str(scenario),
-            "--out",
-            str(tmp_path / "t.csv"),
-            "--quiet",
-            "--scheduler",
-            "notanaddress",
-        ],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        check=False,
+    proc = run_cli(
+        "batch",
+        str(scenario),
+        "--out",
+        str(tmp_path / "t.csv"),
+        "--quiet",
+        "--scheduler",
+        "notanaddress",
     )
     assert proc.returncode == 2
     assert proc.stderr.splitlines() == [

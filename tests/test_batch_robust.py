@@ -18,8 +18,9 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from helpers import cli, write
+from helpers import cli
 from tiny_scenario import TINY_ONE_SIDE as TINY
+from tiny_scenario import write
 
 from iwb import batch
 from iwb.batch import BatchError, journal_path, read_journal, run_batch, specs_for

@@ -13,8 +13,8 @@ from typing import Any
 
 import pandas as pd
 import pytest
-from helpers import write
-from tiny_scenario import TINY
+from helpers import cli
+from tiny_scenario import TINY, write
 
 from iwb.batch import (
     COLUMNS,
@@ -156,22 +156,7 @@ def test_failed_run_is_recorded_and_batch_goes_on(tmp_path: Path) -> None:
     assert bad["error"].str.contains("before its route begins").all()
     assert (df[df.status == "ok"]["car_speed_kmh"] == 20).all()
     # The CLI's exit code says some failed.
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "iwb.cli",
-            "batch",
-            str(path),
-            "--out",
-            str(tmp_path / "u.csv"),
-            "--quiet",
-        ],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        check=False,
-    )
+    proc = cli("batch", str(path), "--out", str(tmp_path / "u.csv"), "--quiet")
     assert proc.returncode == 1, proc.stderr
     assert "4 failed" in proc.stdout
 
@@ -322,13 +307,7 @@ def test_calibration_reproduces_the_shipped_profile(tmp_path: Path) -> None:
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
     bad = write(tmp_path / "bad.toml", TINY.replace('"straight"', "42"))
     for argv in (["batch", str(tmp_path / "missing.toml")], ["batch", str(bad)]):
-        proc = subprocess.run(
-            [sys.executable, "-m", "iwb.cli", *argv],
-            capture_output=True,
-            text=True,
-            cwd=ROOT,
-            check=False,
-        )
+        proc = cli(*argv)
         assert proc.returncode == 2
         lines = proc.stderr.strip().splitlines()
         assert len(lines) == 1 and lines[0].startswith("iwb: error:"), proc.stderr
@@ -336,24 +315,15 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
 
 def test_unreachable_dask_scheduler_is_a_clear_error(tmp_path: Path) -> None:
     path = write(tmp_path / "tiny.toml", TINY)
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "iwb.cli",
-            "batch",
-            str(path),
-            "--out",
-            str(tmp_path / "t.csv"),
-            "--scheduler",
-            "tcp://127.0.0.1:9",
-            "--quiet",
-        ],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        check=False,
-        timeout=120,
+    proc = cli(
+        "batch",
+        str(path),
+        "--out",
+        str(tmp_path / "t.csv"),
+        "--scheduler",
+        "tcp://127.0.0.1:9",
+        "--quiet",
+        timeout_s=120,
     )
     assert proc.returncode == 2
     assert (
@@ -364,23 +334,7 @@ def test_unreachable_dask_scheduler_is_a_clear_error(tmp_path: Path) -> None:
 
 
 def test_cli_run_one_case_writes_its_per_step_log(tmp_path: Path) -> None:
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "iwb.cli",
-            "run",
-            "scenario1",
-            "--case",
-            "40",
-            "--log",
-            str(tmp_path / "log"),
-        ],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        check=False,
-    )
+    proc = cli("run", "scenario1", "--case", "40", "--log", str(tmp_path / "log"))
     assert proc.returncode == 0, proc.stderr
     assert "car_speed_kmh=30,ped_speed_mps=2.5,ped_side=right | iwb" in proc.stdout
     steps = pd.read_csv(tmp_path / "log" / "steps.csv")

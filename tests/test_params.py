@@ -101,19 +101,25 @@ def test_unknown_key_names_dotted_key_and_file(tmp_path: Path) -> None:
     assert str(f) in msg
 
 
-def test_unknown_top_level_key(tmp_path: Path) -> None:
-    f = tmp_path / "bad.toml"
-    f.write_text("colour = 'red'\n")
-    with pytest.raises(ConfigError, match="colour"):
-        load_profile(f)
-
-
-def test_wrong_type_names_key(tmp_path: Path) -> None:
-    f = tmp_path / "bad.toml"
-    f.write_text('[limits]\nay_max_mps2 = "nine"\n')
+@pytest.mark.parametrize(
+    ("name", "text", "names"),
+    [
+        ("bad.toml", "colour = 'red'\n", "colour"),
+        ("bad.toml", '[limits]\nay_max_mps2 = "nine"\n', "limits.ay_max_mps2"),
+        ("broken.toml", "[geometry\nfront_m = = 1\n", "malformed"),
+        ("neg.toml", "[geometry]\nfront_m = -1.0\n", "geometry.front_m"),
+    ],
+)
+def test_a_bad_profile_file_names_the_key_and_the_file(
+    tmp_path: Path, name: str, text: str, names: str
+) -> None:
+    """An unknown top-level key, a value of the wrong type, malformed TOML, an invalid value:
+    a ConfigError naming what is wrong and the file."""
+    f = tmp_path / name
+    f.write_text(text)
     with pytest.raises(ConfigError) as exc:
         load_profile(f)
-    assert "limits.ay_max_mps2" in str(exc.value)
+    assert names in str(exc.value)
     assert str(f) in str(exc.value)
 
 
@@ -132,22 +138,6 @@ def test_missing_file(tmp_path: Path) -> None:
         load_profile(tmp_path / "nope.toml")
     with pytest.raises(ConfigError, match="not found"):
         load_config(tmp_path / "nope.toml")
-
-
-def test_malformed_toml(tmp_path: Path) -> None:
-    f = tmp_path / "broken.toml"
-    f.write_text("[geometry\nfront_m = = 1\n")
-    with pytest.raises(ConfigError, match="malformed"):
-        load_profile(f)
-
-
-def test_invalid_value_rejected_with_file(tmp_path: Path) -> None:
-    f = tmp_path / "neg.toml"
-    f.write_text("[geometry]\nfront_m = -1.0\n")
-    with pytest.raises(ConfigError) as exc:
-        load_profile(f)
-    assert "geometry.front_m" in str(exc.value)
-    assert str(f) in str(exc.value)
 
 
 def test_config_file_loads(tmp_path: Path) -> None:
