@@ -16,7 +16,7 @@ import libsumo
 import numpy as np
 import pytest
 
-from iwb.core.decision import ControllerBase, Decision
+from iwb.core.decision import Controller, Decision
 from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.perception import Occlusion, Perceive, Percept
 from iwb.core.registry import CONTROLLERS, RunContext, make_controller
@@ -49,9 +49,10 @@ def test_every_registered_controller_has_one_decide_and_one_step(name: str) -> N
     percept, flags and trigger alike."""
     ctrl = make_controller(name, PROFILE, CONFIG, RunContext(t_change_s=0.5))
     cls = type(ctrl)
-    assert isinstance(ctrl, ControllerBase)
-    assert cls.decide is not ControllerBase.decide, f"{name} does not implement decide"
-    assert cls.step is ControllerBase.step, f"{name} overrides step"
+    assert isinstance(ctrl, Controller)
+    assert cls.decide is not Controller.decide, f"{name} does not implement decide"
+    assert not getattr(cls, "__abstractmethods__", None)
+    assert cls.step is Controller.step, f"{name} overrides step"
     assert not hasattr(ctrl, "step_percept")
     twin = make_controller(name, PROFILE, CONFIG, RunContext(t_change_s=0.5))
     peds = np.array([[22.0, 0.2, 0.0, 0.0], [0.0, 60.0, 0.0, 1.0]])
@@ -172,5 +173,7 @@ def test_a_controller_without_the_decide_contract_is_refused_at_equip() -> None:
             pass
 
     plugin = IWBPlugin(libsumo, None)  # no simulation running: nothing is asked of SUMO
-    with pytest.raises(ConfigError, match="StepOnly for 'ego' lacks decide, observe_range_m"):
+    with pytest.raises(
+        ConfigError, match=r"StepOnly for 'ego' is not an iwb\.core\.decision\.Controller"
+    ):
         plugin._equip("ego", StepOnly(), None, None, None)  # type: ignore[arg-type]

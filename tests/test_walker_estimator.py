@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from iwb.core.decision import Controller, ControllerBase, Decision
+from iwb.core.decision import Controller, Decision
 from iwb.core.params import IWBConfig, load_profile
 from iwb.core.path import PathAhead
 from iwb.core.pedestrians import Leg, PedestrianScript
@@ -43,7 +43,7 @@ MAX_ULP = 4
 which may differ in the last bit depending on the CPU (e.g. 1 ulp in a heading on AVX-512)."""
 
 
-class Recording(ControllerBase):
+class Recording(Controller):
     """A controller that records the largest pedestrian speed it is given."""
 
     def __init__(self, inner: Controller, config: IWBConfig) -> None:

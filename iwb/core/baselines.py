@@ -25,7 +25,7 @@ from collections.abc import Hashable, Sequence
 import numpy as np
 
 from iwb.core.controller import check_compiled
-from iwb.core.decision import BoolArray, ControllerBase, Decision, Latch
+from iwb.core.decision import BoolArray, Controller, Decision, Latch
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
@@ -43,7 +43,7 @@ from iwb.core.state import (
 )
 
 
-class _Latched(ControllerBase):
+class _Latched(Controller):
     """A baseline that brakes fully from its trigger on until standstill (:class:`Latch`)."""
 
     def __init__(self, profile: VehicleProfile, config: IWBConfig) -> None:
@@ -152,7 +152,7 @@ class RSSController(_Latched):
         return math.hypot(g.front_m + need + 2.0 * r_p, g.half_width_m + r_p)
 
 
-class BrakeFromTime(ControllerBase):
+class BrakeFromTime(Controller):
     """Full automatic braking from simulation time ``t_s`` on (the 'oracle'); one step is
     ``ts_s`` (the first call is the step ending at ``ts_s``)."""
 

@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core import kernels
-from iwb.core.decision import BoolArray, ControllerBase, Decision, Latch
+from iwb.core.decision import BoolArray, Controller, Decision, Latch
 from iwb.core.derived import Derived, derive
 from iwb.core.information import InfoResult, SoundInformation, ThesisInformation
 from iwb.core.kinematics import grid_points
@@ -21,7 +21,7 @@ from iwb.core.perception import Percept
 from iwb.core.state import EgoState, FloatArray, check_step_inputs, ped_speed_limit
 
 
-class IWBController(ControllerBase):
+class IWBController(Controller):
     """IWB for one ego and any number of pedestrians.
 
     ``decide(ego, percept)`` (or ``step(ego, peds, ped_ids)``) takes the ego state at its

@@ -3,17 +3,18 @@ baselines, scripted braking and none.
 
 A controller is anything with ``decide(ego, percept, path=None) -> Decision``, the ranges it
 needs (``observe_range_m``, ``reach_m``) and ``reset()`` (:class:`Controller`); the plug-in,
-the batch runs and the tests depend on that alone. :class:`ControllerBase` gives the defaults
-and ``step(ego, peds, ped_ids)``, the same decision on bare pedestrian states. See
+the batch runs and the tests depend on that alone; it gives the defaults and ``step(ego, peds,
+ped_ids)``, the same decision on bare pedestrian states. See
 docs/model.md section 8 for what IWB fills in.
 """
 
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -172,13 +173,16 @@ RiskRow = tuple[float, str, float, int, float, int]
 disc inflation m, graded warning level 0-3) (:attr:`iwb.core.record.RunLog.risk`)."""
 
 
-class Controller(Protocol):
-    """The decide contract: what the plug-in and the runs need from a controller."""
+class Controller(ABC):
+    """The decide contract: what the plug-in and the runs need from a controller, with its
+    defaults (no path, run every step, never latched, every pedestrian in range may matter,
+    no sensing bounds, no risk rows). A controller implements :meth:`decide` and
+    :meth:`reset`; :meth:`step` is the same decision on bare pedestrian states."""
 
-    needs_path: bool
+    needs_path = False
     """Whether :meth:`decide` predicts along the path ahead (the plug-in then builds it from
     SUMO's route, :meth:`reach_m` long)."""
-    idle_below_mps: float
+    idle_below_mps = -math.inf
     """Unlatched at or below this speed [m/s] the controller cannot trigger and keeps no state
     a skipped step would change (thesis 3.3: no onset at standstill), so a plug-in may skip it
     (``skip_standstill``); -inf: it must run every step."""
@@ -186,64 +190,18 @@ class Controller(Protocol):
     @property
     def latched(self) -> bool:
         """The automatic brake is latched on (:class:`Latch`)."""
-        ...
+        return False
 
+    @abstractmethod
     def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         """Decide for this step on what the perceive stage knows: the ego state and
         ``percept`` (pedestrian states (N, 4) [x m, y m, phi rad, vp m/s], ids, and with
         imperfect knowledge the tracks' covariances and ages); ``path``: the CoM path ahead
         when :attr:`needs_path`."""
-        ...
 
-    def step(
-        self,
-        ego: EgoState,
-        peds: npt.ArrayLike,
-        ped_ids: Sequence[Hashable] | None = None,
-        path: PathAhead | None = None,
-    ) -> Decision:
-        """:meth:`decide` on bare pedestrian states (the truth: no covariance, no age)."""
-        ...
-
-    def observe_range_m(self, ego: EgoState) -> float:
-        """Distance [m] from the CoM beyond which no pedestrian can change the decision."""
-        ...
-
-    def reach_m(self, ego: EgoState) -> float:
-        """Arc length [m] of the path ahead :meth:`decide` can use this step."""
-        ...
-
-    def assume(self, spec: SensingSpec) -> None:
-        """Take the bounds of the sensing spec the plug-in runs with."""
-        ...
-
-    def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
-        """The last step's per-pedestrian risk rows (those whose Information is on)."""
-        ...
-
+    @abstractmethod
     def reset(self) -> None:
         """Forget all state (start of a new run)."""
-        ...
-
-
-class ControllerBase:
-    """Defaults of the decide contract (:class:`Controller`): no path, run every step, never
-    latched, every pedestrian in range may matter, no sensing bounds, no risk rows; and
-    :meth:`step`, which wraps bare states in a :class:`Percept`. A subclass implements
-    :meth:`decide` and :meth:`reset`."""
-
-    needs_path = False
-    idle_below_mps = -math.inf
-
-    @property
-    def latched(self) -> bool:
-        return False
-
-    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
-        raise NotImplementedError
-
-    def reset(self) -> None:
-        raise NotImplementedError
 
     def step(
         self,
@@ -252,27 +210,32 @@ class ControllerBase:
         ped_ids: Sequence[Hashable] | None = None,
         path: PathAhead | None = None,
     ) -> Decision:
-        """:meth:`decide` on bare states ``peds`` (N, 4); without ``ped_ids`` the rows'
-        indices are the ids (a trigger's id is then its index)."""
+        """:meth:`decide` on bare states ``peds`` (N, 4), the truth (no covariance, no age);
+        without ``ped_ids`` the rows' indices are the ids (a trigger's id is then its
+        index)."""
         arr = np.asarray(peds, dtype=np.float64)
         n = arr.shape[0] if arr.ndim == 2 else 0
         ids: Sequence[Hashable] = range(n) if ped_ids is None else ped_ids
         return self.decide(ego, Percept(ids, arr, np.full(n, math.nan), True), path)
 
     def observe_range_m(self, ego: EgoState) -> float:
+        """Distance [m] from the CoM beyond which no pedestrian can change the decision."""
         return math.inf
 
     def reach_m(self, ego: EgoState) -> float:
+        """Arc length [m] of the path ahead :meth:`decide` can use this step."""
         return 0.0
 
     def assume(self, spec: SensingSpec) -> None:
-        """Nothing to take: the controller does not depend on the sensing's bounds."""
+        """Take the bounds of the sensing spec the plug-in runs with (default: none)."""
+        return None
 
     def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
+        """The last step's per-pedestrian risk rows (those whose Information is on)."""
         return []
 
 
-class NullController(ControllerBase):
+class NullController(Controller):
     """No system: never brakes (the unassisted driver, controller name ``none``)."""
 
     def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:

@@ -34,7 +34,7 @@ import numpy.typing as npt
 
 from iwb.core import kernels
 from iwb.core.controller import IWBController, latched_decision
-from iwb.core.decision import ControllerBase, Decision, Latch, RiskRow
+from iwb.core.decision import Controller, Decision, Latch, RiskRow
 from iwb.core.derived import Derived, derive
 from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.kernels import _jit
@@ -322,7 +322,7 @@ class RobustInformation:
         return np.asarray(excess.min(axis=1)), np.asarray(np.hypot(qx, qy))
 
 
-class RobustIWBController(ControllerBase):
+class RobustIWBController(Controller):
     """``iwb_robust``: IWB under bounded uncertainty (module docstring).
 
     ``decide(ego, percept)`` with the tracker's covariances, ages and last measured positions

@@ -40,7 +40,7 @@ import numpy as np
 import pandas as pd
 
 from iwb.cases import build_case, conflict, outcome_row, perception_model
-from iwb.core.decision import Controller, ControllerBase, Decision, NullController
+from iwb.core.decision import Controller, Decision, NullController
 from iwb.core.derived import derive
 from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
@@ -187,7 +187,7 @@ def sensing_for(cell: Cell, noise_seed: int) -> SensingSpec:
     )
 
 
-class Observed(ControllerBase):
+class Observed(Controller):
     """A controller with a collision-probability observer beside it (a robust IWB that never
     brakes, on the same percept): ``p`` at the controller's brake onset and, with
     ``every_step``, at every step (for the reliability diagram; the observer's decision

@@ -75,19 +75,6 @@ __all__ = [
     "make_driver",
 ]
 
-CONTRACT = (
-    "decide",
-    "reset",
-    "step",
-    "observe_range_m",
-    "reach_m",
-    "assume",
-    "risk_rows",
-    "needs_path",
-    "idle_below_mps",
-    "latched",
-)
-"""What a controller object must have (:class:`iwb.core.decision.Controller`)."""
 MAX_KNOWN_IDS = 100_000
 """At most this many departed vehicle ids are kept for the hint of an unknown-id error."""
 
@@ -257,11 +244,10 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             if isinstance(controller, str)
             else controller
         )
-        missing = [a for a in CONTRACT if not hasattr(ctrl, a)]
-        if missing:
+        if not isinstance(ctrl, Controller):
             raise ConfigError(
-                f"controller {type(ctrl).__name__} for '{vehicle_id}' lacks {', '.join(missing)} "
-                "of the decide contract (subclass iwb.core.decision.ControllerBase and implement "
+                f"controller {type(ctrl).__name__} for '{vehicle_id}' is not an "
+                "iwb.core.decision.Controller (the decide contract: subclass it and implement "
                 "decide(ego, percept, path=None) and reset())"
             )
         own_ts = getattr(getattr(ctrl, "config", None), "ts_s", self.ts_s)
