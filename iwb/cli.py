@@ -20,6 +20,7 @@ from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.pointmass import demo_grid
 from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps, mps_to_kmh
+from iwb.experiments.other import POINTMASS_TABLE
 from iwb.soundness import run as run_soundness
 
 
@@ -41,19 +42,7 @@ def _demo(args: argparse.Namespace) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
-        w.writerow(
-            [
-                "v_car_kmh",
-                "v_ped_mps",
-                "controller",
-                "braked",
-                "t_brake_s",
-                "speed_at_brake_kmh",
-                "min_distance_m",
-                "contact",
-                "impact_speed_kmh",
-            ]
-        )
+        w.writerow(list(POINTMASS_TABLE.columns))
         for v_kmh, v_ped, iwb_res, none_res in rows:
             for name, r in (("iwb", iwb_res), ("none", none_res)):
                 braked = math.isfinite(r.t_brake_s)

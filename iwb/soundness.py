@@ -30,6 +30,7 @@ from iwb.core.kinematics import GRID_EPS
 from iwb.core.params import Geometry, IWBConfig, VehicleProfile, load_profile
 from iwb.core.state import FloatArray
 from iwb.core.units import kmh_to_mps
+from iwb.tables import Table, schema
 
 
 @dataclass(frozen=True, slots=True)
@@ -395,13 +396,21 @@ def run_robust(
     return rep_r, rep_p
 
 
+REPORT_COLUMNS = schema("mode:str pairs:int escapes:int slice_escapes:int seed:int profile:str")
+"""The columns of a report table (:func:`write_reports`)."""
+SOUNDNESS_TABLE = Table("summary.csv", REPORT_COLUMNS)
+"""Escape counts per construction (``--out``, results/soundness/summary.csv)."""
+ROBUST_SOUNDNESS_TABLE = Table("robust.csv", REPORT_COLUMNS)
+"""Escape counts on late, noisy observations (``--robust-out``)."""
+
+
 def write_reports(reports: Sequence[Report], path: Path, seed: int, profile: str) -> None:
-    """Write one CSV row per construction (``mode, pairs, escapes, slice_escapes, seed,
-    profile``; counts, no timings, so the same seed gives the same bytes)."""
+    """Write one CSV row per construction (:data:`REPORT_COLUMNS`; counts, no timings, so the
+    same seed gives the same bytes)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
-        w.writerow(["mode", "pairs", "escapes", "slice_escapes", "seed", "profile"])
+        w.writerow(list(REPORT_COLUMNS))
         for rep in reports:
             w.writerow([rep.mode, rep.pairs, rep.escapes, rep.slice_escapes, seed, profile])
 

@@ -1,26 +1,15 @@
 """Other measurements (``make soundness``, ``make demo``): the README block of the soundness
-check's escape counts and the SUMO-free point-mass demo; the tables are written by
-:mod:`iwb.soundness` and :mod:`iwb.experiments.validation`."""
+check's escape counts (tables declared and written by :mod:`iwb.soundness`) and the SUMO-free
+point-mass demo (written by ``iwb demo``, :mod:`iwb.cli`, which imports this schema)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from iwb.experiments import markdown as md
+from iwb.soundness import ROBUST_SOUNDNESS_TABLE, SOUNDNESS_TABLE
 from iwb.study import Study
 from iwb.tables import Table, schema
-
-SOUNDNESS_TABLE = Table(
-    "summary.csv",
-    schema("mode:str pairs:int escapes:int slice_escapes:int seed:int profile:str"),
-)
-"""Escape counts per mode."""
-
-ROBUST_SOUNDNESS_TABLE = Table(
-    "robust.csv",
-    schema("mode:str pairs:int escapes:int slice_escapes:int seed:int profile:str"),
-)
-"""Escape counts on late, noisy observations."""
 
 POINTMASS_TABLE = Table(
     "scenario1_pointmass.csv",
@@ -29,7 +18,7 @@ POINTMASS_TABLE = Table(
         "speed_at_brake_kmh:float min_distance_m:float contact:int impact_speed_kmh:float"
     ),
 )
-"""The SUMO-free point-mass demo."""
+"""The SUMO-free point-mass demo (its writer, ``iwb demo``, takes the columns from here)."""
 
 
 def readme_block(results_dir: Path) -> str:
