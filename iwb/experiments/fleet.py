@@ -32,23 +32,21 @@ from typing import Any
 
 import pandas as pd
 
-from iwb.batch import BatchError, file_sha256
+from iwb.batch import BatchError
 from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.ssm import SSMSpec
 from iwb.experiments import markdown as md
+from iwb.experiments.traffic import braunschweig_config, sim_inputs
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
     Study,
     Unit,
     UnitReport,
-    common_inputs,
-    profile_inputs,
     run_units,
     study_lock,
     study_main,
-    sumocfg_inputs,
     to_csv_atomic,
     write_atomic,
 )
@@ -56,7 +54,6 @@ from iwb.sumo import nets
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
-from iwb.sumo.plugin import DEFAULT_PROFILE
 from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "fleet"
@@ -163,8 +160,6 @@ def _sumo_run(fr: FleetRun, tmp: Path, tripinfo: Path) -> SumoRun:
             extra_options=tuple(extra),
         )
     if fr.network == "braunschweig":
-        from iwb.experiments.traffic import braunschweig_config
-
         extra += ["--begin", repr(fr.t_begin_s)]
         return SumoRun(sumocfg=braunschweig_config(), seed=fr.seed, extra_options=tuple(extra))
     raise ValueError(f"unknown fleet network {fr.network!r}: one of {', '.join(NETWORKS)}")
@@ -417,23 +412,10 @@ def levels(sims: pd.DataFrame) -> pd.DataFrame:
 
 
 def unit_inputs(fr: FleetRun) -> dict[str, Any]:
-    """Everything that determines one simulation (:mod:`iwb.study`): its fields (exact
-    times, ``blind_share``), the model, this module's source, the SUMO version, the car
-    profile's content (the intersection's car sizes, every equipped car's IWB) and the input
-    files (the intersection's net; Braunschweig's configuration and every file it names)."""
-    files: dict[str, str] = {}
-    if fr.network == "intersection":
-        files = {"net": file_sha256(nets.net_path("intersection"))}
-    elif fr.network == "braunschweig":
-        from iwb.experiments.traffic import braunschweig_config
-
-        files = sumocfg_inputs(braunschweig_config())
-    return {
-        "run": asdict(fr),
-        **common_inputs("iwb.experiments.fleet"),
-        "profile": profile_inputs(DEFAULT_PROFILE),
-        "files": files,
-    }
+    """Everything that determines one simulation (:func:`iwb.experiments.traffic.sim_inputs`:
+    its fields, exact times and ``blind_share`` included; the car profile's content sets the
+    intersection's car sizes and every equipped car's IWB)."""
+    return sim_inputs(fr, fr.network, "iwb.experiments.fleet")
 
 
 def units(size: StudySize = DEFAULT) -> list[Unit[FleetRun]]:

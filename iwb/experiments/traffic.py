@@ -325,21 +325,27 @@ def label(tr: TrafficRun) -> str:
     return f"{tr.network}_{tr.ped_model}_s{tr.seed}_{tr.egos}egos_{tr.controller}{end}"
 
 
-def unit_inputs(tr: TrafficRun) -> dict[str, Any]:
-    """Everything that determines one simulation (:mod:`iwb.study`): its fields, the model,
-    this module's source, the SUMO version, the ego profile's content and the input files
+def sim_inputs(run: Any, network: str, module: str) -> dict[str, Any]:
+    """Everything that determines one simulation of the traffic or fleet study
+    (:mod:`iwb.study`): the ``run``'s fields (a dataclass), the model, the study ``module``'s
+    source, the SUMO version, the ego profile's content and the ``network``'s input files
     (the intersection's net; Braunschweig's configuration and every file it names)."""
     files: dict[str, str] = {}
-    if tr.network == "intersection":
+    if network == "intersection":
         files = {"net": file_sha256(nets.net_path("intersection"))}
-    elif tr.network == "braunschweig":
+    elif network == "braunschweig":
         files = sumocfg_inputs(braunschweig_config())
     return {
-        "run": asdict(tr),
-        **common_inputs("iwb.experiments.traffic"),
+        "run": asdict(run),
+        **common_inputs(module),
         "profile": profile_inputs(DEFAULT_PROFILE),
         "files": files,
     }
+
+
+def unit_inputs(tr: TrafficRun) -> dict[str, Any]:
+    """Everything that determines one simulation (:func:`sim_inputs`)."""
+    return sim_inputs(tr, tr.network, "iwb.experiments.traffic")
 
 
 def units(size: SuiteSize = QUICK) -> list[Unit[TrafficRun]]:
