@@ -10,6 +10,7 @@ import dataclasses
 import inspect
 import math
 import textwrap
+from pathlib import Path
 from typing import Any
 
 import libsumo
@@ -22,8 +23,9 @@ from iwb.core.perception import Occlusion, Perceive, Percept
 from iwb.core.registry import CONTROLLERS, RunContext, make_controller
 from iwb.core.sensing import OnboardSpec, SensedPerceive, SensingSpec
 from iwb.core.state import EgoState
-from iwb.sumo import pipeline
+from iwb.sumo import nets, pipeline
 from iwb.sumo.adapter import PedestrianBlindDriver, ScriptedPedestrians
+from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.fleet import FleetPlugin, PersonField
 from iwb.sumo.path_ahead import PathAheadBuilder
 from iwb.sumo.pipeline import (
@@ -35,7 +37,7 @@ from iwb.sumo.pipeline import (
     SharedPerceive,
     build_vehicle,
 )
-from iwb.sumo.plugin import IWBPlugin
+from iwb.sumo.plugin import IWBPlugin, attach
 
 PROFILE = load_profile("sumo_ego")
 CONFIG = IWBConfig()
@@ -177,3 +179,30 @@ def test_a_controller_without_the_decide_contract_is_refused_at_equip() -> None:
         ConfigError, match=r"StepOnly for 'ego' is not an iwb\.core\.decision\.Controller"
     ):
         plugin._equip("ego", StepOnly(), None, None, None)  # type: ignore[arg-type]
+
+
+EGO_ONLY = """<routes>
+  <vType id="car" vClass="passenger" length="4.028" width="1.5" maxSpeed="20" speedFactor="1"
+         speedDev="0" sigma="0"/>
+  <vehicle id="ego" type="car" depart="0" departPos="100" departSpeed="10" departLane="1">
+    <route edges="WM ME"/></vehicle>
+</routes>
+"""
+
+
+def test_attach_takes_one_options_object_on_a_running_sumo(tmp_path: Path) -> None:
+    """``attach(sim, id, PluginOptions(...), **overrides)``: the plug-in runs with exactly that
+    object's settings, the keyword overriding it; the pipeline drives the car in libsumo."""
+    nets.build_all()
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text(EGO_ONLY)
+    opts = PluginOptions(controller="none", colour=False, cruise_mps=7.0, hold_s=0.2)
+    run = SumoRun(net=nets.net_path("straight"), routes=(routes,), step_length_s=0.01)
+    with Simulation(run, "libsumo") as sim:
+        plugin = attach(sim, "ego", opts, log_pedestrians=False)
+        for _ in range(100):
+            sim.step()
+        assert plugin.settings.controller == "none" and plugin.settings.hold_s == 0.2
+        assert not plugin.settings.log_pedestrians and opts.log_pedestrians
+        assert plugin.ego.controller_name == "none"
+        assert abs(float(sim.api.vehicle.getSpeed("ego")) - 7.0) < 1e-9  # cruise_mps from opts

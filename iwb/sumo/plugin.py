@@ -503,9 +503,15 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         return out
 
 
-def attach(sim: Simulation | ModuleType, vehicle_id: str, **options: Any) -> IWBPlugin:
-    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` as for the plug-in; the
-    profile defaults to ``sumo_ego``), check SUMO's step length against ``config.ts_s``
+def attach(
+    sim: Simulation | ModuleType,
+    vehicle_id: str,
+    options: PluginOptions | None = None,
+    **overrides: Any,
+) -> IWBPlugin:
+    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` and/or ``overrides`` as
+    for the plug-in, :class:`~iwb.sumo.pipeline.PluginOptions`; the profile defaults to
+    ``sumo_ego``), check SUMO's step length against ``config.ts_s``
     (SumoError), create its scripted pedestrians and register it as a StepListener of ``sim``
     (an :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the
     libsumo/traci module itself). Returns the plug-in; its ``log``, ``outcome`` and
@@ -513,7 +519,7 @@ def attach(sim: Simulation | ModuleType, vehicle_id: str, **options: Any) -> IWB
     plug-in per vehicle; :meth:`IWBPlugin.detach` the other first) or an id that is a person
     (:meth:`IWBPlugin.equip`)."""
     api = sim.api if isinstance(sim, Simulation) else sim
-    plugin = IWBPlugin(api, vehicle_id, **options)
+    plugin = IWBPlugin(api, vehicle_id, options, **overrides)
     try:
         plugin.begin()
     except BaseException:
