@@ -75,19 +75,6 @@ __all__ = [
     "make_driver",
 ]
 
-CONTRACT = (
-    "decide",
-    "reset",
-    "step",
-    "observe_range_m",
-    "reach_m",
-    "assume",
-    "risk_rows",
-    "needs_path",
-    "idle_below_mps",
-    "latched",
-)
-"""What a controller object must have (:class:`iwb.core.decision.Controller`)."""
 MAX_KNOWN_IDS = 100_000
 """At most this many departed vehicle ids are kept for the hint of an unknown-id error."""
 
@@ -257,11 +244,10 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             if isinstance(controller, str)
             else controller
         )
-        missing = [a for a in CONTRACT if not hasattr(ctrl, a)]
-        if missing:
+        if not isinstance(ctrl, Controller):
             raise ConfigError(
-                f"controller {type(ctrl).__name__} for '{vehicle_id}' lacks {', '.join(missing)} "
-                "of the decide contract (subclass iwb.core.decision.ControllerBase and implement "
+                f"controller {type(ctrl).__name__} for '{vehicle_id}' is not an "
+                "iwb.core.decision.Controller (the decide contract: subclass it and implement "
                 "decide(ego, percept, path=None) and reset())"
             )
         own_ts = getattr(getattr(ctrl, "config", None), "ts_s", self.ts_s)
@@ -517,9 +503,15 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         return out
 
 
-def attach(sim: Simulation | ModuleType, vehicle_id: str, **options: Any) -> IWBPlugin:
-    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` as for the plug-in; the
-    profile defaults to ``sumo_ego``), check SUMO's step length against ``config.ts_s``
+def attach(
+    sim: Simulation | ModuleType,
+    vehicle_id: str,
+    options: PluginOptions | None = None,
+    **overrides: Any,
+) -> IWBPlugin:
+    """Create an :class:`IWBPlugin` for ``vehicle_id`` (``options`` and/or ``overrides`` as
+    for the plug-in, :class:`~iwb.sumo.pipeline.PluginOptions`; the profile defaults to
+    ``sumo_ego``), check SUMO's step length against ``config.ts_s``
     (SumoError), create its scripted pedestrians and register it as a StepListener of ``sim``
     (an :class:`iwb.sumo.backend.Simulation`, which removes it again on close, or the
     libsumo/traci module itself). Returns the plug-in; its ``log``, ``outcome`` and
@@ -527,7 +519,7 @@ def attach(sim: Simulation | ModuleType, vehicle_id: str, **options: Any) -> IWB
     plug-in per vehicle; :meth:`IWBPlugin.detach` the other first) or an id that is a person
     (:meth:`IWBPlugin.equip`)."""
     api = sim.api if isinstance(sim, Simulation) else sim
-    plugin = IWBPlugin(api, vehicle_id, **options)
+    plugin = IWBPlugin(api, vehicle_id, options, **overrides)
     try:
         plugin.begin()
     except BaseException:
