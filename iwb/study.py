@@ -33,6 +33,7 @@ import signal
 import sys
 import tempfile
 import threading
+import time
 import uuid
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterator, Mapping, Sequence
@@ -299,11 +300,15 @@ class FolderStore:
         study's lock, so no other run is writing them)."""
         try:
             self.root.mkdir(parents=True, exist_ok=True)
-            for p in self.root.iterdir():
-                if p.name.startswith(TMP_PREFIX) and p.is_dir():
-                    shutil.rmtree(p, ignore_errors=True)
+            self._sweep()
         except OSError as exc:
             raise BatchError(f"cannot write to {self.root}: {exc.strerror}") from None
+
+    def _sweep(self) -> None:
+        """Remove every temporary folder under the root (the study's lock is held)."""
+        for p in self.root.iterdir():
+            if p.name.startswith(TMP_PREFIX) and p.is_dir():
+                _remove_tree(p)
 
     @staticmethod
     def record(folder: Path) -> dict[str, Any] | None:
@@ -350,7 +355,14 @@ class FolderStore:
 
     def discard(self, workdir: Path | None) -> None:
         if workdir is not None:
-            shutil.rmtree(workdir, ignore_errors=True)
+            _remove_tree(workdir)
+
+    def close(self) -> None:
+        """Remove every temporary folder left: one this run made and did not commit, also one
+        made just as Ctrl-C arrived (before the runner knew of it) or one a stopping worker was
+        still writing into."""
+        with contextlib.suppress(OSError):
+            self._sweep()
 
     def others(self, units: Sequence[Unit[Any]]) -> int:
         """Unit folders under the root that are not ``units`` (older inputs: kept)."""
@@ -363,6 +375,16 @@ class FolderStore:
             )
         except OSError:
             return 0
+
+
+def _remove_tree(path: Path, tries: int = 40, wait_s: float = 0.05) -> None:
+    """Remove the folder ``path``; retried for up to ``tries * wait_s`` seconds while it is
+    still there (a worker being stopped may still be writing a file into it)."""
+    for _ in range(tries):
+        shutil.rmtree(path, ignore_errors=True)
+        if not path.exists():
+            return
+        time.sleep(wait_s)
 
 
 class JournalStore:
@@ -615,8 +637,7 @@ def run_units(
         rep.others = store.others(units)
         return rep
     finally:
-        if isinstance(store, JournalStore):
-            store.close()
+        store.close()
 
 
 # ----------------------------------------------------------------------------- lock, main

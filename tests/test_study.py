@@ -104,3 +104,30 @@ def test_journal_units_are_reused_by_key_and_a_torn_line_is_ignored(tmp_path: Pa
     rep = run_units(_units([1.0, 2.5, 3.0]), JournalStore(path), _row, name="j", workers=1)
     assert (rep.reused, rep.ran, rep.others) == (2, 1, 1)
     assert len(path.read_text().splitlines()) == 5  # the journal is only appended to
+
+
+class _CtrlCAfterMkdir(FolderStore):
+    """A folder store whose second temporary folder is made just as Ctrl-C arrives (after
+    ``mkdtemp``, before the runner knows the folder): the window the study's Ctrl-C test
+    once hit on a loaded machine."""
+
+    made = 0
+
+    def workdir(self, unit: Unit[Any]) -> Path:
+        folder = super().workdir(unit)
+        self.made += 1
+        if self.made == 2:
+            raise KeyboardInterrupt
+        return folder
+
+
+def test_ctrl_c_as_a_temporary_folder_is_made_leaves_none_behind(tmp_path: Path) -> None:
+    """Ctrl-C between making a unit's temporary folder and running it: the study stops in
+    one line (InterruptedBatchError), the finished unit is kept and no ``.tmp-`` folder
+    stays (the store sweeps its root when the run ends)."""
+    store = _CtrlCAfterMkdir(tmp_path / "runs")
+    units = _units([30.0, 30.0, 30.0])
+    with pytest.raises(study.InterruptedBatchError, match="interrupted: "):
+        run_units(units, store, _write, name="t", workers=1)
+    left = sorted(p.name for p in store.root.iterdir())
+    assert not [n for n in left if n.startswith(study.TMP_PREFIX)], left
