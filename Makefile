@@ -24,7 +24,9 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(VENV)/bin/mypy iwb
 
-## nets: build sumo_nets/*.net.xml with netconvert (only those whose sources changed)
+## nets: build sumo_nets/*.net.xml with netconvert (only those whose sources changed) and
+## sumo_nets/grid/ from sumo_nets/grid.recipe.toml with netgenerate + randomTrips.py (only
+## when the recipe or SUMO changed)
 nets: $(STAMP)
 	$(PY) -m iwb.cli nets build
 

@@ -134,7 +134,7 @@ def _cost(args: argparse.Namespace) -> int:
 
 
 def _nets(args: argparse.Namespace) -> int:
-    from iwb.sumo import nets
+    from iwb.sumo import generated, nets
 
     if args.action == "curve":
         if args.radius is None:
@@ -143,10 +143,14 @@ def _nets(args: argparse.Namespace) -> int:
         print(f"wrote {nets.curve_name(args.radius)} sources and built {path}")
     elif args.action == "regenerate":
         nets.generate_defaults()
-        print(f"rewrote and built {', '.join(nets.DEFAULT_NETS)}")
+        for name in generated.GENERATED_NETS:
+            generated.build(name, force=True)
+        print(f"rewrote and built {', '.join(nets.DEFAULT_NETS + generated.GENERATED_NETS)}")
     else:
-        names = args.names or list(nets.DEFAULT_NETS)
-        built = nets.build_all(names)
+        names = args.names or [*nets.DEFAULT_NETS, *generated.GENERATED_NETS]
+        recipes = [n for n in names if generated.recipe_path(n).exists()]
+        built = nets.build_all([n for n in names if n not in recipes])
+        built += generated.build_all(recipes)
         print(f"built {', '.join(built)}" if built else f"nets up to date: {', '.join(names)}")
     return 0
 
