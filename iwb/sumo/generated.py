@@ -84,9 +84,7 @@ def read_recipe(path: Path) -> dict[str, Options]:
             raise NetError(f"recipe {path}: '{section}' must be a table")
         for key, value in table.items():
             if not isinstance(value, bool | int | float | str):
-                raise NetError(
-                    f"recipe {path}: [{section}] {key} must be a flag, number or string"
-                )
+                raise NetError(f"recipe {path}: [{section}] {key} must be a flag, number or string")
     return {s: data[s] for s in SECTIONS}
 
 
@@ -130,12 +128,11 @@ def is_stale(name: str, directory: Path = NETS_DIR) -> bool:
 def _run(name: str, tool: str, argv: Sequence[str], cwd: Path) -> None:
     """Run a SUMO tool in ``cwd``; NetError with its first error line if it fails."""
     env = {**os.environ, "SUMO_HOME": sumo_home()}
-    proc = subprocess.run(
-        list(argv), cwd=cwd, capture_output=True, text=True, check=False, env=env
-    )
+    proc = subprocess.run(list(argv), cwd=cwd, capture_output=True, text=True, check=False, env=env)
     if proc.returncode != 0:
         lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.strip()]
-        first = next((ln for ln in lines if "rror" in ln), lines[-1] if lines else "")
+        at = next((i for i, ln in enumerate(lines) if "rror" in ln), len(lines) - 1)
+        first = " ".join(lines[at : at + 2] if lines[at].endswith(":") else lines[at : at + 1])
         raise NetError(f"{tool} failed for net '{name}': {first or f'exit {proc.returncode}'}")
 
 
