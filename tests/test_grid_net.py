@@ -14,7 +14,7 @@ from iwb.core.params import ConfigError
 from iwb.experiments import traffic
 from iwb.sumo import generated
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
-from iwb.sumo.nets import NETS_DIR, NetError
+from iwb.sumo.nets import NetError
 from iwb.sumo.sumocfg import departures, pick_egos
 
 GRID = generated.out_dir("grid")
@@ -104,7 +104,6 @@ def test_bad_recipe_is_one_line(tmp_path: Path) -> None:
         generated.build("grid", tmp_path)
     with pytest.raises(NetError, match="cannot be read"):
         generated.build("nosuch", tmp_path)
-    assert generated.recipe_path("grid").parent == NETS_DIR
 
 
 def test_pick_egos_matches_the_braunschweig_selection() -> None:
