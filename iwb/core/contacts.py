@@ -6,9 +6,10 @@ brakes fully and says whether the contact was avoidable.
   the recorder) and, for a contact pedestrian, its track from first sight (at most ``window_s``
   before the contact) to ``after_s`` after it.
 - :func:`contact_verdict` is the oracle: counterfactual full braking with the brake model of
-  docs/model.md section 9.1 (:class:`iwb.core.brake.BrakeActuator`, :func:`speed_after`) along
-  the path the car actually drove, against the pedestrian's real track; and what a constant-
-  velocity prediction of the pedestrian, with the car's logged future, foresaw.
+  docs/model.md section 9.1 (:meth:`iwb.core.brake.BrakeActuator.step` and
+  :func:`iwb.core.brake.speed_after`, applied elementwise to all onsets at once) along the path
+  the car actually drove, against the pedestrian's real track; and what a constant-velocity
+  prediction of the pedestrian, with the car's logged future, foresaw.
 
 SUMO-free and pure. Units: seconds, metres, m/s, radians (math convention, CCW from east), in
 the plug-in's world frame (docs/model.md section 1).
