@@ -12,7 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from iwb.core.params import ConfigError, load_profile
+from iwb.core.controller import IWBController
+from iwb.core.decision import Controller
+from iwb.core.params import ConfigError, Geometry, IWBConfig, load_profile
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.record import STEP_COLUMNS
 from iwb.sumo import nets
@@ -22,6 +24,7 @@ from iwb.sumo.plugin import DriverOption, IWBPlugin, attach, make_driver
 
 PROFILE = load_profile("sumo_ego")
 G = PROFILE.geometry
+CONFIG_RP = IWBConfig().r_p_m
 LENGTH, WIDTH = G.front_m + G.rear_m, 2.0 * G.half_width_m
 WALKER = """  <person id="w" type="walker" depart="0" departPos="294">
     <walk from="WM" to="MW" arrivalPos="5"/>
@@ -67,7 +70,7 @@ def _drive(
     routes: Path,
     net: str,
     t_end_s: float,
-    controller: str = "none",
+    controller: str | Controller = "none",
     driver: DriverOption = "pedestrian_blind",
     scripted: tuple[PedestrianScript, ...] = (),
 ) -> tuple[IWBPlugin, list[tuple[float, str, float, float, float]]]:
@@ -206,9 +209,35 @@ def test_vtype_footprint_used_for_contact(
     if contact:
         assert mismatch == [
             "vehicle 'ego': vType footprint 5 x 1.8 m differs from the profile's 4.028 x 1.5 m: "
-            "contact uses the vType's (CoM 1.858 m behind the front bumper), the controller's "
-            "prediction the profile's"
+            "prediction and contact use the vType's (CoM 1.858 m behind the front bumper), the "
+            "dynamics stay the profile's"
         ]
     else:
         assert not mismatch and geometry is G
     assert math.isfinite(plugin.outcome.min_distance_run_m)
+
+
+class _ProfileFootprintIWB(IWBController):
+    """IWB that keeps predicting with the profile's footprint (the plug-in's former way)."""
+
+    def fit_footprint(self, geometry: Geometry) -> None:
+        return None
+
+
+@pytest.mark.parametrize("fitted", [True, False])
+def test_prediction_uses_the_vtype_footprint(tmp_path: Path, fitted: bool) -> None:
+    """A pedestrian (IWB's disc) standing 0.08 m beside the profile's 1.5 m wide car and 0.07 m
+    inside a 1.8 m wide vType: IWB predicting with the vType's footprint brakes and stops
+    short; predicting with the profile's, it drives on and touches the pedestrian."""
+    ped = PedestrianScript("p", 20.0, -1.6 + 0.75 + CONFIG_RP + 0.08, (Leg(0.0, 0.0, 0.0),))
+    routes = _routes(tmp_path / "r.rou.xml", _ego("WM ME", 250.0), length=4.5, width=1.8)
+    ctrl = "iwb" if fitted else _ProfileFootprintIWB(PROFILE)
+    plugin, _ = _drive(
+        routes, "straight", 8.0, driver="distracted", scripted=(ped,), controller=ctrl
+    )
+    out = plugin.outcome
+    if fitted:
+        assert out.activations and not out.contact
+        assert plugin.ego.controller.profile.geometry == plugin.ego.recorder.geometry
+    else:
+        assert not out.activations and out.contact and out.impact_speed_mps > 5.0

@@ -29,7 +29,7 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.fleet import FleetPlugin, PersonField
 from iwb.sumo.path_ahead import PathAheadBuilder
 from iwb.sumo.pipeline import (
-    DriveOffCheck,
+    RestartRule,
     DriverOption,
     Observe,
     PluginOptions,
@@ -87,11 +87,11 @@ def _build(
 def test_the_factory_picks_each_stage_from_the_settings() -> None:
     """Own subscription and tracker by default; the shared source for the truth; own stages
     with a perception model or sensing even when a source is offered; the path ahead only for
-    a route-predicting controller; a drive-off check only for a driver that hands back;
+    a route-predicting controller; a restart rule only for a driver that hands back;
     ``skip_standstill`` only for a controller that declares an idle speed."""
     plain = _build()
     assert type(plain.observe) is Observe and type(plain.perceive) is Perceive
-    assert plain.decide.path is pipeline._no_path and plain.act.clear_to_go is None
+    assert plain.decide.path is pipeline._no_path and plain.act.restart is None
     field = PersonField(ScriptedPedestrians(()), CONFIG.r_p_m, CONFIG.vp_max_mps)
     shared = _build(source=field)
     assert isinstance(shared.observe, SharedObserve)
@@ -105,8 +105,9 @@ def test_the_factory_picks_each_stage_from_the_settings() -> None:
     assert isinstance(route.decide.path, PathAheadBuilder)
     blind = _build(driver="pedestrian_blind")
     assert isinstance(blind.act.driver, PedestrianBlindDriver)
-    assert isinstance(blind.act.clear_to_go, DriveOffCheck)
-    assert blind.act.clear_to_go.probe is not blind.controller  # a copy: no shared latch
+    assert isinstance(blind.act.restart, RestartRule)
+    assert blind.act.restart.controller is blind.controller  # asks it, no copy
+    assert blind.decide.visible == blind.act.restart.visible
     assert _build(skip_standstill=True).decide.idle_mps == CONFIG.standstill_mps
     assert _build(skip_standstill=False).decide.idle_mps == -math.inf
     assert _build("iwb_robust", skip_standstill=True).decide.idle_mps == -math.inf
@@ -127,7 +128,8 @@ def _calls(func: object) -> set[str]:
         pipeline.EquippedVehicle.step,
         pipeline.Decide.__call__,
         pipeline.Act.__call__,
-        pipeline.DriveOffCheck.__call__,
+        pipeline.RestartRule.__call__,
+        pipeline.RestartRule.visible,
         pipeline.SharedObserve.__call__,
         IWBPlugin._step,
     ],

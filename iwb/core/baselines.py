@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from abc import abstractmethod
 from collections.abc import Hashable, Sequence
 
 import numpy as np
@@ -29,7 +30,7 @@ from iwb.core.decision import BoolArray, Controller, Decision, Latch
 from iwb.core.derived import derive
 from iwb.core.kinematics import grid_points
 from iwb.core.modules import check, predict_warning
-from iwb.core.params import STEP_S, TIME_EPS_S, IWBConfig, VehicleProfile
+from iwb.core.params import STEP_S, TIME_EPS_S, Geometry, IWBConfig, VehicleProfile
 from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
 from iwb.core.state import (
@@ -64,6 +65,22 @@ class _Latched(Controller):
     def reset(self) -> None:
         self.latch.reset()
 
+    def fit_footprint(self, geometry: Geometry) -> None:
+        """Predict with the vehicle's real footprint (:meth:`Controller.fit_footprint`)."""
+        self.profile = dataclasses.replace(self.profile, geometry=geometry)
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Whether a pedestrian triggers at the moving ``ego`` (no latch update)."""
+        trig = self._triggers(ego, percept)
+        return ego.v > self.config.standstill_mps and bool(trig.any())
+
+    @abstractmethod
+    def _triggers(self, ego: EgoState, percept: Percept) -> BoolArray:
+        """Per pedestrian: whether it triggers the baseline at ``ego`` (inputs checked)."""
+
+    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+        return self._decide(ego, self._triggers(ego, percept), percept.ped_ids)
+
     def _decide(self, ego: EgoState, trig: BoolArray, ids: Sequence[Hashable] | None) -> Decision:
         """The decision for this step's per-pedestrian triggers ``trig``; the first one
         triggering is the trigger."""
@@ -91,9 +108,10 @@ class TTCController(_Latched):
         self.threshold_s = threshold_s
         super().__init__(profile, config)
 
-    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+    def _triggers(self, ego: EgoState, percept: Percept) -> BoolArray:
+        """Pedestrians whose predicted contact (steady speed, current arc) comes within the
+        threshold."""
         arr = self._check(ego, percept)
-        ped_ids = percept.ped_ids
         trig = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
             cfg = self.config
@@ -112,7 +130,7 @@ class TTCController(_Latched):
             else:
                 res = check(pred, arr[cand], g, cfg.r_p_m, 0.0)
             trig[cand] = res.t_hit_s < t
-        return self._decide(ego, trig, ped_ids)
+        return trig
 
 
 class RSSController(_Latched):
@@ -130,9 +148,9 @@ class RSSController(_Latched):
         self.t_response_s, self.a_min_mps2, self.offset_m = t_response_s, a_min_mps2, offset_m
         super().__init__(profile, config)
 
-    def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
+    def _triggers(self, ego: EgoState, percept: Percept) -> BoolArray:
+        """Pedestrians in the path band nearer than the stopping gap."""
         arr = self._check(ego, percept)
-        ped_ids = percept.ped_ids
         g, r_p = self.profile.geometry, self.config.r_p_m
         c, s = math.cos(ego.psi), math.sin(ego.psi)
         dx, dy = arr[:, PED_X] - ego.x, arr[:, PED_Y] - ego.y
@@ -141,8 +159,7 @@ class RSSController(_Latched):
         in_path = (ahead > -r_p) & (np.abs(lateral) <= g.half_width_m + r_p)
         gap = ahead - r_p
         need = ego.v * self.t_response_s + ego.v * ego.v / (2.0 * self.a_min_mps2) + self.offset_m
-        trig = np.asarray(in_path & (gap < need), dtype=np.bool_)
-        return self._decide(ego, trig, ped_ids)
+        return np.asarray(in_path & (gap < need), dtype=np.bool_)
 
     def observe_range_m(self, ego: EgoState) -> float:
         """Distance [m] from the CoM beyond which no pedestrian can trigger: the far corner of
@@ -167,3 +184,7 @@ class BrakeFromTime(Controller):
         on = self.n * self.ts_s >= self.t_s - TIME_EPS_S
         onset = on and (self.n - 1) * self.ts_s < self.t_s - TIME_EPS_S
         return Decision.flags(len(percept.peds), braking=on, brake_onset=onset, active=on)
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Never for a state: its onset is a time (a car it stopped is not handed back)."""
+        return False

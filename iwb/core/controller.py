@@ -3,6 +3,7 @@ until standstill (docs/model.md sections 6-8; thesis 3.2-3.3)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Hashable, Sequence
 
@@ -43,22 +44,33 @@ class IWBController(Controller):
     def __init__(
         self, profile: VehicleProfile | None = None, config: IWBConfig | None = None
     ) -> None:
-        self.profile = profile if profile is not None else load_profile()
         self.config = config if config is not None else IWBConfig()
         self.info_module: SoundInformation | ThesisInformation
-        if self.config.information_mode == "sound":
-            self.info_module = SoundInformation(self.profile, self.config)
-        else:
-            self.info_module = ThesisInformation(self.profile, self.config)
+        self._use_profile(profile if profile is not None else load_profile())
         self._k: FloatArray = np.zeros(0)
         self._poses: FloatArray = np.zeros((0, 6))
         self._fast = self.config.kernel_enabled
-        self._v_max_mps = self.profile.limits.v_max_mps
         self._vp_limit_mps = ped_speed_limit(self.config.vp_max_mps)
         self.latch = Latch(self.config.standstill_mps)
         self.needs_path = self.config.prediction == "route"
         self.idle_below_mps = self.config.standstill_mps
         self.reset()
+
+    def _use_profile(self, profile: VehicleProfile) -> None:
+        """Predict with ``profile`` (its Information module and speed bound)."""
+        self.profile = profile
+        if self.config.information_mode == "sound":
+            self.info_module = SoundInformation(profile, self.config)
+        else:
+            self.info_module = ThesisInformation(profile, self.config)
+        self._v_max_mps = profile.limits.v_max_mps
+
+    def fit_footprint(self, geometry: Geometry) -> None:
+        """Information, Warning and Braking with the vehicle's real footprint from now on
+        (:meth:`iwb.core.decision.Controller.fit_footprint`); the rest of the profile
+        stays."""
+        if geometry != self.profile.geometry:
+            self._use_profile(dataclasses.replace(self.profile, geometry=geometry))
 
     @property
     def latched(self) -> bool:
@@ -186,17 +198,39 @@ class IWBController(Controller):
         :meth:`reach_m` is the length the path must cover."""
         ped_ids = percept.ped_ids
         arr = check_step_inputs(ego, percept.peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
-        n = arr.shape[0]
-        cfg, prof = self.config, self.profile
-        d = derive(prof, cfg, ego.v, ego.ay)
+        d = derive(self.profile, self.config, ego.v, ego.ay)
         self.latch.clear_if_standing(ego.v)  # thesis 3.3: held until the car stands still
-        info_on = np.zeros(n, dtype=np.bool_)
+        info_on = np.zeros(arr.shape[0], dtype=np.bool_)
+        if arr.shape[0]:
+            info_on = self._information(ego, d, arr, ped_ids).on
+        flags, found = self._warn_brake(ego, d, arr, info_on, path)
+        self.steps += 1
+        return latched_decision(self.latch, ego.v, d, flags, found, ped_ids)
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Whether a pedestrian triggers the Braking module at ``ego`` (Information evaluated
+        afresh, nothing held or latched; :meth:`iwb.core.decision.Controller.brake_needed`)."""
+        arr = check_step_inputs(
+            ego, percept.peds, percept.ped_ids, self._v_max_mps, self._vp_limit_mps
+        )
+        if not arr.shape[0] or ego.v <= self.config.standstill_mps:
+            return False
+        d = derive(self.profile, self.config, ego.v, ego.ay)
+        info_on = self.info_module.evaluate(ego.x, ego.y, ego.psi, ego.v, arr, d.t_f_s).on
+        return self._warn_brake(ego, d, arr, info_on, path)[1][3] is not None
+
+    def _warn_brake(
+        self, ego: EgoState, d: Derived, arr: FloatArray, info_on: BoolArray, path: PathAhead | None
+    ) -> tuple[tuple[BoolArray, BoolArray, BoolArray], tuple[float, float, float, int | None]]:
+        """Warning then Braking on the pedestrians Information switched on (thesis
+        3.2.2-3.2.3): the per-pedestrian (info, warn, brake) flags and (min_distance_m,
+        t_min_s, brake_min_distance_m, trigger index or None)."""
+        cfg = self.config
+        n = arr.shape[0]
         warn_on = np.zeros(n, dtype=np.bool_)
         brake_on = np.zeros(n, dtype=np.bool_)
         min_d = t_min = brake_min = math.inf
         trigger: int | None = None
-        if n:
-            info_on = self._information(ego, d, arr, ped_ids).on
         cand = np.flatnonzero(info_on)
         route = path if cfg.prediction == "route" else None
         if cand.size and self._fast and route is None:
@@ -219,9 +253,7 @@ class IWBController(Controller):
                 if brk.hit.any():
                     trig = np.flatnonzero(brk.hit)
                     trigger = int(cand[trig[np.argmin(brk.min_distance_m[trig])]])
-        self.steps += 1
-        found = (min_d, t_min, brake_min, trigger)
-        return latched_decision(self.latch, ego.v, d, (info_on, warn_on, brake_on), found, ped_ids)
+        return (info_on, warn_on, brake_on), (min_d, t_min, brake_min, trigger)
 
 
 def latched_decision(

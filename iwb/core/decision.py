@@ -10,6 +10,7 @@ docs/model.md section 8 for what IWB fills in.
 
 from __future__ import annotations
 
+import copy
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Hashable, Sequence
@@ -23,6 +24,7 @@ from iwb.core.perception import Percept
 from iwb.core.state import EgoState
 
 if TYPE_CHECKING:
+    from iwb.core.params import Geometry
     from iwb.core.path import PathAhead
     from iwb.core.sensing import SensingSpec
 
@@ -230,6 +232,23 @@ class Controller(ABC):
         """Take the bounds of the sensing spec the plug-in runs with (default: none)."""
         return None
 
+    def fit_footprint(self, geometry: Geometry) -> None:
+        """Predict with the equipped vehicle's real footprint ``geometry`` (its vType's length
+        and width, the CoM where the plug-in's sensor puts it; docs/sumo.md section 1.4) from
+        now on; the profile keeps the dynamics. Default: a controller without a footprint
+        ignores it."""
+        return None
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Whether the controller, unlatched, would start braking at the moving ``ego`` (v
+        above standstill) with ``percept``, changing none of its state: the question the
+        restart rule of a stopped car asks along its moving-off trajectory (docs/sumo.md
+        section 1.2). The registered controllers answer from their own prediction; this
+        default asks :meth:`decide` of a fresh copy for its brake onset."""
+        probe = copy.deepcopy(self)
+        probe.reset()
+        return probe.decide(ego, percept, path).brake_onset
+
     def risk_rows(self, t_s: float, ped_ids: Sequence[Hashable]) -> list[RiskRow]:
         """The last step's per-pedestrian risk rows (those whose Information is on)."""
         return []
@@ -244,6 +263,10 @@ class NullController(Controller):
     def observe_range_m(self, ego: EgoState) -> float:
         """No pedestrian matters to a controller that never brakes [m]."""
         return 0.0
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Never."""
+        return False
 
     def reset(self) -> None:
         """Nothing to forget."""

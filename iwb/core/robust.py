@@ -39,7 +39,7 @@ from iwb.core.derived import Derived, derive
 from iwb.core.information import SoundInformation, _SoundRegion
 from iwb.core.kernels import _jit
 from iwb.core.kinematics import grid_points
-from iwb.core.params import IWBConfig, VehicleProfile
+from iwb.core.params import Geometry, IWBConfig, VehicleProfile
 from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
 from iwb.core.risk import collision_probability
@@ -401,6 +401,38 @@ class RobustIWBController(Controller):
         self.steps = 0
         self.p_history = []
 
+    def fit_footprint(self, geometry: Geometry) -> None:
+        """Robust Information, Warning and Braking with the vehicle's real footprint
+        (:meth:`iwb.core.decision.Controller.fit_footprint`)."""
+        if geometry == self.profile.geometry:
+            return
+        self.base.fit_footprint(geometry)
+        self.profile = self.base.profile
+        sound = self.base.info_module
+        assert isinstance(sound, SoundInformation)  # the base was built with it
+        self.info = RobustInformation(sound)
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        """Whether a pedestrian triggers the robust Braking at ``ego``, changing no state (no
+        risk, probability or latch update; :meth:`iwb.core.decision.Controller.brake_needed`)."""
+        arr = check_step_inputs(
+            ego, percept.peds, percept.ped_ids, self.profile.limits.v_max_mps,
+            self.base._vp_limit_mps,
+        )  # fmt: skip
+        n = arr.shape[0]
+        if not n or not self.brakes or ego.v <= self.config.standstill_mps:
+            return False
+        d = derive(self.profile, self.config, ego.v, ego.ay)
+        terms = self._terms(ego, d, arr, percept)
+        cand = np.flatnonzero(terms[:, 0] > 0.5)
+        if not cand.size:
+            return False
+        flags = np.zeros(n, dtype=np.bool_), np.zeros(n, dtype=np.bool_)
+        found = self.base._warn_brake_kernel(
+            ego, d, _with_inflation(arr, terms), cand, *flags, self._t_d
+        )
+        return found[3] is not None
+
     def observe_range_m(self, ego: EgoState) -> float:
         """Distance [m] beyond which Information is OFF whatever the track's age: a point at
         distance r is ON only if r - delta <= extent, with delta at most
@@ -439,9 +471,7 @@ class RobustIWBController(Controller):
             self.risk = terms[:, 1].astype(np.int64)
             cand = np.flatnonzero(info_on)
             if cand.size:
-                peds5 = np.empty((n, 5))
-                peds5[:, :4] = arr
-                peds5[:, 4] = terms[:, 2]
+                peds5 = _with_inflation(arr, terms)
                 self.inflation_m = terms[:, 2]
                 if self.probability:
                     self._probability(ego, d, arr, percept, cand)
@@ -542,3 +572,11 @@ class RobustIWBController(Controller):
         self.p_collision[cand] = collision_probability(
             self._ppose, n, means, covs, g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m, ego_var
         )
+
+
+def _with_inflation(arr: FloatArray, terms: FloatArray) -> FloatArray:
+    """(N, 5) pedestrian states with each one's disc inflation [m] last (the kernels' input)."""
+    peds5 = np.empty((arr.shape[0], 5))
+    peds5[:, :4] = arr
+    peds5[:, 4] = terms[:, 2]
+    return peds5

@@ -42,6 +42,7 @@ import pandas as pd
 from iwb.cases import build_case, conflict, outcome_row, perception_model
 from iwb.core.decision import Controller, Decision, NullController
 from iwb.core.derived import derive
+from iwb.core.params import Geometry
 from iwb.core.path import PathAhead
 from iwb.core.perception import Percept
 from iwb.core.registry import RunContext, make_controller
@@ -213,6 +214,13 @@ class Observed(Controller):
     def reset(self) -> None:
         self.inner.reset()
         self.observer.reset()
+
+    def fit_footprint(self, geometry: Geometry) -> None:
+        self.inner.fit_footprint(geometry)
+        self.observer.fit_footprint(geometry)
+
+    def brake_needed(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> bool:
+        return self.inner.brake_needed(ego, percept, path)
 
     def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         if self.every_step:

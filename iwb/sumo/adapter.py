@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from types import ModuleType
@@ -110,9 +111,11 @@ class EgoDriver:
 
     hands_back = False
     """Whether the driver takes the vehicle back after a stop (then a drive can have several
-    activations, and the plug-in's drive-off check decides when)."""
+    activations, and the act stage's restart rule decides when)."""
     restarted = False
     """The last command handed the vehicle back (never, for this driver)."""
+    creep_mps: float | None = None
+    """The speed cap [m/s] while the vehicle creeps after a hand-back (None: not creeping)."""
 
     def __init__(self, ego_id: str, model: BrakeModel, ts_s: float, cruise_mps: float | None):
         if cruise_mps is not None and not (math.isfinite(cruise_mps) and cruise_mps >= 0.0):
@@ -129,6 +132,10 @@ class EgoDriver:
         """Stopped long enough to be handed back at the next command (never, for this
         driver)."""
         return False
+
+    def release(self, api: ModuleType, creep_mps: float | None) -> None:
+        """Hand the vehicle back to its driver (this one never is: RuntimeError)."""
+        raise RuntimeError(f"the distracted driver of '{self.ego_id}' is never handed back")
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
         """Switch SUMO's driver off for the ego (speed and lane-change modes 0), and raise its
@@ -180,19 +187,25 @@ def sumo_footprint(
     and ``getWidth``, placed from the front bumper (SUMO's reference point). The CoM stays where
     the sensor puts it, the profile's ``front_m`` behind the front bumper, so ``rear_m = length
     - front_m`` and ``half_width_m = width / 2``; the rectangle is then exactly SUMO's. Returns
-    ``profile`` itself when the two agree within FOOTPRINT_TOL_M (else a one-line notice)."""
+    ``profile`` itself when the two agree within FOOTPRINT_TOL_M (else a one-line notice);
+    ConfigError for a vType not longer than the profile's front overhang."""
     length = float(api.vehicle.getLength(vehicle_id))
     width = float(api.vehicle.getWidth(vehicle_id))
     p_len, p_width = profile.front_m + profile.rear_m, 2.0 * profile.half_width_m
     if abs(length - p_len) <= FOOTPRINT_TOL_M and abs(width - p_width) <= FOOTPRINT_TOL_M:
         return profile, None
+    if not (length > profile.front_m and width > 0.0):
+        raise ConfigError(
+            f"vehicle '{vehicle_id}': vType footprint {length:g} x {width:g} m cannot hold the "
+            f"profile's CoM {profile.front_m:g} m behind the front bumper"
+        )
     geometry = dataclasses.replace(
         profile, rear_m=length - profile.front_m, half_width_m=0.5 * width
     )
     return geometry, (
         f"vehicle '{vehicle_id}': vType footprint {length:g} x {width:g} m differs from the "
-        f"profile's {p_len:g} x {p_width:g} m: contact uses the vType's (CoM {profile.front_m:g} m "
-        "behind the front bumper), the controller's prediction the profile's"
+        f"profile's {p_len:g} x {p_width:g} m: prediction and contact use the vType's (CoM "
+        f"{profile.front_m:g} m behind the front bumper), the dynamics stay the profile's"
     )
 
 
@@ -209,30 +222,88 @@ def ignore_persons(api: ModuleType, vehicle_id: str, person_vtypes: str) -> None
     api.vehicle.setParameter(vehicle_id, "junctionModel.ignoreTypes", person_vtypes)
 
 
-DriverName = Literal["distracted", "pedestrian_blind"]
+DriverName = Literal["distracted", "pedestrian_blind", "attentive"]
 """Driver names of the plug-in's ``driver=`` option (docs/sumo.md section 1.2)."""
 
 
 @dataclass(frozen=True, slots=True)
+class EyesOffRoad:
+    """Eyes-off-road episodes of an attentive driver (docs/sumo.md section 1.2): glances away
+    whose durations are lognormal (median ``median_s``, log-sd ``sigma``, cut at ``max_s``)
+    separated by eyes-on-road intervals that are exponential (mean ``mean_gap_s``); drawn
+    per vehicle from ``seed`` and the vehicle id, so a vehicle and its unassisted twin have
+    the same episodes. Defaults: median 0.8 s and sigma 0.45 (85 % of glances under 1.3 s,
+    2 % over 2 s), a gap of 5 s on average (eyes off the road about 15 % of the time), in
+    the range of the off-road glance statistics of naturalistic driving (100-Car study,
+    Klauer et al. 2006, NHTSA DOT HS 810 594; SHRP2, Victor et al. 2015, report S2-S08A-RW-1)
+    and of the NHTSA (2013) distraction guideline's 2 s glance criterion; chosen, not
+    fitted."""
+
+    median_s: float = 0.8
+    sigma: float = 0.45
+    max_s: float = 4.0
+    mean_gap_s: float = 5.0
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        for name in ("median_s", "sigma", "max_s", "mean_gap_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise ConfigError(f"EyesOffRoad.{name} must be a finite value > 0, got {value!r}")
+
+    def windows(self, vehicle_id: str, t0_s: float, t1_s: float) -> tuple[tuple[float, float], ...]:
+        """The episodes [start, end] (simulation seconds) of ``vehicle_id`` in [t0_s, t1_s]."""
+        key = zlib.crc32(vehicle_id.encode())
+        rng = np.random.default_rng([self.seed, key])
+        out: list[tuple[float, float]] = []
+        t = t0_s
+        while True:
+            t += float(rng.exponential(self.mean_gap_s))
+            if t > t1_s:
+                return tuple(out)
+            length = min(float(rng.lognormal(math.log(self.median_s), self.sigma)), self.max_s)
+            out.append((t, t + length))
+            t += length
+
+
+@dataclass(frozen=True, slots=True)
 class PedestrianBlind:
-    """A driver who misses pedestrians only (docs/sumo.md section 1.2): SUMO's driver with
-    right of way, signals and car-following, blind to persons during ``windows`` (closed
-    intervals [start, end] in simulation seconds; None: always). ``lane_change_mode`` is
-    SUMO's (0: keeps its lane; otherwise it overtakes a stopped leader)."""
+    """SUMO's driver with right of way, signals and car-following, missing pedestrians
+    (docs/sumo.md section 1.2) during ``windows`` (closed intervals [start, end] in
+    simulation seconds) or during its ``lapses`` (eyes-off-road episodes), always when
+    neither is given (the stress test's pedestrian-blind driver). ``alert_after_activation``:
+    after an activation of the automatic brake the driver sees pedestrians (yields) until it
+    has cleared the junction or crossing ahead, as a driver is after an emergency brake.
+    ``lane_change_mode`` is SUMO's (0: keeps its lane; otherwise it overtakes a stopped
+    leader)."""
 
     windows: tuple[tuple[float, float], ...] | None = None
     lane_change_mode: int = 0
+    lapses: EyesOffRoad | None = None
+    alert_after_activation: bool = False
 
     def __post_init__(self) -> None:
         for w in self.windows or ():
             if len(w) != 2 or not all(math.isfinite(x) for x in w) or w[0] > w[1]:
                 raise ConfigError(f"distraction window must be finite (start, end), got {w!r}")
 
-    def blind_at(self, t_s: float) -> bool:
-        """Whether the driver misses pedestrians at ``t_s``."""
-        if self.windows is None:
+    @property
+    def always(self) -> bool:
+        """Blind all the time (no windows, no lapses)."""
+        return self.windows is None and self.lapses is None
+
+    def blind_at(self, t_s: float, lapses: Sequence[tuple[float, float]] = ()) -> bool:
+        """Whether the driver misses pedestrians at ``t_s`` (``lapses``: its episodes)."""
+        if self.always:
             return True
-        return any(a <= t_s <= b for a, b in self.windows)
+        return any(a <= t_s <= b for a, b in (*(self.windows or ()), *lapses))
+
+
+ATTENTIVE = PedestrianBlind(lapses=EyesOffRoad(), alert_after_activation=True)
+"""The ``attentive`` driver: SUMO's (it yields at crossings by its junction model), blind to
+pedestrians only during its eyes-off-road episodes, alert after an activation."""
+LAPSE_SPAN_S = 86_400.0
+"""Episodes are drawn for this long [s] after the take-over."""
 
 
 SPEED_MODE_SUMO = 31
@@ -240,13 +311,15 @@ SPEED_MODE_SUMO = 31
 
 
 class PedestrianBlindDriver(EgoDriver):
-    """SUMO drives, blind to pedestrians (``junctionModel.ignoreTypes`` = every person vType,
-    refreshed when vTypes are added; speed mode 31; ``setSpeed(-1)``). When the automatic
-    brake engages: speed mode 0 and the brake model's speed every step (as :class:`EgoDriver`);
-    at standstill held ``hold_s`` and, while the plug-in's drive-off check says the way is not
-    clear, longer (``command(braking=True)``); then handed back to SUMO (``setSpeed(-1)``,
-    speed mode 31), which moves off: a drive can have several activations
-    (docs/sumo.md section 1.2). ``restarted`` is True after the command that handed back."""
+    """SUMO drives, blind to pedestrians when its :class:`PedestrianBlind` spec says
+    (``junctionModel.ignoreTypes`` = every person vType, refreshed when vTypes are added;
+    speed mode 31; ``setSpeed(-1)``). When the automatic brake engages: speed mode 0 and the
+    brake model's speed every step (as :class:`EgoDriver`); at standstill held at least
+    ``hold_s``, then handed back to SUMO by :meth:`release` when the act stage's restart rule
+    says so, possibly creeping at a capped speed first (docs/sumo.md section 1.2): a drive
+    can have several activations. ``restarted`` is True after the step that handed back; with
+    ``alert_after_activation`` the driver sees pedestrians from the activation until it is
+    on a normal edge other than the one it braked on (past the junction or crossing)."""
 
     hands_back = True
 
@@ -261,20 +334,25 @@ class PedestrianBlindDriver(EgoDriver):
         self.engaged = False
         self.restarted = False
         self.blind = False
+        self.alert_on: str | None = None
+        """The road the driver braked on while alert after an activation (None: not alert)."""
+        self.lapses: tuple[tuple[float, float], ...] = ()
         self._held = 0
         self._n_types = -1
         self._ignored = ""
 
     @property
     def restart_due(self) -> bool:
-        """Stopped and held ``hold_s``: the next command hands the ego back to SUMO unless it
-        is told to keep braking (the plug-in's drive-off check)."""
-        return self.stopped and self._held >= self.hold_steps
+        """Stopped and held longer than ``hold_s``: the restart rule may hand the ego back."""
+        return self.stopped and self._held > self.hold_steps
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
         """Raise decel as :meth:`EgoDriver.take_over`, then hand the ego to SUMO's driver."""
         notice = super().take_over(api, v_mps)
         veh, vid = api.vehicle, self.ego_id
+        if self.spec.lapses is not None:
+            t0 = float(api.simulation.getTime())
+            self.lapses = self.spec.lapses.windows(vid, t0, t0 + LAPSE_SPAN_S)
         veh.setLaneChangeMode(vid, self.spec.lane_change_mode)
         veh.setSpeedMode(vid, SPEED_MODE_SUMO)
         veh.setSpeed(vid, -1.0)
@@ -283,8 +361,13 @@ class PedestrianBlindDriver(EgoDriver):
 
     def _see(self, api: ModuleType) -> None:
         """Set ``junctionModel.ignoreTypes`` for the current time and person vTypes."""
-        t_s = float(api.simulation.getTime()) if self.spec.windows is not None else 0.0
-        blind = self.spec.blind_at(t_s)
+        spec = self.spec
+        if self.alert_on is not None:
+            road = str(api.vehicle.getRoadID(self.ego_id))
+            if road and not road.startswith(":") and road != self.alert_on:
+                self.alert_on = None  # cleared the junction or crossing
+        t_s = float(api.simulation.getTime()) if not spec.always else 0.0
+        blind = spec.blind_at(t_s, self.lapses) and self.alert_on is None
         n = int(api.vehicletype.getIDCount()) if blind else self._n_types
         if blind == self.blind and n == self._n_types:
             return
@@ -298,26 +381,37 @@ class PedestrianBlindDriver(EgoDriver):
         """Brake model while braking, hold at standstill, SUMO otherwise; returns the
         commanded deceleration [m/s^2] (0 while SUMO drives or the ego is held)."""
         self.restarted = False
-        self._see(api)
         veh, vid = api.vehicle, self.ego_id
+        engage = braking or self.actuator.decel_mps2 > 0.0
+        if engage and not self.stopped and not self.engaged:
+            self.engaged = True
+            self.creep_mps = None
+            veh.setSpeedMode(vid, 0)
+            if self.spec.alert_after_activation:
+                road = str(veh.getRoadID(vid))
+                self.alert_on = road if not road.startswith(":") else ""
+        self._see(api)
         if self.stopped:
             self._held += 1
-            if self._held > self.hold_steps and not braking:
-                veh.setSpeed(vid, -1.0)
-                veh.setSpeedMode(vid, SPEED_MODE_SUMO)
-                self.stopped = self.engaged = False
-                self.restarted = True
-                self._held = 0
-                self.actuator.reset()
             self.decel_cmd_mps2 = 0.0
             return 0.0
-        if braking or self.actuator.decel_mps2 > 0.0:
-            if not self.engaged:
-                self.engaged = True
-                veh.setSpeedMode(vid, 0)
+        if self.engaged:
             return super().command(api, True, v_mps, ay_mps2)
         self.decel_cmd_mps2 = 0.0
         return 0.0
+
+    def release(self, api: ModuleType, creep_mps: float | None) -> None:
+        """Hand the ego back to SUMO's driver (speed mode 31), at most at ``creep_mps`` [m/s]
+        while creeping (None: free; also lifts an earlier cap)."""
+        veh, vid = api.vehicle, self.ego_id
+        if self.stopped:
+            veh.setSpeedMode(vid, SPEED_MODE_SUMO)
+            self.stopped = self.engaged = False
+            self.restarted = True
+            self._held = 0
+            self.actuator.reset()
+        self.creep_mps = creep_mps
+        veh.setSpeed(vid, -1.0 if creep_mps is None else creep_mps)
 
 
 class ScriptedPedestrians:

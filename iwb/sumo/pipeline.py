@@ -16,13 +16,12 @@ subscription, or a :class:`PersonSource` shared by a fleet); no stage asks what 
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import logging
 import math
 import os
 import zlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
 from typing import Any, Protocol, cast
@@ -30,9 +29,9 @@ from typing import Any, Protocol, cast
 import numpy as np
 import numpy.typing as npt
 
-from iwb.core.decision import Controller, Decision
+from iwb.core.decision import BoolArray, Controller, Decision
 from iwb.core.params import ConfigError, IWBConfig, VehicleProfile, load_profile
-from iwb.core.path import PathAhead
+from iwb.core.path import PathAhead, poses_along
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import (
     Observation,
@@ -45,6 +44,7 @@ from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.sensing import SensedPerceive, SensingSpec, load_sensing
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
+    ATTENTIVE,
     CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
     DriverName,
@@ -71,19 +71,30 @@ SENSE_RANGE_M = 150.0
 """Default radius [m] of the persons each equipped vehicle observes."""
 DEFAULT_PROFILE = "sumo_ego"
 """The plug-in's default vehicle profile: the ego calibrated in SUMO (docs/model.md 9.2)."""
-DRIVE_OFF_MPS = 3.0
-"""A vehicle the automatic brake stopped (pedestrian-blind driver) is handed back to SUMO only
-once its way is clear: its controller, evaluated on the vehicle as if it were moving off at
-this speed [m/s] (about 11 km/h, reached within about 1.5 s at SUMO's default acceleration)
-with the same pedestrians, neither warns nor brakes. Without the check the car moved off,
-braked again for the same walker within a metre and stopped, up to 99 times in a drive
-(docs/sumo.md section 1.2)."""
+GO_HORIZON_S = 4.0
+"""A stopped vehicle whose driver hands back is "clear to go" when its controller would not
+need to brake anywhere on its moving-off trajectory over this horizon [s] (at SUMO's default
+2.6 m/s^2 the car covers 21 m and reaches 37 km/h: past the crossing or junction it waits
+at; :class:`RestartRule`, docs/sumo.md section 1.2)."""
+GO_SAMPLE_S = 0.2
+"""Spacing [s] of the moving-off trajectory's checked states."""
+GO_CHECK_S = 0.1
+"""How often [s] a waiting or creeping vehicle asks the restart rule."""
+CREEP_MPS = 1.0
+"""Speed cap [m/s] of a vehicle handed back to creep: when moving off at full acceleration
+is not clear but creeping at this speed is."""
+UNCHANGED_M = 0.5
+"""A pedestrian accepted at a go decision keeps being ignored by the controller while it is
+within this distance [m] of where it was predicted to be (constant velocity from the go
+decision) and its velocity within :data:`UNCHANGED_MPS` of the one it had."""
+UNCHANGED_MPS = 0.5
 LOG = logging.getLogger("iwb")
 """Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
 
 DriverOption = DriverName | PedestrianBlind
-"""The ``driver=`` option: "distracted" (:class:`EgoDriver`, default), "pedestrian_blind"
-(always blind) or a :class:`PedestrianBlind` with distraction windows (docs/sumo.md 1.2)."""
+"""The ``driver=`` option: "distracted" (:class:`EgoDriver`, default), "attentive" (with
+eyes-off-road lapses), "pedestrian_blind" (always blind) or a :class:`PedestrianBlind`
+(docs/sumo.md 1.2)."""
 SensingOption = SensingSpec | str | os.PathLike[str] | None
 """The ``sensing=`` option: a spec, or the path of a sensing TOML file (as ``iwb run
 --sensing`` takes it; :func:`iwb.core.sensing.load_sensing`)."""
@@ -126,15 +137,18 @@ class PluginOptions:
     None: all within ``sense_range_m``."""
     driver: DriverOption = "distracted"
     """The default driver model: "distracted" (holds ``cruise_mps``, ignores pedestrians,
-    speed mode 0; the thesis experiments' driver), "pedestrian_blind" (SUMO drives, blind to
-    pedestrians only, handed back after each stop) or :class:`PedestrianBlind` (blind during
-    given windows; docs/sumo.md section 1.2)."""
+    speed mode 0; the thesis experiments' driver), "attentive" (SUMO drives and yields,
+    blind to pedestrians only during eyes-off-road episodes, alert after an activation;
+    :data:`iwb.sumo.adapter.ATTENTIVE`), "pedestrian_blind" (SUMO drives, always blind to
+    pedestrians: the stress test) or a :class:`PedestrianBlind` (docs/sumo.md section 1.2).
+    The last three are handed back after each stop by the :class:`RestartRule`."""
     per_pedestrian: bool = False
     """Keep each pedestrian's minimum distance and first contact in the outcomes."""
     adaptive_range: bool = False
     """Observe, each step, only the persons that can matter: within the controller's
-    ``observe_range_m`` (IWB: the sound Information region's extent at the current speed, also
-    at ``drive_off_mps`` for a driver that hands back) plus the front overhang, at least the
+    ``observe_range_m`` (IWB: the sound Information region's extent at the current speed, for
+    a stopped vehicle whose driver hands back also over its moving-off trajectory) plus the
+    front overhang, at least the
     recorder's :data:`iwb.core.record.PER_PED_NEAR_M` around the car, at most
     ``sense_range_m``. Decisions are unchanged, since Information is off beyond that; a
     pedestrian entering the range is first seen with its simulator velocity. Slow cars in
@@ -147,8 +161,9 @@ class PluginOptions:
     """Do not run a controller while its vehicle stands and it is not braking, where it
     cannot trigger (:attr:`iwb.core.decision.Controller.idle_below_mps`; the fleet's default,
     which saves the predictor for cars queuing at signals)."""
-    drive_off_mps: float = DRIVE_OFF_MPS
-    """The drive-off check speed [m/s] of a driver that hands back (:data:`DRIVE_OFF_MPS`)."""
+    creep_mps: float | None = CREEP_MPS
+    """The restart rule's creeping speed cap [m/s] (:data:`CREEP_MPS`; None: no creeping,
+    a stopped vehicle is held until moving off at full acceleration is clear)."""
     spec: SensingSpec | None = field(init=False, default=None, repr=False)
     """``sensing`` loaded (None: the truth)."""
 
@@ -362,11 +377,11 @@ class ObserveRange:
         controller: Controller,
         recorder: Recorder,
         radii: Sequence[float],
-        drive_off: bool,
+        restart: RestartRule | None,
     ) -> None:
         self.options, self.controller, self.recorder = options, controller, recorder
         self.r_p_max_m = max([options.config.r_p_m, *radii])
-        self.drive_off = drive_off
+        self.restart = restart
         self._key: tuple[float, float, int] | None = None
         self._range_m = math.inf
 
@@ -382,8 +397,11 @@ class ObserveRange:
         r_car = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
         floor = front + r_car + PER_PED_NEAR_M + self.r_p_max_m
         need = ctrl.observe_range_m(ego)
-        if self.drive_off and ego.v < s.drive_off_mps:
-            need = max(need, ctrl.observe_range_m(EgoState(ego.x, ego.y, ego.psi, s.drive_off_mps)))
+        if self.restart is not None:  # the moving-off trajectory the restart rule checks
+            s_go, v_go = self.restart.reach()
+            if ego.v < v_go:
+                moving = EgoState(ego.x, ego.y, ego.psi, v_go)
+                need = max(need, s_go + ctrl.observe_range_m(moving))
         return min(s.sense_range_m, max(floor, front + need))
 
 
@@ -420,6 +438,9 @@ class Decide:
         self.notice = notice
         self.clamped = 0
         """Steps whose pedestrian speed estimates were clamped to ``vp_limit_mps``."""
+        self.visible: Callable[[float, EgoState, Percept], BoolArray | None] | None = None
+        """Which pedestrians the controller sees (None: all; the restart rule's hysteresis,
+        :meth:`RestartRule.visible`)."""
 
     def __call__(
         self, api: ModuleType, t_s: float, ego: EgoState, percept: Percept, held: bool
@@ -429,13 +450,35 @@ class Decide:
         ctrl = self.controller
         if ego.v <= self.idle_mps and not ctrl.latched and not held:
             return Decision.flags(len(percept.ped_ids)), percept
+        keep = self.visible(t_s, ego, percept) if self.visible is not None else None
         try:
-            return ctrl.decide(ego, percept, self._path(api, ego)), percept
+            return self._decide(api, ego, percept, keep), percept
         except StateError:  # no cost on the hot path: only a rejected step pays
             clamped = self._clamped(percept, t_s)
             if clamped is None:
                 raise
-            return ctrl.decide(ego, clamped, self._path(api, ego)), clamped
+            return self._decide(api, ego, clamped, keep), clamped
+
+    def _decide(
+        self, api: ModuleType, ego: EgoState, percept: Percept, keep: BoolArray | None
+    ) -> Decision:
+        """The controller's decision on the pedestrians ``keep`` (None: all) shows it, with
+        per-pedestrian flags (False for the hidden) and trigger for all of ``percept``."""
+        if keep is None:
+            return self.controller.decide(ego, percept, self._path(api, ego))
+        rows = np.flatnonzero(keep)
+        sub = _subset(percept, rows)
+        dec = self.controller.decide(ego, sub, self._path(api, ego))
+        n = len(percept.ped_ids)
+        flags = []
+        for arr in (dec.info, dec.warn, dec.brake):
+            full = np.zeros(n, dtype=np.bool_)
+            full[rows] = arr
+            flags.append(full)
+        trigger = None if dec.trigger is None else int(rows[dec.trigger])
+        return dataclasses.replace(
+            dec, info=flags[0], warn=flags[1], brake=flags[2], trigger=trigger
+        )
 
     def _path(self, api: ModuleType, ego: EgoState) -> PathAhead | None:
         """The path ahead the controller needs this step (None if it needs none)."""
@@ -465,6 +508,19 @@ class Decide:
         return dataclasses.replace(percept, peds=peds)
 
 
+def _subset(percept: Percept, rows: npt.NDArray[np.int64]) -> Percept:
+    """The pedestrians ``rows`` of ``percept`` (no longer complete)."""
+
+    def pick(a: FloatArray | None) -> FloatArray | None:
+        return None if a is None else a[rows]
+
+    ids = [percept.ped_ids[i] for i in rows.tolist()]
+    return Percept(
+        ids, percept.peds[rows], percept.ped_radius_m[rows], False, pick(percept.cov),
+        pick(percept.age_s), percept.ego, pick(percept.meas_xy),
+    )  # fmt: skip
+
+
 # ---------------------------------------------------------------------------------- act
 def make_driver(
     option: DriverOption,
@@ -477,73 +533,228 @@ def make_driver(
     """The driver model named by ``option`` (ConfigError for an unknown name)."""
     if option == "distracted":
         return EgoDriver(vehicle_id, profile.brake_model, ts_s, cruise_mps)
-    spec = PedestrianBlind() if option == "pedestrian_blind" else option
+    named = {"pedestrian_blind": PedestrianBlind(), "attentive": ATTENTIVE}
+    spec = named.get(option, option) if isinstance(option, str) else option
     if not isinstance(spec, PedestrianBlind):
         raise ConfigError(
-            f"unknown driver {option!r}: 'distracted', 'pedestrian_blind' or PedestrianBlind(...)"
+            f"unknown driver {option!r}: 'distracted', 'attentive', 'pedestrian_blind' or "
+            "PedestrianBlind(...)"
         )
     return PedestrianBlindDriver(vehicle_id, profile.brake_model, ts_s, spec, hold_s)
 
 
-class DriveOffCheck:
-    """The drive-off check of a stopped vehicle whose driver hands back (:data:`DRIVE_OFF_MPS`):
-    clear when a fresh copy of its controller, given the vehicle at its pose moving at
-    ``drive_off_mps`` with ax = ay = 0 and this step's pedestrians (the truth the controller
-    decided on, without track covariances), neither warns nor brakes (IWB: the Warning module
-    finds no collision, thesis 3.2.2; a baseline: it would not trigger)."""
+@dataclass(frozen=True, slots=True)
+class GoDecision:
+    """A hand-back by the :class:`RestartRule` at ``t_s`` from the CoM ``xy`` at ``v_mps``,
+    checked clear for accelerations ``accel_mps2`` (low, high) up to ``cap_mps`` (None: the
+    free moving-off), with the pedestrians it accepted: id -> (x m, y m, vx m/s, vy m/s)."""
 
-    def __init__(self, controller: Controller, drive_off_mps: float, path: PathSource) -> None:
-        self.probe = copy.deepcopy(controller)
-        self.drive_off_mps = drive_off_mps
-        self.path = path
+    t_s: float
+    xy: tuple[float, float]
+    v_mps: float
+    accel_mps2: tuple[float, float]
+    cap_mps: float | None
+    accepted: dict[Hashable, tuple[float, float, float, float]]
 
-    def __call__(self, api: ModuleType, ego: EgoState, percept: Percept) -> bool:
-        probe = self.probe
-        moving = EgoState(ego.x, ego.y, ego.psi, self.drive_off_mps)
-        probe.reset()
-        path = self.path(api, probe.reach_m(moving)) if probe.needs_path else None
-        dec = probe.step(moving, percept.peds, percept.ped_ids, path)
-        return not (dec.warning or dec.braking)
+
+class RestartRule:
+    """The restart rule of a driver that hands back (docs/sumo.md section 1.2), part of the
+    act stage: a stopped (or creeping) vehicle is "clear to go" when its controller would not
+    need to brake anywhere on its moving-off trajectory: at every state of the car moving off
+    from its pose along the path ahead with the driver's real acceleration (the vType's
+    ``accel``, and half of it for a driver who dawdles or follows a slower leader) over
+    :data:`GO_HORIZON_S`, every :data:`GO_SAMPLE_S`, with the pedestrians moved on at their
+    constant velocities, :meth:`Controller.brake_needed
+    <iwb.core.decision.Controller.brake_needed>` (the same prediction that triggers braking)
+    is False. Not clear at full acceleration but clear creeping at ``creep_mps``: handed back
+    with that speed cap, lifted once moving off is clear. Hysteresis: the pedestrians a go
+    decision accepted stay hidden from the controller (:meth:`visible`) while their state is
+    unchanged (within :data:`UNCHANGED_M` of their predicted place and :data:`UNCHANGED_MPS`
+    of their velocity), the car moves within the checked trajectories and the horizon lasts,
+    so a decision to go is not reversed for the same pedestrian unless it changes."""
+
+    def __init__(
+        self, controller: Controller, path: PathSource, creep_mps: float | None, ts_s: float
+    ) -> None:
+        self.controller, self.path, self.creep_mps = controller, path, creep_mps
+        self.accel_mps2 = 2.6
+        """The driver's acceleration [m/s^2] (the vType's, set when the vehicle appears)."""
+        self.go: GoDecision | None = None
+        self.checks = 0
+        """How often the rule was asked."""
+        self._next_s = -math.inf
+        self._eps_s = 0.5 * ts_s
+        self._tau = np.arange(1, round(GO_HORIZON_S / GO_SAMPLE_S) + 1) * GO_SAMPLE_S
+
+    def reach(self) -> tuple[float, float]:
+        """(distance m, speed m/s) the moving-off car reaches from standstill by the horizon."""
+        t = GO_HORIZON_S
+        return 0.5 * self.accel_mps2 * t * t, self.accel_mps2 * t
+
+    def __call__(
+        self, api: ModuleType, t_s: float, ego: EgoState, percept: Percept, driver: EgoDriver
+    ) -> None:
+        """Ask (every :data:`GO_CHECK_S`) for a vehicle held after its stop or creeping, and
+        release it when it is clear."""
+        waiting = driver.restart_due
+        if not (waiting or driver.creep_mps is not None) or t_s < self._next_s:
+            return
+        self._next_s = t_s + GO_CHECK_S - self._eps_s
+        self.checks += 1
+        if self._clear(api, ego, percept, None):
+            self._release(api, t_s, ego, percept, driver, None)
+        elif (
+            waiting
+            and self.creep_mps is not None
+            and self._clear(api, ego, percept, self.creep_mps)
+        ):
+            self._release(api, t_s, ego, percept, driver, self.creep_mps)
+
+    def _release(
+        self,
+        api: ModuleType,
+        t_s: float,
+        ego: EgoState,
+        percept: Percept,
+        driver: EgoDriver,
+        cap: float | None,
+    ) -> None:
+        peds = percept.peds
+        vx, vy = peds[:, PED_V] * np.cos(peds[:, 2]), peds[:, PED_V] * np.sin(peds[:, 2])
+        accepted = {
+            pid: (float(peds[i, 0]), float(peds[i, 1]), float(vx[i]), float(vy[i]))
+            for i, pid in enumerate(percept.ped_ids)
+        }
+        a = self.accel_mps2
+        self.go = GoDecision(t_s, (ego.x, ego.y), ego.v, (0.5 * a, a), cap, accepted)
+        driver.release(api, cap)
+
+    def _profile(
+        self, v0_mps: float, a_mps2: float, cap: float | None
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """(s m, v m/s, ax m/s^2) at the sample times, accelerating at ``a_mps2`` from
+        ``v0_mps`` up to ``cap`` (None: no cap)."""
+        tau, top = self._tau, math.inf if cap is None else max(cap, v0_mps)
+        t_top = max(top - v0_mps, 0.0) / a_mps2 if a_mps2 > 0 else math.inf
+        v = np.minimum(v0_mps + a_mps2 * tau, top)
+        s = v0_mps * tau + 0.5 * a_mps2 * tau * tau
+        if math.isfinite(t_top):
+            s_top = v0_mps * t_top + 0.5 * a_mps2 * t_top * t_top
+            s = np.where(tau <= t_top, s, s_top + top * (tau - t_top))
+        return s, v, np.where(tau < t_top, a_mps2, 0.0)
+
+    def _clear(self, api: ModuleType, ego: EgoState, percept: Percept, cap: float | None) -> bool:
+        """Whether moving off (up to ``cap``) needs no braking over the horizon."""
+        ctrl, a = self.controller, self.accel_mps2
+        profiles = [self._profile(ego.v, acc, cap) for acc in (a, 0.5 * a)]
+        v_end = max(float(p[1][-1]) for p in profiles)
+        s_end = max(float(p[0][-1]) for p in profiles)
+        reach = s_end + ctrl.reach_m(EgoState(ego.x, ego.y, ego.psi, v_end, a)) + 2.0
+        path = self.path(api, reach)
+        if path is None:
+            c, sn = math.cos(ego.psi), math.sin(ego.psi)
+            path = PathAhead.from_points([(ego.x, ego.y), (ego.x + reach * c, ego.y + reach * sn)])
+        peds = percept.peds
+        for s, v, ax in profiles:
+            x, y, psi = poses_along(path, s)
+            psib = poses_along(path, np.concatenate((s - 1.0, s + 1.0)))[2]
+            kappa = np.angle(np.exp(1j * (psib[s.size :] - psib[: s.size]))) / 2.0
+            for k, tau in enumerate(self._tau.tolist()):
+                moved = peds.copy()
+                moved[:, 0] += peds[:, PED_V] * np.cos(peds[:, 2]) * tau
+                moved[:, 1] += peds[:, PED_V] * np.sin(peds[:, 2]) * tau
+                age = None if percept.age_s is None else percept.age_s + tau
+                future = dataclasses.replace(percept, peds=moved, age_s=age)
+                vk = float(v[k])
+                state = EgoState(
+                    float(x[k]), float(y[k]), float(psi[k]), vk, float(ax[k]),
+                    vk * vk * float(kappa[k]),
+                )  # fmt: skip
+                ahead = _path_from(path, float(s[k]), state) if ctrl.needs_path else None
+                if ctrl.brake_needed(state, future, ahead):
+                    return False
+        return True
+
+    def visible(self, t_s: float, ego: EgoState, percept: Percept) -> npt.NDArray[np.bool_] | None:
+        """Which pedestrians of ``percept`` the controller sees (None: all): those a go
+        decision accepted are hidden while unchanged (class docstring)."""
+        go = self.go
+        if go is None:
+            return None
+        dt = t_s - go.t_s
+        lo, hi = go.accel_mps2
+        s_lo = go.v_mps * dt + 0.5 * lo * dt * dt
+        s_hi = go.v_mps * dt + 0.5 * hi * dt * dt
+        if go.cap_mps is not None:
+            s_lo, s_hi = min(s_lo, go.cap_mps * dt), min(s_hi, max(go.cap_mps, go.v_mps) * dt)
+        moved = math.hypot(ego.x - go.xy[0], ego.y - go.xy[1])
+        if dt > GO_HORIZON_S or not (0.8 * s_lo - 1.0 <= moved <= s_hi + 1.0):
+            self.go = None  # the horizon is over, or the car left the checked trajectories
+            return None
+        peds = percept.peds
+        keep = np.ones(peds.shape[0], dtype=np.bool_)
+        for i, pid in enumerate(percept.ped_ids):
+            was = go.accepted.get(pid)
+            if was is None:
+                continue
+            x0, y0, vx0, vy0 = was
+            vx, vy = peds[i, PED_V] * math.cos(peds[i, 2]), peds[i, PED_V] * math.sin(peds[i, 2])
+            near = math.hypot(peds[i, 0] - x0 - vx0 * dt, peds[i, 1] - y0 - vy0 * dt)
+            keep[i] = near > UNCHANGED_M or math.hypot(vx - vx0, vy - vy0) > UNCHANGED_MPS
+        return None if keep.all() else keep
+
+
+def _path_from(path: PathAhead, s_m: float, state: EgoState) -> PathAhead | None:
+    """The part of ``path`` beyond arc length ``s_m``, starting at ``state``'s CoM."""
+    rest = path.xy[path.s > s_m + 1e-6]
+    if not rest.shape[0]:
+        return None
+    return PathAhead.from_points(
+        np.vstack(([state.x, state.y], rest)), heading_window_m=path.heading_window_m
+    )
 
 
 class Act:
     """The act stage of one vehicle: the driver model sets the speed SUMO applies in the next
-    step (distracted driver or SUMO's pedestrian-blind one, or the brake model while the
-    automatic brake is engaged, held at standstill); a driver that hands back does so only
-    once its :class:`DriveOffCheck` says the way is clear; in sumo-gui the vehicle is coloured
-    by state."""
+    step (distracted driver or SUMO's own one, or the brake model while the automatic brake is
+    engaged, held at standstill); a driver that hands back does so when its
+    :class:`RestartRule` says the way is clear; in sumo-gui the vehicle is coloured by
+    state."""
 
     def __init__(
         self,
         driver: EgoDriver,
         colour: bool,
         delay_steps: int = 0,
-        clear_to_go: Callable[[ModuleType, EgoState, Percept], bool] | None = None,
+        restart: RestartRule | None = None,
     ) -> None:
         self.driver = driver
         self.colour = colour
         self.delay_steps = delay_steps
         """Brake-actuation delay [steps]: the brake engages this many steps after the
         decision (:class:`iwb.core.sensing.EgoNoiseSpec`); 0: at once."""
-        self.clear_to_go = clear_to_go
+        self.restart = restart
         self._braking_steps = 0
         self._state = ""
 
     def __call__(
-        self, api: ModuleType, dec: Decision, true_ego: EgoState, ego: EgoState, percept: Percept
+        self,
+        api: ModuleType,
+        t_s: float,
+        dec: Decision,
+        true_ego: EgoState,
+        ego: EgoState,
+        percept: Percept,
     ) -> bool:
-        """Act on ``dec`` for the vehicle at ``true_ego`` (known to the system as ``ego``, with
-        ``percept``); True when this command brings the vehicle to a stop."""
+        """Act on ``dec`` at ``t_s`` for the vehicle at ``true_ego`` (known to the system as
+        ``ego``, with ``percept``); True when this command brings the vehicle to a stop."""
         driver = self.driver
-        hold = (
-            driver.restart_due
-            and self.clear_to_go is not None
-            and not self.clear_to_go(api, ego, percept)
-        )
         was_stopped = driver.stopped
         self._braking_steps = self._braking_steps + 1 if dec.braking else 0
         braking = dec.braking and self._braking_steps > self.delay_steps
-        driver.command(api, braking or hold, true_ego.v, true_ego.ay)
+        driver.command(api, braking, true_ego.v, true_ego.ay)
+        if self.restart is not None and not dec.braking:
+            self.restart(api, t_s, ego, percept, driver)
         if self.colour:
             self._paint(api, dec)
         return driver.stopped and not was_stopped
@@ -622,7 +833,10 @@ class EquippedVehicle:
             )
             self.recorder.geometry = footprint  # contact with SUMO's footprint
             if mismatch:
+                self.controller.fit_footprint(footprint)  # and the prediction
                 self.notice(mismatch)
+            if self.act.restart is not None:
+                self.act.restart.accel_mps2 = float(api.vehicle.getAccel(self.vehicle_id))
 
     def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
         """One step after SUMO's, the vehicle being in the simulation: the five stages."""
@@ -633,7 +847,7 @@ class EquippedVehicle:
         driver = self.act.driver
         dec, seen = self.decide(api, t_s, ego, percept, driver.stopped)
         decel_cmd = driver.decel_cmd_mps2  # commanded for the step just ended
-        stopped = self.act(api, dec, obs.ego, ego, seen)
+        stopped = self.act(api, t_s, dec, obs.ego, ego, seen)
         if self.log_risk:
             self.log.risk.extend(self.controller.risk_rows(t_s, percept.ped_ids))
         ts = self.settings.config.ts_s
@@ -662,9 +876,8 @@ def build_vehicle(
     prof, cfg, sensing = options.profile, options.config, options.spec
     vehicle = EquippedVehicle(vehicle_id, options, controller)
     g = prof.geometry
-    path: PathSource = _no_path
-    if controller.needs_path:
-        path = PathAheadBuilder(vehicle_id, g.front_m, heading_window_m=g.front_m + g.rear_m)
+    builder = PathAheadBuilder(vehicle_id, g.front_m, heading_window_m=g.front_m + g.rear_m)
+    path: PathSource = builder if controller.needs_path else _no_path
     ctrl_cfg = getattr(controller, "config", None)
     vp_max = ctrl_cfg.vp_max_mps if isinstance(ctrl_cfg, IWBConfig) else cfg.vp_max_mps
     if sensing is not None:
@@ -672,18 +885,20 @@ def build_vehicle(
     _build_sense(vehicle, scripted, perception, source, vp_max)
     option = options.driver if driver is None else driver
     drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
-    check = DriveOffCheck(controller, options.drive_off_mps, path) if drv.hands_back else None
+    rule = None
+    if drv.hands_back:
+        rule = RestartRule(controller, builder, options.creep_mps, cfg.ts_s)
     delay = sensing.ego.actuation_delay_s if sensing is not None else 0.0
-    vehicle.act = Act(drv, options.colour, round(delay / cfg.ts_s), check)
+    vehicle.act = Act(drv, options.colour, round(delay / cfg.ts_s), rule)
     vehicle.decide = Decide(
         vehicle_id, controller, path, options.skip_standstill, vp_max, vehicle.notice
     )
+    if rule is not None:
+        vehicle.decide.visible = rule.visible
     vehicle.log_risk = options.log_pedestrians
     if options.adaptive_range:
         radii = list(vehicle.observe.radii.values())
-        vehicle.observe.range_m = ObserveRange(
-            options, controller, vehicle.recorder, radii, drv.hands_back
-        )
+        vehicle.observe.range_m = ObserveRange(options, controller, vehicle.recorder, radii, rule)
     return vehicle
 
 

@@ -47,8 +47,8 @@ from iwb.sumo.adapter import ScriptedPedestrians
 from iwb.sumo.backend import DRIVERS, Simulation, SumoError, simulation_key, traci_exceptions
 from iwb.sumo.pipeline import (
     COLOURS,
+    CREEP_MPS,
     DEFAULT_PROFILE,
-    DRIVE_OFF_MPS,
     LOG,
     SENSE_RANGE_M,
     DriverOption,
@@ -62,8 +62,8 @@ from iwb.sumo.pipeline import (
 
 __all__ = [
     "COLOURS",
+    "CREEP_MPS",
     "DEFAULT_PROFILE",
-    "DRIVE_OFF_MPS",
     "SENSE_RANGE_M",
     "DriverOption",
     "EquippedVehicle",
