@@ -14,7 +14,7 @@ from iwb.core.perception import Percept
 from iwb.core.registry import CONTROLLERS, make_controller
 from iwb.core.state import EgoState
 
-NAMES = sorted(set(CONTROLLERS) - {"oracle"}) + ["ttc1.5"]
+NAMES = [*sorted(set(CONTROLLERS) - {"oracle"}), "ttc1.5"]
 
 
 def _scenes(seed: int, n: int = 60) -> list[tuple[EgoState, Percept]]:

@@ -29,10 +29,10 @@ from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.fleet import FleetPlugin, PersonField
 from iwb.sumo.path_ahead import PathAheadBuilder
 from iwb.sumo.pipeline import (
-    RestartRule,
     DriverOption,
     Observe,
     PluginOptions,
+    RestartRule,
     SharedObserve,
     SharedPerceive,
     build_vehicle,
