@@ -4,12 +4,15 @@ suite's simulations keyed by their inputs, and Ctrl-C."""
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 import pytest
@@ -22,34 +25,83 @@ from iwb.experiments.traffic import (
     SuiteSize,
     TrafficRun,
     _run_one,
-    _warranted,
+    compare,
     label,
     run_simulation,
     suite,
     summarise,
 )
-from iwb.sumo import nets
+from iwb.sumo import generated, nets
+from iwb.sumo.backend import Simulation
+
+
+def _frames(tables: list[dict[str, list[dict[str, Any]]]]) -> dict[str, pd.DataFrame]:
+    return {
+        name: pd.DataFrame(
+            [r for t in tables for r in t[name]], columns=list(traffic.TABLES[name].columns)
+        )
+        for name in traffic.TABLES
+    }
 
 
 def test_short_intersection_simulation_with_its_unassisted_twin() -> None:
+    """The stress test's pedestrian-blind driver on the busy intersection: the twin touches
+    walkers (each contact with the oracle's verdict and time line), IWB brakes; activations are
+    compared with the twin only while the ego still drives where the twin drove."""
     nets.build_all(["intersection"])
-    rows = []
-    for ctrl in ("none", "iwb"):
-        rows += run_simulation(TrafficRun("intersection", 1, ctrl, "striping", 2, 62.0))
-    egos = _warranted(pd.DataFrame(rows))
+    tables = [
+        run_simulation(TrafficRun("intersection", 1, c, "striping", 2, 62.0, "pedestrian_blind"))
+        for c in ("none", "iwb")
+    ]
+    f = _frames(tables)
+    egos = traffic._with_twin(f["egos"])
     none, iwb = egos[egos.controller == "none"], egos[egos.controller == "iwb"]
     assert list(none.ego) == list(iwb.ego) == ["ego_W_straight", "ego_W_left"]
     assert (egos.drive_s > 20.0).all()
     assert (none.activations == 0).all()  # the twin never brakes automatically
-    # Warranted activations are those whose trigger the twin's same ego came near.
-    for _, r in iwb.iterrows():
-        twin_near = set(str(none[none.ego == r.ego].near_peds.iloc[0]).split())
-        triggers = str(r.triggers).split() if r.activations else []
-        assert r.warranted == sum(p in twin_near for p in triggers)
-    summary = summarise(egos)
-    assert set(summary.controller) == {"none", "iwb"}
+    assert set(f["track"].controller) == {"none"} and len(f["track"]) > 50
+    acts = compare(f["activations"], f["track"], f["egos"])
+    assert len(acts) == int(iwb.activations.sum()) >= 1
+    assert set(acts.manoeuvre) <= {"straight", "left", "right", "u-turn", "moving_off"}
+    first = acts[acts["index"] == 0]
+    assert first.comparable.all()  # nothing made the egos diverge before their first one
+    for _, r in acts[acts.comparable].iterrows():
+        twin = none[none.ego == r.ego].near_peds.iloc[0]
+        want = dict(p.rsplit(":", 1) for p in str(twin).split()).get(r.trigger)
+        assert r.twin_min_m == (float(want) if want is not None else math.inf)
+        assert r.approach == traffic.approach_bin(r.twin_min_m)
+    contacts = f["contacts"]
+    twin_contacts = contacts[contacts.controller == "none"]
+    assert len(twin_contacts) == int(none.contacts_moving.sum()) > 0
+    assert len(contacts) == int(egos.contacts_moving.sum())
+    assert set(contacts.verdict) <= set(traffic.VERDICTS)
+    assert contacts.timeline.str.startswith("seen ").all()
+    summary = summarise(egos, acts, contacts)
     row = summary[summary.controller == "iwb"].iloc[0]
-    assert row.hours > 0 and row.unwarranted == row.activations - row.warranted
+    assert row.hours > 0 and row.activations == len(acts)
+    assert row.unwarranted == int(acts.approach.isin(["0.5-2m", ">2m"]).sum())
+    twin_row = summary[summary.controller == "none"].iloc[0]
+    assert (
+        twin_row.contacts_moving
+        == len(twin_contacts)
+        == sum(int(twin_row[v]) for v in traffic.VERDICTS)
+    )
+
+
+def test_manoeuvres_of_the_intersection_egos() -> None:
+    """Straight, left and right from SUMO's link directions (each ego's route ahead, asked
+    as it departs)."""
+    nets.build_all(["intersection"])
+    tr = TrafficRun("intersection", 1, "none", "striping", 3)
+    got: dict[str, str] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        run, egos, _ = traffic._setup(tr, Path(tmp))
+        with Simulation(run) as sim:
+            while len(got) < 3 and sim.time_s < 60.0:
+                sim.step()
+                for v in set(egos) & set(sim.api.vehicle.getIDList()) - set(got):
+                    got[v] = traffic.manoeuvre(sim.api, v)
+    assert got == {"ego_W_straight": "straight", "ego_W_left": "left", "ego_W_right": "right"}
 
 
 def test_a_failed_simulation_is_reported_and_writes_no_rows(tmp_path: Path) -> None:
@@ -57,41 +109,56 @@ def test_a_failed_simulation_is_reported_and_writes_no_rows(tmp_path: Path) -> N
     row = _run_one((bad, tmp_path))
     assert row == {
         "status": "error",
-        "error": "ValueError: unknown traffic network 'nowhere': one of intersection, braunschweig",
+        "error": "ValueError: unknown traffic network 'nowhere': one of intersection, "
+        "braunschweig, grid",
     }
     row = _run_one((TrafficRun("intersection", 1, "iwb", "sfm", 2), tmp_path))
     assert row["error"].startswith("ValueError: unknown pedestrian model 'sfm'")
+    row = _run_one((TrafficRun("intersection", 1, "iwb", "striping", 2, driver="sleepy"), tmp_path))
+    assert row["error"].startswith("ValueError: unknown driver 'sleepy'")
     assert list(tmp_path.iterdir()) == []
 
 
 def test_suite_sizes() -> None:
     quick, full = suite(QUICK), suite(FULL)
-    assert {t.controller for t in quick} == {"none", "iwb", "iwb_route", "ttc1.5", "rss"}
-    # the full suite: 6 intersection seeds x 12 egos (about 0.17 h of twin driving each)
-    assert sum(t.network == "intersection" and t.controller == "none" for t in full) == 6
+    assert {t.controller for t in quick} == set(traffic.CONTROLLERS)
+    assert {(t.driver, t.knowledge) for t in quick} == {
+        ("attentive", "truth"),
+        ("attentive", "onboard"),
+        ("pedestrian_blind", "truth"),
+    }
+    m = len(traffic.matrix())
+    # the full suite: 6 intersection and grid seeds (about 0.17 h of twin driving each)
+    assert sum(t.network == "intersection" for t in full) == 6 * m
     assert {(t.network, t.ped_model) for t in full} == {
         ("intersection", "striping"),
         ("braunschweig", "striping"),
         ("braunschweig", "jupedsim"),
+        ("grid", "striping"),
     }
     assert len({label(t) for t in full}) == len(full)
-    assert {t.network for t in suite(SuiteSize(bs_egos=0))} == {"intersection"}
+    assert {t.network for t in suite(SuiteSize(bs_egos=0, grid_egos=0))} == {"intersection"}
+    cfg = SuiteSize(sumocfg="/x/my.sumocfg", cfg_egos=3)
+    assert {(t.network, t.sumocfg, t.egos) for t in suite(cfg)} == {("my", "/x/my.sumocfg", 3)}
 
 
-TINY = SuiteSize(seeds=1, int_egos=1, bs_egos=0, jps_egos=0, int_end_s=25.0)
-"""Two simulations of 25 s (monkeypatched controllers), one ego each."""
-OUTPUTS = ("egos.csv", "summary.csv", "SUMMARY.md")
+TINY = SuiteSize(seeds=1, int_egos=1, bs_egos=0, jps_egos=0, int_end_s=25.0, grid_egos=0)
+"""Two simulations of 25 s (monkeypatched matrix), one ego each."""
+OUTPUTS = ("egos.csv", "activations.csv", "contacts.csv", "summary.csv", "SUMMARY.md")
+TWO = [("attentive", "truth", "none"), ("attentive", "truth", "iwb")]
 
 
 def test_suite_reruns_exactly_the_simulations_whose_inputs_changed(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     nets.build_all(["intersection"])
-    monkeypatch.setattr(traffic, "CONTROLLERS", ("none", "iwb"))
+    monkeypatch.setattr(traffic, "matrix", lambda: TWO)
     _, rep = traffic.run_traffic_report(tmp_path, size=TINY, workers=2)
     assert (rep.total, rep.reused, rep.ran, rep.failed) == (2, 0, 2, [])
     first = {f: (tmp_path / f).read_bytes() for f in OUTPUTS}
     assert pd.read_csv(tmp_path / "egos.csv").controller.tolist() == ["iwb", "none"]
+    for table in (traffic.SUITE_EGOS_TABLE, traffic.SUITE_ACTIVATIONS_TABLE, traffic.SUMMARY_TABLE):
+        table.read(tmp_path / table.name)
     capsys.readouterr()
     _, rep = traffic.run_traffic_report(tmp_path, size=TINY, workers=2)
     assert (rep.reused, rep.ran) == (2, 0)
@@ -105,6 +172,25 @@ def test_suite_reruns_exactly_the_simulations_whose_inputs_changed(
     assert (rep.reused, rep.ran, rep.others) == (0, 2, 2)
 
 
+def test_any_sumocfg_runs_through_the_command_line(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--sumocfg FILE --egos N`` on the generated grid (built by SUMO's own tools): the first
+    passenger cars from its first walker's departure are the egos; a missing file is one
+    line and exit 1."""
+    generated.build_all()
+    monkeypatch.setattr(traffic, "matrix", lambda: TWO)
+    monkeypatch.setattr(traffic, "CFG_SLACK_S", 30.0)
+    cfg = generated.sumocfg_path("grid")
+    out = tmp_path / "grid"
+    assert traffic.main(["--sumocfg", str(cfg), "--egos", "1", "--out", str(out)]) == 0
+    egos = pd.read_csv(out / "egos.csv")
+    assert list(egos.network) == ["grid", "grid"] and list(egos.ego) == ["car0", "car0"]
+    assert "--sumocfg" in (out / "SUMMARY.md").read_text()
+    assert traffic.main(["--sumocfg", str(tmp_path / "none.sumocfg"), "--egos", "1"]) == 1
+    assert "no SUMO configuration" in capsys.readouterr().err
+
+
 def _finished(out: Path) -> list[Path]:
     """The finished unit folders under ``out/runs`` (not the hidden ones being written)."""
     return [p.parent for p in out.glob("runs/[!.]*/key.json")]
@@ -113,7 +199,17 @@ def _finished(out: Path) -> list[Path]:
 @pytest.mark.parametrize(
     "argv",
     [
-        ["iwb.experiments.traffic", "--seeds", "1", "--int-egos", "1", "--bs-egos", "0"],
+        [
+            "iwb.experiments.traffic",
+            "--seeds",
+            "1",
+            "--int-egos",
+            "1",
+            "--bs-egos",
+            "0",
+            "--grid-egos",
+            "0",
+        ],
         ["iwb.experiments.fleet", "--int-seeds", "2", "--int-end", "8", "--bs-seeds", "0"],
     ],
     ids=["traffic", "fleet"],

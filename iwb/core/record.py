@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from iwb.core.contacts import ContactTracks
 from iwb.core.decision import Decision
 from iwb.core.geometry import distcarped
 from iwb.core.params import Geometry
@@ -184,6 +185,9 @@ class Recorder:
         self.per_pedestrian = per_pedestrian
         self.log = RunLog()
         self.outcome = Outcome()
+        self.tracks: ContactTracks | None = ContactTracks() if per_pedestrian else None
+        """With ``per_pedestrian``: each contact pedestrian's track from first sight, for the
+        contact verdicts (:func:`iwb.core.contacts.contact_verdict`)."""
 
     def record(
         self,
@@ -216,6 +220,8 @@ class Recorder:
         if collisions and not math.isfinite(out.t_sumo_collision_s):
             out.t_sumo_collision_s = t
         out.min_distance_run_m = min(out.min_distance_run_m, d_min)
+        if self.tracks is not None:
+            self.tracks.update(t, obs.ped_ids, xy)
         if self.per_pedestrian and d_all.size:
             self._per_pedestrian(obs, d_all)
         if dec.information and not math.isfinite(out.t_information_s):
@@ -274,6 +280,8 @@ class Recorder:
                     px, py = obs.ped_xy[ids.index(pid)]
                     ahead = (px - e.x) * math.cos(e.psi) + (py - e.y) * math.sin(e.psi)
                     out.contacts.append((obs.t_s, pid, e.v, float(ahead)))
+                    if self.tracks is not None:
+                        self.tracks.contact(obs.t_s, pid)
                 mins[pid] = d
 
     def _log_pedestrians(

@@ -7,6 +7,8 @@ flows: every movement) and SUMO's Braunschweig research intersection
 simulation :data:`BLIND_SHARE` of all passenger cars have pedestrian-blind drivers (drawn from
 the seed, the same cars at every penetration), so there are conflicts to avoid; the equipped
 cars are drawn independently and nested (those equipped at 10 % are equipped at 25 %, ...).
+Every other car's driver is attentive with eyes-off-road lapses (:data:`LAPSES`; equipped ones
+alert after an activation; docs/sumo.md section 1.2), the same lapses at every penetration.
 Every vehicle-person encounter of every car is measured (:mod:`iwb.core.ssm`).
 
 Per simulation and per level: contacts while moving and conflicts (min TTC < 1.5 s or min
@@ -21,6 +23,7 @@ something that determines it changed).
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import tempfile
@@ -51,6 +54,7 @@ from iwb.study import (
     write_atomic,
 )
 from iwb.sumo import nets
+from iwb.sumo.adapter import EyesOffRoad
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
@@ -61,6 +65,8 @@ LEVELS = (0.0, 0.10, 0.25, 0.50, 1.0)
 """Penetration rates (share of passenger cars equipped)."""
 BLIND_SHARE = 0.25
 """Share of all passenger cars whose drivers are pedestrian-blind (equipped or not)."""
+LAPSES = EyesOffRoad()
+"""The other drivers' eyes-off-road episodes (drawn per vehicle from the run's seed)."""
 WARRANTED_M = 0.5
 """An activation is warranted when the car, in the 0 % run, came this close [m] to the trigger."""
 CONFLICT_TTC_S = 1.5
@@ -231,7 +237,11 @@ def run_simulation(fr: FleetRun, out: Path) -> dict[str, Any]:
     returns its summary row (without the unwarranted count, which needs the 0 % run)."""
     logging.getLogger("iwb").setLevel(logging.ERROR)  # one notice per car would flood
     policy = EquipPolicy(
-        share=fr.penetration, seed=fr.seed, controller=fr.controller, blind_share=fr.blind_share
+        share=fr.penetration,
+        seed=fr.seed,
+        controller=fr.controller,
+        blind_share=fr.blind_share,
+        lapses=dataclasses.replace(LAPSES, seed=fr.seed),
     )
     out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="iwb-fleet-") as tmp_name:

@@ -19,9 +19,10 @@ The classes here take the ``api`` module (libsumo or traci) as an argument; none
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 import zlib
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import Literal
@@ -251,19 +252,20 @@ class EyesOffRoad:
             if not (math.isfinite(value) and value > 0.0):
                 raise ConfigError(f"EyesOffRoad.{name} must be a finite value > 0, got {value!r}")
 
-    def windows(self, vehicle_id: str, t0_s: float, t1_s: float) -> tuple[tuple[float, float], ...]:
-        """The episodes [start, end] (simulation seconds) of ``vehicle_id`` in [t0_s, t1_s]."""
-        key = zlib.crc32(vehicle_id.encode())
-        rng = np.random.default_rng([self.seed, key])
-        out: list[tuple[float, float]] = []
+    def episodes(self, vehicle_id: str, t0_s: float) -> Iterator[tuple[float, float]]:
+        """The episodes [start, end] (simulation seconds) of ``vehicle_id`` after ``t0_s``,
+        drawn lazily, in order."""
+        rng = np.random.default_rng([self.seed, zlib.crc32(vehicle_id.encode())])
         t = t0_s
         while True:
             t += float(rng.exponential(self.mean_gap_s))
-            if t > t1_s:
-                return tuple(out)
             length = min(float(rng.lognormal(math.log(self.median_s), self.sigma)), self.max_s)
-            out.append((t, t + length))
+            yield t, t + length
             t += length
+
+    def windows(self, vehicle_id: str, t0_s: float, t1_s: float) -> tuple[tuple[float, float], ...]:
+        """The episodes of ``vehicle_id`` starting in [t0_s, t1_s]."""
+        return tuple(itertools.takewhile(lambda w: w[0] <= t1_s, self.episodes(vehicle_id, t0_s)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -292,20 +294,39 @@ class PedestrianBlind:
         """Blind all the time (no windows, no lapses)."""
         return self.windows is None and self.lapses is None
 
-    def blind_at(self, t_s: float, lapses: Sequence[tuple[float, float]] = ()) -> bool:
-        """Whether the driver misses pedestrians at ``t_s`` (``lapses``: its episodes)."""
+    def blind_at(self, t_s: float, lapse: tuple[float, float] | None = None) -> bool:
+        """Whether the driver misses pedestrians at ``t_s`` (``lapse``: its current
+        eyes-off-road episode)."""
         if self.always:
             return True
-        return any(a <= t_s <= b for a, b in (*(self.windows or ()), *lapses))
+        if lapse is not None and lapse[0] <= t_s <= lapse[1]:
+            return True
+        return any(a <= t_s <= b for a, b in self.windows or ())
 
 
 ATTENTIVE = PedestrianBlind(lapses=EyesOffRoad(), alert_after_activation=True)
 """The ``attentive`` driver: SUMO's (it yields at crossings by its junction model), blind to
 pedestrians only during its eyes-off-road episodes, alert after an activation."""
-LAPSE_SPAN_S = 86_400.0
-"""Episodes are drawn for this long [s] after the take-over."""
 
 
+class Lapses:
+    """One vehicle's eyes-off-road episodes as time goes on (:class:`EyesOffRoad`)."""
+
+    def __init__(self, model: EyesOffRoad, vehicle_id: str, t0_s: float) -> None:
+        self._episodes = model.episodes(vehicle_id, t0_s)
+        self.current = next(self._episodes)
+        """The episode [start, end] in progress or next."""
+
+    def at(self, t_s: float) -> tuple[float, float]:
+        """The episode in progress or next at ``t_s`` (times must not go back)."""
+        while t_s > self.current[1]:
+            self.current = next(self._episodes)
+        return self.current
+
+
+EMERGENCY_MARGIN_MPS2 = 0.1
+"""emergencyDecel is set this much [m/s^2] above the brake model's peak for SUMO's own driver
+(SUMO warns of emergency braking at a deceleration of emergencyDecel or more)."""
 SPEED_MODE_SUMO = 31
 """SUMO's default speed mode: all safety checks on (signals, leader, right of way)."""
 
@@ -336,7 +357,7 @@ class PedestrianBlindDriver(EgoDriver):
         self.blind = False
         self.alert_on: str | None = None
         """The road the driver braked on while alert after an activation (None: not alert)."""
-        self.lapses: tuple[tuple[float, float], ...] = ()
+        self.lapses: Lapses | None = None
         self._held = 0
         self._n_types = -1
         self._ignored = ""
@@ -347,12 +368,22 @@ class PedestrianBlindDriver(EgoDriver):
         return self.stopped and self._held > self.hold_steps
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
-        """Raise decel as :meth:`EgoDriver.take_over`, then hand the ego to SUMO's driver."""
-        notice = super().take_over(api, v_mps)
+        """Hand the ego to SUMO's driver, which keeps the vType's decel for its own braking;
+        only emergencyDecel is raised, just above the brake model's peak where it is lower
+        (SUMO reports a deceleration at or above emergencyDecel as "emergency braking";
+        docs/sumo.md section 1.2). Returns a one-line notice when it raised it."""
         veh, vid = api.vehicle, self.ego_id
+        peak = self.actuator.model.peak_decel_mps2 + EMERGENCY_MARGIN_MPS2
+        emergency = float(veh.getEmergencyDecel(vid))
+        notice = None
+        if emergency < peak:
+            veh.setEmergencyDecel(vid, peak)
+            notice = (
+                f"vehicle '{vid}': emergencyDecel {emergency:g} m/s^2 raised to {peak:g} m/s^2, "
+                "above the brake model's peak (else SUMO reports emergency braking)"
+            )
         if self.spec.lapses is not None:
-            t0 = float(api.simulation.getTime())
-            self.lapses = self.spec.lapses.windows(vid, t0, t0 + LAPSE_SPAN_S)
+            self.lapses = Lapses(self.spec.lapses, vid, float(api.simulation.getTime()))
         veh.setLaneChangeMode(vid, self.spec.lane_change_mode)
         veh.setSpeedMode(vid, SPEED_MODE_SUMO)
         veh.setSpeed(vid, -1.0)
@@ -367,7 +398,8 @@ class PedestrianBlindDriver(EgoDriver):
             if road and not road.startswith(":") and road != self.alert_on:
                 self.alert_on = None  # cleared the junction or crossing
         t_s = float(api.simulation.getTime()) if not spec.always else 0.0
-        blind = spec.blind_at(t_s, self.lapses) and self.alert_on is None
+        lapse = self.lapses.at(t_s) if self.lapses is not None else None
+        blind = spec.blind_at(t_s, lapse) and self.alert_on is None
         n = int(api.vehicletype.getIDCount()) if blind else self._n_types
         if blind == self.blind and n == self._n_types:
             return

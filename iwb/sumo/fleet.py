@@ -35,8 +35,9 @@ import bisect
 import difflib
 import functools
 import hashlib
+import heapq
 import math
-from collections.abc import Collection, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import Any
@@ -52,6 +53,8 @@ from iwb.core.state import FloatArray
 from iwb.core.units import mps_to_kmh
 from iwb.sumo.adapter import (
     VAR_POSITION,
+    EyesOffRoad,
+    Lapses,
     PedestrianBlind,
     ScriptedPedestrians,
     ignore_persons,
@@ -100,7 +103,9 @@ class EquipPolicy:
     ``share`` (0..1) of the vehicles whose vehicle class is in ``vclasses`` (None: any
     class), drawn from ``seed`` (``deterministic``: every 1/share-th in departure order).
     ``controller``: a registry name (:mod:`iwb.core.registry`). ``blind_share``: the share
-    of the ``vclasses`` vehicles (equipped or not) whose drivers are pedestrian-blind."""
+    of the ``vclasses`` vehicles (equipped or not) whose drivers are pedestrian-blind.
+    ``lapses``: the other drivers' eyes-off-road episodes (:class:`EyesOffRoad`, drawn per
+    vehicle; equipped ones are also alert after an activation; None: always attentive)."""
 
     ids: tuple[str, ...] = ()
     vtypes: tuple[str, ...] = ()
@@ -110,6 +115,7 @@ class EquipPolicy:
     deterministic: bool = False
     controller: str = "iwb"
     blind_share: float = 0.0
+    lapses: EyesOffRoad | None = None
 
     def __post_init__(self) -> None:
         for name in ("share", "blind_share"):
@@ -376,6 +382,44 @@ is SUMO's (pedestrian-blind for the policy's blind share, attentive otherwise) w
 lane changes."""
 
 
+class LapseClock:
+    """The eyes-off-road episodes of the vehicles no plug-in drives (:class:`Lapses`): each
+    one's ``junctionModel.ignoreTypes`` set to every person vType at an episode's start and
+    cleared at its end, by a queue of those times (one event per change, no per-step work)."""
+
+    def __init__(self) -> None:
+        self._queue: list[tuple[float, str, bool]] = []
+        self._lapses: dict[str, Lapses] = {}
+
+    def add(self, vehicle_id: str, lapses: Lapses) -> None:
+        """Follow ``vehicle_id`` from its next episode on."""
+        self._lapses[vehicle_id] = lapses
+        heapq.heappush(self._queue, (lapses.current[0], vehicle_id, True))
+
+    def step(
+        self,
+        api: ModuleType,
+        t_s: float,
+        person_types: Callable[[], str],
+        errors: tuple[type[BaseException], ...],
+    ) -> None:
+        """Apply the changes due at ``t_s`` (a vehicle that has left is dropped)."""
+        queue = self._queue
+        while queue and queue[0][0] <= t_s:
+            _, vid, blind = heapq.heappop(queue)
+            lapses = self._lapses[vid]
+            try:
+                ignore_persons(api, vid, person_types() if blind else "")
+            except errors:  # left the simulation
+                del self._lapses[vid]
+                continue
+            if blind:
+                heapq.heappush(queue, (lapses.current[1], vid, False))
+            else:
+                start = lapses.at(lapses.current[1] + 1e-9)[0]
+                heapq.heappush(queue, (start, vid, True))
+
+
 class FleetPlugin(IWBPlugin):
     """IWB on the vehicles an :class:`EquipPolicy` selects, equipped as they depart, plus the
     pedestrian SSM of all vehicles (``ssm``; None: off): the plug-in with the fleet's
@@ -415,6 +459,7 @@ class FleetPlugin(IWBPlugin):
         self._n_equipped = 0
         self._person_types = ""
         self._n_vtypes = -1
+        self._lapse_clock = LapseClock()
         self._activations: dict[str, int] = {}
         self._started = False
         self.batched = batched
@@ -492,12 +537,20 @@ class FleetPlugin(IWBPlugin):
                 f"'{other.vehicles[vid].controller_name}'): the fleet leaves it to that one"
             )
         self.departures[vid] = Departure(vid, vtype, vclass, t_s, equip, blind)
+        lapses = None if blind else self.policy.lapses
         if equip:
-            driver = PedestrianBlind(None if blind else (), SUMO_LANE_CHANGE_MODE)
+            driver = PedestrianBlind(
+                None if blind else (),
+                SUMO_LANE_CHANGE_MODE,
+                lapses=lapses,
+                alert_after_activation=lapses is not None,
+            )
             self._equip(vid, self.policy.controller, None, None, driver)
             self._activations[vid] = 0
         elif blind:
             ignore_persons(api, vid, self._person_type_list())
+        elif lapses is not None and self.policy.eligible(vclass):
+            self._lapse_clock.add(vid, Lapses(lapses, vid, t_s))
         if self.observer is not None:
             self.observer.depart(api, vid, vclass)
 
@@ -515,6 +568,7 @@ class FleetPlugin(IWBPlugin):
         for vid in new:
             if vid not in self.departures:
                 self._depart(vid, t_s)
+        self._lapse_clock.step(api, t_s, self._person_type_list, self.errors)
         self.field.subscribe_new(api)
 
     def on_vehicle_stepped(self, plugin: IWBPlugin, vehicle: EquippedVehicle) -> None:

@@ -88,6 +88,12 @@ UNCHANGED_M = 0.5
 within this distance [m] of where it was predicted to be (constant velocity from the go
 decision) and its velocity within :data:`UNCHANGED_MPS` of the one it had."""
 UNCHANGED_MPS = 0.5
+WARY_WINDOW_S = 10.0
+"""A pedestrian that triggered two activations within this time [s] is treated warily by the
+restart rule until this long after the last one (a walker who stops and goes at the kerb)."""
+WARY_MPS = 1.5
+"""A wary pedestrian may start walking at this speed [m/s] at any moment, in any of four
+directions (across the car's heading either way, towards it, along it)."""
 LOG = logging.getLogger("iwb")
 """Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
 
@@ -566,25 +572,61 @@ class RestartRule:
     :data:`GO_HORIZON_S`, every :data:`GO_SAMPLE_S`, with the pedestrians moved on at their
     constant velocities, :meth:`Controller.brake_needed
     <iwb.core.decision.Controller.brake_needed>` (the same prediction that triggers braking)
-    is False. Not clear at full acceleration but clear creeping at ``creep_mps``: handed back
+    is False, for the pedestrians that reach past the front bumper line of that state (those
+    beside or behind it a forward-moving car cannot run into: walking into its side is not a
+    braking matter; in SUMO they walk through a car that stands on their crossing). Not clear
+    at full acceleration but clear creeping at ``creep_mps``: handed back
     with that speed cap, lifted once moving off is clear. Hysteresis: the pedestrians a go
     decision accepted stay hidden from the controller (:meth:`visible`) while their state is
     unchanged (within :data:`UNCHANGED_M` of their predicted place and :data:`UNCHANGED_MPS`
     of their velocity), the car moves within the checked trajectories and the horizon lasts,
-    so a decision to go is not reversed for the same pedestrian unless it changes."""
+    so a decision to go is not reversed for the same pedestrian unless it changes while it
+    reaches past the front bumper line (beside the car it cannot be run into). A pedestrian
+    that triggered two activations within :data:`WARY_WINDOW_S` is, until that long after the
+    last, also checked as if walking off at :data:`WARY_MPS` in four directions: a third
+    activation for it within the window would be a brake loop."""
 
     def __init__(
-        self, controller: Controller, path: PathSource, creep_mps: float | None, ts_s: float
+        self,
+        controller: Controller,
+        path: PathSource,
+        creep_mps: float | None,
+        ts_s: float,
+        front_reach_m: float,
     ) -> None:
         self.controller, self.path, self.creep_mps = controller, path, creep_mps
+        self.front_reach_m = front_reach_m
+        """A pedestrian centre this far [m] ahead of the CoM or more reaches past the front
+        bumper line (front overhang minus the disc radius)."""
         self.accel_mps2 = 2.6
         """The driver's acceleration [m/s^2] (the vType's, set when the vehicle appears)."""
         self.go: GoDecision | None = None
+        self.onsets: dict[Hashable, list[float]] = {}
+        """Brake onset times [s] by trigger (:meth:`onset`)."""
+        self._wary: set[Hashable] = set()
         self.checks = 0
         """How often the rule was asked."""
         self._next_s = -math.inf
         self._eps_s = 0.5 * ts_s
         self._tau = np.arange(1, round(GO_HORIZON_S / GO_SAMPLE_S) + 1) * GO_SAMPLE_S
+
+    def onset(self, t_s: float, trigger: Hashable | None) -> None:
+        """An activation of the automatic brake at ``t_s`` for ``trigger``."""
+        if trigger is not None:
+            self.onsets.setdefault(trigger, []).append(t_s)
+
+    def wary(self, t_s: float) -> set[Hashable]:
+        """The pedestrians treated warily at ``t_s`` (class docstring)."""
+        out = set()
+        for pid, times in self.onsets.items():
+            last = times[-1]
+            if (
+                len(times) >= 2
+                and last - times[-2] <= WARY_WINDOW_S
+                and t_s - last <= WARY_WINDOW_S
+            ):
+                out.add(pid)
+        return out
 
     def reach(self) -> tuple[float, float]:
         """(distance m, speed m/s) the moving-off car reaches from standstill by the horizon."""
@@ -601,6 +643,7 @@ class RestartRule:
             return
         self._next_s = t_s + GO_CHECK_S - self._eps_s
         self.checks += 1
+        self._wary = self.wary(t_s) if self.onsets else set()
         if self._clear(api, ego, percept, None):
             self._release(api, t_s, ego, percept, driver, None)
         elif (
@@ -654,7 +697,31 @@ class RestartRule:
         if path is None:
             c, sn = math.cos(ego.psi), math.sin(ego.psi)
             path = PathAhead.from_points([(ego.x, ego.y), (ego.x + reach * c, ego.y + reach * sn)])
-        peds = percept.peds
+        return all(
+            self._clear_for(path, profiles, variant) for variant in self._variants(ego, percept)
+        )
+
+    def _variants(self, ego: EgoState, percept: Percept) -> list[Percept]:
+        """``percept``, and with each wary pedestrian walking off at :data:`WARY_MPS` in each
+        of four directions."""
+        out = [percept]
+        for i, pid in enumerate(percept.ped_ids):
+            if pid not in self._wary:
+                continue
+            for turn in (0.5 * math.pi, -0.5 * math.pi, math.pi, 0.0):
+                peds = percept.peds.copy()
+                peds[i, 2], peds[i, PED_V] = ego.psi + turn, WARY_MPS
+                out.append(dataclasses.replace(percept, peds=peds))
+        return out
+
+    def _clear_for(
+        self,
+        path: PathAhead,
+        profiles: list[tuple[FloatArray, FloatArray, FloatArray]],
+        percept: Percept,
+    ) -> bool:
+        """No braking needed along ``path`` for any of the speed ``profiles``."""
+        ctrl, peds = self.controller, percept.peds
         for s, v, ax in profiles:
             x, y, psi = poses_along(path, s)
             psib = poses_along(path, np.concatenate((s - 1.0, s + 1.0)))[2]
@@ -664,12 +731,19 @@ class RestartRule:
                 moved[:, 0] += peds[:, PED_V] * np.cos(peds[:, 2]) * tau
                 moved[:, 1] += peds[:, PED_V] * np.sin(peds[:, 2]) * tau
                 age = None if percept.age_s is None else percept.age_s + tau
-                future = dataclasses.replace(percept, peds=moved, age_s=age)
+                future = dataclasses.replace(percept, peds=moved, age_s=age, complete=False)
                 vk = float(v[k])
                 state = EgoState(
                     float(x[k]), float(y[k]), float(psi[k]), vk, float(ax[k]),
                     vk * vk * float(kappa[k]),
                 )  # fmt: skip
+                c, sn = math.cos(state.psi), math.sin(state.psi)
+                front = (moved[:, 0] - state.x) * c + (moved[:, 1] - state.y) * sn
+                rows = np.flatnonzero(front >= self.front_reach_m)
+                if not rows.size:
+                    continue
+                if rows.size < moved.shape[0]:
+                    future = _subset(future, rows)
                 ahead = _path_from(path, float(s[k]), state) if ctrl.needs_path else None
                 if ctrl.brake_needed(state, future, ahead):
                     return False
@@ -693,13 +767,18 @@ class RestartRule:
             return None
         peds = percept.peds
         keep = np.ones(peds.shape[0], dtype=np.bool_)
+        c, sn = math.cos(ego.psi), math.sin(ego.psi)
         for i, pid in enumerate(percept.ped_ids):
             was = go.accepted.get(pid)
             if was is None:
                 continue
+            px, py = float(peds[i, 0]), float(peds[i, 1])
+            if (px - ego.x) * c + (py - ego.y) * sn < self.front_reach_m:
+                keep[i] = False  # beside or behind the car: it cannot be run into
+                continue
             x0, y0, vx0, vy0 = was
             vx, vy = peds[i, PED_V] * math.cos(peds[i, 2]), peds[i, PED_V] * math.sin(peds[i, 2])
-            near = math.hypot(peds[i, 0] - x0 - vx0 * dt, peds[i, 1] - y0 - vy0 * dt)
+            near = math.hypot(px - x0 - vx0 * dt, py - y0 - vy0 * dt)
             keep[i] = near > UNCHANGED_M or math.hypot(vx - vx0, vy - vy0) > UNCHANGED_MPS
         return None if keep.all() else keep
 
@@ -753,8 +832,11 @@ class Act:
         self._braking_steps = self._braking_steps + 1 if dec.braking else 0
         braking = dec.braking and self._braking_steps > self.delay_steps
         driver.command(api, braking, true_ego.v, true_ego.ay)
-        if self.restart is not None and not dec.braking:
-            self.restart(api, t_s, ego, percept, driver)
+        if self.restart is not None:
+            if dec.brake_onset:
+                self.restart.onset(t_s, dec.trigger_id)
+            elif not dec.braking:
+                self.restart(api, t_s, ego, percept, driver)
         if self.colour:
             self._paint(api, dec)
         return driver.stopped and not was_stopped
@@ -887,7 +969,8 @@ def build_vehicle(
     drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
     rule = None
     if drv.hands_back:
-        rule = RestartRule(controller, builder, options.creep_mps, cfg.ts_s)
+        front_reach = g.front_m - cfg.r_p_m
+        rule = RestartRule(controller, builder, options.creep_mps, cfg.ts_s, front_reach)
     delay = sensing.ego.actuation_delay_s if sensing is not None else 0.0
     vehicle.act = Act(drv, options.colour, round(delay / cfg.ts_s), rule)
     vehicle.decide = Decide(
