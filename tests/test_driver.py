@@ -241,3 +241,32 @@ def test_prediction_uses_the_vtype_footprint(tmp_path: Path, fitted: bool) -> No
         assert plugin.ego.controller.profile.geometry == plugin.ego.recorder.geometry
     else:
         assert not out.activations and out.contact and out.impact_speed_mps > 5.0
+
+
+def test_alert_after_an_activation_until_past_the_crossing(tmp_path: Path) -> None:
+    """A driver blind the whole time (one long window) but alert after an activation: IWB
+    brakes for the walker on the crossing, and from the onset SUMO's driver sees pedestrians
+    (``ignoreTypes`` cleared) until it has left the edge it braked on, then is blind again."""
+    routes = _routes(tmp_path / "r.rou.xml", _ego("WM ME", 245.0), extra=WALKER)
+    alert = PedestrianBlind(windows=((0.0, 1000.0),), alert_after_activation=True)
+    seen: list[tuple[float, str, bool, str]] = []
+    with Simulation(SumoRun(net=nets.net_path("straight"), routes=[routes])) as sim:
+        plugin = attach(sim, "ego", controller="iwb", profile=PROFILE, driver=alert)
+        driver = plugin.ego.act.driver
+        assert isinstance(driver, PedestrianBlindDriver)
+        while sim.time_s < 30.0 and not plugin.finished:
+            sim.step()
+            if "ego" in sim.api.vehicle.getIDList():
+                ignored = str(sim.api.vehicle.getParameter("ego", "junctionModel.ignoreTypes"))
+                seen.append(
+                    (sim.time_s, str(sim.api.vehicle.getRoadID("ego")), driver.blind, ignored)
+                )
+    out = plugin.outcome
+    assert out.activations and not out.contact
+    onset = out.activations[0].t_onset_s
+    before = [r for r in seen if r[0] < onset]
+    after_on_wm = [r for r in seen if r[0] > onset + 0.02 and r[1] == "WM"]
+    past = [r for r in seen if r[1] == "ME"]
+    assert before and all(r[2] and r[3] for r in before)  # blind: persons ignored
+    assert after_on_wm and not any(r[2] or r[3] for r in after_on_wm)  # alert: sees them
+    assert past and past[-1][2] and past[-1][3]  # past the crossing: blind again

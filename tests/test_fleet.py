@@ -23,6 +23,7 @@ from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.experiments import fleet as study
 from iwb.study import FolderStore
 from iwb.sumo import nets
+from iwb.sumo.adapter import EyesOffRoad
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin, draw
@@ -314,3 +315,33 @@ def test_penetration_study_output_errors_are_one_line(
         f"{tmp_path / 'busy' / 'fleet.lock'}); wait for it or use another --out"
     ]
     assert not (tmp_path / "busy" / "runs").exists()
+
+
+def test_unequipped_attentive_drivers_lapse_as_their_episodes_say(tmp_path: Path) -> None:
+    """Cars no plug-in drives get their eyes-off-road episodes from the fleet's lapse clock:
+    ``junctionModel.ignoreTypes`` holds the person types exactly during each episode (one
+    change at each start and end), the bicycle (not eligible) never lapses."""
+    routes = tmp_path / "mixed.rou.xml"
+    routes.write_text(MIXED)
+    lapses = EyesOffRoad(median_s=0.6, mean_gap_s=1.0, seed=4)
+    policy = EquipPolicy(share=0.0, lapses=lapses)
+    run = SumoRun(net=nets.net_path("straight"), routes=[routes], seed=1)
+    states: dict[str, list[tuple[float, bool]]] = {}
+    with Simulation(run) as sim:
+        fleet = FleetPlugin(sim.api, policy, ssm=None)
+        sim.add_step_listener(fleet)
+        while sim.time_s < 12.0:
+            sim.step()
+            for vid in sim.api.vehicle.getIDList():
+                ignored = sim.api.vehicle.getParameter(vid, "junctionModel.ignoreTypes")
+                states.setdefault(vid, []).append((sim.time_s, bool(ignored)))
+        fleet.close()
+    assert not any(b for _, b in states["bk"])
+    for vid in ("a0", "b0", "a1"):
+        t0 = fleet.departures[vid].t_depart_s
+        episodes = lapses.windows(vid, t0, 12.0)
+        assert len(episodes) >= 3
+        for t, blind in states[vid][1:]:
+            inside = any(a < t - 0.011 and t < b - 0.011 for a, b in episodes)
+            outside = not any(a - 0.011 <= t <= b + 0.011 for a, b in episodes)
+            assert (blind if inside else not blind) if inside or outside else True, (vid, t)

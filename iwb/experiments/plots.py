@@ -180,32 +180,46 @@ def ncap_plot(summary_csv: Path, out: Path) -> None:
 
 
 def traffic_plot(summary_csv: Path, out: Path) -> None:
-    """Left: unwarranted activations per hour of driving; right: contacts while moving; per
-    network / pedestrian model and controller (``make traffic``)."""
+    """Per network / walkers and controller (``make traffic``): unwarranted activations per
+    hour of driving and contacts while moving with the default attentive driver knowing the
+    truth (hatched: with onboard sensing), and contacts with the stress test's
+    pedestrian-blind driver (the unassisted twin is ``none``)."""
     df = traffic.SUMMARY_TABLE.read(summary_csv)
     df["where"] = df["network"] + " / " + df["ped_model"]
     ctrls = list(dict.fromkeys(df["controller"]))
     places = list(dict.fromkeys(df["where"]))
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.5))
     width = 0.8 / max(len(ctrls), 1)
-    for ax, col, label in (
-        (axes[0], "unwarranted_per_h", "unwarranted activations per hour"),
-        (axes[1], "contacts_moving", "contacts while moving"),
-    ):
-        for i, c in enumerate(ctrls):
-            g = df[df["controller"] == c].set_index("where")
-            ax.bar(
-                [j + i * width for j in range(len(places))],
-                [float(g.loc[p, col]) if p in g.index else 0.0 for p in places],
-                width,
-                label=c,
-            )
+    panels = (
+        (axes[0], "unwarranted_per_h", "attentive", "unwarranted activations per hour"),
+        (axes[1], "contacts_moving", "attentive", "contacts while moving"),
+        (axes[2], "contacts_moving", "pedestrian_blind", "contacts while moving"),
+    )
+    for ax, col, driver, label in panels:
+        for knowledge, hatch in (("truth", ""), ("onboard", "//")):
+            sel = df[(df["driver"] == driver) & (df["knowledge"] == knowledge)]
+            for i, c in enumerate(ctrls):
+                g = sel[sel["controller"] == c].set_index("where")
+                if g.empty:
+                    continue
+                shift = 0.5 * width if knowledge == "onboard" else 0.0
+                ax.bar(
+                    [j + i * width + shift for j in range(len(places))],
+                    [float(g.loc[p, col]) if p in g.index else 0.0 for p in places],
+                    width * (0.5 if knowledge == "onboard" else 1.0),
+                    label=c if knowledge == "truth" else None,
+                    color=f"C{i}",
+                    hatch=hatch,
+                    edgecolor="black" if hatch else None,
+                    linewidth=0.3,
+                )
         ax.set_xticks([j + 0.4 - width / 2 for j in range(len(places))], places, rotation=10)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3, axis="y")
     axes[0].legend(fontsize=8)
-    axes[0].set_title("Phantom braking on real SUMO traffic")
-    axes[1].set_title("Contacts (the unassisted twin is 'none')")
+    axes[0].set_title("Phantom braking, attentive driver (hatched: onboard sensing)")
+    axes[1].set_title("Contacts, attentive driver")
+    axes[2].set_title("Contacts, pedestrian-blind driver (stress test)")
     _save(fig, out)
 
 

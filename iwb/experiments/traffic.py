@@ -759,11 +759,24 @@ def run_traffic_report(
         if not done:
             raise BatchError(f"no simulation finished ({report.failed[0]})")
         frames = {
-            name: pd.concat([table.read(f / FILES[name]) for f in done], ignore_index=True)
+            name: _typed(pd.concat([table.read(f / FILES[name]) for f in done]), table)
             for name, table in TABLES.items()
         }
         summary = _write_tables(out_dir, frames, size, report.failed)
     return summary, report
+
+
+def _typed(df: pd.DataFrame, table: Table) -> pd.DataFrame:
+    """``df`` with its numeric and bool columns of their kinds (a simulation without rows of
+    a table reads as text columns, which concatenation would keep)."""
+    casts = {"int": "int64", "float": "float64", "bool": "bool"}
+    out = df.reset_index(drop=True)
+    for col, kind in table.columns.items():
+        if kind == "bool" and out[col].dtype.kind != "b":
+            out[col] = out[col].astype(str) == "True"
+        elif kind in casts:
+            out[col] = out[col].astype(casts[kind])
+    return out
 
 
 SUITE_EGOS_TABLE = Table(
@@ -1010,7 +1023,9 @@ NOTES = (
     f"width + {CLEAR_SIDE_M:g} m of its path over {CLEAR_AHEAD_M:g} m, now or within "
     f"{CLEAR_FUTURE_S:g} s). Not left: egos still in the network at the end (twin_not_left: "
     f"those whose twin was too). Contacts while moving: ego above standstill; avoidable: a "
-    f"full-braking oracle with the same knowledge avoids it (docs/sumo.md section 3.1). "
+    f"full-braking oracle knowing what the truth-knowing system knows (each walker's track "
+    f"from its first observation) avoids it (docs/sumo.md section 3.1; with onboard "
+    f"knowledge the system knew less, so some of those were not avoidable for it). "
     f"Vehicle collisions: SUMO's collisions of an ego with another vehicle. Time lost: "
     f"against the twin, egos that left in both."
 )
