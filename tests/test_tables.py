@@ -29,10 +29,15 @@ RUN_TABLES = [
 def _files(folder: str, table: Table) -> list[Path]:
     if table is RUN_TABLE:
         return [p for g in RUN_TABLES for p in RESULTS.glob(g) if p.name != "cells.csv"]
-    if table is traffic.EGO_ROWS_TABLE:
-        return sorted((RESULTS / "traffic" / "runs").glob("*.csv"))
     base = RESULTS / folder
-    return [p for p in [base / table.name, *base.glob(f"runs/*/{table.name}")] if p.is_file()]
+    units = sorted(base.glob(f"runs/*/{table.name}"))
+    if any(
+        table is t for t in (traffic.EGOS_TABLE, traffic.ACTIVATIONS_TABLE, traffic.TRACK_TABLE)
+    ):
+        return units  # a simulation's own tables; the suite's have more columns
+    if any(table is t for t in (traffic.SUITE_EGOS_TABLE, traffic.SUITE_ACTIVATIONS_TABLE)):
+        return [base / table.name]
+    return [p for p in [base / table.name, *units] if p.is_file()]
 
 
 def test_every_block_of_the_template_has_one_study() -> None:
