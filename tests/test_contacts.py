@@ -24,7 +24,7 @@ from iwb.core.contacts import (
     contact_verdict,
 )
 from iwb.core.geometry import distcarped
-from iwb.core.params import AY_MAX_MPS2, BrakeModel, Geometry
+from iwb.core.params import AY_MAX_MPS2, TIME_EPS_S, BrakeModel, Geometry
 from iwb.core.state import FloatArray
 
 GEOM = Geometry()  # front 1.858, rear 2.17, half width 0.75
@@ -183,10 +183,13 @@ def test_verdict_fields_are_ordered_and_match_the_kind(
     assume(ped.t_contact_s - lead_s >= 0.5)
     first = ped.t_contact_s - lead_s
     v = _verdict(ego, PedTrack(first, ped.t_contact_s, *_trim(ped, first)))
+    # Times come from two clocks (the track's first sample and the ego's logged steps): ordered
+    # to within TIME_EPS_S, not bit for bit (10.780000000000001 s vs 10.78 s was seen).
+    eps = TIME_EPS_S
     if math.isfinite(v.t_foreseen_s):
-        assert v.t_first_seen_s <= v.t_foreseen_s <= v.t_contact_s
+        assert v.t_first_seen_s - eps <= v.t_foreseen_s <= v.t_contact_s + eps
     if math.isfinite(v.t_last_avoiding_s):
-        assert v.t_first_seen_s <= v.t_last_avoiding_s < v.t_contact_s
+        assert v.t_first_seen_s - eps <= v.t_last_avoiding_s < v.t_contact_s
     if v.kind.startswith("unavoidable"):
         assert v.t_last_avoiding_s == -math.inf
         assert v.kind == ("unavoidable_side" if v.side else "unavoidable_front")
