@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import gzip
 import shutil
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
 import sumolib
 
 from iwb.core.params import ConfigError
-from iwb.experiments import traffic
 from iwb.sumo import generated
 from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.nets import NetError
@@ -110,9 +110,18 @@ def test_pick_egos_matches_the_braunschweig_selection() -> None:
     cfg = Path(sumo_home()) / "tools" / "game" / "fokr_bs_demo.sumocfg"
     first_person_s, cars = departures(cfg)
     assert first_person_s == pytest.approx(54139.416)
-    assert pick_egos(cfg, 6, from_s=54150.0) == traffic._bs_egos(cfg, 6)
+    # The traffic study's former selection: the veh_car trips from 54150 s, by departure.
+    trips = cfg.parent / "fokr_bs_demo" / "15_16_veh.trips.xml.gz"
+    with gzip.open(trips) as fh:
+        root = ET.parse(fh).getroot()
+    former = sorted(
+        (float(t.get("depart", "0")), t.get("id", ""))
+        for t in root.iter("trip")
+        if t.get("type") == "veh_car" and float(t.get("depart", "0")) >= 54150.0
+    )
+    assert pick_egos(cfg, 6, from_s=54150.0) == [vid for _, vid in former[:6]]
     # The whole selection: veh_car is the scenario's only vType of vClass passenger.
-    assert [vid for t, vid in cars if t >= 54150.0] == [vid for _, vid in traffic._bs_trips(cfg)]
+    assert [vid for t, vid in cars if t >= 54150.0] == [vid for _, vid in former]
 
 
 def _write_cfg(folder: Path, routes: str, additional: str = "", name: str = "s") -> Path:
