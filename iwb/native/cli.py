@@ -1,11 +1,233 @@
-"""``iwb-sumo``: SUMO with IWB as a device (docs/native.md)."""
+"""``iwb-sumo``: SUMO with IWB as a device (docs/native.md).
+
+    iwb-sumo -c my.sumocfg --device.iwb.probability 0.25 --device.iwb.file iwb.xml
+    iwb-sumo -c my.sumocfg --gui --device.iwb.explicit ego --device.iwb.draw
+    python $SUMO_HOME/tools/runSeeds.py -a iwb-sumo -k my.sumocfg --seeds 1:4
+
+Every option ``iwb-sumo`` does not own (:mod:`iwb.native.options`) goes to SUMO unchanged, in
+its order. The step length: IWB's controller runs every 0.01 s, so ``--step-length`` must be
+0.01 or absent (then it is set, with one line saying so when the configuration had another).
+libsumo runs past ``--end`` if asked to step; ``iwb-sumo`` stops there. Outputs honour
+``--output-prefix`` as SUMO's do (the prefix goes before the file's name). Every error is one
+line on stderr and exit status 2 (a crash of SUMO mid-run: 3, after writing what was
+gathered).
+"""
 
 from __future__ import annotations
 
+import contextlib
+import math
+import subprocess
 import sys
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from pathlib import Path
+from types import ModuleType
+
+from iwb.core.params import TIME_EPS_S, ConfigError
+from iwb.core.state import StateError
+from iwb.native.device import IWBDevice
+from iwb.native.options import CommandLine, OptionError, help_text, split
+from iwb.native.params import loaded_files, read_params
+from iwb.sumo.backend import SumoError, check_display, load_api, sumo_binary, traci_exceptions
+
+STEP_S = 0.01
+"""IWB's controller step [s] (:attr:`iwb.core.params.IWBConfig.ts_s`)."""
+CONFIG_FLAGS = ("-c", "--configuration-file")
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Entry point of ``iwb-sumo`` (being built)."""
-    sys.stderr.write("iwb-sumo: not built yet\n")
-    return 2
+def _option(args: Sequence[str], *names: str) -> str | None:
+    """The last value of a SUMO option in ``args`` (``--name value`` or ``--name=value``)."""
+    found = None
+    for i, arg in enumerate(args):
+        for name in names:
+            if arg == name and i + 1 < len(args):
+                found = args[i + 1]
+            elif arg.startswith(name + "="):
+                found = arg.split("=", 1)[1]
+    return found
+
+
+def config_file(args: Sequence[str]) -> Path | None:
+    """The .sumocfg of a SUMO command line (``-c FILE`` or a lone ``*.sumocfg``)."""
+    given = _option(args, *CONFIG_FLAGS)
+    if given is None:
+        lone = [a for a in args if a.endswith(".sumocfg") and not a.startswith("-")]
+        given = lone[-1] if lone else None
+    return Path(given) if given else None
+
+
+def _config_step(cfg: Path | None) -> str | None:
+    """The step length written in ``cfg`` (None: none or unreadable; SUMO reports the
+    latter itself)."""
+    if cfg is None or not cfg.is_file():
+        return None
+    try:
+        el = ET.parse(cfg).getroot().find("./time/step-length")
+    except ET.ParseError:
+        return None
+    return el.get("value") if el is not None else None
+
+
+def step_length_args(args: Sequence[str]) -> tuple[list[str], str | None]:
+    """``args`` with IWB's step length; a notice line if the configuration's was replaced.
+    OptionError for a ``--step-length`` other than 0.01 s."""
+    given = _option(args, "--step-length")
+    if given is not None:
+        try:
+            ok = abs(float(given) - STEP_S) <= TIME_EPS_S
+        except ValueError:
+            ok = False
+        if not ok:
+            raise OptionError(
+                f"--step-length {given}: IWB's controller runs every {STEP_S:g} s; give "
+                f"--step-length {STEP_S:g} or leave it out"
+            )
+        return list(args), None
+    out = [*args, "--step-length", f"{STEP_S:g}"]
+    cfg_step = _config_step(config_file(args))
+    if cfg_step is not None and abs(float(cfg_step) - STEP_S) > TIME_EPS_S:
+        return out, (
+            f"iwb-sumo: step length {STEP_S:g} s (the configuration's {cfg_step} s replaced: "
+            "IWB's controller runs every 0.01 s)"
+        )
+    return out, None
+
+
+def _sumo_error(argv: Sequence[str]) -> str:
+    """SUMO's own first error line for a command that libsumo failed to start (libsumo only
+    says "Process Error"): the same command with the ``sumo`` binary, stopped at its first
+    error or after 60 s."""
+    try:
+        proc = subprocess.run(
+            [sumo_binary("sumo"), *argv[1:]],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=False,
+        )
+    except (OSError, subprocess.TimeoutExpired):
+        return ""
+    for line in (proc.stderr + proc.stdout).splitlines():
+        if line.startswith("Error"):
+            return line.strip()
+    return ""
+
+
+def start(cmd: CommandLine, args: Sequence[str]) -> ModuleType:
+    """Start sumo (libsumo) or sumo-gui (traci) with ``args``; SumoError with SUMO's line."""
+    if cmd.gui:
+        check_display()
+        import traci
+
+        api: ModuleType = traci
+        argv = [sumo_binary("sumo-gui"), *args]
+    else:
+        api = load_api("libsumo")
+        argv = [sumo_binary("sumo"), *args]
+    try:
+        if cmd.gui:
+            api.start(argv, port=int(api.getFreeSocketPort()))
+        else:
+            api.start(argv)
+    except traci_exceptions(api) as exc:
+        line = "" if cmd.gui else _sumo_error(argv)
+        raise SumoError(line or f"SUMO did not start: {exc}") from None
+    return api
+
+
+def prefixed(path: str, prefix: str) -> Path:
+    """``path`` with SUMO's ``--output-prefix`` before its file name."""
+    p = Path(path)
+    return p.with_name(prefix + p.name) if prefix else p
+
+
+def run(cmd: CommandLine) -> int:
+    """One simulation with the devices; the outputs written even if SUMO fails mid-run."""
+    args, notice = step_length_args(cmd.sumo)
+    if notice:
+        print(notice, file=sys.stderr)
+    api = start(cmd, args)
+    errors = traci_exceptions(api)
+    status = 0
+    try:
+        opt = api.simulation.getOption
+        files = loaded_files(opt("route-files")) + loaded_files(opt("additional-files"))
+        params = read_params(files)
+        ssm_wanted = cmd.ssm.selects or params.mentions("has.iwb-ssm.device")
+        device = IWBDevice(
+            api,
+            cmd.device,
+            cmd.ssm if ssm_wanted else None,
+            int(opt("seed")),
+            params,
+            gui=cmd.gui,
+        )
+        prefix = str(opt("output-prefix"))
+        end_s = float(api.simulation.getEndTime())
+        api.addStepListener(device)
+        try:
+            _loop(api, end_s)
+        except errors as exc:
+            print(f"iwb-sumo: SUMO failed at t = {api_time(api):.2f} s: {exc}", file=sys.stderr)
+            status = 3
+        device.close()
+        written = write_outputs(device, cmd, prefix)
+        print(summary_line(device, written))
+    finally:
+        with contextlib.suppress(errors):
+            api.close()
+    return status
+
+
+def api_time(api: ModuleType) -> float:
+    try:
+        return float(api.simulation.getTime())
+    except Exception:
+        return math.nan
+
+
+def _loop(api: ModuleType, end_s: float) -> None:
+    """Step until nothing is left or ``end_s`` (SUMO's --end; < 0: none) is reached."""
+    sim = api.simulation
+    while sim.getMinExpectedNumber() > 0:
+        if end_s >= 0 and float(sim.getTime()) >= end_s - TIME_EPS_S:
+            break
+        api.simulationStep()
+
+
+def write_outputs(device: IWBDevice, cmd: CommandLine, prefix: str) -> list[Path]:
+    """Every output the options ask for (:mod:`iwb.native.outputs`)."""
+    from iwb.native import outputs
+
+    return outputs.write_device_outputs(device, cmd, prefix)
+
+
+def summary_line(device: IWBDevice, written: Sequence[Path]) -> str:
+    """One line: vehicles equipped, activations, contacts, files written."""
+    n = len(device.ended)
+    acts = sum(len(v.outcome.activations) for v in device.ended)
+    files = ", ".join(str(p) for p in written) or "no iwb outputs"
+    return (
+        f"iwb-sumo: {n} vehicle{'s' if n != 1 else ''} equipped, {acts} activation"
+        f"{'s' if acts != 1 else ''}, {len(device.contacts)} contact"
+        f"{'s' if len(device.contacts) != 1 else ''}; wrote {files}"
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``iwb-sumo``."""
+    try:
+        cmd = split(sys.argv[1:] if argv is None else argv)
+        if cmd.help:
+            print(help_text())
+            return 0
+        return run(cmd)
+    except (OptionError, ConfigError, SumoError, StateError, FileNotFoundError) as exc:
+        text = " ".join(str(exc).split())
+        print(f"iwb-sumo: {text}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
