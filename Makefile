@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet doe falsify margin nets curve clean readme
+.PHONY: all test lint typecheck unit soundness demo experiment calibrate ncap bench traffic robustness fleet doe falsify margin nets curve clean readme verdicts
 
 all: test
 
@@ -124,6 +124,13 @@ demo: $(STAMP)
 ## result targets above end with it; python -m iwb.experiments.readme --check only compares)
 readme: $(STAMP)
 	$(PY) -m iwb.experiments.readme
+
+## verdicts: every study's targets (met / missed) on the committed results/ as a short table;
+## STUDIES="traffic fleet" only those, JUNIT=path / JSON=path also write a JUnit XML / JSON
+## report there, FAIL=1 exits 1 when a target is missed (docs/usage.md "Verdicts for CI")
+verdicts: $(STAMP)
+	$(PY) -m iwb.cli verdicts $(STUDIES) $(if $(JUNIT),--junit $(JUNIT)) \
+		$(if $(JSON),--json $(JSON)) $(if $(FAIL),--fail-on-miss)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache .hypothesis

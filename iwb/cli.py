@@ -2,7 +2,8 @@
 (Euro NCAP suite), ``iwb batch`` (any scenario file), ``iwb run`` (one case, per-step log or
 sumo-gui), ``iwb nets`` (build / generate nets),
 ``iwb demo`` (SUMO-free closed-loop grid), ``iwb soundness`` (Information escape counts),
-``iwb cost`` (predictor cost per step). Errors in input files exit 2 with one line."""
+``iwb cost`` (predictor cost per step), ``iwb verdicts`` (the studies' targets as JUnit XML /
+JSON for CI). Errors in input files exit 2 with one line."""
 
 from __future__ import annotations
 
@@ -262,6 +263,37 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _verdicts(args: argparse.Namespace) -> int:
+    """The targets of the studies (docs/usage.md "Verdicts for CI"): a short table, the
+    reports; exit 1 with ``--fail-on-miss`` when a target is missed."""
+    from iwb import verdicts
+    from iwb.study import write_atomic
+
+    junit = _output(args.junit) if args.junit else None
+    report = _output(args.json) if args.json else None
+    by_study = verdicts.collect(Path(args.results), args.studies)
+    print("\n".join(verdicts.summary_lines(by_study)))
+    for out, data in ((junit, verdicts.junit_xml), (report, verdicts.to_json)):
+        if out is not None:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(out, data(by_study))
+            print(f"wrote {out}")
+    missed = sum(t.missed for ts in by_study.values() for t in ts)
+    return 1 if args.fail_on_miss and missed else 0
+
+
+def _verdicts_parser(p: argparse.ArgumentParser) -> None:
+    """Options of ``iwb verdicts`` (docs/usage.md "Verdicts for CI")."""
+    p.add_argument("studies", nargs="*", metavar="STUDY", help="default: every study with targets")
+    p.add_argument(
+        "--results", metavar="DIR", default="results", help="results folder (default results/)"
+    )
+    p.add_argument("--junit", metavar="FILE", help="write a JUnit XML report to this file")
+    p.add_argument("--json", metavar="FILE", help="write a JSON report to this file")
+    p.add_argument("--fail-on-miss", action="store_true", help="exit 1 if a target is missed")
+    p.set_defaults(func=_verdicts)
+
+
 def _runner_options(p: argparse.ArgumentParser) -> None:
     """Options of every command that goes through the batch runner."""
     p.add_argument("--workers", type=int, default=2)
@@ -337,10 +369,12 @@ def main(argv: list[str] | None = None) -> int:
         help="also install the fitted profile as the package's sumo_ego (iwb/profiles/)",
     )
     p.set_defaults(func=_calibrate)
+    _verdicts_parser(sub.add_parser("verdicts", help="the studies' targets for CI gates"))
     args = parser.parse_args(argv)
     from iwb.batch import BatchError, InterruptedBatchError
     from iwb.sumo.backend import SumoError
     from iwb.sumo.nets import NetError
+    from iwb.verdicts import VerdictError
 
     try:
         return int(args.func(args))
@@ -350,7 +384,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("iwb: interrupted", file=sys.stderr)
         return 130
-    except (ConfigError, NetError, SumoError, BatchError) as exc:
+    except (ConfigError, NetError, SumoError, BatchError, VerdictError) as exc:
         print(f"iwb: error: {exc}", file=sys.stderr)
         return 2
 

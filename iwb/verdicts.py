@@ -176,11 +176,8 @@ def traffic_targets(results: Path) -> list[Target]:
 def robustness_targets(results: Path) -> list[Target]:
     """Imperfect knowledge (``robustness/summary.csv``, ``reliability.csv``,
     ``breakdown.csv``; :func:`iwb.experiments.robustness._target_rows`)."""
-    st = robustness.STUDY
-    sm, rel, brk = (
-        _read(results, st, t)
-        for t in (robustness.SUMMARY_TABLE, robustness.RELIABILITY_TABLE, robustness.BREAKDOWN_TABLE)
-    )
+    tables = (robustness.SUMMARY_TABLE, robustness.RELIABILITY_TABLE, robustness.BREAKDOWN_TABLE)
+    sm, rel, brk = (_read(results, robustness.STUDY, t) for t in tables)
     return targets_of_rows("robustness", robustness._target_rows(sm, rel, brk))
 
 
@@ -192,7 +189,8 @@ def fleet_targets(results: Path) -> list[Target]:
 
 
 FALSIFY_TARGET = re.compile(
-    r"Target \((?P<name>[^)]+)\): \*\*(?P<verdict>[a-z ]+)\*\* \((?P<tpe>[-\d.]+) vs (?P<rnd>[-\d.]+);"
+    r"Target \((?P<name>[^)]+)\): \*\*(?P<verdict>[a-z ]+)\*\* "
+    r"\((?P<tpe>[-\d.]+) vs (?P<rnd>[-\d.]+);"
 )
 """The sentence of falsify's README block that states its one target."""
 
@@ -280,7 +278,8 @@ def junit_xml(by_study: Mapping[str, Sequence[Target]]) -> bytes:
             elif not t.passed:
                 ET.SubElement(case, "skipped", message=t.detail)
     ET.indent(root)
-    return ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
+    xml: bytes = ET.tostring(root, encoding="utf-8", xml_declaration=True)
+    return xml + b"\n"
 
 
 def to_json(by_study: Mapping[str, Sequence[Target]]) -> str:
@@ -305,11 +304,9 @@ def from_json(text: str) -> dict[str, list[Target]]:
         for r in rows:
             if r["outcome"] not in OUTCOMES:
                 raise VerdictError(f"{study}: target {r['name']!r}: bad outcome {r['outcome']!r}")
+            outcome = cast(Outcome, r["outcome"])
             out[study].append(
-                Target(
-                    study, r["name"], r["goal"], r["measured"], cast(Outcome, r["outcome"]),
-                    r["detail"],
-                )  # fmt: skip
+                Target(study, r["name"], r["goal"], r["measured"], outcome, r["detail"])
             )
     return out
 
