@@ -22,12 +22,15 @@ import xml.etree.ElementTree as ET
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Literal, cast, get_args
+from typing import TYPE_CHECKING, Literal, cast, get_args
 
 from iwb.experiments import falsify, fleet, robustness, traffic
 from iwb.experiments import markdown as md
 from iwb.study import Study
 from iwb.tables import Table, TableError
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 Outcome = Literal["met", "missed", "not judged"]
 """A target's outcome: its goal ``met``, ``missed``, or ``not judged`` (a goal the results
@@ -124,7 +127,7 @@ def _folder(results: Path, study: Study) -> Path:
     return path
 
 
-def _read(results: Path, study: Study, table: Table) -> Any:
+def _read(results: Path, study: Study, table: Table) -> pd.DataFrame:
     """The study's committed ``table`` under ``results``, read with its schema."""
     path = _folder(results, study) / table.name
     if not path.is_file():
@@ -212,6 +215,8 @@ def falsify_targets(results: Path) -> list[Target]:
     return targets_of_rows("falsify", [row])
 
 
+# Not a field of Study: the study modules are hashed into the keys of their committed results,
+# so the registry lives here until those studies are re-run (then: Study(targets=...)).
 TargetsFn = Callable[[Path], list[Target]]
 """A study's targets from a results folder (the repository's ``results/`` or a copy)."""
 REGISTRY: Mapping[str, TargetsFn] = {
