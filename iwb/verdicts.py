@@ -324,7 +324,8 @@ def summary_lines(by_study: Mapping[str, Sequence[Target]]) -> list[str]:
     for study, targets in by_study.items():
         n = totals(targets)
         lines.append(
-            f"{study}: {n['targets']} targets, {n['met']} met, {n['missed']} missed, "
+            f"{study}: {n['targets']} target{'s' * (n['targets'] != 1)}, {n['met']} met, "
+            f"{n['missed']} missed, "
             f"{n['not_judged']} not judged"
         )
         for t in targets:
