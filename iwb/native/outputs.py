@@ -49,14 +49,13 @@ from iwb.core.ssm import (
 from iwb.core.state import FloatArray
 from iwb.native.tables import (
     SUMO_XSI,
-    Attr,
     Column,
     Document,
     Element,
-    Kind,
+    flat_columns,
+    flat_element,
     fmt,
     fmt_xy,
-    integer,
     number,
     text,
     write_document,
@@ -481,50 +480,26 @@ class CollisionRecord:
     victim_back: XY
 
 
-_COLLISION_COLUMNS: tuple[tuple[str, Kind], ...] = (
-    ("time", "str"),
-    ("type", "str"),
-    ("lane", "str"),
-    ("pos", "float"),
-    ("collider", "str"),
-    ("victim", "str"),
-    ("colliderType", "str"),
-    ("victimType", "str"),
-    ("colliderSpeed", "float"),
-    ("victimSpeed", "float"),
-    ("colliderFront", "str"),
-    ("colliderBack", "str"),
-    ("victimFront", "str"),
-    ("victimBack", "str"),
+COLLISION_COLUMNS = flat_columns(
+    "collision",
+    "time type lane pos:float collider victim colliderType victimType colliderSpeed:float "
+    "victimSpeed:float colliderFront colliderBack victimFront victimBack",
 )
+"""SUMO 1.28's collision attributes in its order (times as texts, as SUMO's Parquet has them)."""
 
 
 def _collision(r: CollisionRecord) -> Element:
-    attrs: tuple[Attr, ...] = (
-        text("time", fmt(r.time_s)),
-        text("type", r.type),
-        text("lane", r.lane),
-        number("pos", r.pos_m),
-        text("collider", r.collider),
-        text("victim", r.victim),
-        text("colliderType", r.collider_type),
-        text("victimType", r.victim_type),
-        number("colliderSpeed", r.collider_speed_mps),
-        number("victimSpeed", r.victim_speed_mps),
-        text("colliderFront", fmt_xy(r.collider_front)),
-        text("colliderBack", fmt_xy(r.collider_back)),
-        text("victimFront", fmt_xy(r.victim_front)),
-        text("victimBack", fmt_xy(r.victim_back)),
-    )
-    return Element("collision", attrs)
+    xys = map(fmt_xy, (r.collider_front, r.collider_back, r.victim_front, r.victim_back))
+    head = (fmt(r.time_s), r.type, r.lane, r.pos_m, r.collider, r.victim, r.collider_type)
+    speeds = (r.collider_speed_mps, r.victim_speed_mps)
+    return flat_element(COLLISION_COLUMNS, (*head, r.victim_type, *speeds, *xys))
 
 
 def write_collisions(path: Path | str, records: Iterable[CollisionRecord]) -> Path:
     """Write contacts as SUMO's ``collisions`` output (SUMO's attribute names and order, 2
     decimals), in the given order. Format by suffix (:mod:`iwb.native.tables`)."""
-    columns = tuple(Column(("collision",), a, k) for a, k in _COLLISION_COLUMNS)
     root_attrs = tuple((k, v.format("collision_file.xsd")) for k, v in SUMO_XSI)
-    doc = Document("collisions", [_collision(r) for r in records], columns, root_attrs)
+    doc = Document("collisions", [_collision(r) for r in records], COLLISION_COLUMNS, root_attrs)
     return write_document(path, doc)
 
 
@@ -578,42 +553,20 @@ def iwbinfo_from(
     )
 
 
-_IWBINFO_COLUMNS: tuple[tuple[str, Kind], ...] = (
-    ("id", "str"),
-    ("vType", "str"),
-    ("depart", "str"),
-    ("controller", "str"),
-    ("driver", "str"),
-    ("activations", "int"),
-    ("firstBrake", "str"),
-    ("speedAtBrake", "float"),
-    ("triggers", "str"),
-    ("contacts", "int"),
-    ("minDistance", "float"),
-    ("endReason", "str"),
+IWBINFO_COLUMNS = flat_columns(
+    "iwbinfo",
+    "id vType depart controller driver activations:int firstBrake speedAtBrake:float triggers "
+    "contacts:int minDistance:float endReason",
 )
 
 
 def _iwbinfo(r: IWBInfo) -> Element:
-    attrs: tuple[Attr, ...] = (
-        text("id", r.id),
-        text("vType", r.vtype),
-        text("depart", fmt(r.depart_s)),
-        text("controller", r.controller),
-        text("driver", r.driver),
-        integer("activations", r.activations),
-        text("firstBrake", fmt(r.first_brake_s)),
-        number("speedAtBrake", r.speed_at_brake_mps),
-        text("triggers", r.triggers),
-        integer("contacts", r.contacts),
-        number("minDistance", r.min_distance_m),
-        text("endReason", r.end_reason),
-    )
-    return Element("iwbinfo", attrs)
+    who = (r.id, r.vtype, fmt(r.depart_s), r.controller, r.driver, r.activations)
+    brake = (fmt(r.first_brake_s), r.speed_at_brake_mps, r.triggers)
+    return flat_element(IWBINFO_COLUMNS, (*who, *brake, r.contacts, r.min_distance_m, r.end_reason))
 
 
 def write_iwbinfo(path: Path | str, rows: Iterable[IWBInfo]) -> Path:
     """Write one ``iwbinfo`` per equipped vehicle under ``iwbinfos`` (2 decimals; times as
     texts like SUMO's tripinfo; -1 and NA as :class:`IWBInfo` says). Format by suffix."""
-    columns = tuple(Column(("iwbinfo",), a, k) for a, k in _IWBINFO_COLUMNS)
-    return write_document(path, Document("iwbinfos", [_iwbinfo(r) for r in rows], columns))
+    return write_document(path, Document("iwbinfos", [_iwbinfo(r) for r in rows], IWBINFO_COLUMNS))

@@ -88,6 +88,32 @@ class Document:
     root_attrs: tuple[tuple[str, str], ...] = ()
 
 
+def flat_columns(tag: str, spec: str) -> tuple[Column, ...]:
+    """The schema of an output of ``tag`` elements without children, from a space-separated
+    attribute list in XML order (``name``: text, ``name:float``, ``name:int``)."""
+    cols = []
+    for word in spec.split():
+        name, _, kind = word.partition(":")
+        if kind not in ("", "float", "int"):
+            raise ValueError(f"column kind {kind!r} of {name!r}")
+        cols.append(Column((tag,), name, "float" if kind == "float" else "int" if kind else "str"))
+    return tuple(cols)
+
+
+def flat_element(columns: Sequence[Column], values: Sequence[str | float]) -> Element:
+    """An element without children of :func:`flat_columns`' schema: texts as they are,
+    numbers as :func:`number` / :func:`integer` (one value per column, in order)."""
+    attrs = []
+    for col, value in zip(columns, values, strict=True):
+        if col.kind == "str":
+            attrs.append(text(col.attr, str(value)))
+        elif col.kind == "int":
+            attrs.append(integer(col.attr, int(value)))
+        else:
+            attrs.append(number(col.attr, float(value)))
+    return Element(columns[0].path[-1], tuple(attrs))
+
+
 # ---------------------------------------------------------------- value texts
 def fmt(value: float) -> str:
     """A number with SUMO's 2 decimals, ``NA`` when infinite or undefined."""
