@@ -119,7 +119,8 @@ def _sample(api: Any, t_s: float, run: Run, dims: dict[str, tuple[float, float]]
     speed = np.array([api.vehicle.getSpeed(v) for v in vids], dtype=float)
     for k, v in enumerate(vids):
         s = run.series.setdefault(v, EgoSeries([], [], []))
-        s.time_s.append(t_s)  # type: ignore[attr-defined]
+        # SUMO's ssm device labels a step's state with the time at the step's start
+        s.time_s.append(t_s - STEP_S)  # type: ignore[attr-defined]
         s.speed_mps.append(float(speed[k]))  # type: ignore[attr-defined]
         s.xy.append((float(front[k, 0]), float(front[k, 1])))  # type: ignore[attr-defined]
     pxy = np.array([api.person.getPosition(p) for p in pids], dtype=float).reshape(-1, 2)
@@ -258,6 +259,22 @@ def test_ssmlog_values(run: Run) -> None:
         assert len(br) == len(gm.find("timeSpan").get("values").split())  # type: ignore[union-attr]
         m = gm.find("maxBR")
         assert (m is not None) == any(float(b) > 0 for b in br)
+
+
+def test_brake_rates_as_sumo(run: Run) -> None:
+    """The global measures from the speeds sampled in the same run equal SUMO's own."""
+
+    def spans(path: Path) -> dict[str, tuple[str | None, ...]]:
+        root = ET.parse(path).getroot()
+        return {
+            str(g.get("ego")): tuple(g.find(t).get("values") for t in ("timeSpan", "BRSpan"))  # type: ignore[union-attr]
+            for g in root.iter("globalMeasures")
+        }
+
+    sumo, iwb = spans(run.sumo["ssm_traj.xml"]), spans(run.iwb["ssm.xml"])
+    common = sorted(set(sumo) & set(iwb))
+    assert len(common) >= 0.9 * len(sumo)
+    assert [iwb[e] for e in common] == [sumo[e] for e in common]
 
 
 def test_collisions_names_match_sumo(run: Run) -> None:

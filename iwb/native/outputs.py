@@ -34,7 +34,7 @@ import numpy as np
 import numpy.typing as npt
 
 # The per-sample TTC and DRAC use the module's own geometry helpers so that they are the very
-# definitions of iwb.core.ssm (docs/ssm.md), not a second implementation that could drift.
+# definitions of iwb.core.ssm (docs/fleet.md section 2), not a second implementation that could drift.
 from iwb.core.geometry import rect_signed_distance
 from iwb.core.params import ConfigError
 from iwb.core.ssm import (
@@ -277,7 +277,8 @@ def brake_rates(time_s: Sequence[float], speed_mps: Sequence[float]) -> list[flo
     for k in range(1, len(speed_mps)):
         dt = time_s[k] - time_s[k - 1]
         if dt > 0.0:
-            out[k] = max(-(speed_mps[k] - speed_mps[k - 1]) / dt, 0.0)
+            br = -(speed_mps[k] - speed_mps[k - 1]) / dt
+            out[k] = br if br > 0.0 else 0.0  # as SUMO's MAX2: never -0.0
     return out
 
 
