@@ -33,8 +33,8 @@ from typing import TYPE_CHECKING, NamedTuple, Protocol
 import numpy as np
 import numpy.typing as npt
 
-# The per-sample TTC and DRAC use the module's own geometry helpers so that they are the very
-# definitions of iwb.core.ssm (docs/fleet.md section 2), not a second implementation that could drift.
+# The per-sample TTC and DRAC use iwb.core.ssm's own helpers so that they are its very
+# definitions (docs/fleet.md section 2), not a second implementation that could drift.
 from iwb.core.geometry import rect_signed_distance
 from iwb.core.params import ConfigError
 from iwb.core.ssm import (
