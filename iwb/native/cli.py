@@ -16,7 +16,9 @@ gathered).
 from __future__ import annotations
 
 import contextlib
+import logging
 import math
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -26,6 +28,7 @@ from types import ModuleType
 
 from iwb.core.params import TIME_EPS_S, ConfigError
 from iwb.core.state import StateError
+from iwb.native import outputs
 from iwb.native.device import IWBDevice
 from iwb.native.options import CommandLine, OptionError, help_text, split
 from iwb.native.params import loaded_files, read_params
@@ -34,6 +37,8 @@ from iwb.sumo.backend import SumoError, check_display, load_api, sumo_binary, tr
 STEP_S = 0.01
 """IWB's controller step [s] (:attr:`iwb.core.params.IWBConfig.ts_s`)."""
 CONFIG_FLAGS = ("-c", "--configuration-file")
+NOTICES_PER_KIND = 3
+"""Notices of one kind printed before the rest are only counted."""
 
 
 def _option(args: Sequence[str], *names: str) -> str | None:
@@ -142,8 +147,38 @@ def prefixed(path: str, prefix: str) -> Path:
     return p.with_name(prefix + p.name) if prefix else p
 
 
+class Notices(logging.Handler):
+    """The plug-in's notices as SUMO prints its warnings (``Warning: ...`` on stderr), at
+    most :data:`NOTICES_PER_KIND` of each kind (the text with its vehicle id taken out),
+    the number left out at the end; none with SUMO's ``--no-warnings``."""
+
+    def __init__(self) -> None:
+        super().__init__(logging.WARNING)
+        self.kinds: dict[str, int] = {}
+
+    def emit(self, record: logging.LogRecord) -> None:
+        text = record.getMessage()
+        kind = re.sub(r"'[^']*'", "'*'", text)
+        seen = self.kinds[kind] = self.kinds.get(kind, 0) + 1
+        if seen <= NOTICES_PER_KIND:
+            print(f"Warning: iwb: {text}", file=sys.stderr)
+
+    def left_out(self) -> int:
+        return sum(max(0, n - NOTICES_PER_KIND) for n in self.kinds.values())
+
+
+def _notices(args: Sequence[str]) -> Notices:
+    log = logging.getLogger("iwb")
+    log.propagate = False
+    handler = Notices()
+    if "--no-warnings" not in args and "-W" not in args:
+        log.addHandler(handler)
+    return handler
+
+
 def run(cmd: CommandLine) -> int:
     """One simulation with the devices; the outputs written even if SUMO fails mid-run."""
+    notices = _notices(cmd.sumo)
     args, notice = step_length_args(cmd.sumo)
     if notice:
         print(notice, file=sys.stderr)
@@ -173,9 +208,11 @@ def run(cmd: CommandLine) -> int:
             status = 3
         device.close()
         written = write_outputs(device, cmd, prefix)
+        if notices.left_out():
+            print(f"Warning: iwb: {notices.left_out()} more notices like these", file=sys.stderr)
         print(summary_line(device, written))
     finally:
-        with contextlib.suppress(errors):
+        with contextlib.suppress(*errors):
             api.close()
     return status
 
@@ -197,10 +234,39 @@ def _loop(api: ModuleType, end_s: float) -> None:
 
 
 def write_outputs(device: IWBDevice, cmd: CommandLine, prefix: str) -> list[Path]:
-    """Every output the options ask for (:mod:`iwb.native.outputs`)."""
-    from iwb.native import outputs
-
-    return outputs.write_device_outputs(device, cmd, prefix)
+    """Every output the options ask for (:mod:`iwb.native.outputs`), with SUMO's prefix: the
+    iwbinfo of each equipped vehicle, their contacts, the pedestrian SSM."""
+    written: list[Path] = []
+    d = cmd.device
+    if d.file:
+        rows = [
+            outputs.iwbinfo_from(
+                v, device.departures[v.vehicle_id], *device.equipped_names[v.vehicle_id]
+            )
+            for v in device.ended
+        ]
+        written.append(outputs.write_iwbinfo(prefixed(d.file, prefix), rows))
+    if d.contact_output:
+        written.append(
+            outputs.write_collisions(prefixed(d.contact_output, prefix), device.contacts)
+        )
+    if device.observer is not None:
+        ssm = device.observer.ssm
+        assert isinstance(ssm, outputs.RecordingSSM)
+        tracked = set(device.observer.dims)
+        written.append(
+            outputs.write_ssmlog(
+                prefixed(cmd.ssm.file, prefix),
+                ssm.encounters,
+                ssm.spec,
+                cmd.ssm.measures,
+                egos=tracked,
+                trajectories=ssm.trajectories if cmd.ssm.trajectories else None,
+                global_measures=ssm.series if "BR" in cmd.ssm.measures else None,
+                pet_speeds=ssm.pet_speeds,
+            )
+        )
+    return written
 
 
 def summary_line(device: IWBDevice, written: Sequence[Path]) -> str:

@@ -48,6 +48,7 @@ from iwb.native.options import (
     controller_name,
     driver_name,
 )
+from iwb.native.outputs import CollisionRecord, RecordingSSM
 from iwb.native.params import RouteParams
 from iwb.sumo.adapter import EyesOffRoad, PedestrianBlind
 from iwb.sumo.fleet import (
@@ -151,22 +152,6 @@ class _Tap:
 
 
 @dataclass
-class ContactRecord:
-    """One contact of an equipped vehicle with a pedestrian (IWB's footprint check), with
-    what SUMO says of both at that step."""
-
-    time_s: float
-    vehicle: str
-    person: str
-    vehicle_type: str
-    person_type: str
-    vehicle_speed_mps: float
-    person_speed_mps: float
-    lane: str
-    pos_m: float
-
-
-@dataclass
 class _Live:
     """What was last shown for one vehicle."""
 
@@ -219,7 +204,9 @@ class IWBDevice(FleetPlugin):
         self.route_params = params
         self.seed = seed
         self.ssm_options = ssm
-        self.contacts: list[ContactRecord] = []
+        self.contacts: list[CollisionRecord] = []
+        """The equipped vehicles' pedestrian contacts (IWB's footprint check, every
+        person's first contact with a vehicle), in SUMO's collision-output terms."""
         self.equipped_names: dict[str, tuple[str, str]] = {}
         """Equipped vehicle -> (controller, driver) names."""
         self.ended: list[EquippedVehicle] = []
@@ -242,12 +229,12 @@ class IWBDevice(FleetPlugin):
     # ------------------------------------------------------------------ equipment
     def make_ssm(self, spec: SSMSpec) -> PedestrianSSM:
         """The SSM that keeps the encounters (with trajectories if asked)."""
-        try:
-            from iwb.native.outputs import RecordingSSM
-        except ImportError:  # TEMP until outputs lands
-            return PedestrianSSM(spec)
         opts = self.ssm_options
-        return RecordingSSM(spec, trajectories=bool(opts and opts.trajectories))
+        return RecordingSSM(
+            spec,
+            trajectories=bool(opts and opts.trajectories),
+            series=bool(opts and "BR" in opts.measures),
+        )
 
     def _vtype(self, vehicle_id: str) -> str:
         dep = self.departures.get(vehicle_id)
@@ -352,26 +339,32 @@ class IWBDevice(FleetPlugin):
 
     def _new_contacts(self, vehicle: EquippedVehicle, live: _Live) -> None:
         contacts = vehicle.outcome.contacts
-        if len(contacts) == live.contacts:
-            return
+        if len(contacts) > live.contacts:
+            for t_s, pid, v_mps, _ahead in contacts[live.contacts :]:
+                self.contacts.append(self._collision(vehicle, t_s, pid, v_mps))
+            live.contacts = len(contacts)
+
+    def _collision(
+        self, vehicle: EquippedVehicle, t_s: float, person: str, v_mps: float
+    ) -> CollisionRecord:
+        """A contact as SUMO reports a person collision: the person is the victim, the
+        type is where it stands (``crossing``, ``walkingarea``, else ``sharedLane``)."""
         api, vid = self.api, vehicle.vehicle_id
-        persons = set(api.person.getIDList())
-        for t_s, pid, v_mps, _ahead in contacts[live.contacts :]:
-            here = pid in persons
-            self.contacts.append(
-                ContactRecord(
-                    t_s,
-                    vid,
-                    pid,
-                    self._vtype(vid),
-                    str(api.person.getTypeID(pid)) if here else "",
-                    v_mps,
-                    float(api.person.getSpeed(pid)) if here else math.nan,
-                    str(api.vehicle.getLaneID(vid)),
-                    float(api.vehicle.getLanePosition(vid)),
-                )
-            )
-        live.contacts = len(contacts)
+        x, y = api.vehicle.getPosition(vid)
+        yaw = math.radians(90.0 - float(api.vehicle.getAngle(vid)))
+        length = float(api.vehicle.getLength(vid))
+        back = (x - length * math.cos(yaw), y - length * math.sin(yaw))
+        try:
+            px, py = api.person.getPosition(person)
+            road, ptype = str(api.person.getRoadID(person)), str(api.person.getTypeID(person))
+            vp = float(api.person.getSpeed(person))
+        except self.errors:  # a scripted or just-arrived person
+            px, py, road, ptype, vp = math.nan, math.nan, "", "", math.nan
+        kind = "crossing" if "_c" in road else "walkingarea" if "_w" in road else "sharedLane"
+        return CollisionRecord(
+            t_s, kind, str(api.vehicle.getLaneID(vid)), float(api.vehicle.getLanePosition(vid)),
+            vid, person, self._vtype(vid), ptype, v_mps, vp, (x, y), back, (px, py), (px, py),
+        )  # fmt: skip
 
     def _draw(
         self, vehicle: EquippedVehicle, live: _Live, ego: EgoState, dec: Decision, state: str
@@ -423,7 +416,7 @@ class IWBDevice(FleetPlugin):
         if live is None:
             return
         for pid in sorted(live.drawn):
-            with contextlib.suppress(self.errors):
+            with contextlib.suppress(*self.errors):
                 self.api.polygon.remove(pid)
         live.drawn.clear()
 

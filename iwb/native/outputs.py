@@ -157,9 +157,13 @@ class RecordingSSM(PedestrianSSM):
     (:attr:`trajectories`). Without trajectories the extra memory is one number per encounter
     with a PET and one per contact."""
 
-    def __init__(self, spec: SSMSpec | None = None, *, trajectories: bool = False) -> None:
+    def __init__(
+        self, spec: SSMSpec | None = None, *, trajectories: bool = False, series: bool = False
+    ) -> None:
         super().__init__(spec)
         self.record_trajectories = trajectories
+        self.record_series = series
+        self._series: dict[str, tuple[list[float], list[float], list[XY]]] = {}
         self._tracks: dict[int, _Track] = {}
         self._pet_v: dict[int, float] = {}
         self._reported: set[int] = set()
@@ -177,6 +181,8 @@ class RecordingSSM(PedestrianSSM):
         """:meth:`PedestrianSSM.sample`, then the recordings of this sample."""
         self._new = []
         super().sample(t_s, veh, per, pair_veh, pair_per, equipped)
+        if self.record_series:
+            self._record_series(t_s, veh)
         pv = np.asarray(pair_veh, dtype=np.int64).reshape(-1)
         pp = np.asarray(pair_per, dtype=np.int64).reshape(-1)
         # the parent keeps the listed pairs' encounter rows, in pair order, as its open rows
@@ -235,6 +241,20 @@ class RecordingSSM(PedestrianSSM):
             tr.foe_v.append((float(vp[j] * math.cos(phi[j])), float(vp[j] * math.sin(phi[j]))))
             tr.ttc_s.append(float(ttc[k]))
             tr.drac_mps2.append(float(drac[k]))
+
+    def _record_series(self, t_s: float, veh: VehicleSample) -> None:
+        front = np.asarray(veh.front_xy, dtype=np.float64).tolist()
+        for vid, v, xy in zip(veh.ids, veh.speed_mps.tolist(), front, strict=True):
+            times, speeds, where = self._series.setdefault(vid, ([], [], []))
+            times.append(float(t_s))
+            speeds.append(float(v))
+            where.append((float(xy[0]), float(xy[1])))
+
+    @property
+    def series(self) -> dict[str, EgoSeries]:
+        """With ``series``: every sampled vehicle's times, speeds and positions (SUMO's global
+        measures, :func:`write_ssmlog`)."""
+        return {vid: EgoSeries(t, v, xy) for vid, (t, v, xy) in self._series.items()}
 
     def new_contacts(self) -> list[Contact]:
         """The contacts first found by the last :meth:`sample` (each contact is reported once)."""
@@ -527,8 +547,10 @@ class IWBInfo:
 
 
 class _Departure(Protocol):
-    vtype: str
-    t_depart_s: float
+    @property
+    def vtype(self) -> str: ...
+    @property
+    def t_depart_s(self) -> float: ...
 
 
 def iwbinfo_from(
