@@ -206,6 +206,7 @@ def test_iwb_sumo_help_and_bad_options_exit_with_one_line(tmp_path: Path) -> Non
     for args, words in [
         (["--device.iwb.probability", "-1"], "between 0 and 1"),
         (["-c", "missing.sumocfg"], "missing.sumocfg"),
+        (["--device.iwb.file", "out.txt"], "unknown format '.txt'"),
         (["-c", str(user_config(tmp_path, {})), "--step-length", "0.1"], "runs every 0.01 s"),
     ]:
         bad = iwb_sumo(*args, cwd=tmp_path)
@@ -246,7 +247,8 @@ def test_run_seeds_runs_iwb_sumo(tmp_path: Path) -> None:
         ],
         cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600, check=False,
     )  # fmt: skip
-    assert proc.returncode == 0, proc.stderr
+    # runSeeds.py 1.28 exits 1 whatever happens (its main() returns None): judge the outputs
+    assert "Error" not in proc.stderr, proc.stderr
     for seed in (1, 2, 3):
         root = ET.parse(tmp_path / f"{seed}.iwb.xml").getroot()
         assert root.findall("iwbinfo"), seed

@@ -32,6 +32,7 @@ from iwb.native import outputs
 from iwb.native.device import IWBDevice
 from iwb.native.options import CommandLine, OptionError, help_text, split
 from iwb.native.params import loaded_files, read_params
+from iwb.native.tables import output_format
 from iwb.sumo.backend import SumoError, check_display, load_api, sumo_binary, traci_exceptions
 
 STEP_S = 0.01
@@ -171,14 +172,19 @@ def _notices(args: Sequence[str]) -> Notices:
     log = logging.getLogger("iwb")
     log.propagate = False
     handler = Notices()
-    if "--no-warnings" not in args and "-W" not in args:
-        log.addHandler(handler)
+    quiet = "--no-warnings" in args or "-W" in args
+    log.addHandler(logging.NullHandler() if quiet else handler)
     return handler
 
 
 def run(cmd: CommandLine) -> int:
     """One simulation with the devices; the outputs written even if SUMO fails mid-run."""
     notices = _notices(cmd.sumo)
+    for name, path in output_files(cmd).items():
+        try:
+            output_format(path)
+        except ConfigError as exc:
+            raise OptionError(f"--{name}: {exc}") from None
     args, notice = step_length_args(cmd.sumo)
     if notice:
         print(notice, file=sys.stderr)
@@ -231,6 +237,16 @@ def _loop(api: ModuleType, end_s: float) -> None:
         if end_s >= 0 and float(sim.getTime()) >= end_s - TIME_EPS_S:
             break
         api.simulationStep()
+
+
+def output_files(cmd: CommandLine) -> dict[str, str]:
+    """The output files the options name (checked before SUMO starts)."""
+    files = {
+        "device.iwb.file": cmd.device.file,
+        "device.iwb.contact-output": cmd.device.contact_output,
+        "device.iwb-ssm.file": cmd.ssm.file,
+    }
+    return {k: v for k, v in files.items() if v}
 
 
 def write_outputs(device: IWBDevice, cmd: CommandLine, prefix: str) -> list[Path]:
