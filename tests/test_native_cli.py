@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import gzip
 import math
-import os
+import re
 import shutil
 import subprocess
 import sys
@@ -18,9 +18,9 @@ from iwb.native.device import STATE_PARAMS, IWBDevice
 from iwb.native.options import OPTIONS, OptionError, help_text, split
 from iwb.native.params import read_params
 from iwb.sumo import generated
-from iwb.sumo.backend import sumo_home
 
 GRID = generated.sumocfg_path("grid").parent
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def user_config(tmp_path: Path, params: dict[str, dict[str, str]], step: str = "0.05") -> Path:
@@ -110,7 +110,7 @@ def test_step_length_set_refused_or_kept(tmp_path: Path) -> None:
         ["-c", str(cfg), "--step-length", "0.01"],
         None,
     )
-    with pytest.raises(OptionError, match="runs every 0.01 s"):
+    with pytest.raises(OptionError, match=r"runs every 0\.01 s"):
         cli.step_length_args(["-c", str(cfg), "--step-length=0.1"])
 
 
@@ -150,7 +150,7 @@ def test_route_param_flag_must_be_boolean(tmp_path: Path) -> None:
         "<routes><vehicle id='v' depart='0'><param key='has.iwb.device' value='maybe'/>"
         "</vehicle></routes>"
     )
-    with pytest.raises(OptionError, match="vehicle 'v': param has.iwb.device='maybe'"):
+    with pytest.raises(OptionError, match=re.escape("vehicle 'v': param has.iwb.device='maybe'")):
         read_params([routes]).flag("v", "car", "iwb")
 
 
@@ -230,25 +230,36 @@ def test_iwb_sumo_honours_end_and_sumo_options(tmp_path: Path) -> None:
     assert "vehicles equipped" in run.stdout
 
 
-def test_run_seeds_runs_iwb_sumo(tmp_path: Path) -> None:
-    """SUMO's own runSeeds.py drives iwb-sumo as an application: 3 seeds, 3 prefixed
-    outputs."""
-    cfg = user_config(tmp_path, {})
-    app = Path(sys.executable).with_name("iwb-sumo")
-    if not app.exists():
-        pytest.skip("iwb-sumo is not installed in this environment")
-    env = {**os.environ, "SUMO_HOME": sumo_home()}
-    tool = Path(sumo_home()) / "tools" / "runSeeds.py"
+def readme_lines() -> list[str]:
+    """The shell lines of README.md's "SUMO without Python" block."""
+    text = (ROOT / "README.md").read_text()
+    block = text.split("## SUMO without Python", 1)[1].split("```sh\n", 1)[1].split("```", 1)[0]
+    return [line for line in block.splitlines() if line.strip()]
+
+
+def test_readme_iwb_sumo_lines_run_as_written(tmp_path: Path) -> None:
+    """README's lines, as written (the repo's relative paths made absolute, run in a scratch
+    folder): SUMO's Braunschweig scenario from the installed package and the generated grid
+    through SUMO's own runSeeds.py with 3 seeds; sumolib reads every output."""
+    import sumolib
+
+    lines = readme_lines()
+    assert len(lines) == 3 and lines[0].startswith("export SUMO_HOME=")
+    venv_bin = str(Path(sys.executable).parent) + "/"
+    script = "set -e\n" + "\n".join(
+        line.replace(".venv/bin/", venv_bin).replace("sumo_nets/", f"{ROOT}/sumo_nets/")
+        for line in lines
+    )
     proc = subprocess.run(
-        [
-            sys.executable, str(tool), "-a", str(app), "-k", str(cfg), "--seeds", "1:4",
-            "--end", "10", "--no-step-log", "--device.iwb.probability", "1",
-            "--device.iwb.file", "iwb.xml",
-        ],
-        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600, check=False,
+        ["bash", "-c", script], cwd=tmp_path, capture_output=True, text=True, timeout=900,
+        check=False,
     )  # fmt: skip
     # runSeeds.py 1.28 exits 1 whatever happens (its main() returns None): judge the outputs
-    assert "Error" not in proc.stderr, proc.stderr
+    assert "Error" not in proc.stderr, proc.stderr[-2000:]
+    infos = list(sumolib.xml.parse(str(tmp_path / "iwb.xml"), "iwbinfo"))
+    assert infos and all(float(i.depart) >= 54000.0 for i in infos)  # Braunschweig's 15:00
+    conflicts = list(sumolib.xml.parse(str(tmp_path / "ssm.xml"), "conflict"))
+    assert all(c.minTTC is not None or c.PET is not None for c in conflicts)
     for seed in (1, 2, 3):
-        root = ET.parse(tmp_path / f"{seed}.iwb.xml").getroot()
-        assert root.findall("iwbinfo"), seed
+        rows = list(sumolib.xml.parse(str(tmp_path / f"{seed}.iwb.xml"), "iwbinfo"))
+        assert rows and {r.driver for r in rows} == {"pedestrian_blind"}, seed
