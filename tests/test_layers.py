@@ -13,8 +13,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("iwb.cases",),
     ("iwb.batch",),
     ("iwb.study",),
-    ("iwb.experiments", "iwb.soundness", "iwb.bench"),
-    ("iwb.cli",),
+    ("iwb.experiments", "iwb.soundness", "iwb.bench", "iwb.verdicts"),
+    ("iwb.cli", "iwb.native"),
 )
 """Lowest first: a module may import from its own layer and the ones above it in this list."""
 SUMO_PACKAGES = {"libsumo", "traci", "sumolib", "sumo"}
