@@ -183,15 +183,15 @@ def test_live_state_params_follow_the_outcome_on_real_sumo(tmp_path: Path) -> No
                 states.add(get(vid, "iwb.state"))
                 acts = vehicle.outcome.activations
                 assert get(vid, "iwb.activations") == str(len(acts))
-                if acts:
-                    assert get(vid, "iwb.trigger") == acts[-1].trigger_id
+                assert get(vid, "iwb.trigger") == ((acts[-1].trigger_id or "") if acts else "")
+                shown = {k for k in STATE_PARAMS if get(vid, k)}
+                assert shown >= set(STATE_PARAMS) - {"iwb.trigger"}, vid
                 ttc = get(vid, "iwb.ttc")
                 assert ttc == "inf" or float(ttc) >= 0.0
         assert api.vehicle.getParameter("car60", "iwb.controller") == "iwb_route"
         device.close()
     finally:
         api.close()
-    assert set(STATE_PARAMS) >= {"iwb.state", "iwb.trigger", "iwb.ttc"}
     assert sorted(device.equipped_ids()) == sorted(egos)
     assert device.equipped_names["car61"] == ("iwb", "pedestrian_blind")
     assert {"off", "information"} <= states
@@ -263,3 +263,17 @@ def test_readme_iwb_sumo_lines_run_as_written(tmp_path: Path) -> None:
     for seed in (1, 2, 3):
         rows = list(sumolib.xml.parse(str(tmp_path / f"{seed}.iwb.xml"), "iwbinfo"))
         assert rows and {r.driver for r in rows} == {"pedestrian_blind"}, seed
+
+
+def test_notices_are_capped_per_kind(capsys: pytest.CaptureFixture[str]) -> None:
+    """Plug-in notices print as SUMO warnings, NOTICES_PER_KIND of each kind (vehicle ids
+    aside), then only counted."""
+    import logging
+
+    handler = cli.Notices()
+    for i in range(5):
+        handler.emit(logging.makeLogRecord({"msg": f"vehicle 'car{i}': footprint differs"}))
+    handler.emit(logging.makeLogRecord({"msg": "vehicle 'car9': decel raised"}))
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == cli.NOTICES_PER_KIND + 1 and lines[0].startswith("Warning: iwb: ")
+    assert handler.left_out() == 5 - cli.NOTICES_PER_KIND

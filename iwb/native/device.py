@@ -82,7 +82,7 @@ DRAW_STEP_S = 0.1
 _MIN_D = STEP_COLUMNS.index("min_distcarped_m")
 
 
-def ttc_s(ego: EgoState, percept: Percept, g: Geometry, r_p_m: float) -> float:
+def ttc_s(ego: EgoState, percept: Percept, g: Geometry) -> float:
     """Time to collision [s]: the first time a pedestrian's disc touches the car's rectangle
     if the car keeps speed and heading and each pedestrian its velocity (the SSM's
     definition, :mod:`iwb.core.ssm`); inf when none does within :data:`TTC_HORIZON_S`."""
@@ -97,7 +97,7 @@ def ttc_s(ego: EgoState, percept: Percept, g: Geometry, r_p_m: float) -> float:
     vx, vy = peds[:, 3] * np.cos(peds[:, 2]), peds[:, 3] * np.sin(peds[:, 2])
     dx = c * vx + s * vy - ego.v
     dy = -s * vx + c * vy
-    radius = percept.ped_radius_m if percept.ped_radius_m.shape else np.full(px.shape, r_p_m)
+    radius = percept.ped_radius_m
     hx = 0.5 * (g.front_m + g.rear_m) + radius
     hy = g.half_width_m + radius
     # the SSM's slab test (module-level helper of iwb.core.ssm, shared on purpose)
@@ -158,7 +158,6 @@ class _Live:
     params: dict[str, str] = field(default_factory=dict)
     drawn: set[str] = field(default_factory=set)
     contacts: int = 0
-    trigger: str = ""
 
 
 class SSMDeviceObserver(SSMObserver):
@@ -293,6 +292,7 @@ class IWBDevice(FleetPlugin):
         drv = driver_name(where + "driver", drv) if drv else self.device.driver
         vehicle = super()._equip(vehicle_id, ctrl, cruise_mps, perception, self._driver(drv))
         vehicle.decide = cast(Decide, _Tap(vehicle.decide))
+        self.api.vehicle.setParameter(vehicle_id, "iwb.controller", ctrl)
         self.equipped_names[vehicle_id] = (ctrl, drv)
         self._live[vehicle_id] = _Live()
         return vehicle
@@ -315,19 +315,15 @@ class IWBDevice(FleetPlugin):
         vid, live = vehicle.vehicle_id, self._live[vehicle.vehicle_id]
         state = _state(vehicle, dec)
         acts = vehicle.outcome.activations
-        if acts and acts[-1].trigger_id:
-            live.trigger = acts[-1].trigger_id
-        g = vehicle.recorder.geometry
-        ttc = ttc_s(ego, seen, g, self.settings.config.r_p_m)
+        ttc = ttc_s(ego, seen, vehicle.recorder.geometry)
         d_now = float(cast(float, vehicle.log.steps[-1][_MIN_D])) if vehicle.log.steps else math.inf
         values = {
             "iwb.state": state,
-            "iwb.trigger": live.trigger,
+            "iwb.trigger": _trigger(vehicle),
             "iwb.activations": str(len(acts)),
             "iwb.ttc": _num(ttc),
             "iwb.minDistance": _num(d_now),
             "iwb.predictedMinDistance": _num(dec.min_distance_m),
-            "iwb.controller": self.equipped_names[vid][0],
         }
         for key, text in values.items():
             if live.params.get(key) != text:
@@ -377,9 +373,10 @@ class IWBDevice(FleetPlugin):
         )
         self._polygon(live, sweep_id, shape, colour, layer=8)
         ring = None
-        if state in ("braking", "stopped") and live.trigger:
+        trigger = _trigger(vehicle)
+        if state in ("braking", "stopped") and trigger:
             try:
-                x, y = self.api.person.getPosition(live.trigger)
+                x, y = self.api.person.getPosition(trigger)
             except self.errors:
                 ring = None
             else:
@@ -440,6 +437,12 @@ def _state(vehicle: EquippedVehicle, dec: Decision) -> str:
     if dec.warning:
         return "warning"
     return "information" if dec.information else "off"
+
+
+def _trigger(vehicle: EquippedVehicle) -> str:
+    """The pedestrian that triggered the vehicle's last activation ("": none)."""
+    acts = vehicle.outcome.activations
+    return (acts[-1].trigger_id or "") if acts else ""
 
 
 def _num(value: float) -> str:

@@ -237,12 +237,6 @@ def parse_list(text: str) -> tuple[str, ...]:
     return tuple(p for p in text.replace(",", " ").split() if p)
 
 
-def _choice(name: str, text: str, known: Sequence[str]) -> str:
-    if text not in known:
-        raise OptionError(f"--{name}: unknown value {text!r} (one of: {', '.join(known)})")
-    return text
-
-
 def split(argv: Sequence[str]) -> CommandLine:
     """Split ``argv`` (without the program name) into iwb's options and SUMO's."""
     values: dict[str, str] = {}
@@ -292,7 +286,9 @@ def controller_name(option: str, text: str) -> str:
 
 def driver_name(option: str, text: str) -> str:
     """One of :data:`DRIVER_NAMES`."""
-    return _choice(option, text, DRIVER_NAMES)
+    if text not in DRIVER_NAMES:
+        raise OptionError(f"--{option}: unknown value {text!r} (one of: {', '.join(DRIVER_NAMES)})")
+    return text
 
 
 def _unknown(name: str) -> str:

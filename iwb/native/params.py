@@ -59,9 +59,6 @@ class RouteParams:
         """Whether any vehicle, flow or vType has ``key``."""
         return any(key in d for t in (self.vehicles, self.flows, self.vtypes) for d in t.values())
 
-    def __bool__(self) -> bool:
-        return bool(self.vehicles or self.flows or self.vtypes)
-
 
 def _read_bytes(path: Path) -> bytes:
     data = path.read_bytes()
