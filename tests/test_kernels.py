@@ -303,3 +303,128 @@ def test_rect_signed_distance_source_is_pinned() -> None:
     want = geometry.rect_signed_distance(q[:, 0], q[:, 1], 1.858, 0.75)
     got = np.array([kernels._rect_signed_distance(a, b, 1.858, 0.75) for a, b in q.tolist()])
     np.testing.assert_array_max_ulp(got, want, maxulp=MAX_ULP)
+
+
+def _warn_brake_both(ego: EgoState, peds: np.ndarray, turn: float) -> list[tuple[Any, ...]]:
+    """kernels.warn_brake on one scene with and without the bound-and-skip."""
+    cfg, g = FAST, PROFILE.geometry
+    d = derive(PROFILE, cfg, ego.v, ego.ay)
+    n_k = grid_points(d.t_f_s, cfg.ts_s)
+    cand = np.arange(peds.shape[0], dtype=np.int64)
+    out = []
+    for skip in (False, True):
+        warn_on = np.zeros(peds.shape[0], dtype=np.bool_)
+        brake_on = np.zeros(peds.shape[0], dtype=np.bool_)
+        found = kernels.warn_brake(
+            ego.x, ego.y, ego.psi, ego.v, ego.ax, d.a_exp_mps2, 0.01 * turn, d.radius_m,
+            d.turn_sign, cfg.ts_s, n_k, peds, cand, g.front_m, g.rear_m, g.half_width_m,
+            cfg.r_p_m, d.margin_m, np.empty((n_k + 1, 6)), warn_on, brake_on, skip,
+        )  # fmt: skip
+        out.append((*found, warn_on.tobytes(), brake_on.tobytes()))
+    return out
+
+
+def test_bound_and_skip_is_bit_identical() -> None:
+    """The exact bound-and-skip of the Warning/Braking kernel (kernels.check_bounded) changes
+    nothing: every result of warn_brake (minimum distances and their time, the trigger, every
+    pedestrian's warn/brake flag) has the same bits as the full scan of every pose, on random
+    scenes, crowds with repeated pedestrians (ties in the minimum), grazes, pedestrians with an
+    inflated disc (the robust IWB's fifth column) and far-away ones; and it does skip (fewer
+    distance evaluations are the point, so the scenes must contain skippable poses)."""
+    rng = np.random.default_rng(26)
+    triggers = skipped_far = 0
+    for case in range(1500):
+        ego, peds = _random_case(rng)
+        if case % 3 == 0:  # ties: the same pedestrian twice, in swapped order
+            peds = np.vstack([peds, peds[::-1]])
+        if case % 5 == 0:  # the robust IWB's extra disc radius
+            peds = np.column_stack([peds, rng.uniform(0.0, 0.5, peds.shape[0])])
+        if case % 7 == 0:  # grazes: pedestrians standing a hair off the predicted path
+            g = PROFILE.geometry
+            off = g.half_width_m + FAST.r_p_m + rng.choice([-1e-7, 0.0, 1e-7], peds.shape[0])
+            c, s = math.cos(ego.psi), math.sin(ego.psi)
+            ahead = rng.uniform(0.0, 30.0, peds.shape[0])
+            peds[:, 0] = ego.x + ahead * c - off * s
+            peds[:, 1] = ego.y + ahead * s + off * c
+            peds[:, 3] = 0.0
+        full, fast = _warn_brake_both(ego, peds, float(rng.integers(0, 3)))
+        assert full == fast, (case, full, fast)
+        triggers += full[3] >= 0
+        skipped_far += bool(np.any(np.hypot(peds[:, 0] - ego.x, peds[:, 1] - ego.y) > 100.0))
+    assert triggers > 50 and skipped_far > 100
+
+
+def test_bound_and_skip_skips() -> None:
+    """check_bounded evaluates every pose of every candidate without the skip; with it, the
+    crowd 15-40 m beside a straight 10 m/s path costs little once the pedestrian walking
+    into the path has set the smallest minimum (the bound covers many poses at a time), and
+    the results are the full scan's."""
+    g = PROFILE.geometry
+    n = 300
+    poses = np.zeros((n, 6))
+    poses[:, 0] = 0.01 * np.arange(n)
+    poses[:, 1] = 10.0 * poses[:, 0]
+    poses[:, 4] = 1.0
+    body = (g.front_m, g.rear_m, g.half_width_m, FAST.r_p_m, 0.0)
+    centres = np.empty((n, 2))
+    step = kernels._centres(poses, n, 0.5 * (g.front_m - g.rear_m), centres)
+    assert step == pytest.approx(0.1)
+    rng = np.random.default_rng(3)
+    crowd = [[float(rng.uniform(0, 30)), float(rng.uniform(15, 40)), 0.0, 1.0] for _ in range(10)]
+    peds = np.array([*crowd[:5], [20.0, -3.0, math.pi / 2, 1.5], *crowd[5:]])
+    cand = np.arange(peds.shape[0], dtype=np.int64)
+    got = {}
+    for skip in (False, True):
+        hit, dmin, tmin = np.empty(11, dtype=np.bool_), np.empty(11), np.empty(11)
+        best, j, count = kernels.check_bounded(
+            poses, n, peds, cand, body, centres, step, skip, hit, dmin, tmin
+        )
+        got[skip] = (best, j, float(tmin[j]), hit.tobytes(), count)
+    assert got[False][:4] == got[True][:4] and got[True][1] == 5
+    assert got[False][4] == 11 * n
+    assert got[True][4] < 2 * n, got
+
+
+def _info_scan(
+    ego: EgoState, peds: np.ndarray, dirs: np.ndarray, bound: np.ndarray, n_k: int
+) -> tuple[list[bool], list[float]]:
+    """Information by the scan of every grid time, in plain Python floats (the kernel's
+    arithmetic, no block skip, no broad phase)."""
+    c, s = math.cos(ego.psi), math.sin(ego.psi)
+    on, t_on = [], []
+    for px, py, *_ in peds.tolist():
+        rx, ry = px - ego.x, py - ego.y
+        qx, qy = rx * c + ry * s, ry * c - rx * s
+        proj = [qx * dx + qy * dy for dx, dy in dirs.tolist()]
+        first = next(
+            (k for k in range(n_k) if all(p - b <= 0.0 for p, b in zip(proj, bound[k].tolist()))),
+            None,
+        )
+        on.append(first is not None)
+        t_on.append(math.inf if first is None else first * FAST.ts_s)
+    return on, t_on
+
+
+def test_information_block_skip_is_bit_identical() -> None:
+    """The Information kernel's exact block skip finds the same flags and the same first
+    times as a scan of every grid time, on pedestrians around and far from the car at speeds
+    across the speed bins (the block maxima bound every time of their block)."""
+    rng = np.random.default_rng(7)
+    info = SoundInformation(PROFILE, FAST)
+    ons = 0
+    for _ in range(150):
+        ego, peds = _random_case(rng)
+        d = derive(PROFILE, FAST, ego.v, ego.ay)
+        n_k = grid_points(d.t_f_s, FAST.ts_s)
+        reg = info.region(ego.v, n_k)
+        blocks = np.repeat(reg.block_max, kernels.INFO_BLOCK, axis=0)[: reg.n_k]
+        assert (blocks >= reg.bound).all()
+        on, t_on = np.empty(peds.shape[0], dtype=np.bool_), np.empty(peds.shape[0])
+        c, s = math.cos(ego.psi), math.sin(ego.psi)
+        kernels.info_first_hit(
+            ego.x, ego.y, c, s, peds, info.dirs, reg.union, reg.bound, reg.block_max, n_k,
+            FAST.ts_s, on, t_on,
+        )  # fmt: skip
+        assert (on.tolist(), t_on.tolist()) == _info_scan(ego, peds, info.dirs, reg.bound, n_k)
+        ons += int(on.sum())
+    assert ons > 500

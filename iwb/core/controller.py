@@ -157,6 +157,7 @@ class IWBController(Controller):
             self._poses,
             warn_on,
             brake_on,
+            True,  # the exact bound-and-skip (kernels.check_bounded)
         )
         return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
 

@@ -60,11 +60,14 @@ class InfoResult:
 @dataclass(frozen=True, slots=True)
 class _SoundRegion:
     """Cached half-plane bounds of one speed bin: ``bound[k, j]`` [m] already includes the
-    pedestrian disc radius r_k; ``union[j]`` = max_k bound[k, j] for the broad phase."""
+    pedestrian disc radius r_k; ``union[j]`` = max_k bound[k, j] for the broad phase;
+    ``block_max[b, j]`` = max of bound[k, j] over the :data:`kernels.INFO_BLOCK` times of block
+    b, for the kernel's exact skip of whole blocks (kernels.info_first_hit)."""
 
     n_k: int
     bound: FloatArray  # (n_k, M)
     union: FloatArray  # (M,)
+    block_max: FloatArray  # (ceil(n_k / INFO_BLOCK), M)
 
 
 _SHARED: dict[tuple[object, ...], _SoundRegion] = {}
@@ -151,7 +154,9 @@ class SoundInformation:
         ).max(axis=2)  # (K, M)
         r_k = cfg.vp_max_mps * k + cfg.r_p_m
         bound = com + foot + r_k[:, None]
-        return _SoundRegion(n_k=n_k, bound=bound, union=bound.max(axis=0))
+        starts = np.arange(0, n_k, kernels.INFO_BLOCK)
+        block_max = np.maximum.reduceat(bound, starts, axis=0)
+        return _SoundRegion(n_k, bound, bound.max(axis=0), block_max)
 
     def region(self, v_mps: float, n_k: int) -> _SoundRegion:
         """The cached region of the speed bin holding ``v_mps``, at least ``n_k`` grid points.
@@ -194,7 +199,7 @@ class SoundInformation:
             on = np.empty(n, dtype=np.bool_)
             t_on = np.empty(n)
             c, s = math.cos(psi), math.sin(psi)
-            args = (reg.union, reg.bound, n_k, self.config.ts_s, on, t_on)
+            args = (reg.union, reg.bound, reg.block_max, n_k, self.config.ts_s, on, t_on)
             kernels.info_first_hit(x, y, c, s, peds_xy, self.dirs, *args)
             return InfoResult(on, t_on)
         q = to_ego_frame(x, y, psi, peds_xy)

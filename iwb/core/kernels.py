@@ -65,6 +65,19 @@ RECT_SIGNED_DISTANCE_SHA256 = "842451a9058a07f5ca88848e5e40de1dbb36d9962e4c3612d
 it): a change there must edit this file, or the cached kernels would keep the old one."""
 
 
+INFO_BLOCK = 16
+"""Grid times per block of the Information kernel's exact block skip (info_first_hit)."""
+
+
+@_jit
+def _contained(proj: FloatArray, bound: FloatArray, k: int) -> bool:
+    """Whether the projections ``proj`` (M,) are within ``bound[k]`` in every direction."""
+    for j in range(proj.shape[0]):
+        if proj[j] - bound[k, j] > 0.0:
+            return False
+    return True
+
+
 @_jit
 def info_first_hit(
     x: float,
@@ -75,6 +88,7 @@ def info_first_hit(
     dirs: FloatArray,
     union: FloatArray,
     bound: FloatArray,
+    block_max: FloatArray,
     n_k: int,
     ts: float,
     out_on: Any,
@@ -84,7 +98,11 @@ def info_first_hit(
     (x, y) with heading cos/sin (c, s): ``out_on[i]`` is whether some grid time k < n_k has
     proj_j <= bound[k, j] for every direction j, ``out_t[i]`` the first such time k ts [s]
     (inf if none). Broad phase first: proj <= union. As information.to_ego_frame +
-    evaluate."""
+    evaluate. The times are scanned in blocks of :data:`INFO_BLOCK`: a block whose
+    ``block_max`` (the largest bound of each direction over the block) is exceeded in some
+    direction holds no time where the pedestrian is inside (rounding is monotone, so
+    proj - bound[k] >= proj - block_max > 0 there), and is skipped whole: the same first k
+    as the scan of every time."""
     m = dirs.shape[0]
     proj = np.empty(m)
     for i in range(peds.shape[0]):
@@ -103,15 +121,17 @@ def info_first_hit(
                 break
         if not inside:
             continue
-        for k in range(n_k):
-            ok = True
-            for j in range(m):
-                if proj[j] - bound[k, j] > 0.0:
-                    ok = False
+        for b in range(0, (n_k + INFO_BLOCK - 1) // INFO_BLOCK):
+            if not _contained(proj, block_max, b):
+                continue
+            found = False
+            for k in range(b * INFO_BLOCK, min(n_k, (b + 1) * INFO_BLOCK)):
+                if _contained(proj, bound, k):
+                    out_on[i] = True
+                    out_t[i] = k * ts
+                    found = True
                     break
-            if ok:
-                out_on[i] = True
-                out_t[i] = k * ts
+            if found:
                 break
 
 
@@ -254,6 +274,145 @@ def check_candidates(
         out_t_min[ci] = t_best
 
 
+SKIP_SLACK_M = 1e-6
+"""Slack [m] of the exact bound-and-skip (:func:`check_bounded`): a pose is skipped only when
+its lower bound exceeds what the check needs by more than this, far above the rounding of
+coordinates of some 10^4 m (~1e-12 m), so a skipped pose's computed distance can never be
+one the check would have used."""
+
+
+@_jit
+def _centres(poses: FloatArray, n: int, centre: float, out: Any) -> float:
+    """Rectangle centres (n, 2) of the car at ``poses`` (the CoM ``centre`` [m] ahead along the
+    heading) into ``out``; returns the largest displacement [m] of the centre between two
+    consecutive poses (0 for fewer than two)."""
+    step = 0.0
+    for i in range(n):
+        out[i, 0] = poses[i, 1] + centre * poses[i, 4]
+        out[i, 1] = poses[i, 2] + centre * poses[i, 5]
+        if i > 0:
+            d = math.hypot(out[i, 0] - out[i - 1, 0], out[i, 1] - out[i - 1, 1])
+            if d > step:
+                step = d
+    return step
+
+
+BOUND_BLOCK = 16
+"""Poses per block of the candidates' first, coarse lower bound (:func:`check_bounded`)."""
+
+
+@_jit
+def check_bounded(
+    poses: FloatArray,
+    n: int,
+    peds: FloatArray,
+    cand: Any,
+    body: tuple[float, float, float, float, float],
+    centres: FloatArray,
+    centre_step: float,
+    skip: bool,
+    out_hit: Any,
+    out_min: Any,
+    out_t_min: Any,
+) -> tuple[float, int, int]:
+    """check_candidates' distances for ``peds[cand]`` (``body`` = front, rear, half_w, r_p,
+    margin), with an exact bound-and-skip when ``skip``.
+
+    The bound: at a pose, the pedestrian's distance to the rectangle's centre minus the
+    rectangle's circumradius, r_p and the extra radius is below the distance the check
+    computes, and from one pose to the next it falls by at most ``centre_step`` + vp ts. So a
+    pose whose bound exceeds what the check still needs, T = max(margin, min(the candidate's
+    minimum so far, the smallest minimum found so far)), is skipped with every next pose the
+    bound still covers; a candidate whose coarse bound over all poses (one bound per
+    :data:`BOUND_BLOCK` poses) exceeds T is skipped whole; and candidates are taken in the
+    order of that coarse bound (a ranking only: ties in the minimum go to the earlier
+    candidate, as in the full scan). Sets, per candidate, ``out_hit`` (exact) and
+    ``out_min`` / ``out_t_min`` (exact for the candidate that holds the smallest minimum; for
+    the others a value not below it); returns the smallest minimum and the first candidate
+    with it, exactly as the full scan (``skip`` False, every pose of every candidate in
+    order) finds them, and how many distances were evaluated."""
+    front, rear, half_w, r_p, margin = body
+    half_len = 0.5 * (front + rear)
+    centre = 0.5 * (front - rear)
+    circ = math.hypot(half_len, half_w)
+    extra = peds.shape[1] > 4
+    ts = poses[1, 0] - poses[0, 0] if n > 1 else 0.0
+    m = cand.shape[0]
+    coarse = np.full(m, -math.inf)
+    order = np.arange(m)
+    if skip and n > 0:
+        for ci in range(m):
+            p = cand[ci]
+            vp = peds[p, PED_V]
+            vx = vp * math.cos(peds[p, PED_PHI])
+            vy = vp * math.sin(peds[p, PED_PHI])
+            reach = (BOUND_BLOCK - 1) * (centre_step + abs(vp) * ts)
+            low = math.inf
+            for i in range(0, n, BOUND_BLOCK):
+                k = poses[i, 0]
+                px = peds[p, PED_X] + vx * k
+                py = peds[p, PED_Y] + vy * k
+                lower = math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ - r_p
+                low = min(low, lower - reach)
+            coarse[ci] = low - (peds[p, 4] if extra else 0.0)
+        order = np.argsort(coarse, kind="mergesort")
+    g_best = math.inf
+    j_best = -1
+    evaluated = 0
+    for oi in range(m):
+        ci = order[oi]
+        p = cand[ci]
+        out_hit[ci] = False
+        out_min[ci] = math.inf
+        out_t_min[ci] = 0.0
+        if skip and coarse[ci] - SKIP_SLACK_M > max(margin, g_best):
+            continue
+        r_extra = peds[p, 4] if extra else 0.0
+        vp = peds[p, PED_V]
+        vx = vp * math.cos(peds[p, PED_PHI])
+        vy = vp * math.sin(peds[p, PED_PHI])
+        rate = centre_step + abs(vp) * ts
+        best = math.inf
+        t_best = 0.0
+        hit = False
+        i = 0
+        while i < n:
+            k = poses[i, 0]
+            px = peds[p, PED_X] + vx * k
+            py = peds[p, PED_Y] + vy * k
+            if skip:
+                need = max(margin, min(best, g_best))
+                lower = math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ - r_p
+                gap = lower - r_extra - need - SKIP_SLACK_M
+                if gap > 0.0:
+                    if rate <= 0.0:
+                        break
+                    i += int(gap / rate) + 1
+                    continue
+            c = poses[i, 4]
+            s = poses[i, 5]
+            dx = px - poses[i, 1]
+            dy = py - poses[i, 2]
+            d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
+            d -= r_p
+            if extra:
+                d -= r_extra  # as modules.check: (distcarped - r_p) - extra
+            if d < best:
+                best = d
+                t_best = k
+            if not hit and d < margin:
+                hit = True
+            evaluated += 1
+            i += 1
+        out_hit[ci] = hit
+        out_min[ci] = best
+        out_t_min[ci] = t_best
+        if best < g_best or (best == g_best and j_best >= 0 and ci < j_best):
+            g_best = best
+            j_best = ci
+    return g_best, j_best, evaluated
+
+
 @_jit
 def _predict_and_check(
     car: tuple[float, float, float, float, float],
@@ -265,22 +424,24 @@ def _predict_and_check(
     cand: Any,
     body: tuple[float, float, float, float, float],
     poses: Any,
-) -> tuple[Any, Any, Any]:
+    skip: bool,
+) -> tuple[Any, Any, Any, int]:
     """One module's prediction and check (Warning: ``braking`` False; Braking: True) of the
     candidates ``cand``: predict_poses of ``car`` (x, y, psi, v, ax) on ``grid`` (radius,
-    turn_sign, ts, n_k) into ``poses``, then check_candidates against ``body`` (front, rear,
-    half_w, r_p, margin). Returns per candidate: hit, minimum distance and its time."""
+    turn_sign, ts, n_k) into ``poses``, then check_bounded against ``body`` (front, rear,
+    half_w, r_p, margin). Returns per candidate: hit, minimum distance and its time (see
+    check_bounded), and the first candidate with the smallest minimum (-1 for none)."""
     c = cand.shape[0]
     hit = np.empty(c, dtype=np.bool_)
-    t_hit = np.empty(c)
     dmin = np.empty(c)
     tmin = np.empty(c)
     x, y, psi, v, ax = car
     radius, turn_sign, ts, n_k = grid
-    front, rear, half_w, r_p, margin = body
     n = predict_poses(x, y, psi, v, ax, braking, a_brake, t_d, radius, turn_sign, ts, n_k, poses)
-    check_candidates(poses, n, peds, cand, front, rear, half_w, r_p, margin, hit, t_hit, dmin, tmin)
-    return hit, dmin, tmin
+    centres = np.empty((max(n, 1), 2))
+    step = _centres(poses, n, 0.5 * (body[0] - body[1]), centres)
+    _, j, _ = check_bounded(poses, n, peds, cand, body, centres, step, skip, hit, dmin, tmin)
+    return hit, dmin, tmin, j
 
 
 @_jit
@@ -306,20 +467,22 @@ def warn_brake(
     poses: Any,
     warn_on: Any,
     brake_on: Any,
+    skip: bool,
 ) -> tuple[float, float, float, int]:
     """Warning on the Information candidates ``cand``, then Braking on those that warn
     (IWBController.step's module sequence). Sets ``warn_on``/``brake_on`` and returns the
     smallest Warning distance with its time, the smallest Braking distance (inf if none was
-    checked) and the triggering pedestrian's index (-1 if none)."""
+    checked) and the triggering pedestrian's index (-1 if none). ``skip``: the exact
+    bound-and-skip of check_bounded (the same results, tests/test_kernels.py)."""
     c = cand.shape[0]
     car = (x, y, psi, v, ax)
     grid = (radius, turn_sign, ts, n_k)
     body = (front, rear, half_w, r_p, margin)
-    hit, dmin, tmin = _predict_and_check(car, False, a_exp, 0.0, grid, peds, cand, body, poses)
-    j = 0
-    for i in range(1, c):
-        if dmin[i] < dmin[j]:
-            j = i
+    hit, dmin, tmin, j = _predict_and_check(
+        car, False, a_exp, 0.0, grid, peds, cand, body, poses, skip
+    )
+    if j < 0:  # no pose checked (or every minimum NaN): as the full scan's first candidate
+        j = 0
     min_d = dmin[j]
     t_min = tmin[j]
     n_warn = 0
@@ -335,17 +498,15 @@ def warn_brake(
         if hit[i]:
             cand2[w] = cand[i]
             w += 1
-    hit2, dmin2, _ = _predict_and_check(car, True, a_exp, t_d, grid, peds, cand2, body, poses)
-    brake_min = math.inf
-    trigger = -1
-    best = math.inf
+    hit2, dmin2, _, j2 = _predict_and_check(
+        car, True, a_exp, t_d, grid, peds, cand2, body, poses, skip
+    )
     for i in range(n_warn):
         brake_on[cand2[i]] = hit2[i]
-        if dmin2[i] < brake_min:
-            brake_min = dmin2[i]
-        if hit2[i] and dmin2[i] < best:
-            best = dmin2[i]
-            trigger = cand2[i]
+    brake_min = dmin2[j2] if j2 >= 0 else math.inf
+    # The smallest Braking minimum is a hit's whenever one hits (hits are below the margin,
+    # the others never): the trigger is the first candidate with it.
+    trigger = cand2[j2] if j2 >= 0 and hit2[j2] else -1
     return min_d, t_min, brake_min, trigger
 
 
