@@ -396,10 +396,12 @@ def _info_scan(
         rx, ry = px - ego.x, py - ego.y
         qx, qy = rx * c + ry * s, ry * c - rx * s
         proj = [qx * dx + qy * dy for dx, dy in dirs.tolist()]
-        first = next(
-            (k for k in range(n_k) if all(p - b <= 0.0 for p, b in zip(proj, bound[k].tolist()))),
-            None,
-        )
+        inside = [
+            k
+            for k in range(n_k)
+            if not any(p - b > 0.0 for p, b in zip(proj, bound[k].tolist(), strict=True))
+        ]
+        first = inside[0] if inside else None
         on.append(first is not None)
         t_on.append(math.inf if first is None else first * FAST.ts_s)
     return on, t_on

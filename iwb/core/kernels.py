@@ -72,7 +72,7 @@ INFO_BLOCK = 16
 @_jit
 def _contained(proj: FloatArray, bound: FloatArray, k: int) -> bool:
     """Whether the projections ``proj`` (M,) are within ``bound[k]`` in every direction."""
-    for j in range(proj.shape[0]):
+    for j in range(proj.shape[0]):  # noqa: SIM110 - a loop numba compiles, NaN as the scan
         if proj[j] - bound[k, j] > 0.0:
             return False
     return True

@@ -13,7 +13,7 @@ See docs/sumo.md sections 2 and 2.2.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Hashable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol, overload
 
@@ -38,6 +38,56 @@ DEFAULT_VP_MAX_MPS = IWBConfig().vp_max_mps
 """The default pedestrian top speed [m/s] (IWBConfig.vp_max_mps, 4 m/s)."""
 
 
+class RowIds(Sequence[str]):
+    """The ids of some rows of a sorted, unique id tuple, without building them: ``names``
+    (sorted, unique) and ``rows`` (increasing row indices into it), so the ids are sorted and
+    unique by construction. A name is made only when asked for (a trigger, a contact, a log
+    row): a fleet's vehicles see hundreds of walkers each step and use a few names."""
+
+    __slots__ = ("_rows", "names", "rows")
+    unique = True
+    """The ids are unique by construction (:func:`iwb.core.state.check_step_inputs` skips
+    its duplicate check)."""
+
+    def __init__(self, names: tuple[str, ...], rows: npt.NDArray[np.int64]) -> None:
+        self.names = names
+        self.rows = rows
+        self._rows: list[int] | None = None
+
+    def _list(self) -> list[int]:
+        if self._rows is None:
+            self._rows = self.rows.tolist()
+        return self._rows
+
+    def __len__(self) -> int:
+        return int(self.rows.shape[0])
+
+    @overload
+    def __getitem__(self, i: int) -> str: ...
+
+    @overload
+    def __getitem__(self, i: slice) -> tuple[str, ...]: ...
+
+    def __getitem__(self, i: int | slice) -> str | tuple[str, ...]:
+        if isinstance(i, slice):
+            return tuple(self.names[r] for r in self._list()[i])
+        return self.names[self._list()[i]]
+
+    def __iter__(self) -> Iterator[str]:
+        names = self.names
+        return (names[r] for r in self._list())
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, (RowIds, tuple, list)):
+            return len(self) == len(other) and all(a == b for a, b in zip(self, other, strict=True))
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return f"RowIds({tuple(self)!r})"
+
+
 @dataclass(frozen=True, slots=True)
 class Observation:
     """The truth around one equipped vehicle after a simulation step.
@@ -55,7 +105,7 @@ class Observation:
     t_s: float
     ego: EgoState
     sensor_xy: tuple[float, float]
-    ped_ids: tuple[str, ...]
+    ped_ids: Sequence[str]
     ped_xy: FloatArray
     ped_radius_m: FloatArray
     ped_motion: Callable[[str], tuple[float, float]]

@@ -114,7 +114,8 @@ def check_step_inputs(
         n = arr.shape[0]
         if len(ped_ids) != n:
             raise StateError(f"{len(ped_ids)} pedestrian ids for {n} pedestrian states")
-        if n > 1 and len(set(ped_ids)) != n:
+        unique = getattr(ped_ids, "unique", False) is True  # perception.RowIds
+        if n > 1 and not unique and len(set(ped_ids)) != n:
             _raise_duplicate(ped_ids)
     return arr
 

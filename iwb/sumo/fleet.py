@@ -31,7 +31,6 @@ person collisions every step and the equipped vehicles' brake activations.
 
 from __future__ import annotations
 
-import bisect
 import difflib
 import functools
 import hashlib
@@ -43,33 +42,26 @@ from types import ModuleType
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 
 from iwb.core.params import ConfigError
-from iwb.core.perception import WalkerTracker
 from iwb.core.registry import check_name
 from iwb.core.ssm import PedestrianSSM, PersonSample, SSMSpec, VehicleSample
-from iwb.core.state import FloatArray
 from iwb.core.units import mps_to_kmh
 from iwb.sumo.adapter import (
-    VAR_POSITION,
     EyesOffRoad,
     Lapses,
     PedestrianBlind,
-    ScriptedPedestrians,
     ignore_persons,
     person_types,
     yaw_from_sumo_array,
 )
-from iwb.sumo.pipeline import EquippedVehicle, PluginOptions
+from iwb.sumo.pipeline import EquippedVehicle, PersonField, PluginOptions
 from iwb.sumo.plugin import IWBPlugin
 
 DEFAULT_SSM = SSMSpec()
 """The fleet's default pedestrian SSM settings (SUMO's device.ssm thresholds)."""
 SUMO_LANE_CHANGE_MODE = 1621
 """SUMO's default lane-change mode: equipped vehicles change lanes as the others do."""
-VAR_SPEED, VAR_ANGLE = 0x40, 0x43
-"""TraCI variable ids (traci.constants)."""
 
 
 @functools.cache
@@ -175,99 +167,6 @@ class Departure:
     t_depart_s: float
     equipped: bool
     blind: bool
-
-
-class PersonField:
-    """Every person of the simulation, read once per step for all vehicles (the fleet's
-    observe and perceive): a lasting variable subscription per person (position, speed,
-    angle) made as it departs, one ``getAllSubscriptionResults`` per step, one
-    :class:`iwb.core.perception.WalkerTracker` for all (states bounded by ``vp_max_mps``).
-    Scripted pedestrians are placed at their scripted (true) positions with their radius, as
-    in the plug-in's observe stage. Each vehicle then takes the persons within its range
-    (:meth:`near`). Persons removed through TraCI by the user between steps are not
-    supported (a lasting subscription, docs/sumo.md section 4, item 23)."""
-
-    def __init__(self, scripted: ScriptedPedestrians, r_p_m: float, vp_max_mps: float) -> None:
-        self.scripts = scripted.scripts
-        self.r_p_m = r_p_m
-        self.tracker = WalkerTracker(vp_max_mps)
-        self.t_s = -math.inf
-        self.ids: tuple[str, ...] = ()
-        self.xy: FloatArray = np.zeros((0, 2))
-        self.speed: FloatArray = np.zeros(0)
-        self.heading: FloatArray = np.zeros(0)
-        self.radius: FloatArray = np.zeros(0)
-        self.states: FloatArray = np.zeros((0, 4))
-        self._width: dict[str, float] = {}
-        self._started = False
-
-    def subscribe_new(self, api: ModuleType) -> None:
-        """Subscribe the persons that departed in this step (all present ones at the first)."""
-        person = api.person
-        new = list(api.simulation.getDepartedPersonIDList())
-        if not self._started:
-            self._started = True
-            new = sorted(set(person.getIDList()) | set(new))
-        for pid in new:
-            person.subscribe(pid, [VAR_POSITION, VAR_SPEED, VAR_ANGLE])
-
-    def update(self, api: ModuleType, t_s: float) -> None:
-        """Read and track every person at ``t_s`` (once per step at most)."""
-        if t_s <= self.t_s:
-            return
-        self.t_s = t_s
-        res = api.person.getAllSubscriptionResults()
-        ids = sorted(p for p in res if VAR_POSITION in res[p])
-        rows = [res[p] for p in ids]
-        n = len(ids)
-        xy = np.array([r[VAR_POSITION] for r in rows], dtype=np.float64).reshape(-1, 2)
-        speed = np.fromiter((r[VAR_SPEED] for r in rows), dtype=np.float64, count=n)
-        ang = np.fromiter((r[VAR_ANGLE] for r in rows), dtype=np.float64, count=n)
-        heading = yaw_from_sumo_array(ang)
-        radius = np.full(n, self.r_p_m)
-        if self.scripts:
-            for i, pid in enumerate(ids):
-                script = self.scripts.get(pid)
-                if script is not None:
-                    st = script.state(t_s)
-                    xy[i] = st[0], st[1]
-                    speed[i] = heading[i] = math.nan
-                    if script.radius_m is not None:
-                        radius[i] = script.radius_m
-        self.ids, self.xy, self.speed, self.heading, self.radius = (
-            tuple(ids),
-            xy,
-            speed,
-            heading,
-            radius,
-        )
-        self.states = self.tracker.track(t_s, self.ids, xy, heading, speed, self.motion)
-
-    def motion(self, pid: str) -> tuple[float, float]:
-        """(heading rad, speed m/s) of ``pid`` at its first sighting (script or SUMO)."""
-        script = self.scripts.get(pid)
-        if script is not None:
-            return script.state(self.t_s)[2:]
-        i = bisect.bisect_left(self.ids, pid)
-        return float(self.heading[i]), float(self.speed[i])
-
-    def near(self, x_m: float, y_m: float, r_m: float) -> npt.NDArray[np.int64]:
-        """Rows of the persons within ``r_m`` of (x, y) (a context subscription's circle)."""
-        if not self.ids:
-            return np.zeros(0, dtype=np.int64)
-        d2 = (self.xy[:, 0] - x_m) ** 2 + (self.xy[:, 1] - y_m) ** 2
-        return np.flatnonzero(d2 <= r_m * r_m)
-
-    def sumo_radius(self, api: ModuleType, rows: npt.NDArray[np.int64]) -> FloatArray:
-        """Half the SUMO width [m] of the persons ``rows`` (their footprint for the SSM)."""
-        out = np.empty(rows.shape[0])
-        for k, i in enumerate(rows.tolist()):
-            pid = self.ids[i]
-            w = self._width.get(pid)
-            if w is None:
-                w = self._width[pid] = float(api.person.getWidth(pid))
-            out[k] = 0.5 * w
-        return out
 
 
 class SSMObserver:
@@ -447,7 +346,13 @@ class FleetPlugin(IWBPlugin):
         batched: bool = True,
         **options: Any,
     ) -> None:
-        super().__init__(api, None, PluginOptions.of(**{**FLEET_OPTIONS, **options}), hooks=self)
+        super().__init__(
+            api,
+            None,
+            PluginOptions.of(**{**FLEET_OPTIONS, **options}),
+            hooks=self,
+            shared=batched,
+        )
         self.policy = policy
         self.observer = (
             SSMObserver(ssm, self.ts_s, ssm_exclude_vclasses) if ssm is not None else None
@@ -463,10 +368,6 @@ class FleetPlugin(IWBPlugin):
         self._activations: dict[str, int] = {}
         self._started = False
         self.batched = batched
-        cfg = self.settings.config
-        self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
-        if batched:
-            self.source = self.field
         self._vtypes_checked = False
         self._check_vtypes()
 
@@ -569,7 +470,6 @@ class FleetPlugin(IWBPlugin):
             if vid not in self.departures:
                 self._depart(vid, t_s)
         self._lapse_clock.step(api, t_s, self._person_type_list, self.errors)
-        self.field.subscribe_new(api)
 
     def on_vehicle_stepped(self, plugin: IWBPlugin, vehicle: EquippedVehicle) -> None:
         """Pass new brake activations to the SSM; retire a vehicle whose run ended."""

@@ -8,8 +8,9 @@ section 2):
     record   (contact, outcome, per-step log)
 
 :func:`build_vehicle` picks every stage from the options, the controller's declared needs
-(path ahead, idle speed, observed range) and the observation source (the vehicle's own context
-subscription, or a :class:`PersonSource` shared by a fleet); no stage asks what type another is.
+(path ahead, idle speed, observed range) and the observation source (the plug-in's
+:class:`PersonField`, one read of all persons per step, with the vehicle's own tracker or the
+field's shared one for a fleet); no stage asks what type another is.
 ``observe`` and ``act`` talk to SUMO; ``perceive``, ``decide`` and ``record`` are SUMO-free
 (:mod:`iwb.core.perception`, :mod:`iwb.core.decision`, :mod:`iwb.core.record`).
 """
@@ -24,7 +25,7 @@ import zlib
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
-from typing import Any, Protocol, cast
+from typing import Any, cast
 
 import numpy as np
 import numpy.typing as npt
@@ -39,13 +40,14 @@ from iwb.core.perception import (
     Percept,
     Perception,
     PerfectPerception,
+    RowIds,
+    WalkerTracker,
 )
 from iwb.core.record import PER_PED_NEAR_M, Collision, Outcome, Recorder, RunLog
 from iwb.core.sensing import SensedPerceive, SensingSpec, load_sensing
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     ATTENTIVE,
-    CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
     DriverName,
     EgoDriver,
@@ -58,6 +60,9 @@ from iwb.sumo.adapter import (
     yaw_from_sumo_array,
 )
 from iwb.sumo.path_ahead import PathAheadBuilder
+
+VAR_SPEED, VAR_ANGLE = 0x40, 0x43
+"""TraCI variable ids of a speed and an angle (traci.constants)."""
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -202,38 +207,147 @@ class PluginOptions:
 
 
 # ---------------------------------------------------------------------------------- observe
+class PersonField:
+    """Every person of the simulation, read once per step for all of a plug-in's vehicles: a
+    lasting variable subscription per person (position, speed, angle) made as it departs
+    (:meth:`subscribe_new`), one ``getAllSubscriptionResults`` per step (:meth:`read`); with
+    :meth:`update` also one :class:`iwb.core.perception.WalkerTracker` for all (a fleet's
+    shared truth, states bounded by ``vp_max_mps``). Scripted pedestrians are placed at their
+    scripted (true) positions with their radius and NaN speed and heading (SUMO misplaces
+    persons on walking areas; their SUMO speed is wrong after moveToXY). Each vehicle takes
+    the persons within its observed radius (:meth:`near`, the circle a context subscription
+    covers). No subscription is tied to a vehicle, so a vehicle the user removes costs
+    nothing (a lasting context subscription around it makes SUMO's next step fail, docs/sumo.md
+    section 4, item 23); persons removed through TraCI by the user between steps are not
+    supported. The subscriptions replace any the user made on the same persons."""
+
+    def __init__(self, scripted: ScriptedPedestrians, r_p_m: float, vp_max_mps: float) -> None:
+        self.scripts = scripted.scripts
+        self.r_p_m = r_p_m
+        self.tracker = WalkerTracker(vp_max_mps)
+        self.t_read_s = -math.inf
+        self.t_s = -math.inf
+        self.ids: tuple[str, ...] = ()
+        self.xy: FloatArray = np.zeros((0, 2))
+        self.speed: FloatArray = np.zeros(0)
+        self.angle: FloatArray = np.zeros(0)
+        """SUMO's navigational angles [deg] (NaN for scripted pedestrians)."""
+        self.heading: FloatArray = np.zeros(0)
+        self.radius: FloatArray = np.zeros(0)
+        self.states: FloatArray = np.zeros((0, 4))
+        self._row: dict[str, int] = {}
+        self._width: dict[str, float] = {}
+        self._started = False
+
+    def subscribe_new(self, api: ModuleType) -> None:
+        """Subscribe the persons that departed in this step (all present ones at the first)."""
+        person = api.person
+        new = list(api.simulation.getDepartedPersonIDList())
+        if not self._started:
+            self._started = True
+            new = sorted(set(person.getIDList()) | set(new))
+        for pid in new:
+            person.subscribe(pid, [VAR_POSITION, VAR_SPEED, VAR_ANGLE])
+
+    def read(self, api: ModuleType, t_s: float) -> None:
+        """Read every person at ``t_s`` (once per step at most)."""
+        if t_s <= self.t_read_s:
+            return
+        self.t_read_s = t_s
+        res = api.person.getAllSubscriptionResults()
+        ids = sorted(p for p in res if VAR_POSITION in res[p])
+        rows = [res[p] for p in ids]
+        n = len(ids)
+        xy = np.array([r[VAR_POSITION] for r in rows], dtype=np.float64).reshape(-1, 2)
+        speed = np.fromiter((r[VAR_SPEED] for r in rows), dtype=np.float64, count=n)
+        ang = np.fromiter((r[VAR_ANGLE] for r in rows), dtype=np.float64, count=n)
+        radius = np.full(n, self.r_p_m)
+        if self.scripts:
+            for i, pid in enumerate(ids):
+                script = self.scripts.get(pid)
+                if script is not None:
+                    st = script.state(t_s)
+                    xy[i] = st[0], st[1]
+                    speed[i] = ang[i] = math.nan
+                    if script.radius_m is not None:
+                        radius[i] = script.radius_m
+        self.ids, self.xy, self.speed, self.angle, self.radius = tuple(ids), xy, speed, ang, radius
+        self.heading = yaw_from_sumo_array(ang)
+        self._row = {}
+
+    def update(self, api: ModuleType, t_s: float) -> None:
+        """Read and track every person at ``t_s`` (once per step at most)."""
+        self.read(api, t_s)
+        if t_s <= self.t_s:
+            return
+        self.t_s = t_s
+        self.states = self.tracker.track(
+            t_s, self.ids, self.xy, self.heading, self.speed, self.motion
+        )
+
+    def row(self, pid: str) -> int:
+        """The row of ``pid`` in this step's arrays (KeyError if absent)."""
+        if not self._row:
+            self._row = {p: i for i, p in enumerate(self.ids)}
+        return self._row[pid]
+
+    def motion(self, pid: str) -> tuple[float, float]:
+        """(heading rad, speed m/s) of ``pid`` at its first sighting (script or SUMO, the
+        heading from SUMO's angle as :func:`yaw_from_sumo`)."""
+        script = self.scripts.get(pid)
+        if script is not None:
+            return script.state(self.t_read_s)[2:]
+        i = self.row(pid)
+        return yaw_from_sumo(float(self.angle[i])), float(self.speed[i])
+
+    def near(self, x_m: float, y_m: float, r_m: float) -> npt.NDArray[np.int64]:
+        """Rows of the persons within ``r_m`` of (x, y) (a context subscription's circle)."""
+        if not self.ids:
+            return np.zeros(0, dtype=np.int64)
+        d2 = (self.xy[:, 0] - x_m) ** 2 + (self.xy[:, 1] - y_m) ** 2
+        return np.flatnonzero(d2 <= r_m * r_m)
+
+    def sumo_radius(self, api: ModuleType, rows: npt.NDArray[np.int64]) -> FloatArray:
+        """Half the SUMO width [m] of the persons ``rows`` (their footprint for the SSM)."""
+        out = np.empty(rows.shape[0])
+        for k, i in enumerate(rows.tolist()):
+            pid = self.ids[i]
+            w = self._width.get(pid)
+            if w is None:
+                w = self._width[pid] = float(api.person.getWidth(pid))
+            out[k] = 0.5 * w
+        return out
+
+
 class Observe:
     """The observe stage of one vehicle: its state (front bumper -> CoM, navigational angle ->
-    yaw, ay = v * yaw rate) and every person within ``sense_range_m`` (a one-step context
-    subscription, renewed every step: a lasting one makes SUMO's next step fail once the user
-    removes the vehicle, docs/sumo.md section 4, item 23). Scripted pedestrians are reported at
-    their scripted (true) positions, since SUMO misplaces persons on walking areas. The same
-    subscription carries SUMO's speed and angle of every person: the observation's
-    ``ped_sumo_speed_mps`` / ``ped_sumo_heading_rad`` (NaN for scripted pedestrians, whose
-    SUMO speed is wrong after moveToXY) for the walker tracker (docs/sumo.md section 2.2)."""
+    yaw, ay = v * yaw rate) and every person within its observed radius around the front
+    bumper, taken from the plug-in's :class:`PersonField` (one read of all persons per step,
+    no subscription per vehicle). The same read carries SUMO's speed and angle of every
+    person: the observation's ``ped_sumo_speed_mps`` / ``ped_sumo_heading_rad`` (NaN for
+    scripted pedestrians) for the walker tracker (docs/sumo.md section 2.2)."""
 
-    VAR_SPEED = 0x40
-    """TraCI variable id of a speed (traci.constants.VAR_SPEED)."""
-    VAR_ANGLE = 0x43
-    """TraCI variable id of an angle (traci.constants.VAR_ANGLE)."""
+    VAR_SPEED = VAR_SPEED
+    VAR_ANGLE = VAR_ANGLE
     VAR_LENGTH = 0x44
     VAR_WIDTH = 0x4D
     CMD_GET_VEHICLE_VARIABLE = 0xA4
 
     def __init__(
         self,
+        field: PersonField,
         vehicle_id: str,
         front_m: float,
         sense_range_m: float,
         scripted: ScriptedPedestrians,
-        r_p_m: float,
     ) -> None:
+        self.field = field
         self.vehicle_id = vehicle_id
         self.sensor = EgoSensor(vehicle_id, front_m)
         self.sense_range_m = sense_range_m
-        self.scripts = scripted.scripts
-        self.r_p_m = r_p_m
-        self.radii = {pid: s.radius_m for pid, s in self.scripts.items() if s.radius_m is not None}
+        self.radii = {p: s.radius_m for p, s in scripted.scripts.items() if s.radius_m is not None}
+        self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
+        """The field's rows this step's observation holds."""
         self.range_m: Callable[[EgoState], float] | None = None
         """Observed radius [m] around the front bumper for the vehicle's state (None:
         ``sense_range_m``; :class:`ObserveRange` with ``adaptive_range``)."""
@@ -247,50 +361,28 @@ class Observe:
         """This step's observed radius [m] around the front bumper."""
         return self.sense_range_m if self.range_m is None else self.range_m(ego)
 
+    def _persons(self, api: ModuleType, t_s: float) -> None:
+        self.field.read(api, t_s)
+
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
+        f = self.field
+        self._persons(api, t_s)
         ego = self.sensor.read(api, t_s)
-        vid = self.vehicle_id
-        r_m = self.radius_m(ego)
-        # begin = end = now: answered at once, dropped by SUMO before its next step.
-        var_v, var_a = self.VAR_SPEED, self.VAR_ANGLE
-        api.vehicle.subscribeContext(
-            vid, CMD_GET_PERSON_VARIABLE, r_m, [VAR_POSITION, var_v, var_a], t_s, t_s
-        )
-        ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
-        ids = sorted(ctx)
-        res = [ctx[p] for p in ids]
-        xy = np.array([r[VAR_POSITION] for r in res], dtype=np.float64).reshape(-1, 2)
-        speed = np.array([r[var_v] for r in res], dtype=np.float64)
-        ang = np.array([r[var_a] for r in res], dtype=np.float64)  # navigational degrees
-        radius = np.full(len(ids), self.r_p_m)
-        scripts = self.scripts
-        for i, pid in enumerate(ids) if scripts else ():
-            script = scripts.get(pid)
-            if script is not None:  # at its scripted (true) place; no SUMO kinematics
-                st = script.state(t_s)
-                xy[i] = st[0], st[1]
-                speed[i] = ang[i] = math.nan
-                radius[i] = self.radii.get(pid, self.r_p_m)
-        heading = yaw_from_sumo_array(ang)
-
-        def motion(pid: str) -> tuple[float, float]:
-            script = self.scripts.get(pid)
-            if script is not None:
-                return script.state(t_s)[2:]
-            i = ids.index(pid)  # only at a first sighting
-            return yaw_from_sumo(float(ang[i])), float(speed[i])
-
+        fx, fy = self.sensor.front_xy
+        rows = self.rows = f.near(fx, fy, self.radius_m(ego))
         need = self.vehicles_range_m > 0 and self.vehicles_due(t_s)
         vehicles = self._vehicles(api, t_s) if need else None
         return Observation(
-            t_s, ego, self.sensor.front_xy, tuple(ids), xy, radius, motion, speed, heading,
-            vehicles,
+            t_s, ego, (fx, fy), RowIds(f.ids, rows), f.xy[rows], f.radius[rows], f.motion,
+            f.speed[rows], f.heading[rows], vehicles,
         )  # fmt: skip
 
     def _vehicles(self, api: ModuleType, t_s: float) -> FloatArray:
         """(M, 4, 2) footprint corners [m] of every other vehicle within
         ``vehicles_range_m`` of the front bumper (SUMO: position = front-bumper centre,
-        navigational angle; the vType's length and width)."""
+        navigational angle; the vType's length and width), by a one-step context
+        subscription (begin = end = now: answered at once, dropped by SUMO before its next
+        step, so a vehicle the user removes leaves none behind)."""
         vid = self.vehicle_id
         var = [VAR_POSITION, self.VAR_ANGLE, self.VAR_LENGTH, self.VAR_WIDTH]
         api.vehicle.subscribeContext(
@@ -311,51 +403,17 @@ class Observe:
         return out
 
 
-class PersonSource(Protocol):
-    """Every person of the simulation read once per step for all vehicles, with their tracked
-    states (a fleet's :class:`iwb.sumo.fleet.PersonField`)."""
-
-    ids: tuple[str, ...]
-    xy: FloatArray
-    speed: FloatArray
-    heading: FloatArray
-    radius: FloatArray
-    states: FloatArray
-
-    def update(self, api: ModuleType, t_s: float) -> None:
-        """Read and track every person at ``t_s`` (once per step at most)."""
-        ...
-
-    def near(self, x_m: float, y_m: float, r_m: float) -> npt.NDArray[np.int64]:
-        """Rows of the persons within ``r_m`` of (x, y)."""
-        ...
-
-    def motion(self, pid: str) -> tuple[float, float]:
-        """(heading rad, speed m/s) of ``pid`` at its first sighting."""
-        ...
+PersonSource = PersonField
+"""The shared source of a fleet's truth (:class:`PersonField` with its tracker)."""
 
 
 class SharedObserve(Observe):
-    """The observe stage on a shared :class:`PersonSource`: the vehicle's own state, and the
-    persons of the source within its observed radius (the circle a context subscription
-    would cover); their tracked states go to :class:`SharedPerceive`."""
+    """The observe stage on a shared, tracked :class:`PersonField`: the vehicle's own state,
+    and the persons of the field within its observed radius; their tracked states go to
+    :class:`SharedPerceive`."""
 
-    def __init__(self, source: PersonSource, *args: Any) -> None:
-        super().__init__(*args)
-        self.source = source
-        self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
-
-    def __call__(self, api: ModuleType, t_s: float) -> Observation:
-        src = self.source
-        src.update(api, t_s)
-        ego = self.sensor.read(api, t_s)
-        fx, fy = self.sensor.front_xy
-        rows = self.rows = src.near(fx, fy, self.radius_m(ego))
-        ids = tuple(src.ids[i] for i in rows.tolist())
-        return Observation(
-            t_s, ego, (fx, fy), ids, src.xy[rows], src.radius[rows], src.motion,
-            src.speed[rows], src.heading[rows],
-        )  # fmt: skip
+    def _persons(self, api: ModuleType, t_s: float) -> None:
+        self.field.update(api, t_s)
 
 
 class SharedPerceive:
@@ -365,8 +423,8 @@ class SharedPerceive:
         self.observe = observe
 
     def __call__(self, obs: Observation) -> Percept:
-        states = self.observe.source.states[self.observe.rows]
-        return Percept(list(obs.ped_ids), states, obs.ped_radius_m, True)
+        states = self.observe.field.states[self.observe.rows]
+        return Percept(obs.ped_ids, states, obs.ped_radius_m, True)
 
 
 PerceiveStage = Callable[[Observation], Percept]
@@ -951,10 +1009,13 @@ def build_vehicle(
     perception: Perception | None = None,
     driver: DriverOption | None = None,
     source: PersonSource | None = None,
+    field: PersonField | None = None,
 ) -> EquippedVehicle:
     """The pipeline of one equipped vehicle, chosen once from ``options``, the controller's
-    declared needs and the observation ``source`` (None: the vehicle's own subscription; a
-    shared source serves vehicles whose knowledge is the truth)."""
+    declared needs and the observation ``source`` (None: the vehicle's own tracker; a shared,
+    tracked :class:`PersonField` serves vehicles whose knowledge is the truth). ``field``:
+    the plug-in's person reader the vehicle's own stages observe through (None: ``source``,
+    else a new one, which the caller subscribes, :meth:`PersonField.subscribe_new`)."""
     prof, cfg, sensing = options.profile, options.config, options.spec
     vehicle = EquippedVehicle(vehicle_id, options, controller)
     g = prof.geometry
@@ -964,7 +1025,9 @@ def build_vehicle(
     vp_max = ctrl_cfg.vp_max_mps if isinstance(ctrl_cfg, IWBConfig) else cfg.vp_max_mps
     if sensing is not None:
         controller.assume(sensing)
-    _build_sense(vehicle, scripted, perception, source, vp_max)
+    if field is None:
+        field = source if source is not None else PersonField(scripted, cfg.r_p_m, cfg.vp_max_mps)
+    _build_sense(vehicle, scripted, perception, field, source is not None, vp_max)
     option = options.driver if driver is None else driver
     drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
     rule = None
@@ -989,20 +1052,21 @@ def _build_sense(
     vehicle: EquippedVehicle,
     scripted: ScriptedPedestrians,
     perception: Perception | None,
-    source: PersonSource | None,
+    field: PersonField,
+    shared: bool,
     vp_max_mps: float,
 ) -> None:
     """The observe and perceive stages: the shared source for the truth, else the vehicle's
     own subscription with its perception model or sensing (:mod:`iwb.core.sensing`)."""
     s, vid = vehicle.settings, vehicle.vehicle_id
     sensing = s.spec
-    args = (vid, s.profile.geometry.front_m, s.sense_range_m, scripted, s.config.r_p_m)
+    args = (vid, s.profile.geometry.front_m, s.sense_range_m, scripted)
     truth = perception is None or isinstance(perception, PerfectPerception)
-    if source is not None and truth and (sensing is None or sensing.perfect):
-        shared = SharedObserve(source, *args)
-        vehicle.observe, vehicle.perceive = shared, SharedPerceive(shared)
+    if shared and truth and (sensing is None or sensing.perfect):
+        observe = SharedObserve(field, *args)
+        vehicle.observe, vehicle.perceive = observe, SharedPerceive(observe)
         return
-    vehicle.observe = Observe(*args)
+    vehicle.observe = Observe(field, *args)
     if sensing is None or sensing.perfect:
         vehicle.perceive = Perceive(perception, vp_max_mps=vp_max_mps)
         return

@@ -53,7 +53,7 @@ from iwb.sumo.pipeline import (
     SENSE_RANGE_M,
     DriverOption,
     EquippedVehicle,
-    PersonSource,
+    PersonField,
     PluginOptions,
     SensingOption,
     build_vehicle,
@@ -125,9 +125,11 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
     ("ego removed"), or, with the distracted driver, ``hold_s`` after it stopped ("ego
     stopped"); the pedestrian-blind driver is handed back to SUMO ``hold_s`` after each stop
     and drives on (every activation in ``outcome.activations``). ``notices`` lists what the
-    plug-in changed or worked around (one line each). ``source`` (a shared
-    :class:`~iwb.sumo.pipeline.PersonSource`) and ``hooks`` (:class:`StepHooks`) are what a
-    fleet injects.
+    plug-in changed or worked around (one line each). The plug-in reads every person once
+    per step through lasting person subscriptions (its ``field``, a
+    :class:`~iwb.sumo.pipeline.PersonField`) and each vehicle takes those within its range;
+    ``shared`` (a fleet's) also tracks them once for all vehicles whose knowledge is the truth.
+    ``hooks`` (:class:`StepHooks`) are what a fleet injects.
 
     One plug-in per vehicle (docs/sumo.md section 2.1): equipping a vehicle that another
     plug-in drives in the same simulation is a SumoError until that one is detached
@@ -143,7 +145,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         vehicle_id: str | None,
         options: PluginOptions | None = None,
         *,
-        source: PersonSource | None = None,
+        shared: bool = False,
         hooks: StepHooks | None = None,
         **overrides: Any,
     ) -> None:
@@ -153,7 +155,10 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         self.ts_s = self.settings.config.ts_s
         self.scripted = ScriptedPedestrians(self.settings.scripted)
         self.perception = self.settings.perception
-        self.source = source
+        cfg = self.settings.config
+        self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
+        """Every person, read once per step (lasting person subscriptions)."""
+        self.shared = shared
         self.hooks = hooks
         self.vehicles: dict[str, EquippedVehicle] = {}
         self.errors = traci_exceptions(api)
@@ -264,7 +269,8 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             cruise_mps,
             perception if perception is not None else self.perception,
             driver,
-            self.source,
+            self.field if self.shared else None,
+            self.field,
         )
         if isinstance(controller, str):
             vehicle.controller_name = controller
@@ -421,6 +427,7 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             self._t_attach = t - self.ts_s
         if hooks is not None:
             hooks.on_step_start(self, t)
+        self.field.subscribe_new(api)
         present_list = list(api.vehicle.getIDList())
         present = set(present_list)
         collisions = self._collisions()
