@@ -14,7 +14,7 @@ from iwb.core.decision import Decision, NullController
 from iwb.core.params import ConfigError, IWBConfig, load_profile
 from iwb.core.pedestrians import Leg, PedestrianScript
 from iwb.core.perception import Observation, Occlusion, Perceive, PerfectPerception
-from iwb.core.record import Collision, Recorder
+from iwb.core.record import NEAREST_ULP, Collision, Recorder
 from iwb.core.registry import CONTROLLERS, RunContext, check_name, make_controller
 from iwb.core.state import EgoState
 from iwb.core.units import kmh_to_mps
@@ -100,6 +100,36 @@ def test_recorder_contact_outcome_and_logs() -> None:
     assert rec.log.collisions == [(0.02, "p0", "collision", 3.0)]
     assert len(rec.log.steps) == 2 and len(rec.log.pedestrians) == 2
     assert rec.log.column("decel_cmd_mps2").tolist() == [0.0, 1.5]
+
+
+def test_recorder_finds_the_nearest_as_the_full_measurement() -> None:
+    """Without the pedestrian logs the recorder finds the nearest pedestrian with the compiled
+    kernel, which does not measure those whose bound is beyond it: the step's minimum (to
+    within NEAREST_ULP: another code path), the contact and the contact pedestrian (the first
+    row with the minimum, ties included) are those of the recorder that measures all, on
+    crowds of 8-200 around a turning car, some inside its rectangle, some twice at one place."""
+    rng = np.random.default_rng(26)
+    g = PROFILE.geometry
+    contacts = 0
+    for case in range(300):
+        full = Recorder(g, log_pedestrians=True)
+        fast = Recorder(g, log_pedestrians=False)
+        ego = EgoState(float(rng.uniform(-50, 50)), 3.0, float(rng.uniform(-4, 4)), 5.0)
+        n = int(rng.integers(8, 200))
+        spread = 3.0 if case % 3 == 0 else 30.0
+        pts = np.column_stack([ego.x + rng.normal(0, spread, n), ego.y + rng.normal(0, spread, n)])
+        if case % 4 == 0:
+            pts[n // 2] = pts[0]  # a tie in the minimum
+        for rec in (full, fast):
+            obs = _obs(0.01 * (case + 1), [tuple(p) for p in pts.tolist()], ego=ego)
+            percept = Perceive()(obs)
+            idle = NullController().step(obs.ego, percept.peds)
+            rec.record(obs, percept, idle, 0.0, (), None)
+        a, b = full.outcome, fast.outcome
+        assert (a.contact, a.contact_ped) == (b.contact, b.contact_ped)
+        np.testing.assert_array_max_ulp(a.min_distance_run_m, b.min_distance_run_m, NEAREST_ULP)
+        contacts += a.contact
+    assert 30 < contacts < 270
 
 
 # ----------------------------------------------------------------------------- registry

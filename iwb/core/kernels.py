@@ -511,6 +511,44 @@ def warn_brake(
 
 
 @_jit
+def nearest(
+    x: float,
+    y: float,
+    c: float,
+    s: float,
+    xy: FloatArray,
+    radius: FloatArray,
+    front: float,
+    rear: float,
+    half_w: float,
+) -> tuple[float, int]:
+    """The smallest signed distance [m] between the car (CoM at (x, y), heading cos/sin
+    (c, s), geometry front/rear/half_w) and the discs ``xy`` (N, 2) of ``radius`` (N,), and
+    the first row with it (-1 for none), as geometry.distcarped(..., 0) - radius then argmin.
+    A disc whose lower bound (distance to the rectangle's centre minus its circumradius and
+    the radius) exceeds the smallest distance so far by :data:`SKIP_SLACK_M` is not measured."""
+    half_len = 0.5 * (front + rear)
+    centre = 0.5 * (front - rear)
+    circ = math.hypot(half_len, half_w)
+    cx = x + centre * c
+    cy = y + centre * s
+    best = math.inf
+    j = -1
+    for i in range(xy.shape[0]):
+        r = radius[i]
+        if math.hypot(xy[i, 0] - cx, xy[i, 1] - cy) - circ - r - SKIP_SLACK_M > best:
+            continue
+        dx = xy[i, 0] - x
+        dy = xy[i, 1] - y
+        d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
+        d = (d - 0.0) - r
+        if d < best or j < 0:
+            best = d
+            j = i
+    return best, j
+
+
+@_jit
 def first_bad_pedestrian(peds: FloatArray, vp_limit_mps: float) -> int:
     """Index of the first row with a non-finite value or a speed (column PED_V) outside
     [0, vp_limit_mps], or -1 (the fast path of state.check_pedestrians, whose slow path words

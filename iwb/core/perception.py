@@ -62,6 +62,10 @@ class RowIds(Sequence[str]):
     def __len__(self) -> int:
         return int(self.rows.shape[0])
 
+    def take(self, rows: npt.NDArray[np.int64]) -> RowIds:
+        """The ids of the positions ``rows`` (increasing) of this view."""
+        return RowIds(self.names, self.rows[rows])
+
     @overload
     def __getitem__(self, i: int) -> str: ...
 

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from iwb.core import kernels
 from iwb.core.contacts import ContactTracks
 from iwb.core.decision import Decision
 from iwb.core.geometry import distcarped
@@ -60,6 +61,12 @@ RISK_COLUMNS = ("t_s", "ped_id", "p_collision", "risk_level", "inflation_m", "wa
 """Columns of ``risk.csv`` (the robust IWB's per-pedestrian risk, docs/sensing.md)."""
 
 _EMPTY: FloatArray = np.zeros(0)
+_NEAREST_FROM = 8
+"""From this many observed pedestrians on, the recorder finds the nearest with the compiled
+kernel (:meth:`Recorder._distances`; fewer: numpy, the thesis experiments' one pedestrian)."""
+NEAREST_ULP = 4
+"""The compiled nearest distance and numpy's distcarped: equal to within this many ulps (two
+code paths, libm's and numpy's hypot)."""
 PER_PED_NEAR_M = 10.0
 """Per-pedestrian minimum distances are kept for pedestrians nearer than this [m] (the others
 cost a dictionary update per pedestrian and step and matter for no result)."""
@@ -203,25 +210,19 @@ class Recorder:
         deceleration commanded for the step just ended, the simulator's collisions, the time
         the vehicle came to a stop in this step's command (None: it did not) and the time this
         step's command handed it back to its driver (None: it did not)."""
-        out, ego, t, g = self.outcome, obs.ego, obs.t_s, self.geometry
-        xy = obs.ped_xy
-        if xy.shape[0]:
-            d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0)
-            d_all -= obs.ped_radius_m
-            d_min = float(d_all.min())
-        else:  # nobody in range: no array work
-            d_all, d_min = _EMPTY, math.inf
+        out, ego, t = self.outcome, obs.ego, obs.t_s
+        d_all, d_min, i_min = self._distances(obs)
         contact = d_min <= 0.0
         if contact and not out.contact:
             out.t_contact_s, out.impact_speed_mps = t, ego.v
-            out.contact_ped = obs.ped_ids[int(np.argmin(d_all))]
+            out.contact_ped = obs.ped_ids[i_min]
         for c in collisions:
             self.log.collisions.append((t, c.other_id, c.kind, c.collider_speed_mps))
         if collisions and not math.isfinite(out.t_sumo_collision_s):
             out.t_sumo_collision_s = t
         out.min_distance_run_m = min(out.min_distance_run_m, d_min)
         if self.tracks is not None:
-            self.tracks.update(t, obs.ped_ids, xy)
+            self.tracks.update(t, obs.ped_ids, obs.ped_xy)
         if self.per_pedestrian and d_all.size:
             self._per_pedestrian(obs, d_all)
         if dec.information and not math.isfinite(out.t_information_s):
@@ -268,6 +269,28 @@ class Recorder:
         )
         if self.log_pedestrians and n:
             self._log_pedestrians(obs, percept, dec, d_all)
+
+    def _distances(self, obs: Observation) -> tuple[FloatArray, float, int]:
+        """Each observed pedestrian's distance to the car [m] (``d_all``: all of them with the
+        pedestrian or per-pedestrian log, else none), the smallest and the first row with it.
+        Without those logs and from :data:`_NEAREST_FROM` pedestrians on, the compiled
+        ``kernels.nearest`` finds the smallest without measuring the pedestrians whose bound
+        is beyond it (tests/test_stages.py: the same minimum and row as distcarped's, to
+        within :data:`NEAREST_ULP`)."""
+        xy, ego, g = obs.ped_xy, obs.ego, self.geometry
+        n = xy.shape[0]
+        if not n:  # nobody in range: no array work
+            return _EMPTY, math.inf, -1
+        if self.log_pedestrians or self.per_pedestrian or n < _NEAREST_FROM:
+            d_all = distcarped(ego.x, ego.y, ego.psi, xy[:, 0], xy[:, 1], g, 0.0)
+            d_all -= obs.ped_radius_m
+            i = int(np.argmin(d_all))
+            return d_all, float(d_all[i]), i
+        c, s = float(np.cos(ego.psi)), float(np.sin(ego.psi))  # as distcarped
+        d_min, i = kernels.nearest(
+            ego.x, ego.y, c, s, xy, obs.ped_radius_m, g.front_m, g.rear_m, g.half_width_m
+        )
+        return _EMPTY, float(d_min), int(i)
 
     def _per_pedestrian(self, obs: Observation, d_all: FloatArray) -> None:
         out, mins = self.outcome, self.outcome.min_distance_by_ped_m

@@ -578,7 +578,8 @@ def _subset(percept: Percept, rows: npt.NDArray[np.int64]) -> Percept:
     def pick(a: FloatArray | None) -> FloatArray | None:
         return None if a is None else a[rows]
 
-    ids = [percept.ped_ids[i] for i in rows.tolist()]
+    given = percept.ped_ids
+    ids = given.take(rows) if isinstance(given, RowIds) else [given[i] for i in rows.tolist()]
     return Percept(
         ids, percept.peds[rows], percept.ped_radius_m[rows], False, pick(percept.cov),
         pick(percept.age_s), percept.ego, pick(percept.meas_xy),
