@@ -345,3 +345,32 @@ def test_unequipped_attentive_drivers_lapse_as_their_episodes_say(tmp_path: Path
             inside = any(a < t - 0.011 and t < b - 0.011 for a, b in episodes)
             outside = not any(a - 0.011 <= t <= b + 0.011 for a, b in episodes)
             assert (blind if inside else not blind) if inside or outside else True, (vid, t)
+
+
+def test_quiet_standing_steps_change_no_decision(tmp_path: Path) -> None:
+    """A fleet on the busy intersection (every car equipped, some pedestrian-blind drivers, the
+    fleet study's demand) with and without ``skip_standing``: the same activations at the same
+    times for the same pedestrians, the same vehicles equipped for the same time, while most
+    steps of the cars queuing at the signals are skipped."""
+    from iwb.experiments import fleet as study
+
+    fr = study.FleetRun("intersection", 1, 1.0, 0.0, 70.0)
+    out, quiet = [], []
+    for skip in (True, False):
+        run = study._sumo_run(fr, tmp_path, tmp_path / f"trips{skip}.xml")
+        with Simulation(run) as sim:
+            policy = EquipPolicy(share=1.0, seed=1, blind_share=study.BLIND_SHARE)
+            fleet = FleetPlugin(sim.api, policy, ssm=None, skip_standing=skip)
+            fleet.begin()
+            sim.add_step_listener(fleet)
+            steps = {"quiet": 0}
+            while sim.time_s < fr.t_end_s - 1e-9:
+                sim.step()
+                steps["quiet"] += sum(v.quiet_steps for v in fleet.vehicles.values())
+            fleet.close()
+        quiet.append(steps["quiet"])
+        keys = ("vehicle", "activation_times_s", "triggers", "equipped_s", "end_reason")
+        out.append(sorted(tuple(r[k] for k in keys) for r in fleet.retired))
+    assert out[0] == out[1]
+    assert sum(bool(r[1]) for r in out[0]) >= 2  # activations to compare
+    assert quiet[0] > 1000 and quiet[1] == 0

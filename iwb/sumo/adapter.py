@@ -134,6 +134,12 @@ class EgoDriver:
         driver)."""
         return False
 
+    @property
+    def idle(self) -> bool:
+        """SUMO drives the vehicle and a command without braking changes nothing but the
+        driver's view (never, for this driver: it sets the cruise speed every step)."""
+        return False
+
     def release(self, api: ModuleType, creep_mps: float | None) -> None:
         """Hand the vehicle back to its driver (this one never is: RuntimeError)."""
         raise RuntimeError(f"the distracted driver of '{self.ego_id}' is never handed back")
@@ -366,6 +372,14 @@ class PedestrianBlindDriver(EgoDriver):
     def restart_due(self) -> bool:
         """Stopped and held longer than ``hold_s``: the restart rule may hand the ego back."""
         return self.stopped and self._held > self.hold_steps
+
+    @property
+    def idle(self) -> bool:
+        """SUMO drives (not stopped, not engaged, no creeping cap, the brake released): a
+        command without braking only updates the driver's view of pedestrians."""
+        return not (self.stopped or self.engaged or self.creep_mps is not None) and (
+            self.actuator.decel_mps2 <= 0.0
+        )
 
     def take_over(self, api: ModuleType, v_mps: float) -> str | None:
         """Hand the ego to SUMO's driver, which keeps the vType's decel for its own braking;

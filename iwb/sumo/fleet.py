@@ -274,9 +274,10 @@ FLEET_OPTIONS: dict[str, Any] = {
     "adaptive_range": True,
     "wait_s": math.inf,
     "skip_standstill": True,
+    "skip_standing": True,
 }
 """A fleet's default plug-in options (:class:`iwb.sumo.pipeline.PluginOptions`): no colours,
-no per-pedestrian log, ``adaptive_range`` and ``skip_standstill`` on; every vehicle's driver
+no per-pedestrian log, ``adaptive_range``, ``skip_standstill`` and ``skip_standing`` on; every vehicle's driver
 is SUMO's (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's
 lane changes."""
 
@@ -524,13 +525,12 @@ class FleetPlugin(IWBPlugin):
         contacts while moving (time, person, speed km/h), how its run ended."""
         o = vehicle.outcome
         d = self.departures[vehicle.vehicle_id]
-        t = vehicle.log.column("t_s")
         return {
             "vehicle": vehicle.vehicle_id,
             "vtype": d.vtype,
             "blind": d.blind,
             "t_depart_s": d.t_depart_s,
-            "equipped_s": round(float(t[-1] - t[0]), 2) if t.size else 0.0,
+            "equipped_s": round(vehicle.t_last_s - vehicle.t_first_s, 2) if vehicle.seen else 0.0,
             "end_reason": o.end_reason or "end time",
             "activations": len(o.activations),
             "activation_times_s": " ".join(f"{a.t_onset_s:.2f}" for a in o.activations),

@@ -172,6 +172,14 @@ class PluginOptions:
     """Do not run a controller while its vehicle stands and it is not braking, where it
     cannot trigger (:attr:`iwb.core.decision.Controller.idle_below_mps`; the fleet's default,
     which saves the predictor for cars queuing at signals)."""
+    skip_standing: bool = False
+    """With ``skip_standstill`` and a shared person field (a fleet's default): a vehicle that
+    stands (speed 0) while SUMO drives it (not braking, held or creeping) is only read and
+    its driver's view of pedestrians updated; it is not observed, decided or recorded in
+    that step (its log has no row; :attr:`EquippedVehicle.quiet_steps` counts them). Its
+    decisions are unchanged: a controller that does not run at standstill cannot trigger
+    there, and the shared tracker keeps every person's track. Off with the pedestrian logs,
+    per-pedestrian outcomes or colours, which such steps would miss."""
     creep_mps: float | None = CREEP_MPS
     """The restart rule's creeping speed cap [m/s] (:data:`CREEP_MPS`; None: no creeping,
     a stopped vehicle is held until moving off at full acceleration is clear)."""
@@ -348,6 +356,7 @@ class Observe:
         self.radii = {p: s.radius_m for p, s in scripted.scripts.items() if s.radius_m is not None}
         self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
         """The field's rows this step's observation holds."""
+        self._ego: tuple[float, EgoState] | None = None
         self.range_m: Callable[[EgoState], float] | None = None
         """Observed radius [m] around the front bumper for the vehicle's state (None:
         ``sense_range_m``; :class:`ObserveRange` with ``adaptive_range``)."""
@@ -364,10 +373,16 @@ class Observe:
     def _persons(self, api: ModuleType, t_s: float) -> None:
         self.field.read(api, t_s)
 
+    def read_ego(self, api: ModuleType, t_s: float) -> EgoState:
+        """The vehicle's state at ``t_s`` (read once per step; the observation reuses it)."""
+        if self._ego is None or self._ego[0] != t_s:
+            self._ego = (t_s, self.sensor.read(api, t_s))
+        return self._ego[1]
+
     def __call__(self, api: ModuleType, t_s: float) -> Observation:
         f = self.field
         self._persons(api, t_s)
-        ego = self.sensor.read(api, t_s)
+        ego = self.read_ego(api, t_s)
         fx, fy = self.sensor.front_xy
         rows = self.rows = f.near(fx, fy, self.radius_m(ego))
         need = self.vehicles_range_m > 0 and self.vehicles_due(t_s)
@@ -900,6 +915,12 @@ class Act:
             self._paint(api, dec)
         return driver.stopped and not was_stopped
 
+    def idle(self, api: ModuleType, ego: EgoState) -> None:
+        """A step of a standing vehicle SUMO drives (``driver.idle``, nothing decided): the
+        command without braking, as :meth:`__call__` gives it then."""
+        self._braking_steps = 0
+        self.driver.command(api, False, ego.v, ego.ay)
+
     def _paint(self, api: ModuleType, dec: Decision) -> None:
         if self.driver.stopped:
             state = "stopped"
@@ -939,6 +960,13 @@ class EquippedVehicle:
         self.decide: Decide
         self.act: Act
         self.log_risk = False
+        self.quiet_standing = False
+        """Whether standing steps are skipped (:attr:`PluginOptions.skip_standing`)."""
+        self.quiet_steps = 0
+        """Steps skipped standing (:attr:`PluginOptions.skip_standing`)."""
+        self.t_first_s = math.nan
+        self.t_last_s = math.nan
+        """The first and last time [s] the vehicle stepped with IWB."""
 
     @property
     def outcome(self) -> Outcome:
@@ -980,8 +1008,14 @@ class EquippedVehicle:
                 self.act.restart.accel_mps2 = float(api.vehicle.getAccel(self.vehicle_id))
 
     def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
-        """One step after SUMO's, the vehicle being in the simulation: the five stages."""
+        """One step after SUMO's, the vehicle being in the simulation: the five stages (only
+        the state and the driver's view while it stands quiet, :meth:`_quiet`)."""
         self.first_sight(api)
+        if self.t_first_s != self.t_first_s:
+            self.t_first_s = t_s
+        self.t_last_s = t_s
+        if self.quiet_standing and not collisions and self._quiet(api, t_s):
+            return
         obs = self.observe(api, t_s)
         percept = self.perceive(obs)
         ego = obs.ego if percept.ego is None else percept.ego  # as the system knows it
@@ -999,6 +1033,20 @@ class EquippedVehicle:
         t_stop = self.outcome.t_stop_s
         if not driver.hands_back and t_s >= t_stop + self.settings.hold_s:
             self.finish("ego stopped")
+
+    def _quiet(self, api: ModuleType, t_s: float) -> bool:
+        """Whether this is a quiet standing step, then done (:attr:`PluginOptions.skip_standing`):
+        the vehicle stands, SUMO drives it and its controller holds nothing, so deciding would
+        give the idle decision (:class:`Decide`) and acting the plain command."""
+        act = self.act
+        if not act.driver.idle or self.controller.latched:
+            return False
+        ego = self.observe.read_ego(api, t_s)
+        if ego.v != 0.0 or ego.v > self.decide.idle_mps:
+            return False
+        act.idle(api, ego)
+        self.quiet_steps += 1
+        return True
 
 
 def build_vehicle(
@@ -1043,6 +1091,13 @@ def build_vehicle(
     if rule is not None:
         vehicle.decide.visible = rule.visible
     vehicle.log_risk = options.log_pedestrians
+    vehicle.quiet_standing = (
+        options.skip_standing
+        and source is not None
+        and isinstance(vehicle.observe, SharedObserve)
+        and vehicle.decide.idle_mps >= 0.0
+        and not (options.log_pedestrians or options.per_pedestrian or options.colour)
+    )
     if options.adaptive_range:
         radii = list(vehicle.observe.radii.values())
         vehicle.observe.range_m = ObserveRange(options, controller, vehicle.recorder, radii, rule)
