@@ -174,3 +174,41 @@ def test_bad_sumocfg_is_one_line_config_error(tmp_path: Path) -> None:
     (tmp_path / "r.rou.xml").write_text('<routes><trip id="a" depart="1"/></routes>')
     with pytest.raises(ConfigError, match="has no persons"):
         pick_egos(_write_cfg(tmp_path, "r.rou.xml"), 1)
+
+
+def test_person_field_sees_what_a_vehicle_context_subscription_sees() -> None:
+    """The plug-in's one person read per step (a context subscription around a junction that
+    covers the network) and :meth:`PersonField.near` give every vehicle the persons a context
+    subscription around that vehicle reports (the plug-in's former per-vehicle read), with
+    the same positions, speeds and angles, on SUMO's own generated grid with randomTrips
+    walkers and cars, every second for two minutes of its busiest time."""
+    from iwb.sumo.adapter import CMD_GET_PERSON_VARIABLE, ScriptedPedestrians
+    from iwb.sumo.pipeline import PERSON_VARS, VAR_ANGLE, VAR_SPEED, PersonField
+
+    run = SumoRun(sumocfg=generated.sumocfg_path("grid"), step_length_s=0.1)
+    radius_m, compared, persons = 50.0, 0, 0
+    with Simulation(run) as sim:
+        api = sim.api
+        field = PersonField(ScriptedPedestrians(()), 0.3, 4.0)
+        while sim.time_s < 240.0:
+            sim.step()
+            field.subscribe_new(api)
+            if sim.time_s < 120.0 or round(sim.time_s * 10) % 10:
+                continue
+            field.read(api, sim.time_s)
+            assert set(field.ids) == set(api.person.getIDList())
+            for vid in api.vehicle.getIDList()[:15]:
+                api.vehicle.subscribeContext(
+                    vid, CMD_GET_PERSON_VARIABLE, radius_m, PERSON_VARS, sim.time_s, sim.time_s
+                )
+                ctx = api.vehicle.getContextSubscriptionResults(vid) or {}
+                x, y = api.vehicle.getPosition(vid)
+                rows = field.near(x, y, radius_m)
+                assert [field.ids[i] for i in rows] == sorted(ctx), vid
+                for i in rows.tolist():
+                    r = ctx[field.ids[i]]
+                    assert tuple(field.xy[i]) == tuple(r[0x42])
+                    assert (field.speed[i], field.angle[i]) == (r[VAR_SPEED], r[VAR_ANGLE])
+                compared += 1
+                persons += len(rows)
+    assert compared > 500 and persons > 1000

@@ -277,9 +277,9 @@ FLEET_OPTIONS: dict[str, Any] = {
     "skip_standing": True,
 }
 """A fleet's default plug-in options (:class:`iwb.sumo.pipeline.PluginOptions`): no colours,
-no per-pedestrian log, ``adaptive_range``, ``skip_standstill`` and ``skip_standing`` on; every vehicle's driver
-is SUMO's (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's
-lane changes."""
+no per-pedestrian log, ``adaptive_range``, ``skip_standstill`` and ``skip_standing`` on; every
+vehicle's driver is SUMO's (pedestrian-blind for the policy's blind share, attentive
+otherwise) with SUMO's lane changes."""
 
 
 class LapseClock:

@@ -48,6 +48,7 @@ from iwb.core.sensing import SensedPerceive, SensingSpec, load_sensing
 from iwb.core.state import PED_V, EgoState, FloatArray, StateError, ped_speed_limit
 from iwb.sumo.adapter import (
     ATTENTIVE,
+    CMD_GET_PERSON_VARIABLE,
     VAR_POSITION,
     DriverName,
     EgoDriver,
@@ -63,6 +64,8 @@ from iwb.sumo.path_ahead import PathAheadBuilder
 
 VAR_SPEED, VAR_ANGLE = 0x40, 0x43
 """TraCI variable ids of a speed and an angle (traci.constants)."""
+PERSON_VARS = [VAR_POSITION, VAR_SPEED, VAR_ANGLE]
+"""What the plug-in reads of every person each step."""
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -216,9 +219,9 @@ class PluginOptions:
 
 # ---------------------------------------------------------------------------------- observe
 class PersonField:
-    """Every person of the simulation, read once per step for all of a plug-in's vehicles: a
-    lasting variable subscription per person (position, speed, angle) made as it departs
-    (:meth:`subscribe_new`), one ``getAllSubscriptionResults`` per step (:meth:`read`); with
+    """Every person of the simulation, read once per step for all of a plug-in's vehicles: one
+    lasting context subscription (position, speed, angle) around a junction that covers the
+    whole network (:meth:`subscribe_new`), its results once per step (:meth:`read`); with
     :meth:`update` also one :class:`iwb.core.perception.WalkerTracker` for all (a fleet's
     shared truth, states bounded by ``vp_max_mps``). Scripted pedestrians are placed at their
     scripted (true) positions with their radius and NaN speed and heading (SUMO misplaces
@@ -227,7 +230,8 @@ class PersonField:
     covers). No subscription is tied to a vehicle, so a vehicle the user removes costs
     nothing (a lasting context subscription around it makes SUMO's next step fail, docs/sumo.md
     section 4, item 23); persons removed through TraCI by the user between steps are not
-    supported. The subscriptions replace any the user made on the same persons."""
+    supported. The subscription replaces a person context subscription the user made around
+    the same junction (the network's first)."""
 
     def __init__(self, scripted: ScriptedPedestrians, r_p_m: float, vp_max_mps: float) -> None:
         self.scripts = scripted.scripts
@@ -246,23 +250,53 @@ class PersonField:
         self._row: dict[str, int] = {}
         self._width: dict[str, float] = {}
         self._started = False
+        self._anchor: str | None = None
+        """The junction the persons' context subscription is around (None: per person)."""
 
     def subscribe_new(self, api: ModuleType) -> None:
-        """Subscribe the persons that departed in this step (all present ones at the first)."""
-        person = api.person
-        new = list(api.simulation.getDepartedPersonIDList())
+        """Subscribe, at the first call, every person of the network for good: one context
+        subscription (position, speed, angle) around a junction whose range covers the
+        network's boundary twice over, which SUMO answers with each step (measured on the busy
+        intersection, 300 walkers: SUMO's step +59 %, where one subscription per person costs
+        +136 %). A network without junctions falls back to one subscription per person, made
+        as it departs."""
         if not self._started:
             self._started = True
-            new = sorted(set(person.getIDList()) | set(new))
+            junctions = api.junction.getIDList()
+            if junctions:
+                (x0, y0), (x1, y1) = api.simulation.getNetBoundary()
+                reach_m = 2.0 * math.hypot(x1 - x0, y1 - y0) + 1000.0
+                self._anchor = str(junctions[0])
+                api.junction.subscribeContext(
+                    self._anchor, CMD_GET_PERSON_VARIABLE, reach_m, PERSON_VARS
+                )
+                return
+            new = sorted(
+                set(api.person.getIDList()) | set(api.simulation.getDepartedPersonIDList())
+            )
+        elif self._anchor is not None:
+            return
+        else:
+            new = list(api.simulation.getDepartedPersonIDList())
         for pid in new:
-            person.subscribe(pid, [VAR_POSITION, VAR_SPEED, VAR_ANGLE])
+            api.person.subscribe(pid, PERSON_VARS)
+
+    def _results(self, api: ModuleType) -> dict[str, dict[int, Any]]:
+        """This step's subscription results: person id -> variable id -> value."""
+        if self._anchor is not None:
+            out: dict[str, dict[int, Any]] = api.junction.getContextSubscriptionResults(
+                self._anchor
+            )
+            return out or {}
+        every: dict[str, dict[int, Any]] = api.person.getAllSubscriptionResults()
+        return every
 
     def read(self, api: ModuleType, t_s: float) -> None:
         """Read every person at ``t_s`` (once per step at most)."""
         if t_s <= self.t_read_s:
             return
         self.t_read_s = t_s
-        res = api.person.getAllSubscriptionResults()
+        res = self._results(api)
         ids = sorted(p for p in res if VAR_POSITION in res[p])
         rows = [res[p] for p in ids]
         n = len(ids)
