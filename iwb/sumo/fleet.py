@@ -51,6 +51,7 @@ from iwb.sumo.adapter import (
     EyesOffRoad,
     Lapses,
     PedestrianBlind,
+    VehicleReading,
     ignore_persons,
     person_types,
     yaw_from_sumo_array,
@@ -227,8 +228,11 @@ class SSMObserver:
         present: Sequence[str],
         field: PersonField,
         equipped: Collection[str],
+        readings: Callable[[str], VehicleReading | None] | None = None,
     ) -> None:
-        """One sample: every tracked vehicle in ``present`` with the persons near it."""
+        """One sample: every tracked vehicle in ``present`` with the persons near it
+        (``readings``: this step's vehicle readings, a fleet's one read; None or no reading:
+        SUMO's getters)."""
         self.samples += 1
         veh = api.vehicle
         vids = [v for v in present if v in self.dims]
@@ -238,9 +242,11 @@ class SSMObserver:
         speed = np.empty(n)
         dims = np.array([self.dims[v] for v in vids], dtype=np.float64).reshape(-1, 2)
         for i, vid in enumerate(vids):
-            front[i] = veh.getPosition(vid)
-            ang[i] = veh.getAngle(vid)
-            speed[i] = veh.getSpeed(vid)
+            got = readings(vid) if readings is not None else None
+            if got is None:
+                got = veh.getPosition(vid), veh.getAngle(vid), veh.getSpeed(vid), 0.0
+            front[i], ang[i], speed[i] = got[0], got[1], got[2]
+
         r_m = self.spec.range_m
         if n and field.ids:
             dx = field.xy[None, :, 0] - front[:, None, 0]
@@ -494,7 +500,9 @@ class FleetPlugin(IWBPlugin):
             obs.collisions(t_s, self.collisions_now, set(self.api.person.getIDList()))
         if obs.due(t_s):
             self.field.update(self.api, t_s)
-            obs.sample(self.api, t_s, present, self.field, self.vehicles.keys())
+            vf = self.vehicle_field
+            readings = vf.reading if vf is not None else None
+            obs.sample(self.api, t_s, present, self.field, self.vehicles.keys(), readings)
 
     def _check_equipped_some(self) -> None:
         """A notice when the policy selects vehicles but equipped none of those that departed

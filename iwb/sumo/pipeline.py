@@ -56,6 +56,7 @@ from iwb.sumo.adapter import (
     PedestrianBlind,
     PedestrianBlindDriver,
     ScriptedPedestrians,
+    VehicleReading,
     sumo_footprint,
     yaw_from_sumo,
     yaw_from_sumo_array,
@@ -66,6 +67,9 @@ VAR_SPEED, VAR_ANGLE = 0x40, 0x43
 """TraCI variable ids of a speed and an angle (traci.constants)."""
 PERSON_VARS = [VAR_POSITION, VAR_SPEED, VAR_ANGLE]
 """What the plug-in reads of every person each step."""
+VAR_ACCELERATION, CMD_GET_VEHICLE_VARIABLE = 0x72, 0xA4
+VEHICLE_VARS = [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_ACCELERATION]
+"""What a fleet reads of every vehicle each step (:class:`VehicleField`)."""
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -218,6 +222,55 @@ class PluginOptions:
 
 
 # ---------------------------------------------------------------------------------- observe
+def network_context(
+    api: ModuleType, domain: int, variables: list[int], which: int = 0
+) -> str | None:
+    """Subscribe ``variables`` of every object of ``domain`` (a TraCI context domain) for
+    good, by one context subscription around the network's junction ``which`` (an index into
+    its junction ids) whose range covers the network's boundary twice over; returns that
+    junction (None: the network has no such junction). SUMO merges the results of every
+    context subscription around one object, so each domain gets its own junction.
+    A subscription around a junction outlives every vehicle, so a vehicle the user removes
+    costs nothing (a lasting subscription of, or around, that vehicle makes SUMO's next
+    step fail; measured with libsumo 1.28, docs/sumo.md section 4, item 23)."""
+    junctions = sorted(api.junction.getIDList())
+    if not -len(junctions) <= which < len(junctions):
+        return None
+    (x0, y0), (x1, y1) = api.simulation.getNetBoundary()
+    reach_m = 2.0 * math.hypot(x1 - x0, y1 - y0) + 1000.0
+    anchor = str(junctions[which])
+    api.junction.subscribeContext(anchor, domain, reach_m, variables)
+    return anchor
+
+
+class VehicleField:
+    """Every vehicle's reading (front-bumper position, angle, speed, acceleration) in one
+    read per step, for a fleet's equipped vehicles (their :class:`EgoSensor` source) and its
+    SSM: one lasting context subscription around a junction (:func:`network_context`),
+    answered by SUMO with each step. The values are those of SUMO's getters."""
+
+    def __init__(self) -> None:
+        self._anchor: str | None = None
+        self._started = False
+        self.rows: dict[str, dict[int, Any]] = {}
+
+    def read(self, api: ModuleType) -> None:
+        """This step's readings (subscribes at the first call)."""
+        if not self._started:
+            self._started = True
+            # Its own junction (the persons' is the first): SUMO merges results per junction.
+            self._anchor = network_context(api, CMD_GET_VEHICLE_VARIABLE, VEHICLE_VARS, 1)
+        if self._anchor is not None:
+            self.rows = api.junction.getContextSubscriptionResults(self._anchor) or {}
+
+    def reading(self, vehicle_id: str) -> VehicleReading | None:
+        """``vehicle_id``'s reading this step (None: not in the results)."""
+        r = self.rows.get(vehicle_id)
+        if r is None:
+            return None
+        return r[VAR_POSITION], r[VAR_ANGLE], r[VAR_SPEED], r[VAR_ACCELERATION]
+
+
 class PersonField:
     """Every person of the simulation, read once per step for all of a plug-in's vehicles: one
     lasting context subscription (position, speed, angle) around a junction that covers the
@@ -231,7 +284,7 @@ class PersonField:
     nothing (a lasting context subscription around it makes SUMO's next step fail, docs/sumo.md
     section 4, item 23); persons removed through TraCI by the user between steps are not
     supported. The subscription replaces a person context subscription the user made around
-    the same junction (the network's first)."""
+    the same junction (the network's first by id)."""
 
     def __init__(self, scripted: ScriptedPedestrians, r_p_m: float, vp_max_mps: float) -> None:
         self.scripts = scripted.scripts
@@ -262,14 +315,8 @@ class PersonField:
         as it departs."""
         if not self._started:
             self._started = True
-            junctions = api.junction.getIDList()
-            if junctions:
-                (x0, y0), (x1, y1) = api.simulation.getNetBoundary()
-                reach_m = 2.0 * math.hypot(x1 - x0, y1 - y0) + 1000.0
-                self._anchor = str(junctions[0])
-                api.junction.subscribeContext(
-                    self._anchor, CMD_GET_PERSON_VARIABLE, reach_m, PERSON_VARS
-                )
+            self._anchor = network_context(api, CMD_GET_PERSON_VARIABLE, PERSON_VARS)
+            if self._anchor is not None:
                 return
             new = sorted(
                 set(api.person.getIDList()) | set(api.simulation.getDepartedPersonIDList())
@@ -382,10 +429,11 @@ class Observe:
         front_m: float,
         sense_range_m: float,
         scripted: ScriptedPedestrians,
+        vehicles: VehicleField | None = None,
     ) -> None:
         self.field = field
         self.vehicle_id = vehicle_id
-        self.sensor = EgoSensor(vehicle_id, front_m)
+        self.sensor = EgoSensor(vehicle_id, front_m, vehicles.reading if vehicles else None)
         self.sense_range_m = sense_range_m
         self.radii = {p: s.radius_m for p, s in scripted.scripts.items() if s.radius_m is not None}
         self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
@@ -1093,12 +1141,14 @@ def build_vehicle(
     driver: DriverOption | None = None,
     source: PersonSource | None = None,
     field: PersonField | None = None,
+    vehicles: VehicleField | None = None,
 ) -> EquippedVehicle:
     """The pipeline of one equipped vehicle, chosen once from ``options``, the controller's
     declared needs and the observation ``source`` (None: the vehicle's own tracker; a shared,
     tracked :class:`PersonField` serves vehicles whose knowledge is the truth). ``field``:
     the plug-in's person reader the vehicle's own stages observe through (None: ``source``,
-    else a new one, which the caller subscribes, :meth:`PersonField.subscribe_new`)."""
+    else a new one, which the caller subscribes, :meth:`PersonField.subscribe_new`).
+    ``vehicles``: a fleet's one read of every vehicle (None: the vehicle's own getters)."""
     prof, cfg, sensing = options.profile, options.config, options.spec
     vehicle = EquippedVehicle(vehicle_id, options, controller)
     g = prof.geometry
@@ -1110,7 +1160,7 @@ def build_vehicle(
         controller.assume(sensing)
     if field is None:
         field = source if source is not None else PersonField(scripted, cfg.r_p_m, cfg.vp_max_mps)
-    _build_sense(vehicle, scripted, perception, field, source is not None, vp_max)
+    _build_sense(vehicle, scripted, perception, (field, vehicles), source is not None, vp_max)
     option = options.driver if driver is None else driver
     drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
     rule = None
@@ -1142,7 +1192,7 @@ def _build_sense(
     vehicle: EquippedVehicle,
     scripted: ScriptedPedestrians,
     perception: Perception | None,
-    field: PersonField,
+    fields: tuple[PersonField, VehicleField | None],
     shared: bool,
     vp_max_mps: float,
 ) -> None:
@@ -1150,13 +1200,14 @@ def _build_sense(
     own subscription with its perception model or sensing (:mod:`iwb.core.sensing`)."""
     s, vid = vehicle.settings, vehicle.vehicle_id
     sensing = s.spec
-    args = (vid, s.profile.geometry.front_m, s.sense_range_m, scripted)
+    field, vehicles = fields
+    args = (field, vid, s.profile.geometry.front_m, s.sense_range_m, scripted, vehicles)
     truth = perception is None or isinstance(perception, PerfectPerception)
     if shared and truth and (sensing is None or sensing.perfect):
-        observe = SharedObserve(field, *args)
+        observe = SharedObserve(*args)
         vehicle.observe, vehicle.perceive = observe, SharedPerceive(observe)
         return
-    vehicle.observe = Observe(field, *args)
+    vehicle.observe = Observe(*args)
     if sensing is None or sensing.perfect:
         vehicle.perceive = Perceive(perception, vp_max_mps=vp_max_mps)
         return
