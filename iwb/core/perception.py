@@ -239,6 +239,9 @@ class WalkerTracker:
         self.vp_max_mps = vp_max_mps
         self._row: dict[str, int] = {}
         """Row of each pedestrian seen at the last update in the state arrays below."""
+        self._ids: tuple[str, ...] | None = None
+        """The ids of the last update when given as a tuple (the same ones again: the rows
+        are the same, no lookup)."""
         self._t: FloatArray = np.zeros(0)
         self._x, self._y, self._phi, self._vp = self._t, self._t, self._t, self._t
         self.jumps = 0
@@ -277,7 +280,11 @@ class WalkerTracker:
         bit-identical)."""
         n = len(ids)
         row = self._row
-        prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
+        same = isinstance(ids, tuple) and ids == self._ids  # the same pedestrians as last time
+        if same:
+            prev = np.arange(n, dtype=np.int64)
+        else:
+            prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
         known = prev >= 0
         j = np.where(known, prev, 0)
         if self._t.shape[0] == 0:
@@ -309,7 +316,9 @@ class WalkerTracker:
             if kin[i] and f_vp > self.vp_max_mps:
                 f_vp = self.vp_max_mps
             phi[i], vp[i] = f_phi, f_vp
-        self._row = {p: i for i, p in enumerate(ids)}
+        if not same:
+            self._row = {p: i for i, p in enumerate(ids)}
+            self._ids = ids if isinstance(ids, tuple) else None
         self._t = np.full(n, t_s)
         self._x, self._y = np.array(x), np.array(y)
         self._phi, self._vp = phi, vp

@@ -344,7 +344,11 @@ class PersonField:
             return
         self.t_read_s = t_s
         res = self._results(api)
-        ids = sorted(p for p in res if VAR_POSITION in res[p])
+        ids = (
+            sorted(res)
+            if self._anchor is not None
+            else sorted(p for p in res if VAR_POSITION in res[p])
+        )
         rows = [res[p] for p in ids]
         n = len(ids)
         xy = np.array([r[VAR_POSITION] for r in rows], dtype=np.float64).reshape(-1, 2)
