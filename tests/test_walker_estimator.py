@@ -276,3 +276,37 @@ def test_adaptive_range_sees_fewer_walkers_and_decides_the_same() -> None:
     assert on_adapt == on_full
     assert onsets_adapt == onsets_full
     assert n_adapt < 0.7 * n_full
+
+
+def test_compiled_tracker_matches_the_numpy_tracker() -> None:
+    """The walker tracker's compiled update (kernels.track_walkers) and its numpy path on the
+    same sightings: 300 steps of 40 pedestrians appearing, leaving and coming back, walking,
+    standing, jumping (up to 3.5 m in a step, as SUMO's walkers at walking areas) and
+    scripted ones (NaN simulator speed): the same jumps, the same states to within 4 ulps
+    (two code paths: libm's and numpy's hypot and arctan2)."""
+    rng = np.random.default_rng(26)
+    fast, slow = WalkerTracker(4.0, compiled=True), WalkerTracker(4.0, compiled=False)
+    assert fast.compiled and not slow.compiled
+    n = 40
+    xy = rng.uniform(-50, 50, (n, 2))
+    heading = rng.uniform(-np.pi, np.pi, n)
+    speed = rng.uniform(0.0, 2.0, n)
+    speed[::7] = np.nan  # scripted: exact positions
+    speed[::5] = 0.0  # standing
+    checked = 0
+    for k in range(1, 301):
+        t = 0.01 * k
+        step = (
+            0.01
+            * np.nan_to_num(speed)[:, None]
+            * np.column_stack([np.cos(heading), np.sin(heading)])
+        )
+        xy = xy + step + (rng.random((n, 1)) < 0.01) * rng.uniform(-3.5, 3.5, (n, 2))
+        seen = np.flatnonzero(rng.random(n) < 0.9)
+        ids = [f"p{i:02d}" for i in seen]
+        first = {p: (0.5, 1.2) for p in ids}
+        a = fast.track(t, ids, xy[seen], heading[seen], speed[seen], first.get)
+        b = slow.track(t, ids, xy[seen], heading[seen], speed[seen], first.get)
+        np.testing.assert_array_max_ulp(a, b, 4)
+        checked += len(ids)
+    assert fast.jumps == slow.jumps > 0 and checked > 10_000

@@ -549,6 +549,53 @@ def nearest(
 
 
 @_jit
+def track_walkers(
+    t_s: float,
+    xy: FloatArray,
+    heading: FloatArray,
+    speed: FloatArray,
+    prev: Any,
+    last: FloatArray,
+    bound_args: tuple[float, float, float, float, float],
+    out_phi: Any,
+    out_vp: Any,
+) -> int:
+    """The walker tracker's update of the pedestrians seen before (``prev[i]`` >= 0: their row
+    in ``last`` (M, 5) = [t, x, y, phi, vp] of the previous update, seen earlier than
+    ``t_s``), as perception.WalkerTracker.track's numpy path: the displacement speed since
+    the last sighting; the heading of the displacement (kept below ``moved_eps`` m), or for a
+    walker with a simulator speed (not NaN) the simulator's ``heading`` when the displacement
+    speed is within the walker bound min(hypot(factor v, stripe) + tol, vp_max), else a
+    position jump that keeps the last heading with the last speed capped to the bound.
+    ``bound_args`` = (vp_max, moved_eps, factor, stripe, tol). Writes ``out_phi`` /
+    ``out_vp`` for those rows (the others are left alone) and returns the jumps."""
+    vp_max, moved_eps, factor, stripe, tol = bound_args
+    jumps = 0
+    for i in range(xy.shape[0]):
+        j = prev[i]
+        if j < 0 or not t_s > last[j, 0]:
+            continue
+        dx = xy[i, 0] - last[j, 1]
+        dy = xy[i, 1] - last[j, 2]
+        dist = math.hypot(dx, dy)
+        d_speed = dist / (t_s - last[j, 0])
+        phi = math.atan2(dy, dx) if dist > moved_eps else last[j, 3]
+        vp = d_speed
+        v = speed[i]
+        if v == v:  # a simulator-driven walker
+            bound = min(math.hypot(factor * v, stripe) + tol, vp_max)
+            if d_speed <= bound:
+                phi = heading[i]
+            else:
+                phi = last[j, 3]
+                vp = min(last[j, 4], bound)
+                jumps += 1
+        out_phi[i] = phi
+        out_vp[i] = vp
+    return jumps
+
+
+@_jit
 def first_bad_pedestrian(peds: FloatArray, vp_limit_mps: float) -> int:
     """Index of the first row with a non-finite value or a speed (column PED_V) outside
     [0, vp_limit_mps], or -1 (the fast path of state.check_pedestrians, whose slow path words

@@ -20,6 +20,7 @@ from typing import Protocol, overload
 import numpy as np
 import numpy.typing as npt
 
+from iwb.core import kernels
 from iwb.core.params import IWBConfig
 from iwb.core.state import EgoState, FloatArray
 
@@ -235,8 +236,11 @@ class WalkerTracker:
       ``vp_max_mps``. So no walker state is ever above ``vp_max_mps``.
     """
 
-    def __init__(self, vp_max_mps: float = DEFAULT_VP_MAX_MPS) -> None:
+    def __init__(self, vp_max_mps: float = DEFAULT_VP_MAX_MPS, compiled: bool = True) -> None:
         self.vp_max_mps = vp_max_mps
+        self.compiled = compiled and kernels.HAVE_NUMBA
+        """Update with the compiled kernel (kernels.track_walkers; numpy's path otherwise:
+        the same operations, within a few ulps, tests/test_walker_estimator.py)."""
         self._row: dict[str, int] = {}
         """Row of each pedestrian seen at the last update in the state arrays below."""
         self._ids: tuple[str, ...] | None = None
@@ -295,7 +299,19 @@ class WalkerTracker:
         kin = sumo_speed_mps == sumo_speed_mps  # not NaN: a simulator-driven walker
         phi = np.zeros(n)
         vp = np.zeros(n)
-        if known.any():
+        if self.compiled and self._t.shape[0]:
+            last = np.column_stack([self._t, self._x, self._y, self._phi, self._vp])
+            args = (
+                self.vp_max_mps,
+                MOVED_EPS_M,
+                PATH_SPEED_FACTOR,
+                STRIPE_SPEED_MPS,
+                SPEED_TOL_MPS,
+            )
+            self.jumps += kernels.track_walkers(
+                t_s, xy, sumo_heading_rad, sumo_speed_mps, prev, last, args, phi, vp
+            )
+        elif known.any():
             pt, px, py = self._t[j], self._x[j], self._y[j]
             pphi, pvp = self._phi[j], self._vp[j]
             with np.errstate(divide="ignore", invalid="ignore"):

@@ -1,0 +1,330 @@
+"""``make bench`` part "scaling": the plug-in's cost per SUMO step beside bare SUMO.
+
+Every row is one pair of simulations of the same scene, one bare (no plug-in) and one with
+IWB, run at the same time, one per core, from a common start (a barrier after the warm-up),
+each timing its own CPU (``time.process_time``) over the same simulated window: the ratio of
+the two is measured side by side, so a machine that slows down for everyone (a shared host)
+slows both. Each row also records the machine (CPU model, cores) and its 1-minute load before
+the pair started.
+
+Scenes:
+
+- ``pedestrians``: one car (IWB, attentive driver) driving at 5 m/s on the straight net with
+  N walkers (10-800) on the sidewalks within reach of its 150 m range; the row gives the
+  median number in range.
+- ``vehicles``: M cars (1-50, all equipped: a fleet) on the straight net with 100 walkers.
+- ``one car``: one equipped car on SUMO's Braunschweig scenario (15:02:30-15:03) and on the
+  busy intersection (turning left through its walkers).
+- ``fleet``: the fleet study's demand, the intersection with every car equipped
+  (0:01:40-0:02:10) and Braunschweig with 25 % (15:02:30-15:03:30), SSM off.
+
+Writes ``results/bench/scaling.csv``. Not a test: figures vary by machine.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import multiprocessing as mp
+import os
+import platform
+import statistics
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from iwb.core.record import STEP_COLUMNS
+from iwb.sumo import nets
+from iwb.sumo.backend import Simulation, SumoRun
+from iwb.tables import Table, schema
+
+PEDESTRIANS = (10, 25, 50, 100, 200, 400, 800)
+"""Walkers within range of the one car (the ``pedestrians`` rows)."""
+VEHICLES = (1, 5, 10, 20, 35, 50)
+"""Equipped cars (the ``vehicles`` rows)."""
+N_PEDS = STEP_COLUMNS.index("n_peds")
+"""Column of the observed walkers in a run log's step rows (iwb.core.record)."""
+WINDOW_S = 5.0
+"""Simulated seconds timed in the synthetic scenes (after a 2 s warm-up)."""
+
+SCALING_TABLE = Table(
+    "scaling.csv",
+    schema(
+        "scene:str n:int label:str in_range:float equipped:float bare_ms:float iwb_ms:float "
+        "ratio:float overhead_pct:float steps:int load_1min:float cpu:str cores:int"
+    ),
+)
+"""One row per pair: CPU ms per SUMO step bare and with IWB, their ratio (the overhead in %
+is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    """One pair's scene: ``kind`` (pedestrians, vehicles, one_car, fleet), its size ``n``
+    and, for the networks, which (``net``) and the equipped share."""
+
+    kind: str
+    n: int
+    net: str = "straight"
+    share: float = 1.0
+    label: str = ""
+
+
+def _in_range(plugin: Any) -> Callable[[], tuple[float, float]]:
+    """The probe of a one-car plug-in: the walkers its car observed at the last step."""
+
+    def probe() -> tuple[float, float]:
+        steps = plugin.ego.log.steps
+        return (float(steps[-1][N_PEDS]) if steps else math.nan), 1.0
+
+    return probe
+
+
+def _walkers(api: Any, n: int, rng: np.random.Generator) -> None:
+    """``n`` walkers on the straight net's sidewalks within 200 m west of its middle
+    (positions uniform, half walking east, half west; SUMO's default pedestrian)."""
+    for i in range(n):
+        east = i % 2 == 0
+        edges = ["WM", "ME"] if east else ["MW"]
+        pos = float(rng.uniform(100.0, 298.0)) if east else float(rng.uniform(0.0, 200.0))
+        pid = f"w{i}"
+        api.person.add(pid, edges[0], pos, depart=-3)  # -3: now
+        api.person.appendWalkingStage(pid, edges, arrivalPos=-1)
+
+
+def _cars(api: Any, m: int) -> None:
+    """``m`` cars at 5 m/s, 15 m apart, both directions of the straight net (the first
+    eastbound 150 m into the west arm, the walkers ahead of it)."""
+    api.vehicletype.copy("DEFAULT_VEHTYPE", "bench_car")
+    api.vehicletype.setMaxSpeed("bench_car", 5.0)
+    api.route.add("bench_east", ["WM", "ME"])
+    api.route.add("bench_west", ["EM", "MW"])
+    for i in range(m):
+        east = i % 2 == 0
+        pos = 150.0 - 15.0 * (i // 2) if east else 20.0 + 15.0 * (i // 2)
+        api.vehicle.add(
+            f"car{i}",
+            "bench_east" if east else "bench_west",
+            typeID="bench_car",
+            departPos=str(pos),
+            departSpeed="5",
+            departLane="1",
+        )
+
+
+def _synthetic(scene: Scene, iwb: bool) -> tuple[Simulation, Callable[[], tuple[float, float]]]:
+    """The straight net with walkers and cars; the plug-in (one car or a fleet) with ``iwb``.
+    Returns the simulation and a probe of (walkers in range of car0, equipped cars)."""
+    from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+    from iwb.sumo.plugin import attach
+
+    rng = np.random.default_rng(scene.n)
+    sim = Simulation(SumoRun(net=nets.net_path("straight"), seed=1)).__enter__()
+    api = sim.api
+    walkers = scene.n if scene.kind == "pedestrians" else 100
+    _walkers(api, walkers, rng)
+    _cars(api, 1 if scene.kind == "pedestrians" else scene.n)
+    sim.step()
+    probe: Callable[[], tuple[float, float]] = lambda: (math.nan, 0.0)  # noqa: E731
+    if iwb and scene.kind == "pedestrians":
+        plugin = attach(sim, "car0", driver="attentive", log_pedestrians=False, colour=False)
+        probe = _in_range(plugin)
+    elif iwb:
+        fleet = FleetPlugin(api, EquipPolicy(share=1.0, vclasses=None), ssm=None)
+        fleet.begin()
+        sim.add_step_listener(fleet)
+        probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
+    return sim, probe
+
+
+Probe = Callable[[], tuple[float, float]]
+"""(walkers in range of the equipped car, equipped cars) at the moment."""
+
+
+def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, float, float]:
+    """A network scene: (simulation, probe, start of the timed window s, its end s)."""
+    from iwb.experiments import fleet as study
+    from iwb.sumo.fleet import EquipPolicy, FleetPlugin
+    from iwb.sumo.plugin import attach
+
+    if scene.net == "intersection" and scene.kind == "one_car":
+        from iwb.sumo.demand import write_intersection_walkers
+
+        walkers = write_intersection_walkers(tmp / "w.rou.xml", period_s=2.0)
+        sim = Simulation(SumoRun(net=nets.net_path("intersection"), routes=[walkers])).__enter__()
+        while sim.time_s < 20.0:
+            sim.step()
+        sim.api.route.add("ego_route", ["WC", "CN"])
+        sim.api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
+        sim.step()
+        probe: Callable[[], tuple[float, float]] = lambda: (math.nan, 0.0)  # noqa: E731
+        if iwb:
+            plugin = attach(sim, "ego", log_pedestrians=False, colour=False)
+            probe = _in_range(plugin)
+        return sim, probe, 21.0, 31.0
+    if scene.net == "intersection":
+        fr = study.FleetRun("intersection", 1, scene.share, 0.0, 130.0)
+        t0 = 100.0
+    else:
+        end = 54180.0 if scene.kind == "one_car" else 54210.0
+        fr = study.FleetRun("braunschweig", 1, scene.share, 54000.0, end)
+        t0 = 54150.0
+    sim = Simulation(study._sumo_run(fr, tmp, tmp / "trips.xml")).__enter__()
+    probe = lambda: (math.nan, 0.0)  # noqa: E731
+    if iwb and scene.kind == "fleet":
+        policy = EquipPolicy(share=scene.share, seed=1, blind_share=study.BLIND_SHARE)
+        fleet = FleetPlugin(sim.api, policy, ssm=None)
+        fleet.begin()
+        sim.add_step_listener(fleet)
+        probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
+    elif scene.kind == "one_car":
+        ego = _newest_car(sim, t0)
+        if iwb:
+            plugin = attach(sim, ego, driver="attentive", log_pedestrians=False, colour=False)
+            probe = _in_range(plugin)
+    return sim, probe, t0, fr.t_end_s
+
+
+def _newest_car(sim: Simulation, t0_s: float) -> str:
+    """Step to ``t0_s``; the last passenger car that departed in the 10 s before (the same
+    car bare and with IWB: SUMO is deterministic)."""
+    api = sim.api
+    last = ""
+    while sim.time_s < t0_s - 1e-9:
+        sim.step()
+        if sim.time_s >= t0_s - 10.0:
+            for vid in api.simulation.getDepartedIDList():
+                if api.vehicle.getVehicleClass(vid) == "passenger":
+                    last = str(vid)
+    if not last:
+        raise RuntimeError(f"no passenger car departed in the 10 s before {t0_s:g} s")
+    return last
+
+
+def _measure(scene: Scene, iwb: bool, barrier: Any, out: Any) -> None:
+    """One side of a pair, in its own process: build, warm up, wait for the other side, time
+    the window (CPU), put (ms per step, steps, median in range, mean equipped) on ``out``."""
+    logging.getLogger("iwb").setLevel(logging.ERROR)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            if scene.kind in ("pedestrians", "vehicles"):
+                sim, probe = _synthetic(scene, iwb)
+                while sim.time_s < 2.0 - 1e-9:
+                    sim.step()
+                t0, t1 = sim.time_s, 2.0 + WINDOW_S
+            else:
+                sim, probe, t0, t1 = _network(scene, iwb, Path(tmp))
+                while sim.time_s < t0 - 1e-9:
+                    sim.step()
+            barrier.wait()
+            in_range: list[float] = []
+            equipped: list[float] = []
+            steps = 0
+            cpu = 0.0
+            while sim.time_s < t1 - 1e-9:
+                c0 = time.process_time()
+                sim.step()
+                cpu += time.process_time() - c0
+                steps += 1
+                if steps % 10 == 0:
+                    r, e = probe()
+                    in_range.append(r)
+                    equipped.append(e)
+            sim.__exit__(None, None, None)
+        med = statistics.median(in_range) if in_range else math.nan
+        out.put((iwb, 1e3 * cpu / max(steps, 1), steps, med, float(np.mean(equipped or [0.0]))))
+    except BaseException as exc:  # the parent reports it
+        barrier.abort()
+        out.put((iwb, math.nan, 0, math.nan, math.nan, repr(exc)))
+
+
+def _machine() -> tuple[str, int]:
+    cpu = platform.processor() or "?"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return cpu, os.cpu_count() or 1
+
+
+def pair(scene: Scene) -> dict[str, Any]:
+    """Run ``scene`` bare and with IWB at the same time (one process each); the row."""
+    ctx = mp.get_context("spawn")
+    barrier = ctx.Barrier(2)
+    out = ctx.Queue()
+    load = os.getloadavg()[0]
+    procs = [ctx.Process(target=_measure, args=(scene, iwb, barrier, out)) for iwb in (False, True)]
+    for p in procs:
+        p.start()
+    got = {}
+    for _ in procs:
+        res = out.get()
+        if len(res) > 5:
+            raise RuntimeError(f"bench scene {scene}: {res[5]}")
+        got[res[0]] = res
+    for p in procs:
+        p.join()
+    bare, iwb = got[False], got[True]
+    cpu, cores = _machine()
+    ratio = iwb[1] / bare[1]
+    return {
+        "scene": scene.kind,
+        "n": scene.n,
+        "label": scene.label or f"{scene.kind} {scene.n}",
+        "in_range": iwb[3],
+        "equipped": iwb[4],
+        "bare_ms": bare[1],
+        "iwb_ms": iwb[1],
+        "ratio": ratio,
+        "overhead_pct": 100.0 * (ratio - 1.0),
+        "steps": iwb[2],
+        "load_1min": load,
+        "cpu": cpu,
+        "cores": cores,
+    }
+
+
+def scenes() -> list[Scene]:
+    """Every pair of the table, in its order."""
+    out = [Scene("pedestrians", n) for n in PEDESTRIANS]
+    out += [Scene("vehicles", m) for m in VEHICLES]
+    out += [
+        Scene("one_car", 1, "braunschweig", 0.0, "one car, Braunschweig"),
+        Scene("one_car", 1, "intersection", 0.0, "one car, busy intersection"),
+        Scene("fleet", 25, "braunschweig", 0.25, "fleet 25 %, Braunschweig"),
+        Scene("fleet", 100, "intersection", 1.0, "fleet 100 %, intersection"),
+    ]
+    return out
+
+
+def run(out_dir: Path = Path("results/bench"), only: str | None = None) -> list[dict[str, Any]]:
+    """Every pair (or those of scene kind ``only``), printed as they finish; the table."""
+    rows = []
+    for scene in scenes():
+        if only is not None and scene.kind != only:
+            continue
+        t0 = time.perf_counter()
+        row = pair(scene)
+        rows.append(row)
+        print(
+            f"{row['label']:32s} bare {row['bare_ms']:7.3f} ms  iwb {row['iwb_ms']:7.3f} ms  "
+            f"x{row['ratio']:5.2f}  in range {row['in_range']:6.1f}  equipped "
+            f"{row['equipped']:5.1f}  load {row['load_1min']:.2f}  "
+            f"({time.perf_counter() - t0:.0f} s)",
+            flush=True,
+        )
+    if only is None:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        cols = list(SCALING_TABLE.columns)
+        frame = pd.DataFrame(rows, columns=cols)
+        frame.to_csv(out_dir / SCALING_TABLE.name, index=False, float_format="%.4g")
+    return rows
