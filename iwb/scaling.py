@@ -50,6 +50,9 @@ VEHICLES = (1, 5, 10, 20, 35, 50)
 """Equipped cars (the ``vehicles`` rows)."""
 N_PEDS = STEP_COLUMNS.index("n_peds")
 """Column of the observed walkers in a run log's step rows (iwb.core.record)."""
+WARM_S = 5.0
+"""Seconds an equipped car of a network scene runs before the timed window (the kernels'
+first calls, the sound regions of its speeds)."""
 WINDOW_S = 5.0
 """Simulated seconds timed in the synthetic scenes (after a 2 s warm-up)."""
 
@@ -162,7 +165,7 @@ def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, flo
             sim.step()
         sim.api.route.add("ego_route", ["WC", "CN"])
         sim.api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
-        sim.step()
+        sim.step()  # equipped 1 s before the window (the kernels' first calls)
         probe: Callable[[], tuple[float, float]] = lambda: (math.nan, 0.0)  # noqa: E731
         if iwb:
             plugin = attach(sim, "ego", log_pedestrians=False, colour=False)
@@ -184,7 +187,7 @@ def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, flo
         sim.add_step_listener(fleet)
         probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
     elif scene.kind == "one_car":
-        ego = _newest_car(sim, t0)
+        ego = _newest_car(sim, t0 - WARM_S)  # equipped WARM_S before the window
         if iwb:
             plugin = attach(sim, ego, driver="attentive", log_pedestrians=False, colour=False)
             probe = _in_range(plugin)
