@@ -13,7 +13,10 @@
    of a 100 ms / 0.3 m sensor; collision probability off) beside IWB on the same state, and
    the collision probability per pedestrian and step (512 draws) on a straight and a turning
    prediction, with its largest difference to a 10^4-sample Monte Carlo.
-7. Fleets: wall time per SUMO step of the same simulation bare (no plug-in), with IWB on the
+7. Scaling (``iwb.scaling``, ``--only scaling``): CPU time per SUMO step bare and with IWB,
+   each pair at the same time, vs walkers in range (10-800) and equipped cars (1-50), and
+   one car / a fleet on the intersection and Braunschweig -> ``results/bench/scaling.csv``.
+8. Fleets: wall time per SUMO step of the same simulation bare (no plug-in), with IWB on the
    equipped cars (fleet, SSM off) and with the pedestrian SSM too: the intersection with its
    walker and car flows (about 300 walkers) and every car equipped, and Braunschweig
    (15:02:30-15:05) with 25 % equipped (``--only fleet`` updates these rows alone).
@@ -345,6 +348,7 @@ PARTS: dict[str, Callable[[], list[Row]]] = {
     "imperfect knowledge": lambda: robust(),
     "fleet": fleet_scale,
 }
+"""The parts of bench.csv; the scaling table (iwb.scaling) is the part "scaling"."""
 
 
 BENCH_TABLE = Table(
@@ -360,9 +364,18 @@ def main(argv: list[str] | None = None, out: Path = Path("results/bench/bench.cs
     import argparse
 
     ap = argparse.ArgumentParser(prog="python -m iwb.bench")
-    ap.add_argument("--only", choices=sorted(PARTS), default=None)
+    ap.add_argument("--only", choices=sorted([*PARTS, "scaling"]), default=None)
     args = ap.parse_args(argv)
     nets.build_all()
+    if args.only in (None, "scaling"):
+        from iwb import scaling
+
+        t0 = time.perf_counter()
+        print("-- scaling (pairs bare / IWB at the same time, CPU ms per SUMO step)")
+        scaling.run(out.parent)
+        print(f"-- scaling ({time.perf_counter() - t0:.0f} s)")
+        if args.only == "scaling":
+            return 0
     rows: list[Row] = []
     for name, fn in PARTS.items():
         if args.only is not None and name != args.only:
@@ -547,8 +560,17 @@ def headline_rows(results_dir: Path) -> list[list[str]]:
     )
 
 
+def _scaling_block(results_dir: Path) -> str:
+    from iwb import scaling
+
+    return scaling.readme_block(results_dir)
+
+
 STUDY = Study(
-    "bench", tables=(BENCH_TABLE,), blocks={"bench": readme_block}, headline=headline_rows
+    "bench",
+    tables=(BENCH_TABLE,),
+    blocks={"bench": readme_block, "scaling": _scaling_block},
+    headline=headline_rows,
 )
 """The performance figures."""
 

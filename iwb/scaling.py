@@ -331,3 +331,67 @@ def run(out_dir: Path = Path("results/bench"), only: str | None = None) -> list[
         frame = pd.DataFrame(rows, columns=cols)
         frame.to_csv(out_dir / SCALING_TABLE.name, index=False, float_format="%.4g")
     return rows
+
+
+SCALING_TARGETS = {
+    "one car, Braunschweig": ("ratio", 1.5, "<= 1.5x"),
+    "one car, busy intersection": ("ratio", 3.0, "<= 3x"),
+    "fleet 25 %, Braunschweig": ("overhead_pct", 50.0, "<= +50 %"),
+    "fleet 100 %, intersection": ("overhead_pct", 250.0, "<= +250 %"),
+}
+"""The targets of the network rows: (column, bound, as written)."""
+KNEE_FACTOR = 2.0
+"""A knee: the plug-in's cost per walker in range grows by more than this factor from one
+``pedestrians`` row to the next."""
+
+
+def knee_below(rows: pd.DataFrame, limit: int = 400) -> int | None:
+    """The first ``pedestrians`` row below ``limit`` walkers in range where the plug-in's
+    added cost per walker in range [ms] grows by more than :data:`KNEE_FACTOR` over the
+    previous row's (None: no knee)."""
+    ped = rows[rows.scene == "pedestrians"].sort_values("n")
+    per = ((ped.iwb_ms - ped.bare_ms) / ped.in_range.clip(lower=1.0)).tolist()
+    sizes = ped.n.tolist()
+    for i in range(1, len(per)):
+        if sizes[i] < limit and per[i] > KNEE_FACTOR * max(per[i - 1], 1e-6):
+            return int(sizes[i])
+    return None
+
+
+def readme_block(results_dir: Path) -> str:
+    """The scaling table from ``bench/scaling.csv`` (targets: :data:`SCALING_TARGETS`, no
+    knee below 400 walkers in range)."""
+    from iwb.experiments import markdown as md
+
+    b = "scaling"
+    df = md.read_results(results_dir, "bench/scaling.csv", b, SCALING_TABLE)
+    head = ["scene", "in range", "equipped", "bare SUMO", "with IWB", "ratio", "target", "met"]
+    rows = []
+    for r in df.itertuples():
+        target = SCALING_TARGETS.get(str(r.label))
+        met = ""
+        if target is not None:
+            col, bound, _ = target
+            met = "yes" if float(getattr(r, col)) <= bound else "**no**"
+        rows.append(
+            [
+                str(r.label),
+                "" if r.in_range != r.in_range else f"{r.in_range:.0f}",
+                f"{r.equipped:.0f}",
+                f"{r.bare_ms:.3f} ms",
+                f"{r.iwb_ms:.3f} ms",
+                f"{r.ratio:.2f}x (+{r.overhead_pct:.0f} %)",
+                target[2] if target is not None else "",
+                met,
+            ]
+        )
+    knee = knee_below(df)
+    cpu, cores, load = df.cpu.iloc[0], int(df.cores.iloc[0]), df.load_1min
+    tail = (
+        f"\n\nMachine: {cpu}, {cores} cores; 1-minute load before each pair "
+        f"{load.min():.2f}-{load.max():.2f}. CPU time per SUMO step, each pair bare and with "
+        "IWB at the same time, one per core. Knee (cost per walker in range more than doubling "
+        f"from one row to the next) below 400 walkers in range: "
+        f"{'none' if knee is None else f'at {knee}'}."
+    )
+    return md.md_table(head, rows) + tail

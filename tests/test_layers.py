@@ -13,7 +13,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("iwb.cases",),
     ("iwb.batch",),
     ("iwb.study",),
-    ("iwb.experiments", "iwb.soundness", "iwb.bench", "iwb.verdicts"),
+    ("iwb.experiments", "iwb.soundness", "iwb.bench", "iwb.scaling", "iwb.verdicts"),
     ("iwb.cli", "iwb.native"),
 )
 """Lowest first: a module may import from its own layer and the ones above it in this list."""
