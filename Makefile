@@ -78,10 +78,11 @@ traffic: $(STAMP) nets
 
 ## fleet: penetration study, 0/10/25/50/100 % of the cars equipped on the intersection and
 ## SUMO's Braunschweig scenario, pedestrian SSM of every vehicle -> results/fleet/ (25
-## simulations, about 16 min on 2 cores; reuses unchanged ones, see traffic); FULL=1: the
+## simulations, about 16 min on 2 cores; reuses unchanged ones, see traffic; DASK=1: on a local
+## Dask cluster, each simulation a task); FULL=1: the
 ## Braunschweig hour -> results/fleet/full/ (many hours)
 fleet: $(STAMP) nets
-	$(PY) -m iwb.experiments.fleet $(if $(FULL),--full) --workers $(WORKERS)
+	$(PY) -m iwb.experiments.fleet $(if $(FULL),--full) $(if $(DASK),--dask) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
 ## robustness: imperfect knowledge (onboard sensor latency / noise / rate / detection, V2X),
@@ -111,7 +112,8 @@ margin: $(STAMP) nets
 	$(PY) -m iwb.experiments.margin --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
 
-## bench: performance figures (predictor, closed loop, batch, memory, busy intersection)
+## bench: performance figures (predictor, closed loop, batch, memory, busy intersection) and
+## the scaling table (each pair bare / IWB at the same time, one per core) -> results/bench/
 bench: $(STAMP) nets
 	$(PY) -m iwb.bench
 	$(PY) -m iwb.experiments.readme

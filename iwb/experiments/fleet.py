@@ -23,6 +23,7 @@ something that determines it changed).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import logging
 import math
@@ -584,7 +585,9 @@ def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = 
 @study_main("fleet")
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwb.experiments.fleet [--full] [--int-seeds N] [--int-end S]
-    [--bs-seeds N] [--bs-window BEGIN END] [--workers N] [--scheduler ADDRESS] [--out DIR]``."""
+    [--bs-seeds N] [--bs-window BEGIN END] [--workers N] [--scheduler ADDRESS | --dask]
+    [--out DIR]``: each simulation a task, on a local process pool, an existing Dask
+    scheduler or (``--dask``) a local Dask cluster of ``--workers`` single-threaded workers."""
     import argparse
 
     parser = argparse.ArgumentParser(prog="iwb-fleet", description=__doc__)
@@ -595,6 +598,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--bs-window", type=float, nargs=2, default=None)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--scheduler", default=None, help="Dask scheduler address")
+    parser.add_argument("--dask", action="store_true", help="run on a local Dask cluster")
     parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args(argv)
     base = FULL if args.full else DEFAULT
@@ -608,7 +612,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     named = {DEFAULT: OUT_DIR, FULL: OUT_DIR / "full"}
     out = args.out if args.out is not None else named.get(size, OUT_DIR / "custom")
-    lv, report = run_study_report(out, size=size, workers=args.workers, scheduler=args.scheduler)
+    with contextlib.ExitStack() as stack:
+        scheduler = args.scheduler
+        if args.dask and scheduler is None:
+            from iwb.experiments.doe import dask_cluster
+
+            scheduler = stack.enter_context(dask_cluster(args.workers))
+        lv, report = run_study_report(out, size=size, workers=args.workers, scheduler=scheduler)
     print(summary_markdown(lv, size, report.failed))
     print(report.line())
     return 0
