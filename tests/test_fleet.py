@@ -374,3 +374,17 @@ def test_quiet_standing_steps_change_no_decision(tmp_path: Path) -> None:
     assert out[0] == out[1]
     assert sum(bool(r[1]) for r in out[0]) >= 2  # activations to compare
     assert quiet[0] > 1000 and quiet[1] == 0
+
+
+def test_fleet_study_runs_each_simulation_as_a_task_on_a_local_dask_cluster(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``python -m iwb.experiments.fleet --dask``: the simulations run on a local Dask
+    cluster and give the same tables as the local process pool (the same bytes)."""
+    args = ["--int-seeds", "1", "--int-end", "3", "--bs-seeds", "0", "--workers", "1"]
+    assert study.main([*args, "--out", str(tmp_path / "pool")]) == 0
+    assert study.main([*args, "--dask", "--out", str(tmp_path / "dask")]) == 0
+    out = capsys.readouterr().out
+    assert "reused 0 of 5 simulations" in out and out.count("ran 5") == 2
+    for name in ("sims.csv", "levels.csv"):
+        assert (tmp_path / "dask" / name).read_bytes() == (tmp_path / "pool" / name).read_bytes()
