@@ -302,6 +302,94 @@ BOUND_BLOCK = 16
 
 
 @_jit
+def _coarse_bounds(
+    poses: FloatArray,
+    n: int,
+    peds: FloatArray,
+    cand: Any,
+    centres: FloatArray,
+    reach: tuple[float, float, float],
+) -> Any:
+    """Per candidate, a lower bound of its distance over all ``n`` poses: at every
+    :data:`BOUND_BLOCK`-th pose the distance to the rectangle's centre minus ``reach`` =
+    (circumradius + r_p, the centre's largest step between poses, ts), less what the
+    candidate and the car can close in the rest of the block, less the extra radius."""
+    circ_rp, centre_step, ts = reach
+    extra = peds.shape[1] > 4
+    out = np.empty(cand.shape[0])
+    for ci in range(cand.shape[0]):
+        p = cand[ci]
+        vp = peds[p, PED_V]
+        vx = vp * math.cos(peds[p, PED_PHI])
+        vy = vp * math.sin(peds[p, PED_PHI])
+        drift = (BOUND_BLOCK - 1) * (centre_step + abs(vp) * ts)
+        low = math.inf
+        for i in range(0, n, BOUND_BLOCK):
+            k = poses[i, 0]
+            px = peds[p, PED_X] + vx * k
+            py = peds[p, PED_Y] + vy * k
+            low = min(low, math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ_rp - drift)
+        out[ci] = low - (peds[p, 4] if extra else 0.0)
+    return out
+
+
+@_jit
+def _scan(
+    poses: FloatArray,
+    n: int,
+    ped: FloatArray,
+    body: tuple[float, float, float, float, float],
+    centres: FloatArray,
+    skip_to: tuple[float, float, bool],
+) -> tuple[bool, float, float, int]:
+    """One candidate ``ped`` (x, y, phi, vp[, extra]) against the poses: (hit, minimum
+    distance, its time, distances evaluated), skipping the poses the bound covers while
+    ``skip_to`` = (smallest minimum of the others so far, centre step, skip) allows it
+    (check_bounded)."""
+    front, rear, half_w, r_p, margin = body
+    g_best, centre_step, skip = skip_to
+    half_len = 0.5 * (front + rear)
+    centre = 0.5 * (front - rear)
+    circ = math.hypot(half_len, half_w)
+    extra = ped.shape[0] > 4
+    r_extra = ped[4] if extra else 0.0
+    vx = ped[PED_V] * math.cos(ped[PED_PHI])
+    vy = ped[PED_V] * math.sin(ped[PED_PHI])
+    ts = poses[1, 0] - poses[0, 0] if n > 1 else 0.0
+    rate = centre_step + abs(ped[PED_V]) * ts
+    best, t_best, hit, evaluated, i = math.inf, 0.0, False, 0, 0
+    while i < n:
+        k = poses[i, 0]
+        px = ped[PED_X] + vx * k
+        py = ped[PED_Y] + vy * k
+        if skip:
+            need = max(margin, min(best, g_best))
+            lower = math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ - r_p
+            gap = lower - r_extra - need - SKIP_SLACK_M
+            if gap > 0.0:
+                if rate <= 0.0:
+                    break
+                i += int(gap / rate) + 1
+                continue
+        c = poses[i, 4]
+        s = poses[i, 5]
+        dx = px - poses[i, 1]
+        dy = py - poses[i, 2]
+        d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
+        d -= r_p
+        if extra:
+            d -= r_extra  # as modules.check: (distcarped - r_p) - extra
+        if d < best:
+            best = d
+            t_best = k
+        if not hit and d < margin:
+            hit = True
+        evaluated += 1
+        i += 1
+    return hit, best, t_best, evaluated
+
+
+@_jit
 def check_bounded(
     poses: FloatArray,
     n: int,
@@ -323,90 +411,36 @@ def check_bounded(
     computes, and from one pose to the next it falls by at most ``centre_step`` + vp ts. So a
     pose whose bound exceeds what the check still needs, T = max(margin, min(the candidate's
     minimum so far, the smallest minimum found so far)), is skipped with every next pose the
-    bound still covers; a candidate whose coarse bound over all poses (one bound per
-    :data:`BOUND_BLOCK` poses) exceeds T is skipped whole; and candidates are taken in the
-    order of that coarse bound (a ranking only: ties in the minimum go to the earlier
-    candidate, as in the full scan). Sets, per candidate, ``out_hit`` (exact) and
-    ``out_min`` / ``out_t_min`` (exact for the candidate that holds the smallest minimum; for
-    the others a value not below it); returns the smallest minimum and the first candidate
-    with it, exactly as the full scan (``skip`` False, every pose of every candidate in
-    order) finds them, and how many distances were evaluated."""
-    front, rear, half_w, r_p, margin = body
-    half_len = 0.5 * (front + rear)
-    centre = 0.5 * (front - rear)
-    circ = math.hypot(half_len, half_w)
-    extra = peds.shape[1] > 4
-    ts = poses[1, 0] - poses[0, 0] if n > 1 else 0.0
+    bound still covers; a candidate whose coarse bound over all poses (:func:`_coarse_bounds`)
+    exceeds T is skipped whole; and candidates are taken in the order of that coarse bound (a
+    ranking only: ties in the minimum go to the earlier candidate, as in the full scan). Sets,
+    per candidate, ``out_hit`` (exact) and ``out_min`` / ``out_t_min`` (exact for the
+    candidate that holds the smallest minimum; for the others a value not below it); returns
+    the smallest minimum and the first candidate with it, exactly as the full scan (``skip``
+    False, every pose of every candidate in order) finds them, and how many distances were
+    evaluated."""
     m = cand.shape[0]
     coarse = np.full(m, -math.inf)
     order = np.arange(m)
     if skip and n > 0:
-        for ci in range(m):
-            p = cand[ci]
-            vp = peds[p, PED_V]
-            vx = vp * math.cos(peds[p, PED_PHI])
-            vy = vp * math.sin(peds[p, PED_PHI])
-            reach = (BOUND_BLOCK - 1) * (centre_step + abs(vp) * ts)
-            low = math.inf
-            for i in range(0, n, BOUND_BLOCK):
-                k = poses[i, 0]
-                px = peds[p, PED_X] + vx * k
-                py = peds[p, PED_Y] + vy * k
-                lower = math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ - r_p
-                low = min(low, lower - reach)
-            coarse[ci] = low - (peds[p, 4] if extra else 0.0)
+        front, rear, half_w, r_p, _ = body
+        circ_rp = math.hypot(0.5 * (front + rear), half_w) + r_p
+        ts = poses[1, 0] - poses[0, 0] if n > 1 else 0.0
+        coarse = _coarse_bounds(poses, n, peds, cand, centres, (circ_rp, centre_step, ts))
         order = np.argsort(coarse, kind="mergesort")
-    g_best = math.inf
-    j_best = -1
-    evaluated = 0
+    g_best, j_best, evaluated = math.inf, -1, 0
     for oi in range(m):
         ci = order[oi]
-        p = cand[ci]
         out_hit[ci] = False
         out_min[ci] = math.inf
         out_t_min[ci] = 0.0
-        if skip and coarse[ci] - SKIP_SLACK_M > max(margin, g_best):
+        if skip and coarse[ci] - SKIP_SLACK_M > max(body[4], g_best):
             continue
-        r_extra = peds[p, 4] if extra else 0.0
-        vp = peds[p, PED_V]
-        vx = vp * math.cos(peds[p, PED_PHI])
-        vy = vp * math.sin(peds[p, PED_PHI])
-        rate = centre_step + abs(vp) * ts
-        best = math.inf
-        t_best = 0.0
-        hit = False
-        i = 0
-        while i < n:
-            k = poses[i, 0]
-            px = peds[p, PED_X] + vx * k
-            py = peds[p, PED_Y] + vy * k
-            if skip:
-                need = max(margin, min(best, g_best))
-                lower = math.hypot(px - centres[i, 0], py - centres[i, 1]) - circ - r_p
-                gap = lower - r_extra - need - SKIP_SLACK_M
-                if gap > 0.0:
-                    if rate <= 0.0:
-                        break
-                    i += int(gap / rate) + 1
-                    continue
-            c = poses[i, 4]
-            s = poses[i, 5]
-            dx = px - poses[i, 1]
-            dy = py - poses[i, 2]
-            d = _rect_signed_distance(dx * c + dy * s - centre, dy * c - dx * s, half_len, half_w)
-            d -= r_p
-            if extra:
-                d -= r_extra  # as modules.check: (distcarped - r_p) - extra
-            if d < best:
-                best = d
-                t_best = k
-            if not hit and d < margin:
-                hit = True
-            evaluated += 1
-            i += 1
-        out_hit[ci] = hit
-        out_min[ci] = best
-        out_t_min[ci] = t_best
+        hit, best, t_best, count = _scan(
+            poses, n, peds[cand[ci]], body, centres, (g_best, centre_step, skip)
+        )
+        evaluated += count
+        out_hit[ci], out_min[ci], out_t_min[ci] = hit, best, t_best
         if best < g_best or (best == g_best and j_best >= 0 and ci < j_best):
             g_best = best
             j_best = ci
