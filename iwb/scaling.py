@@ -102,15 +102,19 @@ def _walkers(api: Any, n: int, rng: np.random.Generator) -> None:
 
 
 def _cars(api: Any, m: int) -> None:
-    """``m`` cars at 5 m/s, 15 m apart, both directions of the straight net (the first
-    eastbound 150 m into the west arm, the walkers ahead of it)."""
+    """``m`` cars at 5 m/s, 10 m apart (tau 0.5 s, minGap 1 m: they keep their speed), half
+    eastbound on the west arm towards the middle (the first 250 m into it, the walkers ahead),
+    half westbound away from it (none reaches the arm's end in the window)."""
     api.vehicletype.copy("DEFAULT_VEHTYPE", "bench_car")
     api.vehicletype.setMaxSpeed("bench_car", 5.0)
+    api.vehicletype.setTau("bench_car", 0.5)
+    api.vehicletype.setMinGap("bench_car", 1.0)
     api.route.add("bench_east", ["WM", "ME"])
-    api.route.add("bench_west", ["EM", "MW"])
+    api.route.add("bench_west", ["MW"])
     for i in range(m):
         east = i % 2 == 0
-        pos = 150.0 - 15.0 * (i // 2) if east else 20.0 + 15.0 * (i // 2)
+        j = i // 2
+        pos = 250.0 - 10.0 * j if east else 10.0 + 10.0 * j
         api.vehicle.add(
             f"car{i}",
             "bench_east" if east else "bench_west",
