@@ -64,6 +64,15 @@ class IWBController(Controller):
         else:
             self.info_module = ThesisInformation(profile, self.config)
         self._v_max_mps = profile.limits.v_max_mps
+        self._derived: tuple[float, float, Derived] | None = None
+
+    def _derive(self, ego: EgoState) -> Derived:
+        """:func:`derive` at ``ego``'s speed and lateral acceleration (the last result again
+        when they repeat: decide, reach and range ask for the same step's)."""
+        last = self._derived
+        if last is None or last[0] != ego.v or last[1] != ego.ay:
+            last = self._derived = (ego.v, ego.ay, derive(self.profile, self.config, ego.v, ego.ay))
+        return last[2]
 
     def fit_footprint(self, geometry: Geometry) -> None:
         """Information, Warning and Braking with the vehicle's real footprint from now on
@@ -165,7 +174,7 @@ class IWBController(Controller):
         """Arc length [m] the Warning and Braking predictions can reach this step, an upper
         bound: v t_f + max(ax, 0) t_f^2 / 2 with this step's t_f (the length a ``path`` for
         :meth:`decide` must cover; beyond its end the car is predicted straight)."""
-        t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
+        t_f = self._derive(ego).t_f_s
         return ego.v * t_f + 0.5 * max(ego.ax, 0.0) * t_f * t_f
 
     def observe_range_m(self, ego: EgoState) -> float:
@@ -174,7 +183,7 @@ class IWBController(Controller):
         see only pedestrians Information switched on); inf with the thesis's Information."""
         if not isinstance(self.info_module, SoundInformation):
             return math.inf
-        t_f = derive(self.profile, self.config, ego.v, ego.ay).t_f_s
+        t_f = self._derive(ego).t_f_s
         return self.info_module.extent_m(ego.v, t_f)
 
     def _check(
@@ -199,7 +208,7 @@ class IWBController(Controller):
         :meth:`reach_m` is the length the path must cover."""
         ped_ids = percept.ped_ids
         arr = check_step_inputs(ego, percept.peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
-        d = derive(self.profile, self.config, ego.v, ego.ay)
+        d = self._derive(ego)
         self.latch.clear_if_standing(ego.v)  # thesis 3.3: held until the car stands still
         info_on = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
@@ -216,7 +225,7 @@ class IWBController(Controller):
         )
         if not arr.shape[0] or ego.v <= self.config.standstill_mps:
             return False
-        d = derive(self.profile, self.config, ego.v, ego.ay)
+        d = self._derive(ego)
         info_on = self.info_module.evaluate(ego.x, ego.y, ego.psi, ego.v, arr, d.t_f_s).on
         return self._warn_brake(ego, d, arr, info_on, path)[1][3] is not None
 

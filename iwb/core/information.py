@@ -100,6 +100,8 @@ class SoundInformation:
         self._corner_norm = np.hypot(corners[:, 0], corners[:, 1])  # (4,)
         self._corner_angle = np.arctan2(corners[:, 1], corners[:, 0])  # (4,)
         self._cache: dict[int, _SoundRegion] = {}
+        self._extent: dict[tuple[int, int, int], float] = {}
+        """:meth:`extent_m` by (speed bin, grid points, the region's grid points)."""
         self.use_kernel = config.kernel_enabled
 
     # -- construction -----------------------------------------------------------------------
@@ -184,8 +186,14 @@ class SoundInformation:
         pi / M of its own, so it violates that half-plane once r cos(pi / M) > max_kj bound."""
         n_k = grid_points(t_f_s, self.config.ts_s)
         reg = self.region(v_mps, n_k)
-        top = float(reg.bound[:n_k].max())
-        return max(top, 0.0) / math.cos(math.pi / self.config.sound_directions)
+        key = (int(v_mps // self.config.sound_speed_bin_mps), n_k, reg.n_k)
+        top = self._extent.get(key)
+        if top is None:
+            if len(self._extent) > 4096:
+                self._extent.clear()
+            bound = max(float(reg.bound[:n_k].max()), 0.0)
+            top = self._extent[key] = bound / math.cos(math.pi / self.config.sound_directions)
+        return top
 
     # -- evaluation -------------------------------------------------------------------------
     def evaluate(

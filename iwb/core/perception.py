@@ -241,18 +241,59 @@ class WalkerTracker:
         self.compiled = compiled and kernels.HAVE_NUMBA
         """Update with the compiled kernel (kernels.track_walkers; numpy's path otherwise:
         the same operations, within a few ulps, tests/test_walker_estimator.py)."""
-        self._row: dict[str, int] = {}
-        """Row of each pedestrian seen at the last update in the state arrays below."""
+        self._row_of: dict[Hashable, int] | None = {}
+        """Row of each pedestrian seen at the last update in the state arrays below (built
+        when first needed: :meth:`_rows`)."""
+        self._last: Sequence[Hashable] = ()
+        """The ids of the last update."""
         self._ids: tuple[str, ...] | None = None
         """The ids of the last update when given as a tuple (the same ones again: the rows
         are the same, no lookup)."""
+        self._names: tuple[str, ...] | None = None
+        """The ``names`` of the last update's :class:`RowIds` (None: not a RowIds) and, by
+        row of it, that pedestrian's row in the state arrays (-1: not seen)."""
+        self._name_row: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
         self._t: FloatArray = np.zeros(0)
         self._x, self._y, self._phi, self._vp = self._t, self._t, self._t, self._t
         self.jumps = 0
         """Walker displacements rejected as position jumps so far."""
 
+    def _rows(self) -> dict[Hashable, int]:
+        """The row of each pedestrian of the last update (built once per update, if asked)."""
+        if self._row_of is None:
+            self._row_of = {p: i for i, p in enumerate(self._last)}
+        return self._row_of
+
     def knows(self, pid: Hashable) -> bool:
-        return pid in self._row
+        return pid in self._rows()
+
+    def _previous(self, ids: Sequence[str]) -> tuple[npt.NDArray[np.int64], bool]:
+        """Each pedestrian's row at the last update (-1: not seen then) and whether ``ids``
+        are the last update's (same rows). Ids that are rows of the same names as last time
+        (a :class:`RowIds` of one field read) map without a lookup by name."""
+        n = len(ids)
+        if isinstance(ids, tuple) and ids == self._ids:
+            return np.arange(n, dtype=np.int64), True
+        if isinstance(ids, RowIds) and ids.names is self._names:
+            prev = self._name_row[ids.rows]
+            return prev, bool(n == self._t.shape[0] and (prev == np.arange(n)).all())
+        row = self._rows()
+        return np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n), False
+
+    def _remember(self, ids: Sequence[str], same: bool) -> None:
+        """Keep ``ids`` as the last update's (their rows by name built only when needed)."""
+        if isinstance(ids, RowIds):
+            if ids.names is not self._names:
+                self._names = ids.names
+                self._name_row = np.full(len(ids.names), -1, dtype=np.int64)
+            else:
+                self._name_row[:] = -1
+            self._name_row[ids.rows] = np.arange(len(ids), dtype=np.int64)
+        else:
+            self._names = None
+        if not same:
+            self._last, self._row_of = ids, None
+            self._ids = ids if isinstance(ids, tuple) else None
 
     def update(
         self,
@@ -283,12 +324,7 @@ class WalkerTracker:
         vectorised (numpy's hypot and arctan2: within a few ulps of math's, not always
         bit-identical)."""
         n = len(ids)
-        row = self._row
-        same = isinstance(ids, tuple) and ids == self._ids  # the same pedestrians as last time
-        if same:
-            prev = np.arange(n, dtype=np.int64)
-        else:
-            prev = np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n)
+        prev, same = self._previous(ids)
         known = prev >= 0
         j = np.where(known, prev, 0)
         if self._t.shape[0] == 0:
@@ -332,9 +368,7 @@ class WalkerTracker:
             if kin[i] and f_vp > self.vp_max_mps:
                 f_vp = self.vp_max_mps
             phi[i], vp[i] = f_phi, f_vp
-        if not same:
-            self._row = {p: i for i, p in enumerate(ids)}
-            self._ids = ids if isinstance(ids, tuple) else None
+        self._remember(ids, same)
         self._t = np.full(n, t_s)
         self._x, self._y = np.array(x), np.array(y)
         self._phi, self._vp = phi, vp
@@ -373,12 +407,12 @@ class Perceive:
         radius = obs.ped_radius_m
         if not complete:
             keep = np.flatnonzero(vis)
-            ids = [ids[i] for i in keep.tolist()]
+            ids = ids.take(keep) if isinstance(ids, RowIds) else [ids[i] for i in keep.tolist()]
             xy, speed, heading, radius = xy[keep], speed[keep], heading[keep], radius[keep]
         known = self.perception.velocity_at_first_sight
         motion = obs.ped_motion if known else _no_motion
         peds = self.walkers.track(obs.t_s, ids, xy, heading, speed, motion)
-        return Percept(list(ids), peds, radius, complete)
+        return Percept(ids if isinstance(ids, RowIds) else list(ids), peds, radius, complete)
 
 
 def _no_motion(pid: str) -> None:

@@ -22,7 +22,7 @@ import dataclasses
 import itertools
 import math
 import zlib
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import Literal
@@ -66,11 +66,6 @@ def com_from_front(x_m: float, y_m: float, yaw_rad: float, front_m: float) -> tu
     return x_m - front_m * math.cos(yaw_rad), y_m - front_m * math.sin(yaw_rad)
 
 
-VehicleReading = tuple[tuple[float, float], float, float, float]
-"""A vehicle's front-bumper position [m], navigational angle [deg], speed [m/s] and
-acceleration [m/s^2] as SUMO reports them."""
-
-
 class EgoSensor:
     """Reads the ego's state in the predictor's frame (docs/model.md section 1) every step.
 
@@ -79,30 +74,18 @@ class EgoSensor:
     boundary (up to 40 % of v^2/R at R = 5 m); the median removes such single-step spikes and
     delays a genuine change by one step (0.01 s)."""
 
-    def __init__(
-        self,
-        ego_id: str,
-        front_m: float,
-        source: Callable[[str], VehicleReading | None] | None = None,
-    ) -> None:
+    def __init__(self, ego_id: str, front_m: float) -> None:
         self.ego_id = ego_id
         self.front_m = front_m
-        self.source = source
-        """This step's readings of the vehicles by id (a fleet's one read of all,
-        :class:`iwb.sumo.pipeline.VehicleField`); None, or no reading: SUMO's getters."""
         self._last: tuple[float, float] | None = None  # (time s, yaw rad)
         self._ay_raw: list[float] = []
         self.front_xy: tuple[float, float] = (math.nan, math.nan)
 
     def read(self, api: ModuleType, t_s: float) -> EgoState:
-        got = self.source(self.ego_id) if self.source is not None else None
-        if got is None:
-            veh = api.vehicle
-            fx, fy = veh.getPosition(self.ego_id)
-            angle = veh.getAngle(self.ego_id)
-            v, ax = float(veh.getSpeed(self.ego_id)), float(veh.getAcceleration(self.ego_id))
-        else:
-            (fx, fy), angle, v, ax = got
+        veh, vid = api.vehicle, self.ego_id
+        fx, fy = veh.getPosition(vid)
+        angle = veh.getAngle(vid)
+        v, ax = float(veh.getSpeed(vid)), float(veh.getAcceleration(vid))
         yaw = yaw_from_sumo(angle)
         yaw_rate = 0.0
         if self._last is not None and t_s > self._last[0]:

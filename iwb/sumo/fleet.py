@@ -51,7 +51,6 @@ from iwb.sumo.adapter import (
     EyesOffRoad,
     Lapses,
     PedestrianBlind,
-    VehicleReading,
     ignore_persons,
     person_types,
     yaw_from_sumo_array,
@@ -228,11 +227,10 @@ class SSMObserver:
         present: Sequence[str],
         field: PersonField,
         equipped: Collection[str],
-        readings: Callable[[str], VehicleReading | None] | None = None,
     ) -> None:
-        """One sample: every tracked vehicle in ``present`` with the persons near it
-        (``readings``: this step's vehicle readings, a fleet's one read; None or no reading:
-        SUMO's getters)."""
+        """One sample: every tracked vehicle in ``present`` (SUMO's getters: cheaper than a
+        lasting subscription of every vehicle, which SUMO answers at every step, not only at
+        the samples) with the persons near it."""
         self.samples += 1
         veh = api.vehicle
         vids = [v for v in present if v in self.dims]
@@ -242,10 +240,7 @@ class SSMObserver:
         speed = np.empty(n)
         dims = np.array([self.dims[v] for v in vids], dtype=np.float64).reshape(-1, 2)
         for i, vid in enumerate(vids):
-            got = readings(vid) if readings is not None else None
-            if got is None:
-                got = veh.getPosition(vid), veh.getAngle(vid), veh.getSpeed(vid), 0.0
-            front[i], ang[i], speed[i] = got[0], got[1], got[2]
+            front[i], ang[i], speed[i] = veh.getPosition(vid), veh.getAngle(vid), veh.getSpeed(vid)
 
         r_m = self.spec.range_m
         if n and field.ids:
@@ -500,9 +495,7 @@ class FleetPlugin(IWBPlugin):
             obs.collisions(t_s, self.collisions_now, set(self.api.person.getIDList()))
         if obs.due(t_s):
             self.field.update(self.api, t_s)
-            vf = self.vehicle_field
-            readings = vf.reading if vf is not None else None
-            obs.sample(self.api, t_s, present, self.field, self.vehicles.keys(), readings)
+            obs.sample(self.api, t_s, present, self.field, self.vehicles.keys())
 
     def _check_equipped_some(self) -> None:
         """A notice when the policy selects vehicles but equipped none of those that departed

@@ -24,6 +24,8 @@ import os
 import zlib
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
+from itertools import chain
+from operator import itemgetter
 from types import ModuleType
 from typing import Any, cast
 
@@ -56,7 +58,6 @@ from iwb.sumo.adapter import (
     PedestrianBlind,
     PedestrianBlindDriver,
     ScriptedPedestrians,
-    VehicleReading,
     sumo_footprint,
     yaw_from_sumo,
     yaw_from_sumo_array,
@@ -67,9 +68,7 @@ VAR_SPEED, VAR_ANGLE = 0x40, 0x43
 """TraCI variable ids of a speed and an angle (traci.constants)."""
 PERSON_VARS = [VAR_POSITION, VAR_SPEED, VAR_ANGLE]
 """What the plug-in reads of every person each step."""
-VAR_ACCELERATION, CMD_GET_VEHICLE_VARIABLE = 0x72, 0xA4
-VEHICLE_VARS = [VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_ACCELERATION]
-"""What a fleet reads of every vehicle each step (:class:`VehicleField`)."""
+_POSITION, _SPEED, _ANGLE = itemgetter(VAR_POSITION), itemgetter(VAR_SPEED), itemgetter(VAR_ANGLE)
 
 COLOURS: dict[str, tuple[int, int, int, int]] = {
     "off": (160, 160, 160, 255),
@@ -243,34 +242,6 @@ def network_context(
     return anchor
 
 
-class VehicleField:
-    """Every vehicle's reading (front-bumper position, angle, speed, acceleration) in one
-    read per step, for a fleet's equipped vehicles (their :class:`EgoSensor` source) and its
-    SSM: one lasting context subscription around a junction (:func:`network_context`),
-    answered by SUMO with each step. The values are those of SUMO's getters."""
-
-    def __init__(self) -> None:
-        self._anchor: str | None = None
-        self._started = False
-        self.rows: dict[str, dict[int, Any]] = {}
-
-    def read(self, api: ModuleType) -> None:
-        """This step's readings (subscribes at the first call)."""
-        if not self._started:
-            self._started = True
-            # Its own junction (the persons' is the first): SUMO merges results per junction.
-            self._anchor = network_context(api, CMD_GET_VEHICLE_VARIABLE, VEHICLE_VARS, 1)
-        if self._anchor is not None:
-            self.rows = api.junction.getContextSubscriptionResults(self._anchor) or {}
-
-    def reading(self, vehicle_id: str) -> VehicleReading | None:
-        """``vehicle_id``'s reading this step (None: not in the results)."""
-        r = self.rows.get(vehicle_id)
-        if r is None:
-            return None
-        return r[VAR_POSITION], r[VAR_ANGLE], r[VAR_SPEED], r[VAR_ACCELERATION]
-
-
 class PersonField:
     """Every person of the simulation, read once per step for all of a plug-in's vehicles: one
     lasting context subscription (position, speed, angle) around a junction that covers the
@@ -349,11 +320,11 @@ class PersonField:
             if self._anchor is not None
             else sorted(p for p in res if VAR_POSITION in res[p])
         )
-        rows = [res[p] for p in ids]
+        rows = list(map(res.__getitem__, ids))
         n = len(ids)
-        xy = np.array([r[VAR_POSITION] for r in rows], dtype=np.float64).reshape(-1, 2)
-        speed = np.fromiter((r[VAR_SPEED] for r in rows), dtype=np.float64, count=n)
-        ang = np.fromiter((r[VAR_ANGLE] for r in rows), dtype=np.float64, count=n)
+        xy = np.fromiter(chain.from_iterable(map(_POSITION, rows)), np.float64, 2 * n).reshape(n, 2)
+        speed = np.fromiter(map(_SPEED, rows), dtype=np.float64, count=n)
+        ang = np.fromiter(map(_ANGLE, rows), dtype=np.float64, count=n)
         radius = np.full(n, self.r_p_m)
         if self.scripts:
             for i, pid in enumerate(ids):
@@ -364,7 +335,10 @@ class PersonField:
                     speed[i] = ang[i] = math.nan
                     if script.radius_m is not None:
                         radius[i] = script.radius_m
-        self.ids, self.xy, self.speed, self.angle, self.radius = tuple(ids), xy, speed, ang, radius
+        names = tuple(ids)
+        if names != self.ids:  # the same persons keep the same tuple (trackers map by rows)
+            self.ids = names
+        self.xy, self.speed, self.angle, self.radius = xy, speed, ang, radius
         self.heading = yaw_from_sumo_array(ang)
         self._row = {}
 
@@ -433,11 +407,10 @@ class Observe:
         front_m: float,
         sense_range_m: float,
         scripted: ScriptedPedestrians,
-        vehicles: VehicleField | None = None,
     ) -> None:
         self.field = field
         self.vehicle_id = vehicle_id
-        self.sensor = EgoSensor(vehicle_id, front_m, vehicles.reading if vehicles else None)
+        self.sensor = EgoSensor(vehicle_id, front_m)
         self.sense_range_m = sense_range_m
         self.radii = {p: s.radius_m for p, s in scripted.scripts.items() if s.radius_m is not None}
         self.rows: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
@@ -1145,14 +1118,12 @@ def build_vehicle(
     driver: DriverOption | None = None,
     source: PersonSource | None = None,
     field: PersonField | None = None,
-    vehicles: VehicleField | None = None,
 ) -> EquippedVehicle:
     """The pipeline of one equipped vehicle, chosen once from ``options``, the controller's
     declared needs and the observation ``source`` (None: the vehicle's own tracker; a shared,
     tracked :class:`PersonField` serves vehicles whose knowledge is the truth). ``field``:
     the plug-in's person reader the vehicle's own stages observe through (None: ``source``,
-    else a new one, which the caller subscribes, :meth:`PersonField.subscribe_new`).
-    ``vehicles``: a fleet's one read of every vehicle (None: the vehicle's own getters)."""
+    else a new one, which the caller subscribes, :meth:`PersonField.subscribe_new`)."""
     prof, cfg, sensing = options.profile, options.config, options.spec
     vehicle = EquippedVehicle(vehicle_id, options, controller)
     g = prof.geometry
@@ -1164,7 +1135,7 @@ def build_vehicle(
         controller.assume(sensing)
     if field is None:
         field = source if source is not None else PersonField(scripted, cfg.r_p_m, cfg.vp_max_mps)
-    _build_sense(vehicle, scripted, perception, (field, vehicles), source is not None, vp_max)
+    _build_sense(vehicle, scripted, perception, field, source is not None, vp_max)
     option = options.driver if driver is None else driver
     drv = make_driver(option, vehicle_id, prof, cfg.ts_s, cruise_mps, options.hold_s)
     rule = None
@@ -1196,7 +1167,7 @@ def _build_sense(
     vehicle: EquippedVehicle,
     scripted: ScriptedPedestrians,
     perception: Perception | None,
-    fields: tuple[PersonField, VehicleField | None],
+    field: PersonField,
     shared: bool,
     vp_max_mps: float,
 ) -> None:
@@ -1204,8 +1175,7 @@ def _build_sense(
     own subscription with its perception model or sensing (:mod:`iwb.core.sensing`)."""
     s, vid = vehicle.settings, vehicle.vehicle_id
     sensing = s.spec
-    field, vehicles = fields
-    args = (field, vid, s.profile.geometry.front_m, s.sense_range_m, scripted, vehicles)
+    args = (field, vid, s.profile.geometry.front_m, s.sense_range_m, scripted)
     truth = perception is None or isinstance(perception, PerfectPerception)
     if shared and truth and (sensing is None or sensing.perfect):
         observe = SharedObserve(*args)

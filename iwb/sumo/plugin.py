@@ -56,7 +56,6 @@ from iwb.sumo.pipeline import (
     PersonField,
     PluginOptions,
     SensingOption,
-    VehicleField,
     build_vehicle,
     make_driver,
 )
@@ -160,8 +159,6 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         self.field = PersonField(self.scripted, cfg.r_p_m, cfg.vp_max_mps)
         """Every person, read once per step (lasting person subscriptions)."""
         self.shared = shared
-        self.vehicle_field = VehicleField() if shared else None
-        """With ``shared``: every vehicle read once per step (the equipped ones' states)."""
         self.hooks = hooks
         self.vehicles: dict[str, EquippedVehicle] = {}
         self.errors = traci_exceptions(api)
@@ -274,7 +271,6 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
             driver,
             self.field if self.shared else None,
             self.field,
-            self.vehicle_field,
         )
         if isinstance(controller, str):
             vehicle.controller_name = controller
@@ -432,8 +428,6 @@ class IWBPlugin(StepListener):  # type: ignore[misc]
         if hooks is not None:
             hooks.on_step_start(self, t)
         self.field.subscribe_new(api)
-        if self.vehicle_field is not None:
-            self.vehicle_field.read(api)
         present_list = list(api.vehicle.getIDList())
         present = set(present_list)
         collisions = self._collisions()
