@@ -123,3 +123,35 @@ def test_a_pedestrian_that_triggered_twice_is_checked_as_if_it_walked_off() -> N
     assert rule.wary(105.0) == {"p0"} and rule.wary(114.5) == set()
     rule._wary = rule.wary(105.0)
     assert not rule._clear(API, STANDING, kerb, None)
+
+
+class _Held:
+    """A driver held after its stop (the restart rule's view of it)."""
+
+    restart_due = True
+    creep_mps: float | None = None
+    released: list[float | None]
+
+    def __init__(self) -> None:
+        self.released = []
+
+    def release(self, api: ModuleType, cap: float | None) -> None:
+        self.released.append(cap)
+
+
+def test_a_check_with_the_inputs_of_the_last_one_is_skipped_with_the_same_answer() -> None:
+    """The rule evaluates only when what its answer depends on changed: a car held by a
+    pedestrian standing in front is asked every GO_CHECK_S, evaluated once while nothing
+    moves; the pedestrian steps aside and the next check evaluates and releases the car."""
+    rule, driver = _rule(), _Held()
+    blocked = _percept((G.front_m + 3.0, 0.0, 0.0, 0.0))
+    for k in range(5):
+        rule(API, 10.0 + 0.1 * k, STANDING, blocked, driver)  # type: ignore[arg-type]
+    assert rule.checks == 5 and rule.evaluated == 1 and not driver.released
+    aside = _percept((G.front_m + 3.0, 6.0, 0.0, 0.0))  # 6 m to the left: clear
+    rule(API, 10.5, STANDING, aside, driver)  # type: ignore[arg-type]
+    assert rule.evaluated == 2 and driver.released == [None]
+    # the same check without the skip gives the same answers
+    fresh = _rule()
+    assert not fresh._clear(API, STANDING, blocked, None)
+    assert fresh._clear(API, STANDING, aside, None)

@@ -739,6 +739,10 @@ class RestartRule:
         self._wary: set[Hashable] = set()
         self.checks = 0
         """How often the rule was asked."""
+        self.evaluated = 0
+        """How often it evaluated the moving-off trajectories (asked with inputs other than
+        those of the last check, which found the way not clear: :meth:`_inputs`)."""
+        self._last_inputs: tuple[Any, ...] | None = None
         self._next_s = -math.inf
         self._eps_s = 0.5 * ts_s
         self._tau = np.arange(1, round(GO_HORIZON_S / GO_SAMPLE_S) + 1) * GO_SAMPLE_S
@@ -777,6 +781,11 @@ class RestartRule:
         self._next_s = t_s + GO_CHECK_S - self._eps_s
         self.checks += 1
         self._wary = self.wary(t_s) if self.onsets else set()
+        inputs = self._inputs(api, ego, percept, waiting, driver.creep_mps)
+        if inputs == self._last_inputs:
+            return  # what the answer depends on is as at the last check: still not clear
+        self._last_inputs = inputs
+        self.evaluated += 1
         if self._clear(api, ego, percept, None):
             self._release(api, t_s, ego, percept, driver, None)
         elif (
@@ -785,6 +794,32 @@ class RestartRule:
             and self._clear(api, ego, percept, self.creep_mps)
         ):
             self._release(api, t_s, ego, percept, driver, self.creep_mps)
+
+    def _inputs(
+        self,
+        api: ModuleType,
+        ego: EgoState,
+        percept: Percept,
+        waiting: bool,
+        creep_mps: float | None,
+    ) -> tuple[Any, ...]:
+        """Everything the answer of a check depends on: the car's state, the path ahead (its
+        points), the pedestrians (ids, states, radii, ages), the wary ones and whether the
+        car waits or creeps (the controller, its footprint and the driver's acceleration are
+        fixed once the vehicle is in the simulation). Equal inputs give the same answer, so
+        a check with the inputs of the last one, which found the way not clear, is skipped."""
+        path = self.path(api, self._reach_m(ego, None)[1])  # the longest a check uses
+        age = percept.age_s
+        return (
+            (ego.x, ego.y, ego.psi, ego.v, ego.ax, ego.ay, waiting, creep_mps),
+            None if path is None else path.xy.tobytes(),
+            tuple(percept.ped_ids),
+            percept.peds.tobytes(),
+            percept.ped_radius_m.tobytes(),
+            None if age is None else age.tobytes(),
+            percept.complete,
+            frozenset(self._wary),
+        )
 
     def _release(
         self,
@@ -803,6 +838,7 @@ class RestartRule:
         }
         a = self.accel_mps2
         self.go = GoDecision(t_s, (ego.x, ego.y), ego.v, (0.5 * a, a), cap, accepted)
+        self._last_inputs = None
         driver.release(api, cap)
 
     def _profile(
@@ -819,13 +855,21 @@ class RestartRule:
             s = np.where(tau <= t_top, s, s_top + top * (tau - t_top))
         return s, v, np.where(tau < t_top, a_mps2, 0.0)
 
-    def _clear(self, api: ModuleType, ego: EgoState, percept: Percept, cap: float | None) -> bool:
-        """Whether moving off (up to ``cap``) needs no braking over the horizon."""
-        ctrl, a = self.controller, self.accel_mps2
+    def _reach_m(
+        self, ego: EgoState, cap: float | None
+    ) -> tuple[list[tuple[FloatArray, FloatArray, FloatArray]], float]:
+        """The moving-off profiles (full and half acceleration, up to ``cap``) and the length
+        [m] of path ahead their checks need."""
+        a = self.accel_mps2
         profiles = [self._profile(ego.v, acc, cap) for acc in (a, 0.5 * a)]
         v_end = max(float(p[1][-1]) for p in profiles)
         s_end = max(float(p[0][-1]) for p in profiles)
-        reach = s_end + ctrl.reach_m(EgoState(ego.x, ego.y, ego.psi, v_end, a)) + 2.0
+        top = EgoState(ego.x, ego.y, ego.psi, v_end, a)
+        return profiles, s_end + self.controller.reach_m(top) + 2.0
+
+    def _clear(self, api: ModuleType, ego: EgoState, percept: Percept, cap: float | None) -> bool:
+        """Whether moving off (up to ``cap``) needs no braking over the horizon."""
+        profiles, reach = self._reach_m(ego, cap)
         path = self.path(api, reach)
         if path is None:
             c, sn = math.cos(ego.psi), math.sin(ego.psi)
