@@ -48,12 +48,20 @@ class EgoState:
     ay: float = 0.0
 
     def __post_init__(self) -> None:
+        fin = math.isfinite
+        if not (
+            fin(self.x) and fin(self.y) and fin(self.psi) and fin(self.v) and fin(self.ax)
+            and fin(self.ay) and self.v >= 0
+        ):  # fmt: skip
+            self._reject()
+
+    def _reject(self) -> None:
+        """The StateError naming the first bad field."""
         for name in ("x", "y", "psi", "v", "ax", "ay"):
             value = getattr(self, name)
             if not math.isfinite(value):
                 raise StateError(f"ego state {name} is not finite: {value!r}")
-        if self.v < 0:
-            raise StateError(f"ego speed must be >= 0 (no reversing), got {self.v!r}")
+        raise StateError(f"ego speed must be >= 0 (no reversing), got {self.v!r}")
 
 
 def pedestrians_array(

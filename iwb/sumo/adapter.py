@@ -98,7 +98,7 @@ class EgoSensor:
         if len(raw) > 3:
             del raw[0]
         ay = sorted(raw)[1] if len(raw) == 3 else raw[-1]
-        return EgoState(x=x, y=y, psi=yaw, v=v, ax=ax, ay=ay)
+        return EgoState(x, y, yaw, v, ax, ay)
 
 
 class EgoDriver:
