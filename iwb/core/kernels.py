@@ -143,6 +143,56 @@ def _arc(v: float, a: float, k: float) -> float:
 
 
 @_jit
+def _travel(
+    v: float,
+    ax: float,
+    braking: bool,
+    a_brake: float,
+    t_d: float,
+    ts: float,
+    n_k: int,
+    out: Any,
+) -> int:
+    """The grid times k_i = i ts into ``out[i, 0]`` and the car's arc length s(k_i) [m] into
+    ``out[i, 1]`` (Warning: keep v, ax; Braking: keep ax for t_d, then a_brake until the stop);
+    returns how many are checked: up to and including the first grid time at or after the
+    stop (i < n_k). As kinematics.arc_length(_braking) and modules._checked_length
+    (docs/model.md sections 5, 8.1)."""
+    # Stop of the current-ax motion; with braking, the state at the end of the delay t_d.
+    t_stop_d = -v / ax if ax < 0 else math.inf
+    kd = min(t_d, t_stop_d)
+    s_d = v * kd + 0.5 * ax * kd * kd
+    v_d = v + ax * t_d
+    stopped_in_delay = t_stop_d <= t_d
+    if not braking or stopped_in_delay:
+        t_stop = t_stop_d
+    else:
+        t_stop = t_d + (-v_d / a_brake if a_brake < 0 else math.inf)
+    n = n_k
+    if math.isfinite(t_stop):
+        thr = t_stop - STOP_EPS_S
+        first = n_k
+        for i in range(n_k):
+            if i * ts >= thr:
+                first = i
+                break
+        n = min(n_k, first + 1)
+    for i in range(n):
+        k = i * ts
+        if not braking or stopped_in_delay:
+            kk = min(k, t_stop_d)
+            s = v * kk + 0.5 * ax * kk * kk
+        elif k <= t_d:
+            kk = min(min(k, t_d), t_stop_d)
+            s = v * kk + 0.5 * ax * kk * kk
+        else:
+            s = s_d + _arc(v_d, a_brake, max(k - t_d, 0.0))
+        out[i, 0] = k
+        out[i, 1] = s
+    return n
+
+
+@_jit
 def predict_poses(
     x: float,
     y: float,
@@ -164,38 +214,11 @@ def predict_poses(
     many are checked: up to and including the first grid time at or after the stop, and before
     the first pose that turns back (theta > pi). As kinematics.arc_length(_braking),
     poses_on_arc and modules._checked_length."""
-    # Stop of the current-ax motion; with braking, the state at the end of the delay t_d.
-    t_stop_d = -v / ax if ax < 0 else math.inf
-    kd = min(t_d, t_stop_d)
-    s_d = v * kd + 0.5 * ax * kd * kd
-    v_d = v + ax * t_d
-    stopped_in_delay = t_stop_d <= t_d
-    if not braking or stopped_in_delay:
-        t_stop = t_stop_d
-    else:
-        t_stop = t_d + (-v_d / a_brake if a_brake < 0 else math.inf)
+    n = _travel(v, ax, braking, a_brake, t_d, ts, n_k, out)
     c = math.cos(psi)
     sn = math.sin(psi)
-    n = n_k
-    if math.isfinite(t_stop):
-        thr = t_stop - STOP_EPS_S
-        first = n_k
-        for i in range(n_k):
-            if i * ts >= thr:
-                first = i
-                break
-        n = min(n_k, first + 1)
     for i in range(n):
-        k = i * ts
-        if not braking or stopped_in_delay:
-            kk = min(k, t_stop_d)
-            s = v * kk + 0.5 * ax * kk * kk
-        elif k <= t_d:
-            kk = min(min(k, t_d), t_stop_d)
-            s = v * kk + 0.5 * ax * kk * kk
-        else:
-            s = s_d + _arc(v_d, a_brake, max(k - t_d, 0.0))
-        out[i, 0] = k
+        s = out[i, 1]
         if math.isinf(radius):
             out[i, 1] = x + s * c
             out[i, 2] = y + s * sn
@@ -214,6 +237,88 @@ def predict_poses(
             out[i, 3] = psi + turn_sign * theta
             out[i, 4] = math.cos(out[i, 3])
             out[i, 5] = math.sin(out[i, 3])
+    return n
+
+
+@_jit
+def _segment(path_s: FloatArray, s: float, i: int) -> int:
+    """``np.searchsorted(path_s[1:-1], s, side="right")`` (path.py's segment of s: the last
+    vertex at or before s, clamped to the first / last segment), walked from segment ``i``
+    (the grid's arc lengths are nearly monotone, so a step or two)."""
+    last: int = path_s.shape[0] - 2
+    if s != s:  # NaN sorts last, as numpy's searchsorted
+        return last
+    while i < last and path_s[i + 1] <= s:
+        i += 1
+    while i > 0 and not path_s[i] <= s:
+        i -= 1
+    return i
+
+
+@_jit
+def _point(xy: FloatArray, path_s: FloatArray, s: float, i: int) -> tuple[float, float]:
+    """The point at arc length s on segment i, linear (path._points' arithmetic)."""
+    s_a, x_a, y_a = path_s[i], xy[i, 0], xy[i, 1]
+    f = (s - s_a) / (path_s[i + 1] - s_a)
+    return x_a + f * (xy[i + 1, 0] - x_a), y_a + f * (xy[i + 1, 1] - y_a)
+
+
+@_jit
+def place_on_path(xy: FloatArray, path_s: FloatArray, window: float, n: int, out: Any) -> None:
+    """The poses at the arc lengths ``out[i, 1]`` (i < n) along the polyline ``xy`` (M, 2) with
+    cumulative lengths ``path_s`` (M,) into ``out[i, 1:6]`` = [x, y, psi, cos psi, sin psi],
+    as path.poses_along (docs/model.md section 8.3): linear between vertices, straight beyond
+    both ends; psi = atan2 of the segment holding s, or with ``window`` w > 0 of the chord from
+    s - w/2 to s + w/2. With w = 0 the heading of a segment is computed once (the same
+    values: a function of the segment alone)."""
+    i = ia = ib = 0
+    seg = -1
+    psi = c = sn = 0.0
+    for r in range(n):
+        s = out[r, 1]
+        i = _segment(path_s, s, i)
+        x, y = _point(xy, path_s, s, i)
+        if window > 0.0:
+            s_a = s - 0.5 * window
+            s_b = s + 0.5 * window
+            ia = _segment(path_s, s_a, ia)
+            ib = _segment(path_s, s_b, ib)
+            xa, ya = _point(xy, path_s, s_a, ia)
+            xb, yb = _point(xy, path_s, s_b, ib)
+            psi = math.atan2(yb - ya, xb - xa)
+            c = math.cos(psi)
+            sn = math.sin(psi)
+        elif i != seg:
+            seg = i
+            psi = math.atan2(xy[i + 1, 1] - xy[i, 1], xy[i + 1, 0] - xy[i, 0])
+            c = math.cos(psi)
+            sn = math.sin(psi)
+        out[r, 1] = x
+        out[r, 2] = y
+        out[r, 3] = psi
+        out[r, 4] = c
+        out[r, 5] = sn
+
+
+@_jit
+def predict_path_poses(
+    v: float,
+    ax: float,
+    braking: bool,
+    a_brake: float,
+    t_d: float,
+    ts: float,
+    n_k: int,
+    path: tuple[FloatArray, FloatArray, float],
+    out: Any,
+) -> int:
+    """predict_poses along a planned path (``path`` = vertices (M, 2), their cumulative arc
+    lengths (M,), heading window [m]; a PathAhead's xy, s, heading_window_m) instead of the
+    arc: the same arc lengths s(k), the poses of :func:`place_on_path`, and no turn-back cut
+    (a path may turn further than pi). As modules.predict_warning / predict_braking with a
+    path (docs/model.md section 8.3)."""
+    n = _travel(v, ax, braking, a_brake, t_d, ts, n_k, out)
+    place_on_path(path[0], path[1], path[2], n, out)
     return n
 
 
@@ -454,6 +559,7 @@ def _predict_and_check(
     a_brake: float,
     t_d: float,
     grid: tuple[float, float, float, int],
+    path: tuple[FloatArray, FloatArray, float],
     peds: FloatArray,
     cand: Any,
     body: tuple[float, float, float, float, float],
@@ -462,20 +568,76 @@ def _predict_and_check(
 ) -> tuple[Any, Any, Any, int]:
     """One module's prediction and check (Warning: ``braking`` False; Braking: True) of the
     candidates ``cand``: predict_poses of ``car`` (x, y, psi, v, ax) on ``grid`` (radius,
-    turn_sign, ts, n_k) into ``poses``, then check_bounded against ``body`` (front, rear,
-    half_w, r_p, margin). Returns per candidate: hit, minimum distance and its time (see
-    check_bounded), and the first candidate with the smallest minimum (-1 for none)."""
+    turn_sign, ts, n_k) into ``poses`` (or, when ``path`` has vertices, predict_path_poses
+    along it), then check_bounded against ``body`` (front, rear, half_w, r_p, margin).
+    Returns per candidate: hit, minimum distance and its time (see check_bounded), and the
+    first candidate with the smallest minimum (-1 for none)."""
     c = cand.shape[0]
     hit = np.empty(c, dtype=np.bool_)
     dmin = np.empty(c)
     tmin = np.empty(c)
     x, y, psi, v, ax = car
     radius, turn_sign, ts, n_k = grid
-    n = predict_poses(x, y, psi, v, ax, braking, a_brake, t_d, radius, turn_sign, ts, n_k, poses)
+    if path[0].shape[0] >= 2:
+        n = predict_path_poses(v, ax, braking, a_brake, t_d, ts, n_k, path, poses)
+    else:
+        n = predict_poses(
+            x, y, psi, v, ax, braking, a_brake, t_d, radius, turn_sign, ts, n_k, poses
+        )
     centres = np.empty((max(n, 1), 2))
     step = _centres(poses, n, 0.5 * (body[0] - body[1]), centres)
     _, j, _ = check_bounded(poses, n, peds, cand, body, centres, step, skip, hit, dmin, tmin)
     return hit, dmin, tmin, j
+
+
+@_jit
+def _warn_then_brake(
+    car: tuple[float, float, float, float, float],
+    a_exp: float,
+    t_d: float,
+    grid: tuple[float, float, float, int],
+    path: tuple[FloatArray, FloatArray, float],
+    peds: FloatArray,
+    cand: Any,
+    body: tuple[float, float, float, float, float],
+    poses: Any,
+    flags: tuple[Any, Any],
+    skip: bool,
+) -> tuple[float, float, float, int]:
+    """warn_brake's work on the arc, or along ``path`` when it has vertices (route_warn_brake);
+    ``flags`` = (warn_on, brake_on)."""
+    warn_on, brake_on = flags
+    c = cand.shape[0]
+    hit, dmin, tmin, j = _predict_and_check(
+        car, False, a_exp, 0.0, grid, path, peds, cand, body, poses, skip
+    )
+    if j < 0:  # no pose checked (or every minimum NaN): as the full scan's first candidate
+        j = 0
+    min_d = dmin[j]
+    t_min = tmin[j]
+    n_warn = 0
+    for i in range(c):
+        warn_on[cand[i]] = hit[i]
+        if hit[i]:
+            n_warn += 1
+    if n_warn == 0:
+        return min_d, t_min, math.inf, -1
+    cand2 = np.empty(n_warn, dtype=np.int64)
+    w = 0
+    for i in range(c):
+        if hit[i]:
+            cand2[w] = cand[i]
+            w += 1
+    hit2, dmin2, _, j2 = _predict_and_check(
+        car, True, a_exp, t_d, grid, path, peds, cand2, body, poses, skip
+    )
+    for i in range(n_warn):
+        brake_on[cand2[i]] = hit2[i]
+    brake_min = dmin2[j2] if j2 >= 0 else math.inf
+    # The smallest Braking minimum is a hit's whenever one hits (hits are below the margin,
+    # the others never): the trigger is the first candidate with it.
+    trigger = cand2[j2] if j2 >= 0 and hit2[j2] else -1
+    return min_d, t_min, brake_min, trigger
 
 
 @_jit
@@ -508,40 +670,45 @@ def warn_brake(
     smallest Warning distance with its time, the smallest Braking distance (inf if none was
     checked) and the triggering pedestrian's index (-1 if none). ``skip``: the exact
     bound-and-skip of check_bounded (the same results, tests/test_kernels.py)."""
-    c = cand.shape[0]
-    car = (x, y, psi, v, ax)
-    grid = (radius, turn_sign, ts, n_k)
-    body = (front, rear, half_w, r_p, margin)
-    hit, dmin, tmin, j = _predict_and_check(
-        car, False, a_exp, 0.0, grid, peds, cand, body, poses, skip
-    )
-    if j < 0:  # no pose checked (or every minimum NaN): as the full scan's first candidate
-        j = 0
-    min_d = dmin[j]
-    t_min = tmin[j]
-    n_warn = 0
-    for i in range(c):
-        warn_on[cand[i]] = hit[i]
-        if hit[i]:
-            n_warn += 1
-    if n_warn == 0:
-        return min_d, t_min, math.inf, -1
-    cand2 = np.empty(n_warn, dtype=np.int64)
-    w = 0
-    for i in range(c):
-        if hit[i]:
-            cand2[w] = cand[i]
-            w += 1
-    hit2, dmin2, _, j2 = _predict_and_check(
-        car, True, a_exp, t_d, grid, peds, cand2, body, poses, skip
-    )
-    for i in range(n_warn):
-        brake_on[cand2[i]] = hit2[i]
-    brake_min = dmin2[j2] if j2 >= 0 else math.inf
-    # The smallest Braking minimum is a hit's whenever one hits (hits are below the margin,
-    # the others never): the trigger is the first candidate with it.
-    trigger = cand2[j2] if j2 >= 0 and hit2[j2] else -1
-    return min_d, t_min, brake_min, trigger
+    no_path = (np.empty((0, 2)), np.empty(0), 0.0)
+    return _warn_then_brake(
+        (x, y, psi, v, ax), a_exp, t_d, (radius, turn_sign, ts, n_k), no_path, peds, cand,
+        (front, rear, half_w, r_p, margin), poses, (warn_on, brake_on), skip,
+    )  # fmt: skip
+
+
+@_jit
+def route_warn_brake(
+    v: float,
+    ax: float,
+    a_exp: float,
+    t_d: float,
+    path_xy: FloatArray,
+    path_s: FloatArray,
+    heading_window: float,
+    ts: float,
+    n_k: int,
+    peds: FloatArray,
+    cand: Any,
+    body: tuple[float, float, float, float, float],
+    poses: Any,
+    warn_on: Any,
+    brake_on: Any,
+    skip: bool,
+) -> tuple[float, float, float, int]:
+    """warn_brake with the route-aware prediction (``prediction = "route"``, docs/model.md
+    section 8.3): the car's poses along the planned CoM path (a PathAhead's ``xy`` (M >= 2, 2),
+    ``s`` (M,), ``heading_window_m``; :func:`predict_path_poses`) at the arc lengths of the
+    Warning and Braking predictions (thesis 3.2.2-3.2.3), ``body`` = (front, rear, half_w,
+    r_p, margin); the same candidate check and returns. The reference is the numpy path
+    (modules.predict_warning / predict_braking with a path, modules.check): the same
+    arithmetic, atan2 / cos / sin from libm instead of numpy (tests/test_route_kernel.py)."""
+    if path_xy.shape[0] < 2 or path_s.shape[0] != path_xy.shape[0]:
+        raise ValueError("route_warn_brake needs a path of at least two vertices")
+    return _warn_then_brake(
+        (0.0, 0.0, 0.0, v, ax), a_exp, t_d, (math.inf, 0.0, ts, n_k),
+        (path_xy, path_s, heading_window), peds, cand, body, poses, (warn_on, brake_on), skip,
+    )  # fmt: skip
 
 
 @_jit
