@@ -132,9 +132,7 @@ class IWBController(Controller):
         ``peds`` (N, 4), or (N, 5) with each pedestrian's disc inflation [m] last (the robust
         IWB); the Braking prediction starts braking after ``t_d_s`` [s]."""
         cfg, g = self.config, self.profile.geometry
-        n_k = grid_points(d.t_f_s, cfg.ts_s)
-        if self._poses.shape[0] < n_k:
-            self._poses = np.empty((int(n_k * 1.5) + 1, 6))
+        n_k = self._pose_buffer(d)
         min_d, t_min, brake_min, trig = kernels.warn_brake(
             ego.x,
             ego.y,
@@ -161,6 +159,37 @@ class IWBController(Controller):
         )
         return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
 
+    def _pose_buffer(self, d: Derived) -> int:
+        """The grid points n_k of this step's t_f, with the pose buffer grown to hold them."""
+        n_k = grid_points(d.t_f_s, self.config.ts_s)
+        if self._poses.shape[0] < n_k:
+            self._poses = np.empty((int(n_k * 1.5) + 1, 6))
+        return n_k
+
+    def _warn_brake_route(
+        self,
+        ego: EgoState,
+        d: Derived,
+        path: PathAhead,
+        peds: FloatArray,
+        cand: npt.NDArray[np.int64],
+        flags: tuple[BoolArray, BoolArray],
+    ) -> tuple[float, float, float, int | None]:
+        """Warning then Braking along ``path`` with the compiled kernels.route_warn_brake (the
+        numpy path's decisions; docs/model.md section 8.3), setting ``flags`` = (warn_on,
+        brake_on)."""
+        cfg, g = self.config, self.profile.geometry
+        n_k = self._pose_buffer(d)
+        body = (g.front_m, g.rear_m, g.half_width_m, cfg.r_p_m, d.margin_m)
+        xy = np.ascontiguousarray(path.xy, dtype=np.float64)
+        s = np.ascontiguousarray(path.s, dtype=np.float64)
+        min_d, t_min, brake_min, trig = kernels.route_warn_brake(
+            ego.v, ego.ax, d.a_exp_mps2, cfg.reaction_steps * cfg.ts_s, xy, s,
+            float(path.heading_window_m), cfg.ts_s, n_k, peds, cand, body, self._poses, *flags,
+            True,  # the exact bound-and-skip (kernels.check_bounded)
+        )  # fmt: skip
+        return min_d, t_min, brake_min, (None if trig < 0 else int(trig))
+
     def reach_m(self, ego: EgoState) -> float:
         """Arc length [m] the Warning and Braking predictions can reach this step, an upper
         bound: v t_f + max(ax, 0) t_f^2 / 2 with this step's t_f (the length a ``path`` for
@@ -180,11 +209,8 @@ class IWBController(Controller):
     def _check(
         self, pred: CarPrediction, peds: FloatArray, cand: npt.NDArray[np.int64], margin_m: float
     ) -> CheckResult:
-        """modules.check of ``peds[cand]``, or the same with the compiled check_candidates."""
-        g, r_p = self.profile.geometry, self.config.r_p_m
-        if not self._fast:
-            return check(pred, peds[cand], g, r_p, margin_m)
-        return check_compiled(pred, peds, cand, g, r_p, margin_m)
+        """modules.check of ``peds[cand]`` (the numpy path; the kernels do their own)."""
+        return check(pred, peds[cand], self.profile.geometry, self.config.r_p_m, margin_m)
 
     def decide(self, ego: EgoState, percept: Percept, path: PathAhead | None = None) -> Decision:
         """One IWB step (docs/model.md sections 6-8). Raises StateError on input that is not
@@ -234,12 +260,14 @@ class IWBController(Controller):
         trigger: int | None = None
         cand = np.flatnonzero(info_on)
         route = path if cfg.prediction == "route" else None
-        if cand.size and self._fast and route is None:
-            t_d = cfg.reaction_steps * cfg.ts_s
-            min_d, t_min, brake_min, trigger = self._warn_brake_kernel(
-                ego, d, arr, cand, warn_on, brake_on, t_d
-            )
-        elif cand.size:
+        if cand.size and self._fast:  # the compiled kernels, arc or route
+            if route is None:
+                t_d = cfg.reaction_steps * cfg.ts_s
+                found = self._warn_brake_kernel(ego, d, arr, cand, warn_on, brake_on, t_d)
+            else:
+                found = self._warn_brake_route(ego, d, route, arr, cand, (warn_on, brake_on))
+            min_d, t_min, brake_min, trigger = found
+        elif cand.size:  # the numpy path, the kernels' reference (kernel disabled)
             k = self._grid(d.t_f_s)
             warn = self._check(predict_warning(ego, d, k, route), arr, cand, d.margin_m)
             j = int(np.argmin(warn.min_distance_m))
