@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers import assert_same_route_decision, route_scale_m, warning_curve
 
 from iwb.core import kernels
 from iwb.core.controller import IWBController
@@ -196,6 +197,7 @@ class TurnRun:
     brake_s: dict[str, float]  # first step whose Braking prediction hits, per prediction
     com_error_m: float  # largest |path start - sensed CoM| on the straight lanes
     us_per_step: float  # PathAheadBuilder, median
+    compared: int  # steps whose route decision (default kernel) matched the numpy route path's
 
 
 def _turn_run(route: tuple[str, str], lane: int, ped_xy: tuple[float, float]) -> TurnRun:
@@ -207,7 +209,10 @@ def _turn_run(route: tuple[str, str], lane: int, ped_xy: tuple[float, float]) ->
         p: IWBController(profile, IWBConfig(prediction=p))  # type: ignore[arg-type]
         for p in ("arc", "route")
     }
+    # The numpy route path, the compiled one's reference: the same decision every step.
+    ref = IWBController(profile, IWBConfig(prediction="route", kernel="numpy"))
     peds = np.array([[ped_xy[0], ped_xy[1], 0.0, 0.0]])  # standing on the crossing
+    compared = 0
     warn = {p: math.inf for p in ctrls}
     brake = {p: math.inf for p in ctrls}
     t_turn, com_err, cost = math.inf, 0.0, []
@@ -234,16 +239,21 @@ def _turn_run(route: tuple[str, str], lane: int, ped_xy: tuple[float, float]) ->
                     t_turn = min(t_turn, t)
                 if not str(api.vehicle.getLaneID("ego")).startswith(":"):  # on a straight lane
                     com_err = max(com_err, math.hypot(*(path.xy[0] - (ego.x, ego.y))))
-                for p, ctrl in ctrls.items():
-                    dec = ctrl.step(ego, peds, path=path)
+                decs = {p: ctrl.step(ego, peds, path=path) for p, ctrl in ctrls.items()}
+                for p, dec in decs.items():
                     if dec.warning:
                         warn[p] = min(warn[p], t)
                     if dec.brake.any():
                         brake[p] = min(brake[p], t)
+                want = ref.step(ego, peds, path=path)
+                scale = route_scale_m(path.xy, peds[:, :2], [ego.x, ego.y])
+                curve = lambda: warning_curve(ref, ego, peds, path, want)  # noqa: B023, E731
+                assert_same_route_decision(decs["route"], want, scale, curve)
+                compared += 1
                 if all(math.isfinite(b) for b in brake.values()):
                     break
             assert builder.rebuilds == 1
-    return TurnRun(t_turn, warn, brake, com_err, 1e6 * float(np.median(cost)))
+    return TurnRun(t_turn, warn, brake, com_err, 1e6 * float(np.median(cost)), compared)
 
 
 @pytest.mark.parametrize(
@@ -260,6 +270,7 @@ def test_route_warns_before_the_turn(
     run = _turn_run(route, lane, ped_xy)
     print(run)
     assert run.com_error_m < 1e-9  # on a straight lane the path starts at the CoM
+    assert run.compared > 100  # every step's route decision matched the numpy route path's
     assert run.warn_s["route"] < run.t_turn_s <= run.warn_s["arc"]
     assert run.warn_s["route"] < run.warn_s["arc"]
     # Braking hits only a few metres before the pedestrian, well into the turn, for both.
