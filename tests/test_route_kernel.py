@@ -323,3 +323,30 @@ def test_route_kernel_refuses_a_path_without_two_vertices() -> None:
             np.zeros(1, dtype=np.int64), (1.858, 2.17, 0.75, 0.5, 0.0), np.empty((100, 6)),
             np.zeros(1, dtype=np.bool_), np.zeros(1, dtype=np.bool_), True,
         )  # fmt: skip
+
+
+def test_plain_python_route_kernel_decides_alike(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Without numba the kernels are plain Python (kernels.py's fallback): route_warn_brake
+    run so, driven by the controller, decides as the compiled one (the same functions; floats
+    to the same stated tolerance)."""
+    from test_kernels import _load_kernels_without_numba
+
+    plain = _load_kernels_without_numba()
+    assert not hasattr(plain.route_warn_brake, "py_func")  # not a numba dispatcher
+    rng = np.random.default_rng(7)
+    scenes = [_scene(rng) for _ in range(25)]
+    compiled = IWBController(PROFILE, FAST)
+    want = []
+    for ego, path, peds in scenes:
+        compiled.reset()
+        want.append(compiled.step(ego, peds, path=path))
+    monkeypatch.setattr(kernels, "route_warn_brake", plain.route_warn_brake)
+    by_plain = IWBController(PROFILE, FAST)
+    warned = 0
+    for (ego, path, peds), dec in zip(scenes, want, strict=True):
+        by_plain.reset()
+        got = by_plain.step(ego, peds, path=path)
+        curve = lambda: warning_curve(by_plain, ego, peds, path, dec)  # noqa: B023, E731
+        assert_same_route_decision(got, dec, _scale(ego, path, peds, dec.t_f_s), curve)
+        warned += got.warning
+    assert warned > 5
