@@ -3,11 +3,12 @@ path in ``information.py``, ``kinematics.py``, ``geometry.py`` and ``modules.py`
 
 Each kernel does one module's whole work for all pedestrians in one call, with early exits
 that numpy cannot express: the Information kernel stops at the first grid time whose polygon
-holds the pedestrian; the Warning/Braking kernel builds the car's poses once and checks only
-the Information candidates. The operations are the numpy path's, in the same order and without
-fast-math, so the decisions are identical (tests compare both paths on random and closed-loop
-states). Compiled with numba when it is installed (``cache=True``: once per machine); without
-numba the same functions run as plain Python (slow, but correct).
+holds the pedestrian; the Warning/Braking kernel builds the car's poses once (on the arc, or
+along the planned path: route_warn_brake) and checks only the Information candidates. The
+operations are the numpy path's, in the same order and without fast-math, so the decisions
+are identical (tests compare both paths on random and closed-loop states). Compiled with
+numba when it is installed (``cache=True``: once per machine); without numba the same
+functions run as plain Python (slow, but correct).
 
 The tolerances and constants both paths use are defined here, once, and the numpy modules
 import them: numba freezes module-level globals into the compiled code as constants, and its
