@@ -413,43 +413,83 @@ def _pet_hit_position(
     return test
 
 
+_ID_BITS = 32
+"""A pair key is ``(vehicle_int << _ID_BITS) | person_int``: one int64 per pair, ordered by
+vehicle, then person (interned integers are below ``2**31``)."""
+_ID_MASK = (1 << _ID_BITS) - 1
+
+
+class _Interner:
+    """Stable integers for ids: 0, 1, 2, ... in order of first sight (a sample refused
+    afterwards included), never reused."""
+
+    def __init__(self) -> None:
+        self.index: dict[str, int] = {}
+        self.names: list[str] = []
+        """int -> id."""
+
+    def add(self, key: str) -> int:
+        """The integer of ``key`` (a new one on first sight)."""
+        got = self.index.get(key)
+        if got is None:
+            if len(self.names) >= 1 << (_ID_BITS - 1):
+                raise OverflowError(f"more than 2**{_ID_BITS - 1} ids")
+            got = self.index[key] = len(self.names)
+            self.names.append(key)
+        return got
+
+    def ints(self, ids: tuple[str, ...]) -> IntArray:
+        """The integers of ``ids`` (new ones assigned in order)."""
+        get, add = self.index.get, self.add
+        return np.fromiter(
+            (i if (i := get(k)) is not None else add(k) for k in ids),
+            dtype=np.int64,
+            count=len(ids),
+        )
+
+
 class _Slots:
-    """Per-id slots into the PET history arrays (shape (fields, slots, frames)); a slot is
-    reused once its id has not been seen for longer than the PET window."""
+    """Slots, per interned id, into the PET history arrays (shape (fields, slots, frames)); a
+    slot is reused once its id has not been seen for longer than the PET window."""
 
     def __init__(self, n_fields: int, n_frames: int, n_slots: int = 64) -> None:
-        self.index: dict[str, int] = {}
-        self.ids: list[str | None] = [None] * n_slots
+        self.slot_of: IntArray = np.full(n_slots, -1, dtype=np.int64)
+        """Interned id -> slot (-1: none)."""
+        self.owner: IntArray = np.full(n_slots, -1, dtype=np.int64)
+        """Slot -> interned id (-1: free)."""
         self.free: list[int] = list(range(n_slots - 1, -1, -1))
         self.last_s: FloatArray = np.full(n_slots, _INF)  # +inf: free (never stale)
         self.hist: FloatArray = np.full((n_fields, n_slots, n_frames), _NAN)
 
     def release_stale(self, t_s: float, window_s: float) -> None:
+        """Free the slots of the ids last seen more than ``window_s`` before ``t_s``."""
         stale = np.flatnonzero((t_s - self.last_s) > window_s)
-        for slot in stale.tolist():
-            key = self.ids[slot]
-            if key is not None:
-                del self.index[key]
-                self.ids[slot] = None
-                self.free.append(slot)
-        self.last_s[stale] = _INF
+        if stale.size:
+            stale = stale[self.owner[stale] >= 0]
+            self.slot_of[self.owner[stale]] = -1
+            self.owner[stale] = -1
+            self.free.extend(stale.tolist())
+            self.last_s[stale] = _INF
 
-    def lookup(self, ids: list[str]) -> IntArray:
-        out = np.empty(len(ids), dtype=np.int64)
-        for k, key in enumerate(ids):
-            slot = self.index.get(key)
-            if slot is None:
-                if not self.free:
-                    self._grow()
-                slot = self.free.pop()
-                self.index[key] = slot
-                self.ids[slot] = key
+    def lookup(self, ids: IntArray) -> IntArray:
+        """The slots of the distinct interned ``ids`` (free slots taken for new ones)."""
+        if ids.size and int(ids.max()) >= self.slot_of.shape[0]:
+            size = max(2 * self.slot_of.shape[0], int(ids.max()) + 1)
+            pad = np.full(size - self.slot_of.shape[0], -1, dtype=np.int64)
+            self.slot_of = np.concatenate([self.slot_of, pad])
+        out = self.slot_of[ids]
+        for k in np.flatnonzero(out < 0).tolist():
+            if not self.free:
+                self._grow()
+            slot = self.free.pop()
             out[k] = slot
+            self.slot_of[ids[k]] = slot
+            self.owner[slot] = ids[k]
         return out
 
     def _grow(self) -> None:
-        n = len(self.ids)
-        self.ids.extend([None] * n)
+        n = self.owner.shape[0]
+        self.owner = np.concatenate([self.owner, np.full(n, -1, dtype=np.int64)])
         self.free.extend(range(2 * n - 1, n - 1, -1))
         self.last_s = np.concatenate([self.last_s, np.full(n, _INF)])
         pad = np.full((self.hist.shape[0], n, self.hist.shape[2]), _NAN)
@@ -535,7 +575,9 @@ def _pair_geometry(
 
 
 class PedestrianSSM:
-    """Running surrogate safety measures of every vehicle-person encounter."""
+    """Running surrogate safety measures of every vehicle-person encounter. Ids are interned
+    (one integer per vehicle id and per person id, in order of first sight, never reused);
+    open encounters are matched by one int64 key per pair, the names kept for the output."""
 
     def __init__(self, spec: SSMSpec | None = None) -> None:
         self.spec = spec if spec is not None else SSMSpec()
@@ -545,9 +587,16 @@ class PedestrianSSM:
         self._b: dict[str, BoolArray] = {}
         self._n_act: IntArray = np.zeros(0, dtype=np.int64)
         self._t_act: dict[int, list[float]] = {}
-        self._keys: list[tuple[str, str]] = []
-        self._open: dict[tuple[str, str], int] = {}
+        self._row_key: IntArray = np.zeros(0, dtype=np.int64)
+        """Row -> pair key (:data:`_ID_BITS`)."""
+        self._vid = _Interner()
+        self._pid = _Interner()
+        self._open_keys: IntArray = np.zeros(0, dtype=np.int64)
+        """The open encounters' pair keys, sorted."""
         self._open_rows: IntArray = np.zeros(0, dtype=np.int64)
+        """Their rows, aligned with ``_open_keys``."""
+        self._sample_rows: IntArray = np.zeros(0, dtype=np.int64)
+        """The last sample's encounter rows, in the order of its pairs."""
         self._closed: list[int] = []
         self._cache: list[Encounter] | None = None
         self._t_last = -_INF
@@ -568,35 +617,45 @@ class PedestrianSSM:
             oldb = self._b.get(name, np.zeros(0, dtype=np.bool_))
             self._b[name] = np.concatenate([oldb, np.zeros(extra, dtype=np.bool_)])
         self._n_act = np.concatenate([self._n_act, np.zeros(extra, dtype=np.int64)])
+        self._row_key = np.concatenate([self._row_key, np.full(extra, -1, dtype=np.int64)])
         self._cap = cap
 
-    def _new_row(self, key: tuple[str, str], t_s: float) -> int:
-        if self._n == self._cap:
-            self._grow_rows(2 * self._cap)
-        row = self._n
-        self._n += 1
-        self._keys.append(key)
-        self._open[key] = row
-        self._f["begin"][row] = t_s
-        self._f["end"][row] = t_s
-        return row
+    def _new_rows(self, keys: IntArray, t_s: float) -> IntArray:
+        """New encounter rows for the pair ``keys`` (in that order), beginning at ``t_s``."""
+        cap = self._cap
+        while self._n + keys.shape[0] > cap:
+            cap *= 2
+        if cap > self._cap:
+            self._grow_rows(cap)
+        rows = np.arange(self._n, self._n + keys.shape[0], dtype=np.int64)
+        self._n += keys.shape[0]
+        self._row_key[rows] = keys
+        self._f["begin"][rows] = t_s
+        self._f["end"][rows] = t_s
+        return rows
+
+    def _names(self, row: int) -> tuple[str, str]:
+        """The (vehicle id, person id) of ``row``."""
+        key = int(self._row_key[row])
+        return self._vid.names[key >> _ID_BITS], self._pid.names[key & _ID_MASK]
 
     def _event_row(self, t_s: float, vehicle_id: str, person_id: str) -> int:
         if not math.isfinite(t_s):
             raise ValueError(f"event time must be finite, got {t_s!r}")
-        key = (vehicle_id, person_id)
-        row = self._open.get(key)
-        if row is None:
-            row = self._new_row(key, t_s)
-            self._open_rows = np.append(self._open_rows, row)
+        key = (self._vid.add(vehicle_id) << _ID_BITS) | self._pid.add(person_id)
+        i = int(np.searchsorted(self._open_keys, key))
+        if i < self._open_keys.shape[0] and int(self._open_keys[i]) == key:
+            row = int(self._open_rows[i])
+        else:
+            row = int(self._new_rows(np.array([key], dtype=np.int64), t_s)[0])
+            self._open_keys = np.insert(self._open_keys, i, key)
+            self._open_rows = np.insert(self._open_rows, i, row)
         self._f["end"][row] = max(self._f["end"][row], t_s)
         return row
 
     def _close_rows(self, rows: IntArray) -> None:
-        for row in rows.tolist():
-            del self._open[self._keys[row]]
-            self._closed.append(row)
         if rows.size:
+            self._closed.extend(rows.tolist())
             self._cache = None
 
     # ---------------------------------------------------------------- public API
@@ -640,42 +699,45 @@ class PedestrianSSM:
         pv = np.asarray(pair_veh, dtype=np.int64).reshape(-1)
         pp = np.asarray(pair_per, dtype=np.int64).reshape(-1)
         _check_sample(veh, per, pv, pp)
+        vint, pint = self._vid.ints(veh.ids), self._pid.ints(per.ids)
+        keys = (vint[pv] << _ID_BITS) | pint[pp]
+        order = np.argsort(keys, kind="stable")
+        if keys.size and bool((np.diff(keys[order]) == 0).any()):
+            raise ValueError("a (vehicle, person) pair is listed twice")
         self._t_last = t_s
-        rows = self._pair_rows(t_s, veh, per, pv, pp, equipped)
+        rows = self._pair_rows(t_s, keys, order)
+        if equipped:
+            eq = equipped if isinstance(equipped, set | frozenset | dict) else set(equipped)
+            eq_v = np.fromiter((v in eq for v in veh.ids), dtype=np.bool_, count=len(veh.ids))
+            self._b["equipped"][rows] |= eq_v[pv]
         g = _pair_geometry(veh, per, pv, pp)
         d_now = rect_signed_distance(g.rx, g.ry, g.hx, g.hy) - g.r
         self._update_min_distance(t_s, rows, g)
         self._update_ttc_drac(t_s, rows, g)
-        slots = self._update_pet(t_s, rows, g, veh.ids, per.ids, pv, pp, d_now)
+        slots = self._update_pet(t_s, rows, g, vint, pint, pv, pp, d_now)
         self._write_frame(t_s, g, veh, per, *slots)
 
-    def _pair_rows(
-        self,
-        t_s: float,
-        veh: VehicleSample,
-        per: PersonSample,
-        pv: IntArray,
-        pp: IntArray,
-        equipped: Collection[str],
-    ) -> IntArray:
-        """The encounter rows of the listed pairs (new ones opened; open rows not listed are
-        closed), their end time and equipped flag updated."""
-        vids, pids = veh.ids, per.ids
-        keys = [(vids[i], pids[j]) for i, j in zip(pv.tolist(), pp.tolist(), strict=True)]
-        get = self._open.get
-        rows = np.fromiter(
-            (found if (found := get(k)) is not None else self._new_row(k, t_s) for k in keys),
-            dtype=np.int64,
-            count=len(keys),
-        )
-        self._close_rows(np.setdiff1d(self._open_rows, rows))
-        self._open_rows = rows
-        f, b = self._f, self._b
-        f["end"][rows] = np.maximum(f["end"][rows], t_s)
-        if equipped:
-            eq = equipped if isinstance(equipped, set | frozenset | dict) else set(equipped)
-            eq_v = np.fromiter((v in eq for v in vids), dtype=np.bool_, count=len(vids))
-            b["equipped"][rows] |= eq_v[pv]
+    def _pair_rows(self, t_s: float, keys: IntArray, order: IntArray) -> IntArray:
+        """The encounter rows of the pair ``keys`` (``order`` sorts them): the open ones
+        matched by binary search, new ones opened (in the listed order), open ones not listed
+        closed; their end time set to ``t_s``."""
+        open_keys, open_rows = self._open_keys, self._open_rows
+        rows = np.empty(keys.shape[0], dtype=np.int64)
+        found = np.zeros(keys.shape[0], dtype=np.bool_)
+        matched = np.zeros(open_keys.shape[0], dtype=np.bool_)
+        if open_keys.size and keys.size:
+            pos = np.minimum(np.searchsorted(open_keys, keys), open_keys.shape[0] - 1)
+            found = open_keys[pos] == keys
+            rows[found] = open_rows[pos[found]]
+            matched[pos[found]] = True
+        new = ~found
+        if new.any():
+            rows[new] = self._new_rows(keys[new], t_s)
+        self._close_rows(np.sort(open_rows[~matched]))
+        self._open_keys, self._open_rows = keys[order], rows[order]
+        self._sample_rows = rows
+        end = self._f["end"]
+        end[rows] = np.maximum(end[rows], t_s)
         return rows
 
     def _set_where(
@@ -751,14 +813,15 @@ class PedestrianSSM:
         t_s: float,
         rows: IntArray,
         g: _PairGeometry,
-        vids: tuple[str, ...],
-        pids: tuple[str, ...],
+        vint: IntArray,
+        pint: IntArray,
         pv: IntArray,
         pp: IntArray,
         d_now: FloatArray,
     ) -> tuple[IntArray, IntArray, IntArray, IntArray]:
-        """PET against the history (the current frame is written afterwards). Returns the
-        sample's vehicle slots and indices, then its person slots and indices."""
+        """PET against the history (the current frame is written afterwards); ``vint`` and
+        ``pint`` are the sample's interned vehicle and person ids. Returns the sample's
+        vehicle slots and indices, then its person slots and indices."""
         f = self._f
         px, py, r = g.px, g.py, g.r
         window = self.spec.pet_window_s
@@ -766,8 +829,8 @@ class PedestrianSSM:
         self._per.release_stale(t_s, window)
         uv, inv_v = np.unique(pv, return_inverse=True)
         up, inv_p = np.unique(pp, return_inverse=True)
-        slot_uv = self._veh.lookup([vids[i] for i in uv.tolist()])
-        slot_up = self._per.lookup([pids[j] for j in up.tolist()])
+        slot_uv = self._veh.lookup(vint[uv])
+        slot_up = self._per.lookup(pint[up])
         sv, sp = slot_uv[inv_v], slot_up[inv_p]
         pet = np.where(d_now <= 0.0, 0.0, _INF)
         pet_x, pet_y = px.copy(), py.copy()
@@ -851,7 +914,7 @@ class PedestrianSSM:
         if self._cache is None:
             rows = sorted(
                 self._closed,
-                key=lambda row: (float(self._f["begin"][row]), *self._keys[row], row),
+                key=lambda row: (float(self._f["begin"][row]), *self._names(row), row),
             )
             self._cache = [self._encounter(row) for row in rows]
         return list(self._cache)
@@ -862,7 +925,7 @@ class PedestrianSSM:
         def g(name: str) -> float:
             return float(f[name][row])
 
-        ego, foe = self._keys[row]
+        ego, foe = self._names(row)
         return Encounter(
             ego=ego,
             foe=foe,
@@ -1008,7 +1071,8 @@ def _conflict_element(enc: Encounter) -> ET.Element:
 
 
 def _check_sample(veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntArray) -> None:
-    """Shapes, finiteness, unique ids and pair indices of one sample (ValueError)."""
+    """Shapes, finiteness, unique ids and pair indices in range of one sample (ValueError;
+    pairs listed twice are found by :meth:`PedestrianSSM.sample`)."""
     n_v, n_p = len(veh.ids), len(per.ids)
     # every array field, in declaration order: (N, 2) for positions, (N,) for the rest
     columns = [
@@ -1028,8 +1092,5 @@ def _check_sample(veh: VehicleSample, per: PersonSample, pv: IntArray, pp: IntAr
         raise ValueError("vehicle and person ids must be unique")
     if pv.shape != pp.shape:
         raise ValueError(f"pair_veh {pv.shape} and pair_per {pp.shape} differ in shape")
-    if pv.size:
-        if pv.min() < 0 or pv.max() >= n_v or pp.min() < 0 or pp.max() >= n_p:
-            raise ValueError("pair index out of range")
-        if np.unique(pv * n_p + pp).size != pv.size:
-            raise ValueError("a (vehicle, person) pair is listed twice")
+    if pv.size and (pv.min() < 0 or pv.max() >= n_v or pp.min() < 0 or pp.max() >= n_p):
+        raise ValueError("pair index out of range")

@@ -185,8 +185,8 @@ class RecordingSSM(PedestrianSSM):
             self._record_series(t_s, veh)
         pv = np.asarray(pair_veh, dtype=np.int64).reshape(-1)
         pp = np.asarray(pair_per, dtype=np.int64).reshape(-1)
-        # the parent keeps the listed pairs' encounter rows, in pair order, as its open rows
-        rows = self._open_rows.tolist()
+        # the parent keeps the listed pairs' encounter rows, in pair order
+        rows = self._sample_rows.tolist()
         if not rows:
             return
         f, b = self._f, self._b
@@ -261,7 +261,7 @@ class RecordingSSM(PedestrianSSM):
         return list(self._new)
 
     def _key(self, row: int) -> EncounterKey:
-        ego, foe = self._keys[row]
+        ego, foe = self._names(row)
         return ego, foe, float(self._f["begin"][row])
 
     @property

@@ -251,12 +251,13 @@ class SSMObserver:
         if n and field.ids:
             dx = field.xy[None, :, 0] - front[:, None, 0]
             dy = field.xy[None, :, 1] - front[:, None, 1]
-            pv, pp = np.nonzero(dx * dx + dy * dy <= r_m * r_m)
+            near = dx * dx + dy * dy <= r_m * r_m
         else:
-            pv = pp = np.zeros(0, dtype=np.int64)
-        used = np.unique(pp)
-        remap = np.full(len(field.ids), -1, dtype=np.int64)
-        remap[used] = np.arange(used.shape[0])
+            near = np.zeros((n, len(field.ids)), dtype=np.bool_)
+        pv, pp = np.nonzero(near)  # by vehicle, then person
+        hit = near.any(axis=0)
+        used = np.flatnonzero(hit)  # the persons in some pair, ascending
+        remap = np.cumsum(hit, dtype=np.int64) - 1
         vs = VehicleSample(
             tuple(vids), front, yaw_from_sumo_array(ang), speed, dims[:, 0], dims[:, 1]
         )
