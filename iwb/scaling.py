@@ -60,11 +60,17 @@ SCALING_TABLE = Table(
     "scaling.csv",
     schema(
         "scene:str n:int label:str in_range:float equipped:float bare_ms:float iwb_ms:float "
-        "ratio:float overhead_pct:float steps:int load_1min:float cpu:str cores:int"
+        "ratio:float overhead_pct:float steps:int load_1min:float cpu:str cores:int "
+        "repeats:int ratio_min:float ratio_max:float"
     ),
 )
-"""One row per pair: CPU ms per SUMO step bare and with IWB, their ratio (the overhead in %
-is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars."""
+"""One row per scene: CPU ms per SUMO step bare and with IWB, their ratio (the overhead in %
+is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars. A
+network scene's pair is run :data:`REPEATS` times: the row is the pair with the median ratio,
+``ratio_min`` / ``ratio_max`` the spread over the repeats."""
+REPEATS = 3
+"""Pairs per network scene (one car, fleets): a pair's ratio was seen to vary by up to 2x from
+one run to the next on a shared 2-core machine; the median of three is the row."""
 
 
 @dataclass(frozen=True)
@@ -284,6 +290,9 @@ def pair(scene: Scene) -> dict[str, Any]:
     cpu, cores = _machine()
     ratio = iwb[1] / bare[1]
     return {
+        "repeats": 1,
+        "ratio_min": ratio,
+        "ratio_max": ratio,
         "scene": scene.kind,
         "n": scene.n,
         "label": scene.label or f"{scene.kind} {scene.n}",
@@ -298,6 +307,14 @@ def pair(scene: Scene) -> dict[str, Any]:
         "cpu": cpu,
         "cores": cores,
     }
+
+
+def repeated(scene: Scene, repeats: int) -> dict[str, Any]:
+    """``repeats`` pairs of ``scene``: the one with the median ratio, with the spread."""
+    got = sorted((pair(scene) for _ in range(repeats)), key=lambda r: float(r["ratio"]))
+    row = got[len(got) // 2]
+    row.update(repeats=repeats, ratio_min=got[0]["ratio"], ratio_max=got[-1]["ratio"])
+    return row
 
 
 def scenes() -> list[Scene]:
@@ -320,7 +337,7 @@ def run(out_dir: Path = Path("results/bench"), only: str | None = None) -> list[
         if only is not None and scene.kind != only:
             continue
         t0 = time.perf_counter()
-        row = pair(scene)
+        row = repeated(scene, 1 if scene.kind in ("pedestrians", "vehicles") else REPEATS)
         rows.append(row)
         print(
             f"{row['label']:32s} bare {row['bare_ms']:7.3f} ms  iwb {row['iwb_ms']:7.3f} ms  "
@@ -384,7 +401,8 @@ def readme_block(results_dir: Path) -> str:
                 f"{r.equipped:.0f}",
                 f"{r.bare_ms:.3f} ms",
                 f"{r.iwb_ms:.3f} ms",
-                f"{r.ratio:.2f}x (+{r.overhead_pct:.0f} %)",
+                f"{r.ratio:.2f}x (+{r.overhead_pct:.0f} %)"
+                + (f" [{r.ratio_min:.2f}-{r.ratio_max:.2f}]" if r.repeats > 1 else ""),
                 target[2] if target is not None else "",
                 met,
             ]
@@ -394,7 +412,8 @@ def readme_block(results_dir: Path) -> str:
     tail = (
         f"\n\nMachine: {cpu}, {cores} cores; 1-minute load before each pair "
         f"{load.min():.2f}-{load.max():.2f}. CPU time per SUMO step, each pair bare and with "
-        "IWB at the same time, one per core. Knee (cost per walker in range more than doubling "
+        f"IWB at the same time, one per core; network scenes: the median of {REPEATS} pairs "
+        "[smallest-largest ratio]. Knee (cost per walker in range more than doubling "
         f"from one row to the next) below 400 walkers in range: "
         f"{'none' if knee is None else f'at {knee}'}."
     )

@@ -761,6 +761,7 @@ def track_walkers(
     bound_args: tuple[float, float, float, float, float],
     out_phi: Any,
     out_vp: Any,
+    out_known: Any,
 ) -> int:
     """The walker tracker's update of the pedestrians seen before (``prev[i]`` >= 0: their row
     in ``last`` (M, 5) = [t, x, y, phi, vp] of the previous update, seen earlier than
@@ -770,13 +771,16 @@ def track_walkers(
     speed is within the walker bound min(hypot(factor v, stripe) + tol, vp_max), else a
     position jump that keeps the last heading with the last speed capped to the bound.
     ``bound_args`` = (vp_max, moved_eps, factor, stripe, tol). Writes ``out_phi`` /
-    ``out_vp`` for those rows (the others are left alone) and returns the jumps."""
+    ``out_vp`` for those rows (the others are left alone), ``out_known`` (whether a row is
+    one of them) for every row, and returns the jumps."""
     vp_max, moved_eps, factor, stripe, tol = bound_args
     jumps = 0
     for i in range(xy.shape[0]):
         j = prev[i]
         if j < 0 or not t_s > last[j, 0]:
+            out_known[i] = False
             continue
+        out_known[i] = True
         dx = xy[i, 0] - last[j, 1]
         dy = xy[i, 1] - last[j, 2]
         dist = math.hypot(dx, dy)

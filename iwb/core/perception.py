@@ -244,7 +244,7 @@ class WalkerTracker:
         self._row_of: dict[Hashable, int] | None = {}
         """Row of each pedestrian seen at the last update in the state arrays below (built
         when first needed: :meth:`_rows`)."""
-        self._last: Sequence[Hashable] = ()
+        self._last_ids: Sequence[Hashable] = ()
         """The ids of the last update."""
         self._ids: tuple[str, ...] | None = None
         """The ids of the last update when given as a tuple (the same ones again: the rows
@@ -253,15 +253,15 @@ class WalkerTracker:
         """The ``names`` of the last update's :class:`RowIds` (None: not a RowIds) and, by
         row of it, that pedestrian's row in the state arrays (-1: not seen)."""
         self._name_row: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
-        self._t: FloatArray = np.zeros(0)
-        self._x, self._y, self._phi, self._vp = self._t, self._t, self._t, self._t
+        self._last: FloatArray = np.zeros((0, 5))
+        """The last update's [t s, x m, y m, phi rad, vp m/s] by row."""
         self.jumps = 0
         """Walker displacements rejected as position jumps so far."""
 
     def _rows(self) -> dict[Hashable, int]:
         """The row of each pedestrian of the last update (built once per update, if asked)."""
         if self._row_of is None:
-            self._row_of = {p: i for i, p in enumerate(self._last)}
+            self._row_of = {p: i for i, p in enumerate(self._last_ids)}
         return self._row_of
 
     def knows(self, pid: Hashable) -> bool:
@@ -276,7 +276,7 @@ class WalkerTracker:
             return np.arange(n, dtype=np.int64), True
         if isinstance(ids, RowIds) and ids.names is self._names:
             prev = self._name_row[ids.rows]
-            return prev, bool(n == self._t.shape[0] and (prev == np.arange(n)).all())
+            return prev, bool(n == self._last.shape[0] and (prev == np.arange(n)).all())
         row = self._rows()
         return np.fromiter((row.get(p, -1) for p in ids), dtype=np.int64, count=n), False
 
@@ -292,7 +292,7 @@ class WalkerTracker:
         else:
             self._names = None
         if not same:
-            self._last, self._row_of = ids, None
+            self._last_ids, self._row_of = ids, None
             self._ids = ids if isinstance(ids, tuple) else None
 
     def update(
@@ -325,18 +325,14 @@ class WalkerTracker:
         bit-identical)."""
         n = len(ids)
         prev, same = self._previous(ids)
-        known = prev >= 0
-        j = np.where(known, prev, 0)
-        if self._t.shape[0] == 0:
-            known[:] = False
-        else:
-            known &= t_s > self._t[j]
-        x, y = xy[:, 0], xy[:, 1]
+        last = self._last
+        state = np.empty((n, 5))  # this update's [t, x, y, phi, vp]
+        state[:, 0] = t_s
+        state[:, 1:3] = xy
+        phi, vp = state[:, 3], state[:, 4]
         kin = sumo_speed_mps == sumo_speed_mps  # not NaN: a simulator-driven walker
-        phi = np.zeros(n)
-        vp = np.zeros(n)
-        if self.compiled and self._t.shape[0]:
-            last = np.column_stack([self._t, self._x, self._y, self._phi, self._vp])
+        if self.compiled:
+            known = np.empty(n, dtype=np.bool_)
             args = (
                 self.vp_max_mps,
                 MOVED_EPS_M,
@@ -345,23 +341,10 @@ class WalkerTracker:
                 SPEED_TOL_MPS,
             )
             self.jumps += kernels.track_walkers(
-                t_s, xy, sumo_heading_rad, sumo_speed_mps, prev, last, args, phi, vp
+                t_s, xy, sumo_heading_rad, sumo_speed_mps, prev, last, args, phi, vp, known
             )
-        elif known.any():
-            pt, px, py = self._t[j], self._x[j], self._y[j]
-            pphi, pvp = self._phi[j], self._vp[j]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                dx, dy = x - px, y - py
-                dist = np.hypot(dx, dy)
-                d_speed = dist / (t_s - pt)
-                phi = np.where(dist > MOVED_EPS_M, np.arctan2(dy, dx), pphi)  # exact positions
-                vp = d_speed
-                bound = walker_speed_bound(sumo_speed_mps, self.vp_max_mps)
-                ok = d_speed <= bound
-                jump = known & kin & ~ok
-                self.jumps += int(jump.sum())
-                phi = np.where(kin, np.where(ok, sumo_heading_rad, pphi), phi)
-                vp = np.where(kin & ~ok, np.minimum(pvp, bound), vp)
+        else:
+            known = self._numpy_step(t_s, xy, sumo_heading_rad, sumo_speed_mps, prev, phi, vp)
         for i in np.flatnonzero(~known).tolist():
             first = first_sight(ids[i]) if prev[i] < 0 else None  # never seen before
             f_phi, f_vp = first if first is not None else (0.0, 0.0)
@@ -369,12 +352,43 @@ class WalkerTracker:
                 f_vp = self.vp_max_mps
             phi[i], vp[i] = f_phi, f_vp
         self._remember(ids, same)
-        self._t = np.full(n, t_s)
-        self._x, self._y = np.array(x), np.array(y)
-        self._phi, self._vp = phi, vp
-        out = np.empty((n, 4))
-        out[:, 0], out[:, 1], out[:, 2], out[:, 3] = x, y, phi, vp
-        return out
+        self._last = state
+        return state[:, 1:].copy()
+
+    def _numpy_step(
+        self,
+        t_s: float,
+        xy: FloatArray,
+        sumo_heading_rad: FloatArray,
+        sumo_speed_mps: FloatArray,
+        prev: npt.NDArray[np.int64],
+        phi: FloatArray,
+        vp: FloatArray,
+    ) -> BoolArray:
+        """numpy's path of :meth:`track` for the pedestrians seen before (written into
+        ``phi`` / ``vp``); returns which those are."""
+        last = self._last
+        known = prev >= 0
+        j = np.where(known, prev, 0)
+        if last.shape[0] == 0:
+            known[:] = False
+            return known
+        known &= t_s > last[j, 0]
+        if not known.any():
+            return known
+        kin = sumo_speed_mps == sumo_speed_mps
+        pt, px, py, pphi, pvp = last[j, 0], last[j, 1], last[j, 2], last[j, 3], last[j, 4]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dx, dy = xy[:, 0] - px, xy[:, 1] - py
+            dist = np.hypot(dx, dy)
+            d_speed = dist / (t_s - pt)
+            new_phi = np.where(dist > MOVED_EPS_M, np.arctan2(dy, dx), pphi)  # exact positions
+            bound = walker_speed_bound(sumo_speed_mps, self.vp_max_mps)
+            ok = d_speed <= bound
+            self.jumps += int((known & kin & ~ok).sum())
+            phi[:] = np.where(kin, np.where(ok, sumo_heading_rad, pphi), new_phi)
+            vp[:] = np.where(kin & ~ok, np.minimum(pvp, bound), d_speed)
+        return known
 
 
 class Perceive:
