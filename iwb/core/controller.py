@@ -64,15 +64,20 @@ class IWBController(Controller):
         else:
             self.info_module = ThesisInformation(profile, self.config)
         self._v_max_mps = profile.limits.v_max_mps
-        self._derived: tuple[float, float, Derived] | None = None
+        self._derived: dict[tuple[float, float, float, float], Derived] = {}
 
     def _derive(self, ego: EgoState) -> Derived:
-        """:func:`derive` at ``ego``'s speed and lateral acceleration (the last result again
-        when they repeat: decide, reach and range ask for the same step's)."""
-        last = self._derived
-        if last is None or last[0] != ego.v or last[1] != ego.ay:
-            last = self._derived = (ego.v, ego.ay, derive(self.profile, self.config, ego.v, ego.ay))
-        return last[2]
+        """:func:`derive` at ``ego``'s speed and lateral acceleration, the last two results
+        kept (decide, reach and the observed range ask for this step's state and for the
+        restart rule's moving-off one)."""
+        v, ay = ego.v, ego.ay
+        key = (v, ay, math.copysign(1.0, v), math.copysign(1.0, ay))  # -0.0 is its own key
+        got = self._derived.get(key)
+        if got is None:
+            if len(self._derived) >= 2:
+                del self._derived[next(iter(self._derived))]
+            got = self._derived[key] = derive(self.profile, self.config, v, ay)
+        return got
 
     def fit_footprint(self, geometry: Geometry) -> None:
         """Information, Warning and Braking with the vehicle's real footprint from now on
