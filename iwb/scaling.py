@@ -68,9 +68,10 @@ SCALING_TABLE = Table(
 is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars. A
 network scene's pair is run :data:`REPEATS` times: the row is the pair with the median ratio,
 ``ratio_min`` / ``ratio_max`` the spread over the repeats."""
-REPEATS = 3
+REPEATS = 5
 """Pairs per network scene (one car, fleets): a pair's ratio was seen to vary by up to 2x from
-one run to the next on a shared 2-core machine; the median of three is the row."""
+one run to the next on a shared 2-core machine (the same deterministic fleet run alone: 3.9,
+4.8 and 7.2 ms per step in three runs); the median of five is the row."""
 
 
 @dataclass(frozen=True)

@@ -8,10 +8,12 @@ import importlib.util
 import inspect
 import math
 import sys
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import pytest
+from helpers import assert_time_of_minimum, warning_curve
 
 from iwb.core import geometry, kernels
 from iwb.core.baselines import TTCController
@@ -64,14 +66,25 @@ ABS_M = 1e-9
 near 0 is a difference of terms of ~10-100 m, so its ulps say nothing there)."""
 
 
-def _same(a: object, b: object) -> None:
-    """The same decisions (flags exactly) and the same floats to within ABS_M."""
+def _same(a: Any, b: Any, curve: Callable[[], tuple[Any, Any]] | None = None) -> None:
+    """The same decisions (flags exactly) and the same floats to within ABS_M; the time of the
+    Warning minimum the same, or (``curve``: the reference's grid times and smallest Warning
+    distance, helpers.warning_curve) a time on a plateau of tied distances, where which grid
+    time has the minimum depends on rounding (numba's libm vs numpy's own loops)."""
     for f in ("information", "warning", "braking", "brake_onset", "trigger", "trigger_id"):
         assert getattr(a, f) == getattr(b, f), f
     for f in ("info", "warn", "brake"):
         assert np.array_equal(getattr(a, f), getattr(b, f)), f
-    for f in ("min_distance_m", "t_min_s", "brake_min_distance_m", "t_f_s", "a_exp_mps2"):
+    for f in ("min_distance_m", "brake_min_distance_m", "t_f_s", "a_exp_mps2"):
         assert getattr(a, f) == pytest.approx(getattr(b, f), abs=ABS_M), f
+    if a.t_min_s != pytest.approx(b.t_min_s, abs=ABS_M):
+        assert curve is not None, ("times of the minimum differ", a.t_min_s, b.t_min_s)
+        assert_time_of_minimum(a.t_min_s, b.t_min_s, *curve(), ABS_M)
+
+
+def _curve(ctrl: IWBController, ego: EgoState, peds: Any, dec: Any) -> Callable[[], Any]:
+    """helpers.warning_curve of the arc prediction (no path) for :func:`_same`."""
+    return lambda: warning_curve(ctrl, ego, np.asarray(peds, dtype=np.float64), None, dec)  # type: ignore[arg-type]
 
 
 def test_random_states_same_decisions() -> None:
@@ -81,7 +94,7 @@ def test_random_states_same_decisions() -> None:
     for _ in range(1500):
         ego, peds = _random_case(rng)
         a, b = fast.step(ego, peds), slow.step(ego, peds)
-        _same(a, b)
+        _same(a, b, _curve(slow, ego, peds, b))
         flags += [a.information, a.warning, a.brake_onset]
         fast.reset()
         slow.reset()
@@ -183,7 +196,7 @@ def test_information_period_and_thesis_mode_with_kernels(change: dict[str, Any])
             moved = peds.copy()
             moved[:, 0] += 0.01 * step
             a, b = fast.step(ego, moved, ids), slow.step(ego, moved, ids)
-            _same(a, b)
+            _same(a, b, _curve(slow, ego, moved, b))
             flags += [a.information, a.warning, bool(a.brake.any())]
     # Every module's output was compared, not only empty ones.
     assert flags.min() > 0, flags
@@ -285,7 +298,7 @@ def test_without_numba_same_decisions_and_errors(monkeypatch: pytest.MonkeyPatch
     for c, dec in zip(cases, decisions, strict=True):
         fallback.reset()
         got = fallback.step(*c)
-        _same(got, dec)
+        _same(dec, got, _curve(fallback, c[0], c[1], got))
         flags += [got.information, got.warning, got.brake_onset]
     assert flags.min() > 0, flags
     assert _errors() == errors

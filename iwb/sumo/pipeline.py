@@ -743,6 +743,8 @@ class RestartRule:
         """How often it evaluated the moving-off trajectories (asked with inputs other than
         those of the last check, which found the way not clear: :meth:`_inputs`)."""
         self._last_inputs: tuple[Any, ...] | None = None
+        self._checked_path: bytes | None = None
+        """The points of the path ahead the last evaluation checked (None: none)."""
         self._next_s = -math.inf
         self._eps_s = 0.5 * ts_s
         self._tau = np.arange(1, round(GO_HORIZON_S / GO_SAMPLE_S) + 1) * GO_SAMPLE_S
@@ -781,8 +783,8 @@ class RestartRule:
         self._next_s = t_s + GO_CHECK_S - self._eps_s
         self.checks += 1
         self._wary = self.wary(t_s) if self.onsets else set()
-        inputs = self._inputs(api, ego, percept, waiting, driver.creep_mps)
-        if inputs == self._last_inputs:
+        inputs = self._inputs(ego, percept, waiting, driver.creep_mps)
+        if inputs == self._last_inputs and self._same_path(api, ego):
             return  # what the answer depends on is as at the last check: still not clear
         self._last_inputs = inputs
         self.evaluated += 1
@@ -796,23 +798,17 @@ class RestartRule:
             self._release(api, t_s, ego, percept, driver, self.creep_mps)
 
     def _inputs(
-        self,
-        api: ModuleType,
-        ego: EgoState,
-        percept: Percept,
-        waiting: bool,
-        creep_mps: float | None,
+        self, ego: EgoState, percept: Percept, waiting: bool, creep_mps: float | None
     ) -> tuple[Any, ...]:
-        """Everything the answer of a check depends on: the car's state, the path ahead (its
-        points), the pedestrians (ids, states, radii, ages), the wary ones and whether the
-        car waits or creeps (the controller, its footprint and the driver's acceleration are
-        fixed once the vehicle is in the simulation). Equal inputs give the same answer, so
-        a check with the inputs of the last one, which found the way not clear, is skipped."""
-        path = self.path(api, self._reach_m(ego, None)[1])  # the longest a check uses
+        """What the answer of a check depends on besides the path ahead
+        (:meth:`_same_path`): the car's state, the pedestrians (ids, states, radii, ages),
+        the wary ones and whether the car waits or creeps (the controller, its footprint and
+        the driver's acceleration are fixed once the vehicle is in the simulation). Equal
+        inputs give the same answer, so a check with the inputs of the last one, which found
+        the way not clear, is skipped."""
         age = percept.age_s
         return (
             (ego.x, ego.y, ego.psi, ego.v, ego.ax, ego.ay, waiting, creep_mps),
-            None if path is None else path.xy.tobytes(),
             tuple(percept.ped_ids),
             percept.peds.tobytes(),
             percept.ped_radius_m.tobytes(),
@@ -820,6 +816,12 @@ class RestartRule:
             percept.complete,
             frozenset(self._wary),
         )
+
+    def _same_path(self, api: ModuleType, ego: EgoState) -> bool:
+        """The path ahead is the one the last evaluation checked (asked only when the other
+        inputs are the same: pedestrians that move change those first)."""
+        path = self.path(api, self._reach_m(ego, None)[1])
+        return (None if path is None else path.xy.tobytes()) == self._checked_path
 
     def _release(
         self,
@@ -871,6 +873,8 @@ class RestartRule:
         """Whether moving off (up to ``cap``) needs no braking over the horizon."""
         profiles, reach = self._reach_m(ego, cap)
         path = self.path(api, reach)
+        if cap is None:  # the longest path a check uses (:meth:`_same_path`)
+            self._checked_path = None if path is None else path.xy.tobytes()
         if path is None:
             c, sn = math.cos(ego.psi), math.sin(ego.psi)
             path = PathAhead.from_points([(ego.x, ego.y), (ego.x + reach * c, ego.y + reach * sn)])
