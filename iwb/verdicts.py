@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal, cast, get_args
 
-from iwb.experiments import falsify, fleet, robustness, traffic
+from iwb.experiments import falsify, fleet, robustness, traffic_report
 from iwb.experiments import markdown as md
 from iwb.study import Study
 from iwb.tables import Table, TableError
@@ -170,10 +170,10 @@ def table_rows(study: str, text: str, head: Sequence[str] = TARGET_HEAD) -> list
 
 def traffic_targets(results: Path) -> list[Target]:
     """Real SUMO traffic (``traffic/summary.csv``): the targets per network and walkers of
-    the default controller and driver (:func:`iwb.experiments.traffic._target_rows`)."""
-    df = _read(results, traffic.STUDY, traffic.SUMMARY_TABLE)
-    df["where"] = df.network + " / " + df.ped_model  # as traffic.readme_block does
-    return targets_of_rows("traffic", traffic._target_rows(df))
+    the default controller and driver (:func:`iwb.experiments.traffic_report._target_rows`)."""
+    df = _read(results, traffic_report.STUDY, traffic_report.SUMMARY_TABLE)
+    df["where"] = df.network + " / " + df.ped_model  # as traffic_report.readme_block does
+    return targets_of_rows("traffic", traffic_report._target_rows(df))
 
 
 def robustness_targets(results: Path) -> list[Target]:

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from iwb.batch import RUN_TABLE
-from iwb.experiments import traffic
+from iwb.experiments import traffic, traffic_report
 from iwb.experiments.readme import BLOCKS, RESULTS_TEMPLATE, STUDIES
 from iwb.tables import Table, TableError, read_table, schema
 
@@ -35,7 +35,10 @@ def _files(folder: str, table: Table) -> list[Path]:
         table is t for t in (traffic.EGOS_TABLE, traffic.ACTIVATIONS_TABLE, traffic.TRACK_TABLE)
     ):
         return units  # a simulation's own tables; the suite's have more columns
-    if any(table is t for t in (traffic.SUITE_EGOS_TABLE, traffic.SUITE_ACTIVATIONS_TABLE)):
+    if any(
+        table is t
+        for t in (traffic_report.SUITE_EGOS_TABLE, traffic_report.SUITE_ACTIVATIONS_TABLE)
+    ):
         return [base / table.name]
     return [p for p in [base / table.name, *units] if p.is_file()]
 

@@ -18,19 +18,18 @@ import pandas as pd
 import pytest
 from helpers import edit_profile
 
-from iwb.experiments import traffic
+from iwb.experiments import traffic, traffic_report
 from iwb.experiments.traffic import (
     FULL,
     QUICK,
     SuiteSize,
     TrafficRun,
     _run_one,
-    compare,
     label,
     run_simulation,
     suite,
-    summarise,
 )
+from iwb.experiments.traffic_report import compare, summarise
 from iwb.sumo import generated, nets
 from iwb.sumo.backend import Simulation
 
@@ -54,7 +53,7 @@ def test_short_intersection_simulation_with_its_unassisted_twin() -> None:
         for c in ("none", "iwb")
     ]
     f = _frames(tables)
-    egos = traffic._with_twin(f["egos"])
+    egos = traffic_report._with_twin(f["egos"])
     none, iwb = egos[egos.controller == "none"], egos[egos.controller == "iwb"]
     assert list(none.ego) == list(iwb.ego) == ["ego_W_straight", "ego_W_left"]
     assert (egos.drive_s > 20.0).all()
@@ -69,12 +68,12 @@ def test_short_intersection_simulation_with_its_unassisted_twin() -> None:
         twin = none[none.ego == r.ego].near_peds.iloc[0]
         want = dict(p.rsplit(":", 1) for p in str(twin).split()).get(r.trigger)
         assert r.twin_min_m == (float(want) if want is not None else math.inf)
-        assert r.approach == traffic.approach_bin(r.twin_min_m)
+        assert r.approach == traffic_report.approach_bin(r.twin_min_m)
     contacts = f["contacts"]
     twin_contacts = contacts[contacts.controller == "none"]
     assert len(twin_contacts) == int(none.contacts_moving.sum()) > 0
     assert len(contacts) == int(egos.contacts_moving.sum())
-    assert set(contacts.verdict) <= set(traffic.VERDICTS)
+    assert set(contacts.verdict) <= set(traffic_report.VERDICTS)
     assert contacts.timeline.str.startswith("seen ").all()
     summary = summarise(egos, acts, contacts)
     row = summary[summary.controller == "iwb"].iloc[0]
@@ -84,7 +83,7 @@ def test_short_intersection_simulation_with_its_unassisted_twin() -> None:
     assert (
         twin_row.contacts_moving
         == len(twin_contacts)
-        == sum(int(twin_row[v]) for v in traffic.VERDICTS)
+        == sum(int(twin_row[v]) for v in traffic_report.VERDICTS)
     )
 
 
@@ -157,7 +156,11 @@ def test_suite_reruns_exactly_the_simulations_whose_inputs_changed(
     assert (rep.total, rep.reused, rep.ran, rep.failed) == (2, 0, 2, [])
     first = {f: (tmp_path / f).read_bytes() for f in OUTPUTS}
     assert pd.read_csv(tmp_path / "egos.csv").controller.tolist() == ["iwb", "none"]
-    for table in (traffic.SUITE_EGOS_TABLE, traffic.SUITE_ACTIVATIONS_TABLE, traffic.SUMMARY_TABLE):
+    for table in (
+        traffic_report.SUITE_EGOS_TABLE,
+        traffic_report.SUITE_ACTIVATIONS_TABLE,
+        traffic_report.SUMMARY_TABLE,
+    ):
         table.read(tmp_path / table.name)
     capsys.readouterr()
     _, rep = traffic.run_traffic_report(tmp_path, size=TINY, workers=2)

@@ -12,7 +12,7 @@ import pytest
 
 from iwb import verdicts
 from iwb.cli import main
-from iwb.experiments import traffic
+from iwb.experiments import traffic_report
 
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 
@@ -118,9 +118,9 @@ def _flip(tmp_path: Path) -> Path:
     intersection (the committed one has none)."""
     out = tmp_path / "results"
     (out / "traffic").mkdir(parents=True)
-    src = RESULTS / "traffic" / traffic.SUMMARY_TABLE.name
+    src = RESULTS / "traffic" / traffic_report.SUMMARY_TABLE.name
     shutil.copy(src, out / "traffic" / src.name)
-    df = traffic.SUMMARY_TABLE.read(out / "traffic" / src.name)
+    df = traffic_report.SUMMARY_TABLE.read(out / "traffic" / src.name)
     sel = (
         (df.network == "intersection")
         & (df.controller == "iwb")

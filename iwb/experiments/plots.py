@@ -20,7 +20,7 @@ from iwb.experiments import (
     fleet,
     ncap,
     ncap_points,
-    traffic,
+    traffic_report,
     validation,
 )
 
@@ -184,7 +184,7 @@ def traffic_plot(summary_csv: Path, out: Path) -> None:
     hour of driving and contacts while moving with the default attentive driver knowing the
     truth (hatched: with onboard sensing), and contacts with the stress test's
     pedestrian-blind driver (the unassisted twin is ``none``)."""
-    df = traffic.SUMMARY_TABLE.read(summary_csv)
+    df = traffic_report.SUMMARY_TABLE.read(summary_csv)
     df["where"] = df["network"] + " / " + df["ped_model"]
     ctrls = list(dict.fromkeys(df["controller"]))
     places = list(dict.fromkeys(df["where"]))

@@ -29,7 +29,7 @@ from iwb.experiments import (
     ncap_points,
     other,
     robustness,
-    traffic,
+    traffic_report,
     validation,
 )
 from iwb.experiments.markdown import RESULTS_TEMPLATE, ReadmeError, md_table, slug
@@ -56,7 +56,7 @@ STUDIES: tuple[Study, ...] = (
     calibration.STUDY,
     ncap.STUDY,
     ncap_points.STUDY,
-    traffic.STUDY,
+    traffic_report.STUDY,
     robustness.STUDY,
     fleet.STUDY,
     doe.STUDY,
@@ -70,7 +70,7 @@ HEADLINE: tuple[Study, ...] = (
     validation.STUDY,
     ncap_points.STUDY,
     ncap.STUDY,
-    traffic.STUDY,
+    traffic_report.STUDY,
     fleet.STUDY,
     robustness.STUDY,
     other.STUDY,
