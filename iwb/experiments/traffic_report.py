@@ -45,7 +45,9 @@ bumper and MATCH_MPS [m/s] of its speed (the same place at the same time: nothin
 them diverge yet, e.g. an earlier stop or another ego's)."""
 
 SUITE_EGOS_TABLE = Table(
-    "egos.csv", schema(EGOS_SPEC + " time_lost_s:float twin_not_left:bool"), missing="empty"
+    "egos.csv",
+    schema(EGOS_SPEC + " time_lost_s:float twin_not_left:bool twin_contacts:int"),
+    missing="empty",
 )
 SUITE_ACTIVATIONS_TABLE = Table(
     "activations.csv",
@@ -56,7 +58,8 @@ SUMMARY_TABLE = Table(
     "summary.csv",
     schema(
         "network:str ped_model:str driver:str knowledge:str controller:str egos:int "
-        "not_left:int twin_not_left:int hours:float activations:int first:int re:int "
+        "not_left:int twin_not_left:int stuck_clean_twin:int stuck_twin_touched:int "
+        "hours:float activations:int first:int re:int "
         "comparable:int warranted:int unwarranted:int unwarranted_per_h:float "
         "approach_contact:int approach_0_0.5m:int approach_0.5_2m:int approach_over_2m:int "
         "unwarranted_straight:int unwarranted_left:int unwarranted_right:int "
@@ -104,10 +107,10 @@ def _twins(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def _with_twin(egos: pd.DataFrame) -> pd.DataFrame:
-    """Each ego's time lost against its twin (both left the network) and whether the twin
-    was stuck too."""
+    """Each ego's time lost against its twin (both left the network), whether the twin was
+    stuck too and the twin's contacts while moving (-1: no twin)."""
     twin = _twins(egos)
-    lost, twin_stuck = [], []
+    lost, twin_stuck, twin_contacts = [], [], []
     for _, r in egos.iterrows():
         k = tuple(r[c] for c in TWIN_KEY)
         t = twin.loc[k] if k in twin.index else None
@@ -117,7 +120,8 @@ def _with_twin(egos: pd.DataFrame) -> pd.DataFrame:
             round(float(r["drive_s"] - t["drive_s"]), 2) if t is not None and ok else math.nan
         )
         twin_stuck.append(bool(t is not None and t["end_reason"] == "end time"))
-    return egos.assign(time_lost_s=lost, twin_not_left=twin_stuck)
+        twin_contacts.append(int(t["contacts_moving"]) if t is not None else -1)
+    return egos.assign(time_lost_s=lost, twin_not_left=twin_stuck, twin_contacts=twin_contacts)
 
 
 def _twin_min(near_peds: str) -> dict[str, float]:
@@ -189,12 +193,15 @@ def summarise(egos: pd.DataFrame, acts: pd.DataFrame, contacts: pd.DataFrame) ->
         hours = float(g.drive_s.sum()) / 3600.0
         comp = a[a.comparable.astype(bool)]
         unw = comp[comp.approach.isin(["0.5-2m", ">2m"])]
+        stuck = g.end_reason == "end time"
         speeds = [float(x) for s in g.impact_speeds_kmh for x in str(s).split()]
         row: dict[str, Any] = dict(zip(group, k, strict=True))
         row.update(
             egos=len(g),
             not_left=int((g.end_reason == "end time").sum()),
             twin_not_left=int(g.twin_not_left.sum()),
+            stuck_clean_twin=int((stuck & ~g.twin_not_left & (g.twin_contacts == 0)).sum()),
+            stuck_twin_touched=int((stuck & ~g.twin_not_left & (g.twin_contacts > 0)).sum()),
             hours=round(hours, 3),
             activations=len(a),
             first=int((a["index"] == 0).sum()),
@@ -286,7 +293,9 @@ NOTES = (
     f"longest an ego was held stopped once its way was clear (no person within its half "
     f"width + {CLEAR_SIDE_M:g} m of its path over {CLEAR_AHEAD_M:g} m, now or within "
     f"{CLEAR_FUTURE_S:g} s). Not left: egos still in the network at the end (twin_not_left: "
-    f"those whose twin was too). Contacts while moving: ego above standstill; avoidable: a "
+    f"those whose twin was too; the targets count those whose twin left touching nobody while "
+    f"moving: a twin that left only by running into walkers is no yardstick). Contacts while "
+    f"moving: ego above standstill; avoidable: a "
     f"full-braking oracle knowing what the truth-knowing system knows (each walker's track "
     f"from its first observation) avoids it (docs/sumo.md section 3.1; with onboard "
     f"knowledge the system knew less, so some of those were not avoidable for it). "
@@ -330,9 +339,10 @@ def _target_rows(df: pd.DataFrame) -> list[list[str]]:
             ("egos in a brake loop", "0", str(int(c.loop_egos)), int(c.loop_egos), 0),
             ("longest hold once the way is clear [s]", f"<= {md.num(HELD_CLEAR_S)}",
              md.num(float(c.held_clear_max_s)), float(c.held_clear_max_s), HELD_CLEAR_S),
-            ("stuck egos beyond the twin's", "0",
-             f"{int(c.not_left)} (twin {int(c.twin_not_left)})",
-             int(c.not_left) - int(c.twin_not_left), 0),
+            ("stuck egos whose twin left touching nobody", "0",
+             f"{int(c.stuck_clean_twin)} (not left: {int(c.not_left)}; of them "
+             f"{int(c.stuck_twin_touched)} whose twin left touching pedestrians while moving; "
+             f"twins not left: {int(c.twin_not_left)})", int(c.stuck_clean_twin), 0),
             ("time lost against the twin [s/h]", f"<= {md.num(TIME_LOST_S_PER_H)}",
              md.num(float(c.time_lost_s_per_h)), float(c.time_lost_s_per_h), TIME_LOST_S_PER_H),
             ("collisions with vehicles", "0", str(int(c.vehicle_collisions)),
