@@ -67,8 +67,8 @@ ncap: $(STAMP) nets
 
 ## traffic: real SUMO traffic (SUMO's walkers, signals, other vehicles; the project's
 ## intersection and SUMO's Braunschweig scenario), IWB vs baselines, each with its unassisted
-## twin -> results/traffic/quick/ (a few minutes); FULL=1: an hour of driving per network ->
-## results/traffic/ (about 2 h on 2 cores; the committed reference's size is in
+## twin -> results/traffic/quick/ (a few minutes); FULL=1: the committed reference (about an hour
+## of driving per network where the targets are judged) -> results/traffic/ (about 75 min on 2 cores; its size is in
 ## results/traffic/SUMMARY.md). Every study target reuses each simulation or run whose inputs
 ## (model and study code, profile, nets, SUMO, settings) are unchanged, says how many it
 ## reused, resumes after Ctrl-C and refuses a second run on the same folder

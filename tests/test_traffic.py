@@ -127,15 +127,22 @@ def test_suite_sizes() -> None:
         ("pedestrian_blind", "truth"),
     }
     m = len(traffic.matrix())
-    # the full suite: 6 intersection and grid seeds (about 0.17 h of twin driving each)
-    assert sum(t.network == "intersection" for t in full) == 6 * m
+    # the full suite: the matrix once per network, 3 more intersection and grid seeds of the
+    # targets' pair (the default controller and its twin) only
+    for net in ("intersection", "grid"):
+        runs = [t for t in full if t.network == net]
+        assert len(runs) == m + 3 * len(traffic.TARGET_PAIR)
+        extra = {(t.driver, t.knowledge, t.controller) for t in runs if t.seed > 1}
+        assert extra == set(traffic.TARGET_PAIR)
+        assert {t.seed for t in runs} == {1, 2, 3, 4}
+    assert sum(t.network == "braunschweig" for t in full) == m
     assert {(t.network, t.ped_model) for t in full} == {
         ("intersection", "striping"),
         ("braunschweig", "striping"),
-        ("braunschweig", "jupedsim"),
         ("grid", "striping"),
     }
     assert len({label(t) for t in full}) == len(full)
+    assert "--hour-seeds 3" in FULL.label()
     assert {t.network for t in suite(SuiteSize(bs_egos=0, grid_egos=0))} == {"intersection"}
     cfg = SuiteSize(sumocfg="/x/my.sumocfg", cfg_egos=3)
     assert {(t.network, t.sumocfg, t.egos) for t in suite(cfg)} == {("my", "/x/my.sumocfg", 3)}

@@ -554,6 +554,10 @@ class SuiteSize:
     grid_egos: int = 4
     sumocfg: str | None = None
     cfg_egos: int = 0
+    hour_seeds: int = 0
+    """Intersection and grid seeds after ``seeds`` that run only :data:`TARGET_PAIR` (the
+    targets' controller and its twin), towards an hour of driving where the targets are
+    judged."""
 
     def label(self) -> str:
         if self.sumocfg is not None:
@@ -562,6 +566,8 @@ class SuiteSize:
             f"--seeds {self.seeds} --int-egos {self.int_egos} --bs-egos {self.bs_egos} "
             f"--jps-egos {self.jps_egos} --grid-egos {self.grid_egos}"
         )
+        if self.hour_seeds:
+            text += f" --hour-seeds {self.hour_seeds}"
         return text if self.int_end_s is None else f"{text} --int-end {self.int_end_s!r}"
 
 
@@ -569,8 +575,17 @@ QUICK = SuiteSize()
 """``make traffic``: within 15 minutes on 2 cores (results/traffic/quick/); JuPedSim only in
 the full suite (SUMO with JuPedSim runs the Braunschweig scenario at about 2x real time at
 0.01 s, from its start at 54000 s, whatever the number of egos)."""
-FULL = SuiteSize(seeds=6, int_egos=12, bs_egos=56, jps_egos=12, grid_egos=12)
-"""``make traffic FULL=1``: at least an hour of unassisted driving per network."""
+FULL = SuiteSize(seeds=1, int_egos=12, bs_egos=48, jps_egos=0, grid_egos=12, hour_seeds=3)
+"""``make traffic FULL=1``, the committed reference (about 75 minutes on 2 cores): the whole
+:func:`matrix` once per network, and 3 more intersection and grid seeds of the targets' pair
+(about an hour of driving each there; Braunschweig's 48 egos drive about half an hour: its
+demand is fixed, so more seeds would repeat the same cars). JuPedSim walkers only on request
+(``--jps-egos N``: SUMO with JuPedSim runs Braunschweig at about 2x real time)."""
+
+
+TARGET_PAIR = [("attentive", "truth", "none"), ("attentive", "truth", "iwb")]
+"""(driver, knowledge, controller) of the targets' rows: the plug-in's default controller with
+the default driver and the truth, and its unassisted twin."""
 
 
 def matrix() -> list[tuple[str, str, str]]:
@@ -602,15 +617,16 @@ def suite(size: SuiteSize = QUICK) -> list[TrafficRun]:
         sims += [
             TrafficRun("braunschweig", 1, c, "striping", size.bs_egos, None, d, k) for d, k, c in m
         ]
-    for s in range(1, size.seeds + 1):
+    for s in range(1, size.seeds + size.hour_seeds + 1):
+        ms = m if s <= size.seeds else TARGET_PAIR
         if size.grid_egos:
             sims += [
-                TrafficRun("grid", s, c, "striping", size.grid_egos, None, d, k) for d, k, c in m
+                TrafficRun("grid", s, c, "striping", size.grid_egos, None, d, k) for d, k, c in ms
             ]
         if size.int_egos:
             sims += [
                 TrafficRun("intersection", s, c, "striping", size.int_egos, size.int_end_s, d, k)
-                for d, k, c in m
+                for d, k, c in ms
             ]
     return sims
 
@@ -775,7 +791,7 @@ def _typed(df: pd.DataFrame, table: Table) -> pd.DataFrame:
 @study_main("traffic")
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwb.experiments.traffic [--full | --seeds N --int-egos N --bs-egos N
-    --jps-egos N --grid-egos N --int-end S | --sumocfg FILE --egos N] [--workers N]
+    --jps-egos N --grid-egos N --hour-seeds N --int-end S | --sumocfg FILE --egos N] [--workers N]
     [--out DIR]``."""
     import argparse
 
@@ -787,6 +803,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--jps-egos", type=int, default=None)
     parser.add_argument("--grid-egos", type=int, default=None)
     parser.add_argument("--int-end", type=float, default=None, help="intersection end [s]")
+    parser.add_argument(
+        "--hour-seeds", type=int, default=None, help="more seeds of the targets' pair only"
+    )
     parser.add_argument("--sumocfg", type=Path, default=None, help="any SUMO configuration")
     parser.add_argument("--egos", type=int, default=6, help="egos of --sumocfg")
     parser.add_argument("--workers", type=int, default=2)
@@ -808,6 +827,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         size = SuiteSize(
             pick("seeds"), pick("int_egos"), pick("bs_egos"), pick("jps_egos"),
             base.int_end_s if args.int_end is None else args.int_end, pick("grid_egos"),
+            hour_seeds=pick("hour_seeds"),
         )  # fmt: skip
         default_out = OUT_DIR if size != QUICK else OUT_DIR / "quick"
     out = args.out if args.out is not None else default_out
