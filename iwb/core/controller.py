@@ -237,6 +237,16 @@ class IWBController(Controller):
         margin still come from the current ay. Without a path (None), or with ``prediction
         == "arc"``, the arc is used (thesis 3.2.2-3.2.3), bit for bit as without the option.
         :meth:`reach_m` is the length the path must cover."""
+        return self._decide(ego, percept, path if self.config.prediction == "route" else None)
+
+    def decide_along(self, ego: EgoState, percept: Percept, path: PathAhead | None) -> Decision:
+        """:meth:`decide` with the car predicted along ``path`` this step whatever
+        ``config.prediction`` says (the route prediction, docs/model.md section 8.3; None:
+        the arc): the plug-in's fallback while the simulator moves the car in a way no arc
+        of its state describes (docs/sumo.md section 1.5)."""
+        return self._decide(ego, percept, path)
+
+    def _decide(self, ego: EgoState, percept: Percept, route: PathAhead | None) -> Decision:
         ped_ids = percept.ped_ids
         arr = check_step_inputs(ego, percept.peds, ped_ids, self._v_max_mps, self._vp_limit_mps)
         d = self._derive(ego)
@@ -244,7 +254,7 @@ class IWBController(Controller):
         info_on = np.zeros(arr.shape[0], dtype=np.bool_)
         if arr.shape[0]:
             info_on = self._information(ego, d, arr, ped_ids).on
-        flags, found = self._warn_brake(ego, d, arr, info_on, path)
+        flags, found = self._warn_brake(ego, d, arr, info_on, route)
         self.steps += 1
         return latched_decision(self.latch, ego.v, d, flags, found, ped_ids)
 
@@ -258,14 +268,21 @@ class IWBController(Controller):
             return False
         d = self._derive(ego)
         info_on = self.info_module.evaluate(ego.x, ego.y, ego.psi, ego.v, arr, d.t_f_s).on
-        return self._warn_brake(ego, d, arr, info_on, path)[1][3] is not None
+        route = path if self.config.prediction == "route" else None
+        return self._warn_brake(ego, d, arr, info_on, route)[1][3] is not None
 
     def _warn_brake(
-        self, ego: EgoState, d: Derived, arr: FloatArray, info_on: BoolArray, path: PathAhead | None
+        self,
+        ego: EgoState,
+        d: Derived,
+        arr: FloatArray,
+        info_on: BoolArray,
+        route: PathAhead | None,
     ) -> tuple[tuple[BoolArray, BoolArray, BoolArray], tuple[float, float, float, int | None]]:
         """Warning then Braking on the pedestrians Information switched on (thesis
-        3.2.2-3.2.3): the per-pedestrian (info, warn, brake) flags and (min_distance_m,
-        t_min_s, brake_min_distance_m, trigger index or None)."""
+        3.2.2-3.2.3), the car along ``route`` (None: the arc): the per-pedestrian (info,
+        warn, brake) flags and (min_distance_m, t_min_s, brake_min_distance_m, trigger index
+        or None)."""
         cfg = self.config
         n = arr.shape[0]
         warn_on = np.zeros(n, dtype=np.bool_)
@@ -273,7 +290,6 @@ class IWBController(Controller):
         min_d = t_min = brake_min = math.inf
         trigger: int | None = None
         cand = np.flatnonzero(info_on)
-        route = path if cfg.prediction == "route" else None
         if cand.size and self._fast:  # the compiled kernels, arc or route
             if route is None:
                 t_d = cfg.reaction_steps * cfg.ts_s

@@ -201,6 +201,13 @@ class Controller(ABC):
         imperfect knowledge the tracks' covariances and ages); ``path``: the CoM path ahead
         when :attr:`needs_path`."""
 
+    def decide_along(self, ego: EgoState, percept: Percept, path: PathAhead | None) -> Decision:
+        """:meth:`decide` with the car predicted along ``path`` this step, whatever the
+        controller's own prediction (the plug-in's fallback while the simulator moves the car
+        in a way no arc of its state describes; docs/sumo.md section 1.5). Default: a
+        controller that cannot predict along a path decides as always."""
+        return self.decide(ego, percept, path if self.needs_path else None)
+
     @abstractmethod
     def reset(self) -> None:
         """Forget all state (start of a new run)."""

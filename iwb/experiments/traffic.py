@@ -279,6 +279,7 @@ def run_simulation(tr: TrafficRun) -> dict[str, list[dict[str, Any]]]:
                 sense_range_m=SENSE_RANGE_M,
                 adaptive_range=True,
                 sensing=sensing,
+                lane_fallback=True,
             )
             for vid in egos:
                 plugin.equip(vid, controller=tr.controller)

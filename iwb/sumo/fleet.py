@@ -277,9 +277,11 @@ FLEET_OPTIONS: dict[str, Any] = {
     "wait_s": math.inf,
     "skip_standstill": True,
     "skip_standing": True,
+    "lane_fallback": True,
 }
 """A fleet's default plug-in options (:class:`iwb.sumo.pipeline.PluginOptions`): no colours,
-no per-pedestrian log, ``adaptive_range``, ``skip_standstill`` and ``skip_standing`` on; every
+no per-pedestrian log, ``adaptive_range``, ``skip_standstill``, ``skip_standing`` and
+``lane_fallback`` on; every
 vehicle's driver is SUMO's (pedestrian-blind for the policy's blind share, attentive
 otherwise) with SUMO's lane changes."""
 

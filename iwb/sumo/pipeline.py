@@ -105,6 +105,15 @@ restart rule until this long after the last one (a walker who stops and goes at 
 WARY_MPS = 1.5
 """A wary pedestrian may start walking at this speed [m/s] at any moment, in any of four
 directions (across the car's heading either way, towards it, along it)."""
+PLAUSIBLE_AY_MPS2 = 8.0
+"""The lane fallback's bound [m/s^2]: about the most lateral acceleration tyres give on dry
+asphalt (friction coefficient about 0.8). SUMO moves a car along its lane's polyline, and where
+a lane's shape jumps sideways (a widening road, a short internal lane) the car's heading swings
+by tens of degrees within metres: ay from its heading then reads 10-70 m/s^2 at 35-50 km/h on
+SUMO's Braunschweig scenario, an arc no real car drives (docs/sumo.md section 1.5)."""
+PLAUSIBLE_WINDOW_S = 0.5
+"""The lane fallback stays on this long [s] after the last implausible ay (the swing's
+counter-swing reads lower but is no arc of the car's motion either)."""
 LOG = logging.getLogger("iwb")
 """Where the plug-in's notices go (as warnings), besides ``IWBPlugin.notices``."""
 
@@ -189,6 +198,12 @@ class PluginOptions:
     creep_mps: float | None = CREEP_MPS
     """The restart rule's creeping speed cap [m/s] (:data:`CREEP_MPS`; None: no creeping,
     a stopped vehicle is held until moving off at full acceleration is clear)."""
+    lane_fallback: bool = False
+    """While the car's ay has been implausible (above :data:`PLAUSIBLE_AY_MPS2` within
+    :data:`PLAUSIBLE_WINDOW_S`), a controller that can predicts along the path ahead (SUMO's
+    lanes, :meth:`iwb.core.decision.Controller.decide_along`) instead of the arc of the car's
+    state (docs/sumo.md section 1.5). Off for the thesis experiments, whose curves are driven
+    at up to 30 m/s^2 on purpose; on in the traffic and fleet studies and ``iwb-sumo``."""
     spec: SensingSpec | None = field(init=False, default=None, repr=False)
     """``sensing`` loaded (None: the truth)."""
 
@@ -579,6 +594,12 @@ class Decide:
         self.visible: Callable[[float, EgoState, Percept], BoolArray | None] | None = None
         """Which pedestrians the controller sees (None: all; the restart rule's hysteresis,
         :meth:`RestartRule.visible`)."""
+        self.lanes: PathSource | None = None
+        """The lane fallback's path source (None: off; :attr:`PluginOptions.lane_fallback`)."""
+        self.implausible_s = -math.inf
+        """When [s] the car's ay was last above :data:`PLAUSIBLE_AY_MPS2`."""
+        self.fallback_steps = 0
+        """Steps decided along the lanes by the fallback."""
 
     def __call__(
         self, api: ModuleType, t_s: float, ego: EgoState, percept: Percept, held: bool
@@ -589,24 +610,42 @@ class Decide:
         if ego.v <= self.idle_mps and not ctrl.latched and not held:
             return Decision.flags(len(percept.ped_ids)), percept
         keep = self.visible(t_s, ego, percept) if self.visible is not None else None
+        along = self.lanes is not None and self._implausible(t_s, ego)
         try:
-            return self._decide(api, ego, percept, keep), percept
+            return self._decide(api, ego, percept, keep, along), percept
         except StateError:  # no cost on the hot path: only a rejected step pays
             clamped = self._clamped(percept, t_s)
             if clamped is None:
                 raise
-            return self._decide(api, ego, clamped, keep), clamped
+            return self._decide(api, ego, clamped, keep, along), clamped
+
+    def _implausible(self, t_s: float, ego: EgoState) -> bool:
+        """Whether the lane fallback is on at ``t_s`` (:data:`PLAUSIBLE_AY_MPS2`)."""
+        if abs(ego.ay) > PLAUSIBLE_AY_MPS2:
+            self.implausible_s = t_s
+        return t_s - self.implausible_s <= PLAUSIBLE_WINDOW_S + 1e-9
 
     def _decide(
-        self, api: ModuleType, ego: EgoState, percept: Percept, keep: BoolArray | None
+        self,
+        api: ModuleType,
+        ego: EgoState,
+        percept: Percept,
+        keep: BoolArray | None,
+        along: bool = False,
     ) -> Decision:
         """The controller's decision on the pedestrians ``keep`` (None: all) shows it, with
-        per-pedestrian flags (False for the hidden) and trigger for all of ``percept``."""
-        if keep is None:
-            return self.controller.decide(ego, percept, self._path(api, ego))
-        rows = np.flatnonzero(keep)
-        sub = _subset(percept, rows)
-        dec = self.controller.decide(ego, sub, self._path(api, ego))
+        per-pedestrian flags (False for the hidden) and trigger for all of ``percept``;
+        ``along``: predicted along the lanes (the fallback)."""
+        rows = None if keep is None else np.flatnonzero(keep)
+        sub = percept if rows is None else _subset(percept, rows)
+        if along and self.lanes is not None:
+            self.fallback_steps += 1
+            path = self.lanes(api, self.controller.reach_m(ego))
+            dec = self.controller.decide_along(ego, sub, path)
+        else:
+            dec = self.controller.decide(ego, sub, self._path(api, ego))
+        if rows is None:
+            return dec
         n = len(percept.ped_ids)
         flags = []
         for arr in (dec.info, dec.warn, dec.brake):
@@ -1195,6 +1234,8 @@ def build_vehicle(
     vehicle.decide = Decide(
         vehicle_id, controller, path, options.skip_standstill, vp_max, vehicle.notice
     )
+    if options.lane_fallback:
+        vehicle.decide.lanes = builder
     if rule is not None:
         vehicle.decide.visible = rule.visible
     vehicle.log_risk = options.log_pedestrians
