@@ -261,3 +261,57 @@ def test_ctrl_c_stops_a_study_at_once_in_one_line(tmp_path: Path, argv: list[str
     kept = _finished(out)
     assert 1 <= len(kept) < (5 if argv[0].endswith("traffic") else 10)
     assert not list(out.glob("runs/.tmp-*"))
+
+
+def _ego_row(controller: str, ego: str, end: str, contacts: int) -> dict[str, Any]:
+    row: dict[str, Any] = {c: 0 for c in traffic.TABLES["egos"].columns}
+    row.update(
+        network="intersection", ped_model="striping", driver="attentive", knowledge="truth",
+        seed=1, controller=controller, ego=ego, drive_s=60.0, end_reason=end,
+        contacts_moving=contacts, triggers="", impact_speeds_kmh="", contact_peds="",
+        near_peds="",
+    )  # fmt: skip
+    return row
+
+
+def test_stuck_egos_count_against_twins_that_left_touching_nobody() -> None:
+    """A stuck ego whose twin left cleanly counts; one whose twin left only by running into
+    walkers, or was stuck too, does not (``stuck_clean_twin``, ``stuck_twin_touched``)."""
+    left, end = "ego left the simulation", "end time"
+    rows = [
+        _ego_row("none", "a", left, 0), _ego_row("iwb", "a", end, 0),  # clean twin left
+        _ego_row("none", "b", left, 3), _ego_row("iwb", "b", end, 0),  # twin touched walkers
+        _ego_row("none", "c", end, 0), _ego_row("iwb", "c", end, 0),  # twin stuck too
+        _ego_row("none", "d", left, 0), _ego_row("iwb", "d", left, 0),  # both left
+    ]  # fmt: skip
+    egos = traffic_report._with_twin(pd.DataFrame(rows))
+    assert list(egos[egos.controller == "iwb"].twin_contacts) == [0, 3, 0, 0]
+    empty = _frames([{name: [] for name in traffic.TABLES}])
+    acts = empty["activations"].assign(comparable=[], twin_min_m=[], approach=[])
+    summary = summarise(egos, acts, empty["contacts"])
+    row = summary[summary.controller == "iwb"].iloc[0]
+    assert (row.not_left, row.twin_not_left) == (3, 1)
+    assert (row.stuck_clean_twin, row.stuck_twin_touched) == (1, 1)
+    target = traffic_report._target_rows(summary.assign(where="intersection / striping"))
+    stuck = next(r for r in target if r[0].startswith("stuck egos whose twin left"))
+    assert stuck[3] == "missed by 1"
+
+
+def test_the_lane_fallback_removes_a_phantom_stop_on_braunschweig() -> None:
+    """SUMO's Braunschweig scenario: at 15:03:20 a car crossing the lane kink of junction J12
+    at 35 km/h reads ay -12 m/s^2; its arc runs onto the sidewalk, where a walker walks along
+    the road 3.5 m beside the lane, and IWB braked to a standstill for it. With the lane
+    fallback (the suite's) it predicts along the lanes and drives on (docs/sumo.md 1.5)."""
+    from iwb.sumo import pipeline
+
+    tr = TrafficRun("braunschweig", 1, "iwb", "striping", 24, t_end_s=54203.0)
+    on = run_simulation(tr)
+    assert on["activations"] == []
+    original = pipeline.Decide._implausible
+    try:  # the same simulation with the fallback never on
+        pipeline.Decide._implausible = lambda self, t_s, ego: False  # type: ignore[method-assign]
+        off = run_simulation(tr)
+    finally:
+        pipeline.Decide._implausible = original  # type: ignore[method-assign]
+    assert [(a["t_onset_s"], a["manoeuvre"]) for a in off["activations"]] == [(54200.8, "straight")]
+    assert off["activations"][0]["speed_kmh"] > 30.0
