@@ -35,7 +35,14 @@ def _on_the_arc() -> Percept:
 
 
 def _decide(lanes: bool) -> Decide:
-    dec = Decide("ego", make_controller("iwb", load_profile("sumo_ego"), IWBConfig()), _no_path, False, 4.0, lambda text: None)
+    dec = Decide(
+        "ego",
+        make_controller("iwb", load_profile("sumo_ego"), IWBConfig()),
+        _no_path,
+        False,
+        4.0,
+        lambda text: None,
+    )
     if lanes:
         dec.lanes = _straight
     return dec
