@@ -97,6 +97,21 @@ def _time_us(fn: Callable[[], Any], repeat: int) -> tuple[float, float]:
     return float(np.median(us)), float(np.percentile(us, 95))
 
 
+def _time_side_by_side(fns: dict[str, Callable[[], Any]], repeat: int) -> dict[str, float]:
+    """Median wall time [us] of each of ``fns``, timed in rounds (each round calls every one
+    once), so a change of the machine's load shifts all of them alike and their ratios hold."""
+    for fn in fns.values():
+        for _ in range(min(200, repeat)):
+            fn()
+    ts: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(repeat):
+        for name, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            ts[name].append(time.perf_counter() - t0)
+    return {name: float(np.median(t)) * 1e6 for name, t in ts.items()}
+
+
 def predictor(repeat: int = 3000) -> list[Row]:
     profile = load_profile("sumo_ego")
     ego = EgoState(0.0, 0.0, 0.0, kmh_to_mps(50))
@@ -255,6 +270,7 @@ def robust(repeat: int = 3000) -> list[Row]:
         rows += [(f"{name}_1ped_median", med, "us/step"), (f"{name}_1ped_p95", p95, "us/step")]
     g = profile.geometry
     poses = np.empty((400, 6))
+    side: dict[str, Callable[[], Any]] = {"iwb": plain, "iwb_robust": robust_step}
     for label, ay in (("straight", 0.0), ("turn", 2.0)):
         v = kmh_to_mps(40)
         radius = math.inf if ay == 0 else v * v / ay
@@ -271,6 +287,7 @@ def robust(repeat: int = 3000) -> list[Row]:
                 poses, n, mean[None], c[None], g.front_m, g.rear_m, g.half_width_m, 0.5
             )
 
+        side[label] = prob
         med, p95 = _time_us(prob, repeat // 3)
         p = collision_probability(
             poses, n, mean[None], c[None], g.front_m, g.rear_m, g.half_width_m, 0.5
@@ -282,6 +299,11 @@ def robust(repeat: int = 3000) -> list[Row]:
             (f"collision_probability_{label}_value", p, "p (512 draws)"),
             (f"collision_probability_{label}_mc_diff", abs(p - ref), "vs 10^4-sample MC"),
         ]
+    both = _time_side_by_side(side, repeat)
+    rows += [
+        ("iwb_robust_over_iwb", both["iwb_robust"] / both["iwb"], "x an iwb step (side by side)"),
+        ("probability_turn_over_iwb", both["turn"] / both["iwb"], "x an iwb step (side by side)"),
+    ]
     return rows
 
 
@@ -416,8 +438,9 @@ TARGETS = {
     "closed_loop": "<= 3x",
     "batch": "< 30 s with 2",
     "intersection": "> 1x",
-    "robust_1ped": "<= 30 us",
+    "robust_1ped": "<= 1.3x IWB",
     "probability": "<= 100 us",
+    "probability_turn": "<= 1 IWB step",
 }
 
 
@@ -510,8 +533,8 @@ def _robust_rows(v: Metric) -> list[list[str]]:
             "iwb_robust, 1 tracked pedestrian (bounds of a 100 ms / 0.3 m sensor), beside "
             "IWB on the same state",
             f"**{md.us(v('iwb_robust_1ped_median'))} us** (IWB "
-            f"{md.us(v('iwb_1ped_median'))} us, "
-            f"{v('iwb_robust_1ped_median') / v('iwb_1ped_median'):.2f}x)",
+            f"{md.us(v('iwb_1ped_median'))} us; timed side by side "
+            f"**{v('iwb_robust_over_iwb'):.2f}x**)",
             "",
             t["robust_1ped"],
         ]
@@ -522,9 +545,14 @@ def _robust_rows(v: Metric) -> list[list[str]]:
                 f"collision probability, 512 draws, {label} prediction",
                 f"**{md.us(v(f'collision_probability_{label}_median'))} us** per "
                 f"pedestrian-step (p {v(f'collision_probability_{label}_value'):.3f}, "
-                f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC)",
+                f"{v(f'collision_probability_{label}_mc_diff'):.3f} from 10^4-sample MC"
+                + (
+                    f"; timed side by side **{v('probability_turn_over_iwb'):.2f}** IWB steps)"
+                    if label == "turn"
+                    else ")"
+                ),
                 "",
-                t["probability"],
+                t["probability" if label == "straight" else "probability_turn"],
             ]
         )
     return rows

@@ -166,3 +166,85 @@ def test_collision_probability_agrees_with_monte_carlo() -> None:
     errs_a = np.abs(errs)
     assert errs_a.max() <= 0.05 and np.mean(errs) == pytest.approx(0.0, abs=0.015)
     assert sum(abs(e) + 0.5 > 0.05 for e in errs) == 30  # p spans the range (not all 0 or 1)
+
+
+def test_pruned_segments_give_every_sample_the_same_hit() -> None:
+    """The probability kernel tests only the segments some draw can reach, nearest first
+    (iwb.core.risk.reachable_segments): every draw's hit equals the full chunked sweep's, on
+    straight and turning predictions, tight and wide (V2X-like) covariances, correlated ones
+    and pedestrians far from the path."""
+    from iwb.core import risk
+
+    g = PROFILE.geometry
+    rng = np.random.default_rng(11)
+    poses = np.empty((400, 6))
+    pruned_away = hits = 0
+    for _ in range(60):
+        v = float(rng.uniform(2, 17))
+        ay = float(rng.choice([0.0, rng.uniform(-5, 5)]))
+        radius = math.inf if ay == 0 else v * v / abs(ay)
+        sign = math.copysign(1.0, ay) if ay else 0.0
+        n = kernels.predict_poses(
+            0.0, 0.0, 0.0, v, 0.0, False, -8.0, 0.0, radius, sign, 0.01, 300, poses
+        )  # fmt: skip
+        tc = rng.uniform(0.3, 3.0)
+        k = min(int(tc / 0.01), n - 1)
+        mean = np.array(
+            [poses[k, 1] + rng.uniform(-4, 4), poses[k, 2] + rng.uniform(-8, 8), 0.0, 0.0]
+        )
+        mean[2:] = rng.uniform(-2, 2, 2)
+        a = rng.normal(size=(4, 4)) * rng.uniform(0.05, 1.5)
+        cov = a @ a.T
+        reach = math.hypot(max(g.front_m, g.rear_m), g.half_width_m)
+        ends = risk.segment_ends(poses, n, risk.TOL_M, reach, risk.MAX_SEGMENT_STEPS)
+        samples = risk.draws(mean, cov)
+        zmax = np.abs(risk.Z_FIXED).max(axis=0)
+        active = risk.reachable_segments(poses, ends, mean, risk._cholesky4(cov), zmax, reach + 0.5)
+        full = risk.swept_hits(poses, ends, samples, g.front_m, g.rear_m, g.half_width_m, 0.5)
+        got = risk.pruned_hits(
+            poses, ends, samples, active, g.front_m, g.rear_m, g.half_width_m, 0.5
+        )
+        assert (got == full).all()
+        pruned_away += ends.shape[0] - 1 - active.shape[0]
+        hits += int(full.sum())
+    assert pruned_away > 100 and hits > 1000  # the cases prune segments and include hits
+
+
+def test_robust_terms_with_early_exit_match_the_numpy_need() -> None:
+    """robust_terms stops a pedestrian's search once it is inside even the tightest risk zone;
+    its Information flag and risk level equal those from the exact numpy need (need_m) and
+    the zones base + w (delta - base), w = 1, 2, 3 (module docstring)."""
+    rob = RobustIWBController(PROFILE, CONFIG, probability=False)
+    rob.assume(SensingSpec(onboard=OnboardSpec(latency_s=0.1, pos_sigma_m=0.3)))
+    b, vp = rob.bounds, CONFIG.vp_max_mps
+    rng = np.random.default_rng(8)
+    levels = np.zeros(4, dtype=int)
+    for _ in range(150):
+        v = float(rng.uniform(0.5, 17))
+        ego = EgoState(0.0, 0.0, float(rng.uniform(-1, 1)), v)
+        m = 6
+        peds = np.column_stack(
+            [
+                rng.uniform(-10, 60, m),
+                rng.uniform(-12, 12, m),
+                rng.uniform(-math.pi, math.pi, m),
+                rng.uniform(0, 2.5, m),
+            ]
+        )
+        age = rng.uniform(0, 0.6, m)
+        z = peds[:, :2] + rng.normal(0, 0.3, (m, 2))
+        pc = Percept([f"p{i}" for i in range(m)], peds, np.full(m, 0.5), True, age_s=age, meas_xy=z)
+        from iwb.core.derived import derive
+
+        d = derive(PROFILE, CONFIG, v, 0.0)
+        terms = rob._terms(ego, d, peds, pc)
+        need, dist = rob.info.need_m(ego.x, ego.y, ego.psi, v, v, z, d.t_f_s)
+        eps = b.ego_heading_rad
+        base = vp * age * (1 + eps)
+        delta = (b.ped_pos_m + vp * age + b.ego_pos_m) * (1 + eps) + eps * dist
+        spread = np.maximum(delta - base, 0.0)
+        risk = sum((need <= base + w * spread).astype(int) for w in (1.0, 2.0, 3.0))
+        assert ((terms[:, 0] > 0.5) == (need <= delta)).all()
+        assert (terms[:, 1].astype(int) == risk).all()
+        levels += np.bincount(risk, minlength=4)
+    assert (levels >= 5).all()  # every risk level occurs

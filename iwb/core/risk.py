@@ -61,22 +61,16 @@ def _point_segment2(px: float, py: float, ax: float, ay: float, bx: float, by: f
 
 @_jit
 def _crosses(ax: float, ay: float, bx: float, by: float, x0: float, x1: float, hw: float) -> bool:
-    """Whether the segment a-b meets the box (Liang-Barsky clipping)."""
-    t0, t1 = 0.0, 1.0
-    dx, dy = bx - ax, by - ay
-    for p, q in ((-dx, ax - x0), (dx, x1 - ax), (-dy, ay + hw), (dy, hw - ay)):
-        if p == 0.0:
-            if q < 0.0:
-                return False
-        else:
-            r = q / p
-            if p < 0.0:
-                t0 = max(t0, r)
-            else:
-                t1 = min(t1, r)
-            if t0 > t1:
-                return False
-    return True
+    """Whether the segment a-b meets the box [x0, x1] x [-hw, hw] (separating axes: the box's
+    two and the segment's normal; no division). Only a touching segment can come out either
+    way under rounding, and the distance test that follows counts it (distance 0 <= r)."""
+    hx, hy = 0.5 * (bx - ax), 0.5 * (by - ay)
+    ex = 0.5 * (x1 - x0)
+    cx, cy = 0.5 * (ax + bx) - 0.5 * (x0 + x1), 0.5 * (ay + by)
+    ahx, ahy = abs(hx), abs(hy)
+    if abs(cx) > ex + ahx or abs(cy) > hw + ahy:
+        return False
+    return abs(cx * hy - cy * hx) <= ex * ahy + hw * ahx
 
 
 @_jit
@@ -142,6 +136,7 @@ def swept_hits(
         for i in range(lo, hi + 1):
             rr = max(rr, (poses[i, 1] - cx) ** 2 + (poses[i, 2] - cy) ** 2)
         ch[q, 0], ch[q, 1], ch[q, 2] = cx, cy, (math.sqrt(rr) + reach) ** 2
+    seg = _segments(poses, ends, np.arange(n_seg))
     for j in range(s_n):
         x0, y0, vx, vy = samples[j, 0], samples[j, 1], samples[j, 2], samples[j, 3]
         for e in range(n_seg):
@@ -160,37 +155,113 @@ def swept_hits(
                     skip_to = e
             if e < skip_to:
                 continue
-            a, b = ends[e], ends[e + 1]
-            ka, kb = poses[a, 0], poses[b, 0]
-            psi = 0.5 * (poses[a, 3] + poses[b, 3])
-            c, s = math.cos(psi), math.sin(psi)
-            pax, pay = x0 + vx * ka - poses[a, 1], y0 + vy * ka - poses[a, 2]
-            pbx, pby = x0 + vx * kb - poses[b, 1], y0 + vy * kb - poses[b, 2]
-            # broad phase: the segment's closest approach to the CoM
-            if _point_segment2(0.0, 0.0, pax, pay, pbx, pby) <= reach2:
-                ax_, ay_ = pax * c + pay * s, pay * c - pax * s
-                bx_, by_ = pbx * c + pby * s, pby * c - pbx * s
-                hit = _crosses(ax_, ay_, bx_, by_, -rear, front, half_w)
-                if not hit:
-                    d = min(
-                        _point_box2(ax_, ay_, -rear, front, half_w),
-                        _point_box2(bx_, by_, -rear, front, half_w),
-                        _point_segment2(-rear, -half_w, ax_, ay_, bx_, by_),
-                        _point_segment2(-rear, half_w, ax_, ay_, bx_, by_),
-                        _point_segment2(front, -half_w, ax_, ay_, bx_, by_),
-                        _point_segment2(front, half_w, ax_, ay_, bx_, by_),
-                    )
-                    hit = d <= r2
-                if hit:
-                    out[j] = True
-                    break
+            if _segment_hit(seg, e, x0, y0, vx, vy, front, rear, half_w, reach2, r2):
+                out[j] = True
+                break
     return out
 
 
 @_jit
-def _draws(mean: Any, cov: Any, z: Any) -> Any:
-    """Samples (S, 4) of N(mean, cov) from standard normals ``z`` (S, 4): Cholesky of the 4x4
-    covariance (pivots floored at 1e-12: semi-definite is fine), then mean + L z."""
+def _segments(poses: Any, ends: Any, which: Any) -> Any:
+    """(len(which), 8) per segment ``which[q]`` (between grid indices ends[e], ends[e + 1]):
+    its start and end times [s], CoM positions [m] and cos / sin of its mid yaw."""
+    out = np.empty((which.shape[0], 8))
+    for q in range(which.shape[0]):
+        a, b = ends[which[q]], ends[which[q] + 1]
+        psi = 0.5 * (poses[a, 3] + poses[b, 3])
+        out[q, 0], out[q, 1] = poses[a, 0], poses[b, 0]
+        out[q, 2], out[q, 3], out[q, 4], out[q, 5] = (
+            poses[a, 1],
+            poses[a, 2],
+            poses[b, 1],
+            poses[b, 2],
+        )
+        out[q, 6], out[q, 7] = math.cos(psi), math.sin(psi)
+    return out
+
+
+@_jit
+def _segment_hit(
+    seg: Any,
+    q: int,
+    x0: float,
+    y0: float,
+    vx: float,
+    vy: float,
+    front: float,
+    rear: float,
+    half_w: float,
+    reach2: float,
+    r2: float,
+) -> bool:
+    """Whether the sample (x0, y0, vx, vy) comes within sqrt(r2) of the footprint over the
+    segment ``seg[q]`` (:func:`_segments`; as :func:`swept_hits`, one segment)."""
+    ka, kb, c, s = seg[q, 0], seg[q, 1], seg[q, 6], seg[q, 7]
+    pax, pay = x0 + vx * ka - seg[q, 2], y0 + vy * ka - seg[q, 3]
+    pbx, pby = x0 + vx * kb - seg[q, 4], y0 + vy * kb - seg[q, 5]
+    if _point_segment2(0.0, 0.0, pax, pay, pbx, pby) > reach2:  # broad phase: the CoM
+        return False
+    ax_, ay_ = pax * c + pay * s, pay * c - pax * s
+    bx_, by_ = pbx * c + pby * s, pby * c - pbx * s
+    if _crosses(ax_, ay_, bx_, by_, -rear, front, half_w):
+        return True
+    d = min(
+        _point_box2(ax_, ay_, -rear, front, half_w),
+        _point_box2(bx_, by_, -rear, front, half_w),
+        _point_segment2(-rear, -half_w, ax_, ay_, bx_, by_),
+        _point_segment2(-rear, half_w, ax_, ay_, bx_, by_),
+        _point_segment2(front, -half_w, ax_, ay_, bx_, by_),
+        _point_segment2(front, half_w, ax_, ay_, bx_, by_),
+    )
+    return d <= r2
+
+
+@_jit
+def reachable_segments(poses: Any, ends: Any, mean: Any, low: Any, zmax: Any, reach: float) -> Any:
+    """Indices of the segments some sample mean + low z (|z_k| <= zmax_k) can reach, nearest
+    to the mean's path first. Exact: over a segment a sample's position relative to the CoM
+    moves on a line inside the box spanned by the sample cloud's boxes at its two ends (the
+    half-width sum_k |low[i, k] + t low[i + 2, k]| zmax_k at time t), so a segment whose box
+    is farther than ``reach`` (+ 1 um for rounding) from the CoM fails every sample's broad
+    phase in :func:`swept_hits`."""
+    n_seg = ends.shape[0] - 1
+    lim = (reach + 1e-6) ** 2
+    keep = np.empty(n_seg, dtype=np.int64)
+    key = np.empty(n_seg)
+    m = 0
+    for e in range(n_seg):
+        lo_x = lo_y = math.inf
+        hi_x = hi_y = -math.inf
+        mpa = np.empty(2)
+        mpb = np.empty(2)
+        for end in range(2):
+            g = ends[e + end]
+            t = poses[g, 0]
+            cx = mean[0] + mean[2] * t - poses[g, 1]
+            cy = mean[1] + mean[3] * t - poses[g, 2]
+            hx = hy = 0.0
+            for k in range(4):
+                hx += abs(low[0, k] + t * low[2, k]) * zmax[k]
+                hy += abs(low[1, k] + t * low[3, k]) * zmax[k]
+            lo_x, hi_x = min(lo_x, cx - hx), max(hi_x, cx + hx)
+            lo_y, hi_y = min(lo_y, cy - hy), max(hi_y, cy + hy)
+            if end == 0:
+                mpa[0], mpa[1] = cx, cy
+            else:
+                mpb[0], mpb[1] = cx, cy
+        dx = max(lo_x, 0.0, -hi_x)
+        dy = max(lo_y, 0.0, -hi_y)
+        if dx * dx + dy * dy <= lim:
+            keep[m] = e
+            key[m] = _point_segment2(0.0, 0.0, mpa[0], mpa[1], mpb[0], mpb[1])
+            m += 1
+    order = np.argsort(key[:m], kind="mergesort")
+    return keep[:m][order]
+
+
+@_jit
+def _cholesky4(cov: Any) -> Any:
+    """Lower Cholesky factor of a 4x4 covariance (pivots floored at 1e-12)."""
     low = np.zeros((4, 4))
     for i in range(4):
         for j in range(i + 1):
@@ -201,6 +272,42 @@ def _draws(mean: Any, cov: Any, z: Any) -> Any:
                 low[i, i] = math.sqrt(max(acc, 1e-12))
             else:
                 low[i, j] = acc / low[j, j]
+    return low
+
+
+@_jit
+def pruned_hits(
+    poses: Any,
+    ends: Any,
+    samples: Any,
+    active: Any,
+    front: float,
+    rear: float,
+    half_w: float,
+    r: float,
+) -> Any:
+    """:func:`swept_hits` over the ``active`` segments only (:func:`reachable_segments`),
+    in their order: the same hits when the others are unreachable (a hit is a hit in any
+    order)."""
+    s_n = samples.shape[0]
+    out = np.zeros(s_n, dtype=np.bool_)
+    reach = math.hypot(max(front, rear), half_w) + r
+    reach2, r2 = reach * reach, r * r
+    seg = _segments(poses, ends, active)
+    for j in range(s_n):
+        x0, y0, vx, vy = samples[j, 0], samples[j, 1], samples[j, 2], samples[j, 3]
+        for q in range(active.shape[0]):
+            if _segment_hit(seg, q, x0, y0, vx, vy, front, rear, half_w, reach2, r2):
+                out[j] = True
+                break
+    return out
+
+
+@_jit
+def _draws(mean: Any, cov: Any, z: Any) -> Any:
+    """Samples (S, 4) of N(mean, cov) from standard normals ``z`` (S, 4): Cholesky of the 4x4
+    covariance (pivots floored at 1e-12: semi-definite is fine), then mean + L z."""
+    low = _cholesky4(cov)
     out = np.empty((z.shape[0], 4))
     for s in range(z.shape[0]):
         for i in range(4):
@@ -265,11 +372,19 @@ def _probabilities(
     ego_var: float,
 ) -> Any:
     out = np.zeros(means.shape[0])
+    zmax = np.zeros(4)
+    for s in range(z.shape[0]):
+        for k in range(4):
+            zmax[k] = max(zmax[k], abs(z[s, k]))
+    reach = math.hypot(max(front, rear), half_w) + r_p
     for i in range(means.shape[0]):
         cov = covs[i].copy()
         cov[0, 0] += ego_var
         cov[1, 1] += ego_var
-        hits = swept_hits(poses, ends, _draws(means[i], cov, z), front, rear, half_w, r_p)
+        active = reachable_segments(poses, ends, means[i], _cholesky4(cov), zmax, reach)
+        if active.shape[0] == 0:
+            continue
+        hits = pruned_hits(poses, ends, _draws(means[i], cov, z), active, front, rear, half_w, r_p)
         out[i] = hits.sum() / hits.shape[0]
     return out
 

@@ -103,12 +103,22 @@ class UncertaintyBounds:
 
 @_jit
 def _need(
-    qx: float, qy: float, dirs: Any, union: Any, bound: Any, n_k: int, cap: float, proj: Any
+    qx: float,
+    qy: float,
+    dirs: Any,
+    union: Any,
+    bound: Any,
+    n_k: int,
+    cap: float,
+    floor: float,
+    proj: Any,
 ) -> float:
     """min over grid times k < n_k of max over directions j of (u_j . q - bound[k, j]) for
-    the ego-frame point (qx, qy): exact where it is at most ``cap``, otherwise some value
-    above ``cap`` (the broad phase max_j (u_j . q - union_j) is a lower bound; early exits).
-    ``proj``: scratch of len(dirs)."""
+    the ego-frame point (qx, qy): exact where it lies in (``floor``, ``cap``], otherwise some
+    value on the same side of that interval (the broad phase max_j (u_j . q - union_j) is a
+    lower bound; early exits). ``proj``: scratch of len(dirs). The grid times run from the
+    last: its region is the widest (the pedestrian has longest to walk), so a point inside
+    is usually found at once (a min does not depend on the order)."""
     m = dirs.shape[0]
     lower = -math.inf
     for j in range(m):
@@ -118,7 +128,7 @@ def _need(
     if lower > cap:
         return lower
     best = math.inf
-    for k in range(n_k):
+    for k in range(n_k - 1, -1, -1):
         worst = -math.inf
         for j in range(m):
             e = proj[j] - bound[k, j]
@@ -128,6 +138,8 @@ def _need(
                     break
         if worst < best:
             best = worst
+            if best <= floor:
+                return best
     return best
 
 
@@ -157,7 +169,7 @@ def info_need(
         qx = rel_x * c + rel_y * s
         qy = rel_y * c - rel_x * s
         out_dist[i] = math.hypot(qx, qy)
-        out_need[i] = _need(qx, qy, dirs, union, bound, n_k, cap[i], proj)
+        out_need[i] = _need(qx, qy, dirs, union, bound, n_k, cap[i], -math.inf, proj)
 
 
 @_jit
@@ -184,16 +196,27 @@ def robust_terms(
     bound: Any,
     n_k: int,
     out: Any,
-) -> None:
+) -> int:
     """Per pedestrian, one pass (as RobustIWBController's numpy description in its docs):
     the Information test with the inflation delta = (e_p + vp_max age + e_x)(1 + eps) +
     eps |q| (``out[i, 0]`` = 1 if ON), the risk level 0-3 (``out[i, 1]``: how many of the
     zones base + w (delta - base), w = 1, 2, 3, hold the pedestrian; base = vp_max age
     (1 + eps) is the part that is not uncertainty) and the Warning/Braking disc inflation
     (``out[i, 2]``: e_x + eps |q| + warn_sigma sqrt(largest eigenvalue of the track's position
-    covariance propagated to t = min(|q| / max(v, 1), t_f, horizon)))."""
+    covariance propagated to t = min(|q| / max(v, 1), t_f, horizon))). Returns the index of
+    the first pedestrian with a non-finite measured position, age, covariance (if
+    ``has_cov``) or inflation, -1 if none (the caller names it, :func:`check_tracks`)."""
     proj = np.empty(dirs.shape[0])
+    bad = -1
     for i in range(z.shape[0]):
+        if bad < 0:
+            ok = math.isfinite(z[i, 0]) and math.isfinite(z[i, 1]) and math.isfinite(age[i])
+            if has_cov:
+                for a_ in range(4):
+                    for b_ in range(4):
+                        ok = ok and math.isfinite(cov[i, a_, b_])
+            if not ok:
+                bad = i
         rel_x = z[i, 0] - x
         rel_y = z[i, 1] - y
         qx = rel_x * c + rel_y * s
@@ -203,7 +226,7 @@ def robust_terms(
         delta = (ped_pos + vp_max * age[i] + ego_pos) * (1.0 + eps) + eps * dist
         spread = max(delta - base, 0.0)
         cap = base + RISK_LEVELS[-1] * spread + 1e-9
-        need = _need(qx, qy, dirs, union, bound, n_k, cap, proj)
+        need = _need(qx, qy, dirs, union, bound, n_k, cap, base + spread, proj)
         out[i, 0] = 1.0 if need <= delta else 0.0
         risk = 0.0
         for w in RISK_LEVELS:
@@ -224,6 +247,9 @@ def robust_terms(
             lam = 0.5 * tr + math.sqrt(max(0.25 * tr * tr - det, 0.0))
             infl += warn_sigma * math.sqrt(max(lam, 0.0))
         out[i, 2] = infl
+        if bad < 0 and not math.isfinite(infl):
+            bad = i
+    return bad
 
 
 def check_tracks(percept: Percept, n: int) -> None:
@@ -525,10 +551,9 @@ class RobustIWBController(Controller):
         v_lo, v_hi = max(ego.v - b.ego_speed_mps, 0.0), ego.v + b.ego_speed_mps
         n_k = grid_points(t_f, cfg.ts_s)
         reg = self.info.region(v_lo, v_hi, n_k)
-        check_tracks(percept, n)
         cov = percept.cov
         terms = np.empty((n, 3))
-        robust_terms(
+        bad = robust_terms(
             ego.x,
             ego.y,
             math.cos(ego.psi),
@@ -552,8 +577,9 @@ class RobustIWBController(Controller):
             n_k,
             terms,
         )
-        if not np.isfinite(terms[:, 2]).all():
-            i = int(np.flatnonzero(~np.isfinite(terms[:, 2]))[0])
+        if bad >= 0:
+            check_tracks(percept, n)  # names the first non-finite track quantity
+            i = bad
             pid = percept.ped_ids[i] if i < len(percept.ped_ids) else i
             raise StateError(
                 f"iwb_robust: pedestrian {pid!r} has a non-finite disc inflation "
