@@ -43,15 +43,16 @@ def cli(
     )
 
 
-def edit_profile(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The ego profile as edited by hand (gamma_s 1.1 -> 3.0), as the studies' keys see it."""
-    edited = tmp_path / "sumo_ego_edited.toml"
-    edited.write_text('base = "sumo_ego"\n[braking]\ngamma_s = 3.0\n')
+def edit_profile(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, ref: str = "sumo_ego") -> None:
+    """The ego profile ``ref`` as edited by hand (gamma_s 1.1 -> 3.0), as the studies' keys
+    see it."""
+    edited = tmp_path / f"{ref}_edited.toml"
+    edited.write_text(f'base = "{ref}"\n[braking]\ngamma_s = 3.0\n')
     real = iwb_study.profile_file
     monkeypatch.setattr(
         iwb_study,
         "profile_file",
-        lambda ref, rel=None: edited if ref == "sumo_ego" else real(ref, rel),
+        lambda r, rel=None: edited if r == ref else real(r, rel),
     )
 
 

@@ -300,3 +300,20 @@ def test_tracks_input_checks() -> None:
     tracks.update(1.01, ["never_seen"], np.array([[1.0, 2.0]]))
     tr = tracks.tracks()["never_seen"]
     assert tr.t_first_seen_s == 1.0 and tr.t.tolist() == [1.01]
+
+
+def test_the_oracle_brakes_after_the_brake_dead_time() -> None:
+    """Full braking from an onset with a 0.1 s dead time: the car keeps its speed for those
+    10 steps, then brakes exactly as without one (a stop v0 * 0.1 s further, as the plug-in's
+    act stage holds the command; sumo_ego_aeb's brake chain)."""
+    import dataclasses
+
+    ego, _ = _scenario(_crossing(1.5, 0.0), first_seen_s=0.0)
+    path = _path_of(ego)
+    k = np.array([100])
+    slow = dataclasses.replace(BRAKE, dead_time_s=0.1)
+    s0, v0 = _stop_profiles(path, path.s_step[k], ego.v_mps[k], BRAKE, TS, np.array([1000]))
+    s1, v1 = _stop_profiles(path, path.s_step[k], ego.v_mps[k], slow, TS, np.array([1000]))
+    assert (v1[0, :11] == ego.v_mps[100]).all() and v1[0, 11] < ego.v_mps[100]
+    assert v1[0, 10:] == pytest.approx(v0[0, : v1.shape[1] - 10], abs=1e-12)
+    assert s1[0, -1] - s0[0, -1] == pytest.approx(0.1 * ego.v_mps[100], abs=1e-9)

@@ -20,6 +20,7 @@ from helpers import edit_profile
 from iwb import study as iwb_study
 from iwb.core.params import ConfigError, load_profile
 from iwb.core.pedestrians import Leg, PedestrianScript
+from iwb.core.recommended import RECOMMENDED_PROFILE
 from iwb.experiments import fleet as study
 from iwb.study import FolderStore
 from iwb.sumo import nets
@@ -285,7 +286,7 @@ def test_penetration_study_reruns_exactly_the_simulations_whose_inputs_changed(
     assert (rep.reused, rep.ran) == (0, 1)
     assert pd.read_csv(tmp_path / "sims.csv").t_end_s.tolist() == [5.4]
     # the profile edited: run again
-    edit_profile(tmp_path, monkeypatch)
+    edit_profile(tmp_path, monkeypatch, RECOMMENDED_PROFILE)  # every equipped car's
     _, rep = study.run_study_report(tmp_path, size=size, workers=1)
     assert (rep.reused, rep.ran) == (0, 1)
     keys = [json.loads((p / "key.json").read_text()) for p in (tmp_path / "runs").iterdir()]

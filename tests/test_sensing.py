@@ -380,3 +380,30 @@ def test_shipped_sensing_specs_load() -> None:
     for f in files:
         spec = load_sensing(f)
         assert spec.name == f.stem and not spec.perfect
+
+
+@pytest.mark.parametrize("model", ["imm", "cv"])
+def test_a_v2x_message_replaces_the_track_velocity(model: str) -> None:
+    """A walker's VRU awareness messages while it walks at 1.4 m/s towards the road, then the
+    message its stop triggers (speed 0, 1.5 m further than the track predicts): with
+    ``v2x_velocity = "message"`` (the default) the track stands with the message's velocity
+    and noise, its position still fused; fused (``"fuse"``), the position innovation drives
+    the track's velocity up and it walks on towards the road (the kerb near miss traced in
+    docs/recommended.md)."""
+    src = 2  # SRC_V2X
+    got = {}
+    for mode in ("message", "fuse"):
+        bank = TrackBank(TrackerSpec(model=model, v2x_velocity=mode), vp_max_mps=2.5)
+        for t, y, vy in ((0.0, -7.0, 1.4), (0.6, -6.2, 0.6)):
+            bank.update([Measurement("p", t, t, np.array([0.0, y, 0.0, vy]), 0.3, 0.3, 0.1, src)])
+        stop = np.array([0.1, -3.6, 0.25, 0.0])
+        bank.update([Measurement("p", 2.2, 2.2, stop, 0.3, 0.3, 0.1, src)])
+        got[mode] = bank.x["p"].copy(), bank.p["p"].copy()
+    x, p = got["message"]
+    assert x[2:] == pytest.approx(stop[2:], abs=1e-12)
+    assert p[2:, 2:] == pytest.approx(np.eye(2) * 0.09, abs=1e-12)  # the message's R (0.3 m/s)
+    assert (p[:2, 2:] == 0).all()
+    assert -5.3 < x[1] < -3.6  # the position between the prediction and the message
+    assert got["fuse"][0][3] > 0.4  # fused: still walking towards the road
+    with pytest.raises(ConfigError, match=r"tracker\.v2x_velocity"):
+        TrackerSpec(v2x_velocity="latest")

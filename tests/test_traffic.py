@@ -177,7 +177,7 @@ def test_suite_reruns_exactly_the_simulations_whose_inputs_changed(
     ]
     assert {f: (tmp_path / f).read_bytes() for f in OUTPUTS} == first
     # the ego profile edited (gamma_s 1.1 -> 3.0): every simulation again
-    edit_profile(tmp_path, monkeypatch)
+    edit_profile(tmp_path, monkeypatch, traffic.PROFILE)  # every equipped car's
     _, rep = traffic.run_traffic_report(tmp_path, size=TINY, workers=2)
     assert (rep.reused, rep.ran, rep.others) == (0, 2, 2)
 
@@ -278,18 +278,19 @@ def test_stuck_egos_count_against_twins_that_left_touching_nobody() -> None:
     """A stuck ego whose twin left cleanly counts; one whose twin left only by running into
     walkers, or was stuck too, does not (``stuck_clean_twin``, ``stuck_twin_touched``)."""
     left, end = "ego left the simulation", "end time"
+    ctrl = traffic_report.DEFAULT_CONTROLLER  # the targets' controller
     rows = [
-        _ego_row("none", "a", left, 0), _ego_row("iwb", "a", end, 0),  # clean twin left
-        _ego_row("none", "b", left, 3), _ego_row("iwb", "b", end, 0),  # twin touched walkers
-        _ego_row("none", "c", end, 0), _ego_row("iwb", "c", end, 0),  # twin stuck too
-        _ego_row("none", "d", left, 0), _ego_row("iwb", "d", left, 0),  # both left
+        _ego_row("none", "a", left, 0), _ego_row(ctrl, "a", end, 0),  # clean twin left
+        _ego_row("none", "b", left, 3), _ego_row(ctrl, "b", end, 0),  # twin touched walkers
+        _ego_row("none", "c", end, 0), _ego_row(ctrl, "c", end, 0),  # twin stuck too
+        _ego_row("none", "d", left, 0), _ego_row(ctrl, "d", left, 0),  # both left
     ]  # fmt: skip
     egos = traffic_report._with_twin(pd.DataFrame(rows))
-    assert list(egos[egos.controller == "iwb"].twin_contacts) == [0, 3, 0, 0]
+    assert list(egos[egos.controller == ctrl].twin_contacts) == [0, 3, 0, 0]
     empty = _frames([{name: [] for name in traffic.TABLES}])
     acts = empty["activations"].assign(comparable=[], twin_min_m=[], approach=[])
     summary = summarise(egos, acts, empty["contacts"])
-    row = summary[summary.controller == "iwb"].iloc[0]
+    row = summary[summary.controller == ctrl].iloc[0]
     assert (row.not_left, row.twin_not_left) == (3, 1)
     assert (row.stuck_clean_twin, row.stuck_twin_touched) == (1, 1)
     target = traffic_report._target_rows(summary.assign(where="intersection / striping"))

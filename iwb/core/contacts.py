@@ -309,8 +309,11 @@ def _stop_profiles(
     (G,), step 0 included, until all stand or have run their ``steps``: elementwise
     :meth:`BrakeActuator.step` (ramp from 0, friction circle at the path's lateral acceleration
     v^2 kappa, at most AY_MAX_MPS2) and :func:`speed_after`, the same operations in the same
-    order (tests/test_contacts.py checks equality). Beyond standstill the rows repeat."""
+    order (tests/test_contacts.py checks equality). The brake's dead time
+    (``brake.dead_time_s``, whole steps) passes before the ramp starts, as the plug-in's act
+    stage holds the command. Beyond standstill the rows repeat."""
     jerk_step, peak = brake.jerk_mps3 * ts_s, brake.peak_decel_mps2
+    dead = round(brake.dead_time_s / ts_s)
     s, v, decel = s0.copy(), v0.copy(), np.zeros_like(v0)
     ss, vs = [s], [v]
     for n in range(1, int(steps.max(initial=0)) + 1):
@@ -319,7 +322,8 @@ def _stop_profiles(
         kappa = path.kappa[np.maximum(np.searchsorted(path.s, s, side="right") - 1, 0)]
         ay = np.minimum(v * v * np.abs(kappa), AY_MAX_MPS2)
         grip = np.sqrt(np.maximum(peak * peak - ay * ay, 0.0))
-        decel = np.minimum(decel + jerk_step, grip)
+        if n > dead:
+            decel = np.minimum(decel + jerk_step, grip)
         braking = decel > 0.0
         t = np.minimum(ts_s, v / np.where(braking, decel, 1.0))
         v_next = np.where(braking, np.maximum(v - decel * ts_s, 0.0), v)

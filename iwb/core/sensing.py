@@ -242,10 +242,21 @@ class TrackerSpec:
     """Floor [m] of the measurement noise the filter assumes (exact measurements are fine)."""
     min_speed_sigma_mps: float = 0.01
     """Floor [m/s] of the velocity measurement noise it assumes."""
+    v2x_velocity: str = "message"
+    """``message``: a V2X message's velocity replaces the track's (its position is fused as
+    any measurement's). A VRU awareness message is sent when the walker's speed or heading
+    changed beyond the generation thresholds since its last one (ETSI TS 103 300-3), so the
+    track's velocity, a prediction from older messages, is by construction the stale one;
+    fused, a walker's stop at the kerb left it walking on. ``fuse``: the Kalman update of
+    position and velocity (docs/sensing.md section 1.4)."""
 
     def __post_init__(self) -> None:
         if self.model not in ("imm", "cv"):
             raise ConfigError(f"key 'tracker.model' must be 'imm' or 'cv', got {self.model!r}")
+        if self.v2x_velocity not in ("message", "fuse"):
+            raise ConfigError(
+                f"key 'tracker.v2x_velocity' must be 'message' or 'fuse', got {self.v2x_velocity!r}"
+            )
         for name in ("imm_accel_sigma_mps2", "imm_sojourn_s"):
             for value in getattr(self, name):
                 if not (math.isfinite(value) and 0.0 < value <= 60.0):
@@ -686,14 +697,16 @@ class TrackBank:
         x = f @ self.x[m.pid]
         p = f @ self.p[m.pid] @ f.T + self._q * q
         r = self._r(m)
-        idx = slice(0, 4) if has_vel else slice(0, 2)
+        replace = has_vel and self._replaces_velocity(m)
+        idx = slice(0, 4) if has_vel and not replace else slice(0, 2)
         h = np.eye(4)[idx]
         s = h @ p @ h.T + r[idx, idx]
         k = np.linalg.solve(s, h @ p).T  # P H' S^-1 (S symmetric)
         x = x + k @ (m.z[idx] - h @ x)
         ikh = np.eye(4) - k @ h
         p = ikh @ p @ ikh.T + k @ r[idx, idx] @ k.T  # Joseph form: stays symmetric PSD
-        self.x[m.pid], self.p[m.pid], self.t[m.pid] = x, p, m.t_meas_s
+        out_x, out_p = _with_velocity(x, p, m.z, r) if replace else (x, p)
+        self.x[m.pid], self.p[m.pid], self.t[m.pid] = out_x, out_p, m.t_meas_s
         self.z_xy[m.pid] = (float(m.z[0]), float(m.z[1]))
 
     def _fuse_imm(self, m: Measurement, dt: float, has_vel: bool) -> None:
@@ -706,7 +719,8 @@ class TrackBank:
         c = pij.T @ mu
         f, q = cv_transition(dt)
         r = self._r(m)
-        idx = slice(0, 4) if has_vel else slice(0, 2)
+        replace = has_vel and self._replaces_velocity(m)
+        idx = slice(0, 4) if has_vel and not replace else slice(0, 2)
         h = np.eye(4)[idx]
         new_x, new_p, like = np.empty((2, 4)), np.empty((2, 4, 4)), np.empty(2)
         for j in range(2):
@@ -720,6 +734,8 @@ class TrackBank:
             ikh = np.eye(4) - k @ h
             new_x[j] = x + k @ nu
             new_p[j] = ikh @ p @ ikh.T + k @ r[idx, idx] @ k.T
+            if replace:
+                new_x[j], new_p[j] = _with_velocity(new_x[j], new_p[j], m.z, r)
             d2 = float(nu @ np.linalg.solve(s, nu))
             like[j] = -0.5 * (d2 + np.linalg.slogdet(2 * math.pi * s)[1])  # log-likelihood
         post = np.exp(like - like.max()) * c  # in logs: exact measurements underflow
@@ -730,6 +746,10 @@ class TrackBank:
         self.x[m.pid], self.p[m.pid] = _combine(new_x, new_p, mu)
         self.t[m.pid] = m.t_meas_s
         self.z_xy[m.pid] = (float(m.z[0]), float(m.z[1]))
+
+    def _replaces_velocity(self, m: Measurement) -> bool:
+        """Whether ``m``'s velocity replaces the track's (:attr:`TrackerSpec.v2x_velocity`)."""
+        return m.source == SRC_V2X and self.spec.v2x_velocity == "message"
 
     def drop(self, pid: str) -> None:
         """Forget one track."""
@@ -761,6 +781,20 @@ class TrackBank:
                 ps[i] = f @ self.p[pid] @ f.T + self._q * q
             ages[i] = dt
         return ids, xs, ps, ages
+
+
+def _with_velocity(
+    x: FloatArray, p: FloatArray, z: FloatArray, r: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The state ``x`` (4,) / covariance ``p`` (4, 4) after a position update, with the
+    velocity replaced by the measured one ``z[2:]`` and its noise ``r[2:, 2:]`` (independent
+    of the position: the cross terms are 0)."""
+    x = x.copy()
+    x[2:] = z[2:]
+    out = np.zeros((4, 4))
+    out[:2, :2] = p[:2, :2]
+    out[2:, 2:] = r[2:, 2:]
+    return x, out
 
 
 def _combine(xs: FloatArray, ps: FloatArray, w: FloatArray) -> tuple[FloatArray, FloatArray]:

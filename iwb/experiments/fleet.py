@@ -39,6 +39,7 @@ import pandas as pd
 from iwb.batch import BatchError
 from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
+from iwb.core.recommended import RECOMMENDED_CONTROLLER, RECOMMENDED_PROFILE
 from iwb.core.ssm import SSMSpec
 from iwb.experiments import markdown as md
 from iwb.experiments.traffic import braunschweig_config, sim_inputs
@@ -59,7 +60,6 @@ from iwb.sumo.adapter import EyesOffRoad
 from iwb.sumo.backend import Simulation, SumoRun
 from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
 from iwb.sumo.fleet import EquipPolicy, FleetPlugin
-from iwb.sumo.pipeline import DEFAULT_PROFILE
 from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "fleet"
@@ -93,7 +93,7 @@ class FleetRun:
     t_begin_s: float
     t_end_s: float
     blind_share: float = BLIND_SHARE
-    controller: str = "iwb"
+    controller: str = RECOMMENDED_CONTROLLER
 
     @property
     def label(self) -> str:
@@ -149,7 +149,7 @@ def study(size: StudySize = DEFAULT) -> list[FleetRun]:
 def _sumo_run(fr: FleetRun, tmp: Path, tripinfo: Path) -> SumoRun:
     extra = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
     if fr.network == "intersection":
-        g = load_profile("sumo_ego").geometry
+        g = load_profile(RECOMMENDED_PROFILE).geometry
         walkers = write_intersection_walkers(
             tmp / "walkers.rou.xml", WALKER_PERIOD_S, 0.0, fr.t_end_s
         )
@@ -250,7 +250,7 @@ def run_simulation(fr: FleetRun, out: Path) -> dict[str, Any]:
         tmp = Path(tmp_name)
         tripinfo = tmp / "tripinfo.xml"
         with Simulation(_sumo_run(fr, tmp, tripinfo)) as sim:
-            fleet = FleetPlugin(sim.api, policy, profile=load_profile(DEFAULT_PROFILE))
+            fleet = FleetPlugin(sim.api, policy, profile=load_profile(RECOMMENDED_PROFILE))
             fleet.begin()
             sim.add_step_listener(fleet)
             while sim.time_s < fr.t_end_s - 1e-9:

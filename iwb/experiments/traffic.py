@@ -42,6 +42,7 @@ from iwb.batch import BatchError, file_sha256
 from iwb.core.contacts import EgoTrajectory, contact_verdict
 from iwb.core.params import STANDSTILL_MPS, load_profile
 from iwb.core.path import points_along
+from iwb.core.recommended import RECOMMENDED_CONTROLLER, RECOMMENDED_PROFILE
 from iwb.core.record import Activation
 from iwb.core.sensing import SensingSpec, load_sensing
 from iwb.core.state import FloatArray
@@ -64,16 +65,17 @@ from iwb.sumo.backend import Simulation, SumoRun, sumo_home
 from iwb.sumo.demand import write_intersection_walkers
 from iwb.sumo.fleet import SUMO_LANE_CHANGE_MODE
 from iwb.sumo.pipeline import EquippedVehicle
-from iwb.sumo.plugin import DEFAULT_PROFILE, IWBPlugin
+from iwb.sumo.plugin import IWBPlugin
 from iwb.sumo.sumocfg import departures, pick_egos
 from iwb.tables import Table, schema
 
 OUT_DIR = project_dir("results") / "traffic"
-CONTROLLERS = ("none", "iwb", "iwb_route", "iwb_robust", "ttc1.5", "rss")
-"""Compared on exactly the same simulations (``none`` is the twin), with the default driver."""
-SENSED = ("iwb", "iwb_route", "iwb_robust", "ttc1.5", "rss")
+CONTROLLERS = ("none", RECOMMENDED_CONTROLLER, "iwb", "iwb_route", "iwb_robust", "ttc1.5", "rss")
+"""Compared on exactly the same simulations (``none`` is the twin), with the default driver:
+the recommended AEB (docs/recommended.md), the thesis's IWB and the others."""
+SENSED = (RECOMMENDED_CONTROLLER, "iwb", "iwb_route", "iwb_robust", "ttc1.5", "rss")
 """Also run with realistic knowledge (:data:`ONBOARD`)."""
-STRESS = ("none", "iwb", "iwb_route", "iwb_robust")
+STRESS = ("none", RECOMMENDED_CONTROLLER, "iwb", "iwb_route", "iwb_robust")
 """Also run with the stress test's always pedestrian-blind driver."""
 DRIVERS = ("attentive", "pedestrian_blind")
 """The default driver (SUMO's, eyes-off-road lapses, alert after an activation) and the stress
@@ -118,9 +120,10 @@ CFG_SLACK_S = 400.0
 """Simulated time [s] after the last ego's departure on a ``.sumocfg`` network (a crossing
 takes about 90 s; the rest is for waiting at signals and for pedestrians)."""
 ONBOARD_SENSING = project_dir("scenarios") / "sensing" / "radar_20hz.toml"
-ONBOARD_DELAY_S = 0.1
-"""Realistic knowledge: the shipped onboard sensor (latency, noise, dropouts, field of view,
-occlusion by other vehicles) and a brake actuation delay [s] (the robustness study's)."""
+PROFILE = RECOMMENDED_PROFILE
+"""Every equipped car's profile, whatever its controller: the recommended car, whose brake
+chain has a dead time before the ramp (so every controller faces it; the oracle of the
+contacts brakes with it too)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -145,10 +148,9 @@ class TrafficRun:
 
 
 def onboard_spec(seed: int) -> SensingSpec:
-    """:data:`ONBOARD_SENSING` with the actuation delay :data:`ONBOARD_DELAY_S`, seeded."""
-    spec = load_sensing(ONBOARD_SENSING)
-    ego = dataclasses.replace(spec.ego, actuation_delay_s=ONBOARD_DELAY_S)
-    return dataclasses.replace(spec, ego=ego, seed=seed)
+    """:data:`ONBOARD_SENSING` as shipped (its 0.05 s actuation delay on top of the car's
+    brake dead time), seeded."""
+    return dataclasses.replace(load_sensing(ONBOARD_SENSING), seed=seed)
 
 
 def driver_spec(name: str, seed: int) -> PedestrianBlind:
@@ -164,7 +166,7 @@ def driver_spec(name: str, seed: int) -> PedestrianBlind:
 def _intersection_routes(path: Path, first_s: float, gap_s: float) -> tuple[Path, list[str]]:
     """Ego vehicles on all 12 movements, one every ``gap_s`` from ``first_s``."""
     root = ET.Element("routes")
-    g = load_profile("sumo_ego").geometry
+    g = load_profile(PROFILE).geometry
     for move, kmh in MOVEMENTS.items():
         ET.SubElement(
             root,
@@ -271,7 +273,7 @@ def run_simulation(tr: TrafficRun) -> dict[str, list[dict[str, Any]]]:
             plugin = IWBPlugin(
                 sim.api,
                 None,
-                profile=load_profile(DEFAULT_PROFILE),
+                profile=load_profile(PROFILE),
                 log_pedestrians=False,
                 colour=False,
                 wait_s=1e9,
@@ -585,9 +587,9 @@ demand is fixed, so more seeds would repeat the same cars). JuPedSim walkers onl
 (``--jps-egos N``: SUMO with JuPedSim runs Braunschweig at about 2x real time)."""
 
 
-TARGET_PAIR = [("attentive", "truth", "none"), ("attentive", "truth", "iwb")]
-"""(driver, knowledge, controller) of the targets' rows: the plug-in's default controller with
-the default driver and the truth, and its unassisted twin."""
+TARGET_PAIR = [("attentive", "truth", "none"), ("attentive", "truth", RECOMMENDED_CONTROLLER)]
+"""(driver, knowledge, controller) of the targets' rows: the plug-in's default controller (the
+recommended AEB) with the default driver and the truth, and its unassisted twin."""
 
 
 def matrix() -> list[tuple[str, str, str]]:
@@ -671,7 +673,7 @@ def sim_inputs(run: Any, network: str, module: str, sumocfg: str | None = None) 
     return {
         "run": asdict(run),
         **common_inputs(module),
-        "profile": profile_inputs(DEFAULT_PROFILE),
+        "profile": profile_inputs(PROFILE),
         "files": files,
         "sensing": file_sha256(ONBOARD_SENSING),
     }

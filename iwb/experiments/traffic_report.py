@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from iwb.core.recommended import RECOMMENDED_CONTROLLER
 from iwb.core.units import kmh_to_mps
 from iwb.experiments import markdown as md
 from iwb.experiments.traffic import (
@@ -27,7 +28,6 @@ from iwb.experiments.traffic import (
     EGOS_TABLE,
     LOOP_MAX,
     LOOP_WINDOW_S,
-    ONBOARD_DELAY_S,
     TRACK_TABLE,
     SuiteSize,
 )
@@ -284,8 +284,9 @@ NOTES = (
     f"Drivers: `attentive` (the default: SUMO's driver, which yields at crossings, blind to "
     f"pedestrians only during eyes-off-road episodes, alert after an activation until past the "
     f"junction) and `pedestrian_blind` (the stress test: always blind to pedestrians). "
-    f"Knowledge: `truth` or `onboard` (the shipped radar spec, {ONBOARD_DELAY_S:g} s brake "
-    f"actuation delay). Comparable: an activation while the ego still drove where its twin "
+    f"Knowledge: `truth` or `onboard` (the shipped radar spec, its 0.05 s actuation delay on "
+    f"top of the car's 0.1 s brake dead time). Every equipped car is `sumo_ego_aeb`. "
+    f"Comparable: an activation while the ego still drove where its twin "
     f"drove (within {MATCH_M:g} m and {MATCH_MPS:g} m/s at that time); warranted: the twin "
     f"came within {WARRANTED_M} m of the trigger; unwarranted: comparable, the twin stayed "
     f"more than {WARRANTED_M} m away (approach_over_2m: more than 2 m). Loop egos: more than "
@@ -306,8 +307,8 @@ NOTES = (
 
 UNWARRANTED_PER_H = 2.0
 """Target: unwarranted activations per hour of driving (the default controller and driver)."""
-DEFAULT_CONTROLLER = "iwb"
-"""The traffic targets' controller (the plug-in's default)."""
+DEFAULT_CONTROLLER = RECOMMENDED_CONTROLLER
+"""The traffic targets' controller (the plug-in's default, the recommended AEB)."""
 HELD_CLEAR_S = 10.0
 TIME_LOST_S_PER_H = 30.0
 
