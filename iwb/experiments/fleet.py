@@ -1,5 +1,6 @@
-"""Penetration-rate study (``make fleet``): what IWB does for a whole network when 0, 10, 25,
-50 or 100 % of the cars have it (docs/fleet.md).
+"""Penetration-rate study (``make fleet``): what the recommended AEB (``iwb_safe`` on
+``sumo_ego_aeb``, docs/recommended.md) does for a whole network when 0, 10, 25, 50 or 100 % of
+the cars have it (docs/fleet.md).
 
 Two networks: the project's ``intersection`` with walker flows (12 person flows, 12 vehicle
 flows: every movement) and SUMO's Braunschweig research intersection
@@ -563,9 +564,10 @@ def level_table_markdown(lv: pd.DataFrame) -> list[str]:
 
 def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = ()) -> str:
     lines = [
-        "# Fleets: IWB at 0-100 % penetration",
+        "# Fleets: the recommended AEB at 0-100 % penetration",
         "",
-        f"Study: `python -m iwb.experiments.fleet {size.label()}`; "
+        f"Study: `python -m iwb.experiments.fleet {size.label()}`; equipped cars: "
+        f"`{RECOMMENDED_CONTROLLER}` on `{RECOMMENDED_PROFILE}`; "
         f"{100 * BLIND_SHARE:.0f} % of the passenger cars have pedestrian-blind drivers.",
         "",
         *level_table_markdown(lv),
