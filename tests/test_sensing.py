@@ -407,3 +407,39 @@ def test_a_v2x_message_replaces_the_track_velocity(model: str) -> None:
     assert got["fuse"][0][3] > 0.4  # fused: still walking towards the road
     with pytest.raises(ConfigError, match=r"tracker\.v2x_velocity"):
         TrackerSpec(v2x_velocity="latest")
+
+
+def test_a_walker_at_the_edge_of_the_field_of_view_keeps_one_track() -> None:
+    """A walker standing on the edge of the radar's field of view (60 deg off its axis),
+    measured with noise and 100 ms late: while it is measured its track lives on, even when
+    its noisy mean falls outside the view (before, every few frames a new track started from
+    one raw measurement); once it truly leaves the view it is dropped."""
+    spec = SensingSpec(
+        onboard=OnboardSpec(fov_deg=120.0, latency_s=0.1, pos_sigma_m=0.3, speed_sigma_mps=0.3)
+    )
+    per = SensedPerceive(spec, TS, vp_max_mps=2.5, seed=3)
+    edge = math.radians(59.5)
+    xy = np.array([[10.0 * math.cos(edge), 10.0 * math.sin(edge)]])
+    seen = 0
+    for k in range(400):
+        t = k * TS
+        inside = t < 3.0
+        # then it walks off sideways at 2 m/s, out of the view within about 0.1 s
+        where = xy if inside else xy + np.array([[0.0, 2.0 * (t - 3.0)]])
+        motion = (0.0, 0.0) if inside else (math.pi / 2, 2.0)
+        obs = Observation(
+            t,
+            EgoState(0.0, 0.0, 0.0, 0.0),
+            (0.0, 0.0),
+            ("p",),
+            where,
+            np.array([0.3]),
+            lambda pid, motion=motion: motion,
+            np.array([math.nan]),
+            np.array([math.nan]),
+        )
+        pc = per(obs)
+        seen += int(inside and bool(pc.ped_ids))
+    assert per.tracks.started == 1
+    assert seen > 280  # tracked from its first frame (after the latency) to 3 s
+    assert pc.ped_ids == []  # gone once out of view (the track timeout is 1 s)

@@ -650,6 +650,8 @@ class TrackBank:
         self.z_xy: dict[str, tuple[float, float]] = {}
         """Each track's last measured position [m] (unfiltered)."""
         self.stale = 0
+        self.started = 0
+        """Tracks started (a pedestrian's first measurement, or its first after a drop)."""
         self._q = spec.accel_sigma_mps2**2
         self.imm = spec.model == "imm"
         self._q_modes = np.array(spec.imm_accel_sigma_mps2) ** 2
@@ -672,6 +674,7 @@ class TrackBank:
         has_vel = not math.isnan(m.z[2])
         t0 = self.t.get(m.pid)
         if t0 is None:
+            self.started += 1
             x = np.zeros(4)
             x[:2] = m.z[:2]
             p = np.zeros((4, 4))
@@ -874,6 +877,14 @@ class SensedPerceive:
         self.v2x = V2XChannel(spec.v2x, ts_s, s) if spec.v2x else None
         self.ego_noise = EgoNoise(spec.ego, ts_s, s) if spec.ego.noisy else None
         self.tracks = TrackBank(spec.tracker, vp_max_mps, spec.timeout_s)
+        self._unseen_s = (
+            spec.onboard.latency_s + spec.onboard.jitter_s + 1.0 / spec.onboard.rate_hz + ts_s
+            if spec.onboard is not None
+            else 0.0
+        )
+        """A track out of view is gone once unmeasured for longer [s] than this: latency,
+        jitter, a frame and a step (a pedestrian in view is measured at least that often
+        unless hidden or missed)."""
         self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
         self._pending: list[Measurement] = []
         self._radius: dict[str, float] = {}
@@ -922,8 +933,13 @@ class SensedPerceive:
         tids, means, covs, ages = self.tracks.predict(obs.t_s)
         if self.onboard is not None and self.v2x is None and tids:
             # A track whose pedestrian has left the sensor's range or field of view is gone
-            # (an unseen pedestrian inside them, e.g. hidden by a parked car, is coasted).
-            out = ~self.onboard.in_view(pose, means[:, :2])
+            # (an unseen pedestrian inside them, e.g. hidden by a parked car, is coasted):
+            # its mean out of view and no frame of it for longer than a frame and the
+            # latency. Its mean alone is not enough: at the edge of the field of view the
+            # measurements still in flight or a noisy mean would start a new track from one
+            # measurement every few frames (with its raw noise), which the robust IWB then
+            # braked for (a walker standing at the kerb as the car passed).
+            out = ~self.onboard.in_view(pose, means[:, :2]) & (ages > self._unseen_s)
             if out.any():
                 for i in np.flatnonzero(out).tolist():
                     self.tracks.drop(tids[i])
