@@ -114,16 +114,16 @@ def test_rows_without_goal_and_verdict_are_figures() -> None:
 
 
 def _flip(tmp_path: Path) -> Path:
-    """A results folder whose traffic summary has one vehicle collision of iwb on the
-    intersection (the committed one has none)."""
+    """A results folder whose traffic summary has one vehicle collision of the targets'
+    controller on the grid (the committed one has none)."""
     out = tmp_path / "results"
     (out / "traffic").mkdir(parents=True)
     src = RESULTS / "traffic" / traffic_report.SUMMARY_TABLE.name
     shutil.copy(src, out / "traffic" / src.name)
     df = traffic_report.SUMMARY_TABLE.read(out / "traffic" / src.name)
     sel = (
-        (df.network == "intersection")
-        & (df.controller == "iwb")
+        (df.network == "grid")
+        & (df.controller == traffic_report.DEFAULT_CONTROLLER)
         & (df.driver == "attentive")
         & (df.knowledge == "truth")
     )
@@ -136,7 +136,7 @@ def _flip(tmp_path: Path) -> Path:
 def test_an_altered_table_flips_a_target(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    name = "collisions with vehicles, iwb, intersection / striping"
+    name = f"collisions with vehicles, {traffic_report.DEFAULT_CONTROLLER}, grid / striping"
     before = {t.name: t for t in verdicts.traffic_targets(RESULTS)}
     assert before[name].passed
     results = _flip(tmp_path)
