@@ -14,7 +14,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from iwb.core.params import load_profile
 from iwb.core.recommended import RECOMMENDED_CONTROLLER
+from iwb.core.sensing import load_sensing
 from iwb.core.units import kmh_to_mps
 from iwb.experiments import markdown as md
 from iwb.experiments.traffic import (
@@ -28,6 +30,8 @@ from iwb.experiments.traffic import (
     EGOS_TABLE,
     LOOP_MAX,
     LOOP_WINDOW_S,
+    ONBOARD_SENSING,
+    PROFILE,
     TRACK_TABLE,
     SuiteSize,
 )
@@ -284,8 +288,10 @@ NOTES = (
     f"Drivers: `attentive` (the default: SUMO's driver, which yields at crossings, blind to "
     f"pedestrians only during eyes-off-road episodes, alert after an activation until past the "
     f"junction) and `pedestrian_blind` (the stress test: always blind to pedestrians). "
-    f"Knowledge: `truth` or `onboard` (the shipped radar spec, its 0.05 s actuation delay on "
-    f"top of the car's 0.1 s brake dead time). Every equipped car is `sumo_ego_aeb`. "
+    f"Knowledge: `truth` or `onboard` (the shipped radar spec, its "
+    f"{load_sensing(ONBOARD_SENSING).ego.actuation_delay_s:g} s actuation delay on top of the "
+    f"car's {load_profile(PROFILE).brake_model.dead_time_s:g} s brake dead time). Every "
+    f"equipped car is `{PROFILE}`. "
     f"Comparable: an activation while the ego still drove where its twin "
     f"drove (within {MATCH_M:g} m and {MATCH_MPS:g} m/s at that time); warranted: the twin "
     f"came within {WARRANTED_M} m of the trigger; unwarranted: comparable, the twin stayed "
