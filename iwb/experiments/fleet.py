@@ -118,18 +118,22 @@ class StudySize:
     levels: tuple[float, ...] = LEVELS
 
     def label(self) -> str:
+        shares = " ".join(f"{p:g}" for p in self.levels)
+        levels = "" if self.levels == LEVELS else f" --levels {shares}"
         return (
             f"--int-seeds {self.int_seeds} --int-end {self.int_end_s:g} --bs-seeds "
-            f"{self.bs_seeds} --bs-window {self.bs_begin_s:g} {self.bs_end_s:g}"
+            f"{self.bs_seeds} --bs-window {self.bs_begin_s:g} {self.bs_end_s:g}{levels}"
         )
 
 
 DEFAULT = StudySize()
 """``make fleet``: 25 simulations, about 16 min on 2 cores (the intersection's first 120 s,
 walkers building up to about 300; Braunschweig 15:00-15:04, walkers from 15:02:19)."""
-FULL = StudySize(int_seeds=5, int_end_s=900.0, bs_seeds=3, bs_end_s=57600.0)
-"""``make fleet FULL=1``: the Braunschweig hour, 15 intersection minutes (many hours on 2
-cores: SUMO alone needs about 40 min for the Braunschweig hour at 0.01 s on this machine)."""
+FULL = StudySize(int_seeds=0, bs_seeds=1, bs_end_s=57600.0, levels=(0.0, 0.25))
+"""``make fleet FULL=1``: SUMO's Braunschweig hour (15:00-16:00, up to ~100 passenger cars
+at once) at 25 % equipped, and at 0 % (the yardstick of warranted activations), seed 1: two
+simulations, one per core (their wall time: docs/fleet.md). More seeds, levels or the
+intersection: ``--bs-seeds``, ``--levels``, ``--int-seeds``."""
 
 
 def study(size: StudySize = DEFAULT) -> list[FleetRun]:
@@ -588,9 +592,10 @@ def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = 
 @study_main("fleet")
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwb.experiments.fleet [--full] [--int-seeds N] [--int-end S]
-    [--bs-seeds N] [--bs-window BEGIN END] [--workers N] [--scheduler ADDRESS | --dask]
-    [--out DIR]``: each simulation a task, on a local process pool, an existing Dask
-    scheduler or (``--dask``) a local Dask cluster of ``--workers`` single-threaded workers."""
+    [--bs-seeds N] [--bs-window BEGIN END] [--levels P ...] [--workers N]
+    [--scheduler ADDRESS | --dask] [--out DIR]``: each simulation a task, on a local process
+    pool, an existing Dask scheduler or (``--dask``) a local Dask cluster of ``--workers``
+    single-threaded workers."""
     import argparse
 
     parser = argparse.ArgumentParser(prog="iwb-fleet", description=__doc__)
@@ -599,6 +604,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--int-end", type=float, default=None)
     parser.add_argument("--bs-seeds", type=int, default=None)
     parser.add_argument("--bs-window", type=float, nargs=2, default=None)
+    parser.add_argument("--levels", type=float, nargs="+", default=None, help="shares, 0..1")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--scheduler", default=None, help="Dask scheduler address")
     parser.add_argument("--dask", action="store_true", help="run on a local Dask cluster")
@@ -612,6 +618,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         base.bs_seeds if args.bs_seeds is None else args.bs_seeds,
         bs[0],
         bs[1],
+        base.levels if args.levels is None else tuple(args.levels),
     )
     named = {DEFAULT: OUT_DIR, FULL: OUT_DIR / "full"}
     out = args.out if args.out is not None else named.get(size, OUT_DIR / "custom")
