@@ -82,8 +82,8 @@ traffic: $(STAMP) nets
 ## fleet: penetration study, 0/10/25/50/100 % of the cars equipped on the intersection and
 ## SUMO's Braunschweig scenario, pedestrian SSM of every vehicle -> results/fleet/ (25
 ## simulations, about 16 min on 2 cores; reuses unchanged ones, see traffic; DASK=1: on a local
-## Dask cluster, each simulation a task); FULL=1: the
-## Braunschweig hour -> results/fleet/full/ (many hours)
+## Dask cluster, each simulation a task); FULL=1: SUMO's Braunschweig hour at 0 % and 25 %
+## equipped -> results/fleet/full/ (2 simulations, about 75 min on 2 cores)
 fleet: $(STAMP) nets
 	$(PY) -m iwb.experiments.fleet $(if $(FULL),--full) $(if $(DASK),--dask) --workers $(WORKERS)
 	$(PY) -m iwb.experiments.readme
