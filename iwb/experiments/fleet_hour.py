@@ -86,9 +86,9 @@ def readme_block(results_dir: Path) -> str:
             c = comparable(results_dir, str(net), seed, float(top.penetration))
             lines.append(
                 f"{net}, seed {seed}: the unwarranted count compares each activation with the "
-                f"same car in the 0 % run, which over an hour is mostly not the same traffic: "
+                f"same car in the 0\0% run, which over an hour is often not the same traffic: "
                 f"of the {c['absent'] + c['other_departure'] + c['same_departure']} "
-                f"activations, {c['absent']} are of cars that never departed in the 0 % "
+                f"activations, {c['absent']} are of cars that never departed in the 0\0% "
                 f"run and {c['other_departure']} of cars that departed there more than 1 s "
                 f"apart; {c['same_departure']} left at the same time. Their triggers belong "
                 f"to {c['flows']} person flows."
