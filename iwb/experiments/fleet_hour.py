@@ -7,19 +7,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pandas as pd
-
 from iwb.experiments import fleet
 from iwb.experiments import markdown as md
 from iwb.study import Study
 
 FOLDER = "fleet/full"
-
-
-def _levels(results_dir: Path, block: str) -> tuple[pd.DataFrame, pd.DataFrame]:
-    lv = md.read_results(results_dir, f"{FOLDER}/levels.csv", block, fleet.LEVELS_TABLE)
-    sims = md.read_results(results_dir, f"{FOLDER}/sims.csv", block, fleet.SIMS_TABLE)
-    return lv, sims
 
 
 def _folders(results_dir: Path) -> dict[tuple[str, int, float], Path]:
@@ -62,7 +54,8 @@ def readme_block(results_dir: Path) -> str:
     """The hour's per-level table and what changed from 0 % to the largest share (from
     ``results/fleet/full/levels.csv`` and ``sims.csv``)."""
     b = "fleet_hour"
-    lv, sims = _levels(results_dir, b)
+    lv = md.read_results(results_dir, f"{FOLDER}/levels.csv", b, fleet.LEVELS_TABLE)
+    sims = md.read_results(results_dir, f"{FOLDER}/sims.csv", b, fleet.SIMS_TABLE)
     summary = md.results_file(results_dir, f"{FOLDER}/SUMMARY.md", b).read_text()
     head_line = next((ln for ln in summary.splitlines() if ln.startswith("Study:")), "")
     lines = []
