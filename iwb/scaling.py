@@ -17,6 +17,17 @@ Scenes:
   busy intersection (turning left through its walkers).
 - ``fleet``: the fleet study's demand, the intersection with every car equipped
   (0:01:40-0:02:10) and Braunschweig with 25 % (15:02:30-15:03:30), SSM off.
+- ``floor``: the four network scenes' floor, what any plug-in that sees every walker pays
+  before it computes anything: the person field's lasting subscription and one read of all
+  persons per step (:class:`iwb.sumo.pipeline.PersonField`), no vehicle equipped. A target
+  below a scene's floor cannot be met by the plug-in's own code.
+
+Both sides of a fleet scene (and of its floor) simulate the fleet study's drivers: the same
+:data:`iwb.experiments.fleet.BLIND_SHARE` of the passenger cars pedestrian-blind (drawn per
+car, independently of the equipment, :meth:`iwb.sumo.fleet.EquipPolicy.blind`), on the bare
+side set by :class:`_BlindDrivers` alone; so the ratio is what equipping costs, not what
+blind drivers cost SUMO (their collisions with persons: about +15-40 % of SUMO's step on
+Braunschweig, measured with the floor rows).
 
 Writes ``results/bench/scaling.csv``. Not a test: figures vary by machine.
 """
@@ -38,6 +49,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from traci.step import StepListener
 
 from iwb.core.record import STEP_COLUMNS
 from iwb.sumo import nets
@@ -84,6 +96,8 @@ class Scene:
     net: str = "straight"
     share: float = 1.0
     label: str = ""
+    of: str = ""
+    """For a ``floor`` scene: the kind of the scene it is the floor of (one_car, fleet)."""
 
 
 def _in_range(plugin: Any) -> Callable[[], tuple[float, float]]:
@@ -177,13 +191,62 @@ Probe = Callable[[], tuple[float, float]]
 """(walkers in range of the equipped car, equipped cars) at the moment."""
 
 
+class _FloorReader(StepListener):  # type: ignore[misc]
+    """A ``floor`` scene's listener: the person field subscribed and read after every SUMO
+    step (what a plug-in that sees every person pays before computing anything)."""
+
+    def __init__(self, api: Any) -> None:
+        from iwb.sumo.adapter import ScriptedPedestrians
+        from iwb.sumo.pipeline import PersonField
+
+        self.api = api
+        self.field = PersonField(ScriptedPedestrians(()), 0.25, 2.5)
+        self.field.subscribe_new(api)
+
+    def step(self, t: float = 0.0) -> bool:
+        self.field.read(self.api, float(self.api.simulation.getTime()))
+        return True
+
+    def probe(self) -> tuple[float, float]:
+        """(persons read at the last step, 0 equipped)."""
+        return float(len(self.field.ids)), 0.0
+
+
+class _BlindDrivers(StepListener):  # type: ignore[misc]
+    """The bare side of a fleet scene: the fleet study's pedestrian-blind drivers set as they
+    depart (``junctionModel.ignoreTypes``, as :class:`iwb.sumo.fleet.FleetPlugin` does for
+    them), nothing else."""
+
+    def __init__(self, api: Any, policy: Any) -> None:
+        self.api, self.policy = api, policy
+
+    def step(self, t: float = 0.0) -> bool:
+        from iwb.sumo.adapter import ignore_persons, person_types
+
+        api = self.api
+        for vid in api.simulation.getDepartedIDList():
+            if self.policy.blind(vid, str(api.vehicle.getVehicleClass(vid))):
+                ignore_persons(api, vid, " ".join(person_types(api)))
+        return True
+
+
+def _floor(sim: Simulation) -> Probe:
+    """Register a :class:`_FloorReader` on ``sim``; its probe."""
+    reader = _FloorReader(sim.api)
+    sim.add_step_listener(reader)
+    return reader.probe
+
+
 def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, float, float]:
-    """A network scene: (simulation, probe, start of the timed window s, its end s)."""
+    """A network scene: (simulation, probe, start of the timed window s, its end s); a
+    ``floor`` scene is the scene :attr:`Scene.of` with :func:`_floor` for IWB."""
     from iwb.experiments import fleet as study
     from iwb.sumo.fleet import EquipPolicy, FleetPlugin
     from iwb.sumo.plugin import attach
 
-    if scene.net == "intersection" and scene.kind == "one_car":
+    floor = scene.kind == "floor"
+    kind = scene.of if floor else scene.kind
+    if scene.net == "intersection" and kind == "one_car":
         from iwb.sumo.demand import write_intersection_walkers
 
         walkers = write_intersection_walkers(tmp / "w.rou.xml", period_s=2.0)
@@ -194,7 +257,9 @@ def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, flo
         sim.api.vehicle.add("ego", "ego_route", departPos="60", departSpeed="8", departLane="2")
         sim.step()  # equipped 1 s before the window (the kernels' first calls)
         probe: Callable[[], tuple[float, float]] = lambda: (math.nan, 0.0)  # noqa: E731
-        if iwb:
+        if iwb and floor:
+            probe = _floor(sim)
+        elif iwb:
             plugin = attach(sim, "ego", **_measured())
             probe = _in_range(plugin)
         return sim, probe, 21.0, 31.0
@@ -202,22 +267,29 @@ def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, flo
         fr = study.FleetRun("intersection", 1, scene.share, 0.0, 130.0)
         t0 = 100.0
     else:
-        end = 54180.0 if scene.kind == "one_car" else 54210.0
+        end = 54180.0 if kind == "one_car" else 54210.0
         fr = study.FleetRun("braunschweig", 1, scene.share, 54000.0, end)
         t0 = 54150.0
     sim = Simulation(study._sumo_run(fr, tmp, tmp / "trips.xml")).__enter__()
     probe = lambda: (math.nan, 0.0)  # noqa: E731
-    if iwb and scene.kind == "fleet":
+    if kind == "fleet":
         policy = EquipPolicy(
             share=scene.share, seed=1, blind_share=study.BLIND_SHARE, controller="iwb"
         )
-        fleet = FleetPlugin(sim.api, policy, ssm=None, **_profile())
-        fleet.begin()
-        sim.add_step_listener(fleet)
-        probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
-    elif scene.kind == "one_car":
+        if iwb and not floor:
+            fleet = FleetPlugin(sim.api, policy, ssm=None, **_profile())
+            fleet.begin()
+            sim.add_step_listener(fleet)
+            probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
+        else:
+            sim.add_step_listener(_BlindDrivers(sim.api, policy))
+            if iwb:
+                probe = _floor(sim)
+    elif kind == "one_car":
         ego = _newest_car(sim, t0 - WARM_S)  # equipped WARM_S before the window
-        if iwb:
+        if iwb and floor:
+            probe = _floor(sim)
+        elif iwb:
             plugin = attach(sim, ego, driver="attentive", **_measured())
             probe = _in_range(plugin)
     return sim, probe, t0, fr.t_end_s
@@ -346,6 +418,11 @@ def scenes() -> list[Scene]:
         Scene("fleet", 25, "braunschweig", 0.25, "fleet 25 %, Braunschweig"),
         Scene("fleet", 100, "intersection", 1.0, "fleet 100 %, intersection"),
     ]
+    out += [
+        Scene("floor", s.n, s.net, s.share, f"floor: {s.label}", s.kind)
+        for s in out
+        if s.kind in ("one_car", "fleet")
+    ]
     return out
 
 
@@ -405,10 +482,15 @@ def readme_block(results_dir: Path) -> str:
 
     b = "scaling"
     df = md.read_results(results_dir, "bench/scaling.csv", b, SCALING_TABLE)
-    head = ["scene", "in range", "equipped", "bare SUMO", "with IWB", "ratio", "target", "met"]
+    head = ["scene", "in range", "equipped", "bare SUMO", "with IWB", "ratio", "floor", "target"]
+    head.append("met")
+    floors = {str(r.label)[len("floor: ") :]: r for r in df.itertuples() if r.scene == "floor"}
     rows = []
     for r in df.itertuples():
+        if r.scene == "floor":
+            continue
         target = SCALING_TARGETS.get(str(r.label))
+        fl = floors.get(str(r.label))
         met = ""
         if target is not None:
             col, bound, _ = target
@@ -422,6 +504,7 @@ def readme_block(results_dir: Path) -> str:
                 f"{r.iwb_ms:.3f} ms",
                 f"{r.ratio:.2f}x (+{r.overhead_pct:.0f} %)"
                 + (f" [{r.ratio_min:.2f}-{r.ratio_max:.2f}]" if r.repeats > 1 else ""),
+                "" if fl is None else f"{fl.ratio:.2f}x [{fl.ratio_min:.2f}-{fl.ratio_max:.2f}]",
                 target[2] if target is not None else "",
                 met,
             ]
@@ -432,7 +515,11 @@ def readme_block(results_dir: Path) -> str:
         f"\n\nMachine: {cpu}, {cores} cores; 1-minute load before each pair "
         f"{load.min():.2f}-{load.max():.2f}. CPU time per SUMO step, each pair bare and with "
         f"IWB at the same time, one per core; network scenes: the median of {REPEATS} pairs "
-        "[smallest-largest ratio]. Knee (cost per walker in range more than doubling "
+        "[smallest-largest ratio]; floor: the same scene with only the plug-in's person "
+        "subscription and one read of all persons per step (no vehicle equipped), what any "
+        "plug-in that sees every walker pays before computing anything; fleet scenes: both "
+        "sides with the fleet study's pedestrian-blind drivers. Knee (cost per walker in range "
+        "more than doubling "
         f"from one row to the next) below 400 walkers in range: "
         f"{'none' if knee is None else f'at {knee}'}."
     )

@@ -4,6 +4,7 @@ scene, and the table's knee and targets are read from the rows, not typed in."""
 from __future__ import annotations
 
 from pathlib import Path
+from tempfile import TemporaryDirectory
 
 import pandas as pd
 
@@ -55,6 +56,61 @@ def test_the_table_judges_each_target_from_its_row(tmp_path: Path) -> None:
     lines = {ln.split("|")[1].strip(): ln for ln in block.splitlines() if ln.startswith("| ")}
     assert lines["one car, Braunschweig"].rstrip().endswith("| yes |")
     assert lines["fleet 100 %, intersection"].rstrip().endswith("| **no** |")
+
+
+def test_a_floor_row_is_shown_beside_its_scene_not_as_a_row(tmp_path: Path) -> None:
+    """The floor of a scene goes into that scene's row (its own ratio and spread); the floor
+    rows are not rows of the table."""
+    floor = {**_base(), "scene": "floor", "label": "floor: one car, Braunschweig"}
+    rows = [
+        {**_base(), "label": "one car, Braunschweig", "ratio": 1.4, "overhead_pct": 40.0},
+        {**floor, "ratio": 1.17, "ratio_min": 1.15, "ratio_max": 1.2, "overhead_pct": 17.0},
+    ]
+    (tmp_path / "bench").mkdir()
+    cols = list(scaling.SCALING_TABLE.columns)
+    pd.DataFrame(rows, columns=cols).to_csv(tmp_path / "bench" / "scaling.csv", index=False)
+    table = [ln for ln in scaling.readme_block(tmp_path).splitlines() if ln.startswith("| ")]
+    assert len(table) == 2  # the head and the one scene
+    assert "| 1.17x [1.15-1.20] |" in table[1]
+
+
+def test_the_floor_reads_every_person_and_equips_nothing() -> None:
+    """A floor pair (the busy intersection's one-car scene): the IWB side reads every person
+    of the network each step (more than the car's 150 m range holds at the median), equips
+    nothing; both sides timed over the same window."""
+    scene = next(s for s in scaling.scenes() if s.label == "floor: one car, busy intersection")
+    row = scaling.pair(scene)
+    assert row["equipped"] == 0.0 and row["in_range"] > 100
+    assert row["steps"] == 1000 and row["bare_ms"] > 0 and row["iwb_ms"] > 0
+
+
+def test_the_bare_side_of_a_fleet_scene_has_the_fleet_studys_blind_drivers() -> None:
+    """The bare side of a fleet scene makes exactly the policy's pedestrian-blind drivers blind
+    to every person vType as they depart (as the fleet does), and no other car."""
+    from iwb.experiments import fleet as study
+    from iwb.sumo import nets
+    from iwb.sumo.adapter import person_types
+    from iwb.sumo.backend import Simulation, SumoRun
+    from iwb.sumo.demand import write_intersection_vehicles, write_intersection_walkers
+    from iwb.sumo.fleet import EquipPolicy
+
+    policy = EquipPolicy(share=1.0, seed=1, blind_share=study.BLIND_SHARE)
+    with TemporaryDirectory() as tmp:
+        cars = write_intersection_vehicles(Path(tmp) / "v.rou.xml", period_s=1.0)
+        walkers = write_intersection_walkers(Path(tmp) / "w.rou.xml", period_s=4.0)
+        run = SumoRun(net=nets.net_path("intersection"), routes=[cars, walkers])
+        with Simulation(run) as sim:
+            sim.add_step_listener(scaling._BlindDrivers(sim.api, policy))
+            while sim.time_s < 30.0:
+                sim.step()
+            api = sim.api
+            want = " ".join(person_types(api))
+            ids = list(api.vehicle.getIDList())
+            got = {v: api.vehicle.getParameter(v, "junctionModel.ignoreTypes") for v in ids}
+    blind = {v for v in ids if policy.blind(v, "passenger")}
+    assert blind and len(blind) < len(ids)
+    assert {v for v, p in got.items() if p == want} == blind
+    assert all(p == "" for v, p in got.items() if v not in blind)
 
 
 def _base() -> dict[str, object]:
