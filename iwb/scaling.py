@@ -19,15 +19,17 @@ Scenes:
   (0:01:40-0:02:10) and Braunschweig with 25 % (15:02:30-15:03:30), SSM off.
 - ``floor``: the four network scenes' floor, what any plug-in that sees every walker pays
   before it computes anything: the person field's lasting subscription and one read of all
-  persons per step (:class:`iwb.sumo.pipeline.PersonField`), no vehicle equipped. A target
-  below a scene's floor cannot be met by the plug-in's own code.
+  persons per step (:class:`iwb.sumo.pipeline.PersonField`), no vehicle equipped; a fleet
+  scene's floor also has the fleet study's pedestrian-blind drivers (the same cars as in its
+  IWB run, :class:`_BlindDrivers`). A target below a scene's floor cannot be met by the
+  plug-in's own code.
 
-Both sides of a fleet scene (and of its floor) simulate the fleet study's drivers: the same
-:data:`iwb.experiments.fleet.BLIND_SHARE` of the passenger cars pedestrian-blind (drawn per
-car, independently of the equipment, :meth:`iwb.sumo.fleet.EquipPolicy.blind`), on the bare
-side set by :class:`_BlindDrivers` alone; so the ratio is what equipping costs, not what
-blind drivers cost SUMO (their collisions with persons: about +15-40 % of SUMO's step on
-Braunschweig, measured with the floor rows).
+The bare side is always SUMO alone (no plug-in, no blind drivers). The fleet's blind drivers
+change SUMO's traffic and its cost: the busy intersection with them and nothing else ran at
+0.57 ms per step beside 1.1-1.2 ms without them (they do not wait for walkers, fewer cars
+queue), Braunschweig at about the same cost. The IWB side's traffic differs from both (its
+cars brake and wait), so no bare run isolates the plug-in's own cost exactly; the floor row
+bounds what the plug-in's code can save.
 
 Writes ``results/bench/scaling.csv``. Not a test: figures vary by machine.
 """
@@ -77,13 +79,19 @@ SCALING_TABLE = Table(
     ),
 )
 """One row per scene: CPU ms per SUMO step bare and with IWB, their ratio (the overhead in %
-is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars. A
-network scene's pair is run :data:`REPEATS` times: the row is the pair with the median ratio,
-``ratio_min`` / ``ratio_max`` the spread over the repeats."""
+is 100 (ratio - 1)), the median walkers in range of an equipped car and equipped cars. Each
+scene's pair is run :data:`REPEATS` times (:data:`SYNTHETIC_REPEATS` for the synthetic
+scenes): ``bare_ms`` and ``iwb_ms`` are each side's smallest CPU time over the repeats (the
+least disturbed run, as ``timeit`` reports), ``ratio`` theirs; ``ratio_min`` / ``ratio_max``
+the spread of the pairs' own ratios."""
 REPEATS = 5
-"""Pairs per network scene (one car, fleets): a pair's ratio was seen to vary by up to 2x from
-one run to the next on a shared 2-core machine (the same deterministic fleet run alone: 3.9,
-4.8 and 7.2 ms per step in three runs); the median of five is the row."""
+"""Pairs per network scene (one car, fleets, floors): a pair's ratio was seen to vary by up to
+2x from one run to the next on a shared 2-core machine (the same deterministic fleet run
+alone: 3.9, 4.8 and 7.2 ms per step in three runs; a bare Braunschweig side at 0.20-0.37 ms
+in one bench), and a disturbed side only ever runs slower: the row takes each side's
+fastest."""
+SYNTHETIC_REPEATS = 3
+"""Pairs per synthetic scene (pedestrians, vehicles: a few seconds each)."""
 
 
 @dataclass(frozen=True)
@@ -213,9 +221,8 @@ class _FloorReader(StepListener):  # type: ignore[misc]
 
 
 class _BlindDrivers(StepListener):  # type: ignore[misc]
-    """The bare side of a fleet scene: the fleet study's pedestrian-blind drivers set as they
-    depart (``junctionModel.ignoreTypes``, as :class:`iwb.sumo.fleet.FleetPlugin` does for
-    them), nothing else."""
+    """A fleet scene's floor: the fleet study's pedestrian-blind drivers set as they depart
+    (``junctionModel.ignoreTypes``, as :class:`iwb.sumo.fleet.FleetPlugin` does for them)."""
 
     def __init__(self, api: Any, policy: Any) -> None:
         self.api, self.policy = api, policy
@@ -272,19 +279,18 @@ def _network(scene: Scene, iwb: bool, tmp: Path) -> tuple[Simulation, Probe, flo
         t0 = 54150.0
     sim = Simulation(study._sumo_run(fr, tmp, tmp / "trips.xml")).__enter__()
     probe = lambda: (math.nan, 0.0)  # noqa: E731
-    if kind == "fleet":
+    if iwb and kind == "fleet":
         policy = EquipPolicy(
             share=scene.share, seed=1, blind_share=study.BLIND_SHARE, controller="iwb"
         )
-        if iwb and not floor:
+        if floor:
+            sim.add_step_listener(_BlindDrivers(sim.api, policy))
+            probe = _floor(sim)
+        else:
             fleet = FleetPlugin(sim.api, policy, ssm=None, **_profile())
             fleet.begin()
             sim.add_step_listener(fleet)
             probe = lambda: (math.nan, float(len(fleet.vehicles)))  # noqa: E731
-        else:
-            sim.add_step_listener(_BlindDrivers(sim.api, policy))
-            if iwb:
-                probe = _floor(sim)
     elif kind == "one_car":
         ego = _newest_car(sim, t0 - WARM_S)  # equipped WARM_S before the window
         if iwb and floor:
@@ -401,10 +407,21 @@ def pair(scene: Scene) -> dict[str, Any]:
 
 
 def repeated(scene: Scene, repeats: int) -> dict[str, Any]:
-    """``repeats`` pairs of ``scene``: the one with the median ratio, with the spread."""
+    """``repeats`` pairs of ``scene``: each side's fastest (:data:`REPEATS`), the spread of
+    the pairs' ratios; the other columns from the pair with the median ratio."""
     got = sorted((pair(scene) for _ in range(repeats)), key=lambda r: float(r["ratio"]))
     row = got[len(got) // 2]
-    row.update(repeats=repeats, ratio_min=got[0]["ratio"], ratio_max=got[-1]["ratio"])
+    bare = min(float(r["bare_ms"]) for r in got)
+    iwb = min(float(r["iwb_ms"]) for r in got)
+    row.update(
+        repeats=repeats,
+        bare_ms=bare,
+        iwb_ms=iwb,
+        ratio=iwb / bare,
+        overhead_pct=100.0 * (iwb / bare - 1.0),
+        ratio_min=got[0]["ratio"],
+        ratio_max=got[-1]["ratio"],
+    )
     return row
 
 
@@ -433,7 +450,8 @@ def run(out_dir: Path = Path("results/bench"), only: str | None = None) -> list[
         if only is not None and scene.kind != only:
             continue
         t0 = time.perf_counter()
-        row = repeated(scene, 1 if scene.kind in ("pedestrians", "vehicles") else REPEATS)
+        synthetic = scene.kind in ("pedestrians", "vehicles")
+        row = repeated(scene, SYNTHETIC_REPEATS if synthetic else REPEATS)
         rows.append(row)
         print(
             f"{row['label']:32s} bare {row['bare_ms']:7.3f} ms  iwb {row['iwb_ms']:7.3f} ms  "
@@ -514,12 +532,13 @@ def readme_block(results_dir: Path) -> str:
     tail = (
         f"\n\nMachine: {cpu}, {cores} cores; 1-minute load before each pair "
         f"{load.min():.2f}-{load.max():.2f}. CPU time per SUMO step, each pair bare and with "
-        f"IWB at the same time, one per core; network scenes: the median of {REPEATS} pairs "
-        "[smallest-largest ratio]; floor: the same scene with only the plug-in's person "
+        f"IWB at the same time, one per core; each side's fastest of {REPEATS} pairs "
+        f"({SYNTHETIC_REPEATS} for the synthetic scenes) [smallest-largest ratio of a pair]; "
+        "floor: the same scene with only the plug-in's person "
         "subscription and one read of all persons per step (no vehicle equipped), what any "
-        "plug-in that sees every walker pays before computing anything; fleet scenes: both "
-        "sides with the fleet study's pedestrian-blind drivers. Knee (cost per walker in range "
-        "more than doubling "
+        "plug-in that sees every walker pays before computing anything (fleet scenes: with "
+        "the fleet study's pedestrian-blind drivers, as their IWB side). Knee (cost per walker "
+        "in range more than doubling "
         f"from one row to the next) below 400 walkers in range: "
         f"{'none' if knee is None else f'at {knee}'}."
     )

@@ -7,6 +7,7 @@ from pathlib import Path
 from tempfile import TemporaryDirectory
 
 import pandas as pd
+import pytest
 
 from iwb import scaling
 
@@ -84,9 +85,9 @@ def test_the_floor_reads_every_person_and_equips_nothing() -> None:
     assert row["steps"] == 1000 and row["bare_ms"] > 0 and row["iwb_ms"] > 0
 
 
-def test_the_bare_side_of_a_fleet_scene_has_the_fleet_studys_blind_drivers() -> None:
-    """The bare side of a fleet scene makes exactly the policy's pedestrian-blind drivers blind
-    to every person vType as they depart (as the fleet does), and no other car."""
+def test_a_fleet_floor_has_the_fleet_studys_blind_drivers() -> None:
+    """A fleet scene's floor makes exactly the policy's pedestrian-blind drivers blind to every
+    person vType as they depart (as the fleet does), and no other car."""
     from iwb.experiments import fleet as study
     from iwb.sumo import nets
     from iwb.sumo.adapter import person_types
@@ -118,3 +119,19 @@ def _base() -> dict[str, object]:
         "scene": "one_car", "n": 1, "in_range": 3.0, "equipped": 1.0, "bare_ms": 0.2,
         "iwb_ms": 0.28, "steps": 500, "load_1min": 0.5, "cpu": "x", "cores": 2,
     }  # fmt: skip
+
+
+def test_repeats_take_each_sides_fastest_run(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A disturbed side only runs slower: the row is each side's fastest over the repeats
+    (here from different pairs), the spread the pairs' own ratios."""
+    pairs = iter([(0.30, 0.60), (0.20, 0.50), (0.25, 0.40)])
+
+    def fake(scene: scaling.Scene) -> dict[str, object]:
+        bare, iwb = next(pairs)
+        return {**_base(), "bare_ms": bare, "iwb_ms": iwb, "ratio": iwb / bare}
+
+    monkeypatch.setattr(scaling, "pair", fake)
+    row = scaling.repeated(scaling.Scene("one_car", 1), 3)
+    assert (row["bare_ms"], row["iwb_ms"], row["repeats"]) == (0.20, 0.40, 3)
+    assert row["ratio"] == 2.0 and row["overhead_pct"] == 100.0
+    assert (row["ratio_min"], row["ratio_max"]) == (1.6, 2.5)
