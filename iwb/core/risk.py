@@ -39,6 +39,8 @@ CHUNK = 8
 _Z = np.random.default_rng(20151).standard_normal((SAMPLES // 2, 4))
 Z_FIXED = np.concatenate([_Z, -_Z])
 """The fixed standard-normal draws (SAMPLES, 4)."""
+_ZMAX_FIXED = np.abs(Z_FIXED).max(axis=0)
+"""max |z_k| over the fixed draws (the cloud's bound, :func:`reachable_segments`)."""
 
 
 @_jit
@@ -232,8 +234,7 @@ def reachable_segments(poses: Any, ends: Any, mean: Any, low: Any, zmax: Any, re
     for e in range(n_seg):
         lo_x = lo_y = math.inf
         hi_x = hi_y = -math.inf
-        mpa = np.empty(2)
-        mpb = np.empty(2)
+        ax = ay = bx = by = 0.0  # the mean's position relative to the CoM at the two ends
         for end in range(2):
             g = ends[e + end]
             t = poses[g, 0]
@@ -246,14 +247,14 @@ def reachable_segments(poses: Any, ends: Any, mean: Any, low: Any, zmax: Any, re
             lo_x, hi_x = min(lo_x, cx - hx), max(hi_x, cx + hx)
             lo_y, hi_y = min(lo_y, cy - hy), max(hi_y, cy + hy)
             if end == 0:
-                mpa[0], mpa[1] = cx, cy
+                ax, ay = cx, cy
             else:
-                mpb[0], mpb[1] = cx, cy
+                bx, by = cx, cy
         dx = max(lo_x, 0.0, -hi_x)
         dy = max(lo_y, 0.0, -hi_y)
         if dx * dx + dy * dy <= lim:
             keep[m] = e
-            key[m] = _point_segment2(0.0, 0.0, mpa[0], mpa[1], mpb[0], mpb[1])
+            key[m] = _point_segment2(0.0, 0.0, ax, ay, bx, by)
             m += 1
     order = np.argsort(key[:m], kind="mergesort")
     return keep[:m][order]
@@ -307,7 +308,13 @@ def pruned_hits(
 def _draws(mean: Any, cov: Any, z: Any) -> Any:
     """Samples (S, 4) of N(mean, cov) from standard normals ``z`` (S, 4): Cholesky of the 4x4
     covariance (pivots floored at 1e-12: semi-definite is fine), then mean + L z."""
-    low = _cholesky4(cov)
+    return _draws_from(mean, _cholesky4(cov), z)
+
+
+@_jit
+def _draws_from(mean: Any, low: Any, z: Any) -> Any:
+    """Samples (S, 4) mean + ``low`` z of standard normals ``z`` (S, 4), ``low`` a lower
+    Cholesky factor (:func:`_cholesky4`)."""
     out = np.empty((z.shape[0], 4))
     for s in range(z.shape[0]):
         for i in range(4):
@@ -342,6 +349,7 @@ def collision_probability(
         return np.zeros(0)
     reach = math.hypot(max(front, rear), half_w)
     ends = segment_ends(poses, n, tol_m, reach, MAX_SEGMENT_STEPS)
+    zmax = _ZMAX_FIXED if z is Z_FIXED else np.abs(z).max(axis=0)
     return np.asarray(
         _probabilities(
             poses,
@@ -349,6 +357,7 @@ def collision_probability(
             np.ascontiguousarray(means),
             np.ascontiguousarray(covs),
             z,
+            zmax,
             front,
             rear,
             half_w,
@@ -365,6 +374,7 @@ def _probabilities(
     means: Any,
     covs: Any,
     z: Any,
+    zmax: Any,
     front: float,
     rear: float,
     half_w: float,
@@ -372,19 +382,17 @@ def _probabilities(
     ego_var: float,
 ) -> Any:
     out = np.zeros(means.shape[0])
-    zmax = np.zeros(4)
-    for s in range(z.shape[0]):
-        for k in range(4):
-            zmax[k] = max(zmax[k], abs(z[s, k]))
     reach = math.hypot(max(front, rear), half_w) + r_p
     for i in range(means.shape[0]):
         cov = covs[i].copy()
         cov[0, 0] += ego_var
         cov[1, 1] += ego_var
-        active = reachable_segments(poses, ends, means[i], _cholesky4(cov), zmax, reach)
+        low = _cholesky4(cov)  # once: the cloud's bound and its draws
+        active = reachable_segments(poses, ends, means[i], low, zmax, reach)
         if active.shape[0] == 0:
             continue
-        hits = pruned_hits(poses, ends, _draws(means[i], cov, z), active, front, rear, half_w, r_p)
+        samples = _draws_from(means[i], low, z)
+        hits = pruned_hits(poses, ends, samples, active, front, rear, half_w, r_p)
         out[i] = hits.sum() / hits.shape[0]
     return out
 

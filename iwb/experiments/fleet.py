@@ -40,10 +40,10 @@ import pandas as pd
 from iwb.batch import BatchError
 from iwb.bench import BENCH_TABLE
 from iwb.core.params import STANDSTILL_MPS, load_profile
-from iwb.core.recommended import RECOMMENDED_CONTROLLER, RECOMMENDED_PROFILE
+from iwb.core.recommended import RECOMMENDED_CONTROLLER
 from iwb.core.ssm import SSMSpec
 from iwb.experiments import markdown as md
-from iwb.experiments.traffic import braunschweig_config, sim_inputs
+from iwb.experiments.traffic import PROFILE, braunschweig_config, sim_inputs
 from iwb.paths import project_dir
 from iwb.study import (
     FolderStore,
@@ -154,7 +154,7 @@ def study(size: StudySize = DEFAULT) -> list[FleetRun]:
 def _sumo_run(fr: FleetRun, tmp: Path, tripinfo: Path) -> SumoRun:
     extra = ["--tripinfo-output", str(tripinfo), "--tripinfo-output.write-unfinished", "true"]
     if fr.network == "intersection":
-        g = load_profile(RECOMMENDED_PROFILE).geometry
+        g = load_profile(PROFILE).geometry
         walkers = write_intersection_walkers(
             tmp / "walkers.rou.xml", WALKER_PERIOD_S, 0.0, fr.t_end_s
         )
@@ -255,7 +255,7 @@ def run_simulation(fr: FleetRun, out: Path) -> dict[str, Any]:
         tmp = Path(tmp_name)
         tripinfo = tmp / "tripinfo.xml"
         with Simulation(_sumo_run(fr, tmp, tripinfo)) as sim:
-            fleet = FleetPlugin(sim.api, policy, profile=load_profile(RECOMMENDED_PROFILE))
+            fleet = FleetPlugin(sim.api, policy, profile=load_profile(PROFILE))
             fleet.begin()
             sim.add_step_listener(fleet)
             while sim.time_s < fr.t_end_s - 1e-9:
@@ -571,7 +571,7 @@ def summary_markdown(lv: pd.DataFrame, size: StudySize, failed: Sequence[str] = 
         "# Fleets: the recommended AEB at 0-100 % penetration",
         "",
         f"Study: `python -m iwb.experiments.fleet {size.label()}`; equipped cars: "
-        f"`{RECOMMENDED_CONTROLLER}` on `{RECOMMENDED_PROFILE}`; "
+        f"`{RECOMMENDED_CONTROLLER}` on `{PROFILE}`; "
         f"{100 * BLIND_SHARE:.0f} % of the passenger cars have pedestrian-blind drivers.",
         "",
         *level_table_markdown(lv),
