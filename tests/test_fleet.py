@@ -390,3 +390,29 @@ def test_fleet_study_runs_each_simulation_as_a_task_on_a_local_dask_cluster(
     assert "reused 0 of 5 simulations" in out and out.count("ran 5") == 2
     for name in ("sims.csv", "levels.csv"):
         assert (tmp_path / "dask" / name).read_bytes() == (tmp_path / "pool" / name).read_bytes()
+
+
+def test_a_fleets_vehicles_keep_only_their_last_step_row(tmp_path: Path) -> None:
+    """A fleet's vehicles (``log_steps`` off, the fleet's default) keep one step row each, so
+    memory does not grow with the time a car drives; the equipped cars' summaries and the SSM's
+    encounters are those of the same fleet keeping every row."""
+    fr = study.FleetRun("intersection", 1, 1.0, 0.0, 45.0)
+    summaries, encounters, longest = [], [], []
+    for keep in (False, True):
+        run = study._sumo_run(fr, tmp_path, tmp_path / f"trips{keep}.xml")
+        with Simulation(run) as sim:
+            policy = EquipPolicy(share=1.0, seed=1, blind_share=study.BLIND_SHARE)
+            fleet = FleetPlugin(sim.api, policy, **({"log_steps": True} if keep else {}))
+            fleet.begin()
+            sim.add_step_listener(fleet)
+            rows = 0
+            while sim.time_s < fr.t_end_s - 1e-9:
+                sim.step()
+                rows = max([rows, *(len(v.log.steps) for v in fleet.vehicles.values())])
+            fleet.close()
+        longest.append(rows)
+        summaries.append(sorted(map(str, fleet.retired)))
+        encounters.append(fleet.ssm.table())
+    assert longest[0] == 1 and longest[1] > 1000
+    assert summaries[0] == summaries[1] and len(summaries[0]) > 10
+    pd.testing.assert_frame_equal(encounters[0], encounters[1])

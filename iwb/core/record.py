@@ -182,14 +182,21 @@ class Recorder:
     """The record stage: keeps the :class:`Outcome` and the :class:`RunLog` of one vehicle
     with footprint ``geometry``; ``log_pedestrians`` adds one log row per perceived
     pedestrian and step; ``per_pedestrian`` keeps each pedestrian's minimum distance and first
-    contact in the outcome (for comparisons between runs, e.g. the traffic suite's twins)."""
+    contact in the outcome (for comparisons between runs, e.g. the traffic suite's twins);
+    without ``log_steps`` the log keeps only the last step's row (``log.steps`` holds at most
+    one), so the memory of a vehicle that drives for an hour does not grow with it."""
 
     def __init__(
-        self, geometry: Geometry, log_pedestrians: bool = True, per_pedestrian: bool = False
+        self,
+        geometry: Geometry,
+        log_pedestrians: bool = True,
+        per_pedestrian: bool = False,
+        log_steps: bool = True,
     ) -> None:
         self.geometry = geometry
         self.log_pedestrians = log_pedestrians
         self.per_pedestrian = per_pedestrian
+        self.log_steps = log_steps
         self.log = RunLog()
         self.outcome = Outcome()
         self.tracks: ContactTracks | None = ContactTracks() if per_pedestrian else None
@@ -246,7 +253,10 @@ class Recorder:
         if restarted_at_s is not None and out.activations:
             out.activations[-1].t_restart_s = restarted_at_s
         n = len(percept.ped_ids)
-        self.log.steps.append(
+        steps = self.log.steps
+        if steps and not self.log_steps:
+            del steps[0]
+        steps.append(
             (
                 t,
                 ego.x,

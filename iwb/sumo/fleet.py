@@ -18,7 +18,8 @@ eligible vehicles' drivers pedestrian-blind (SUMO's driver towards vehicles and 
 to persons; docs/sumo.md section 1.2), drawn independently of the equipment, so that there are
 conflicts to avoid. Vehicles are equipped as they depart; each has its own controller, driver
 and outcome; an equipped vehicle that leaves is summarised in :attr:`FleetPlugin.retired` and
-its stages are dropped (memory stays flat over an hour). Unknown vehicle classes in the policy
+its stages are dropped; each keeps only its last step row (``log_steps`` off), so memory does
+not grow with the hour (docs/fleet.md section 1). Unknown vehicle classes in the policy
 are ConfigErrors, so are vehicle types that are near misses of the simulation's (others get a
 notice: SUMO may load them later); a vehicle another plug-in already drives (``attach`` by
 hand) is left to it and to its driver, with a notice; a policy that equipped none of the
@@ -273,6 +274,7 @@ class SSMObserver:
 FLEET_OPTIONS: dict[str, Any] = {
     "colour": False,
     "log_pedestrians": False,
+    "log_steps": False,
     "per_pedestrian": False,
     "adaptive_range": True,
     "wait_s": math.inf,
@@ -281,10 +283,10 @@ FLEET_OPTIONS: dict[str, Any] = {
     "lane_fallback": True,
 }
 """A fleet's default plug-in options (:class:`iwb.sumo.pipeline.PluginOptions`): no colours,
-no per-pedestrian log, ``adaptive_range``, ``skip_standstill``, ``skip_standing`` and
-``lane_fallback`` on; every
-vehicle's driver is SUMO's (pedestrian-blind for the policy's blind share, attentive
-otherwise) with SUMO's lane changes."""
+no per-pedestrian log, only each vehicle's last step row, ``adaptive_range``,
+``skip_standstill``, ``skip_standing`` and ``lane_fallback`` on; every vehicle's driver is
+SUMO's (pedestrian-blind for the policy's blind share, attentive otherwise) with SUMO's lane
+changes."""
 
 
 class LapseClock:

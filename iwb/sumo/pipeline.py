@@ -101,6 +101,9 @@ UNCHANGED_M = 0.5
 within this distance [m] of where it was predicted to be (constant velocity from the go
 decision) and its velocity within :data:`UNCHANGED_MPS` of the one it had."""
 UNCHANGED_MPS = 0.5
+STANDING_MPS = 0.2
+"""A pedestrian slower than this [m/s] stands: beside a car that moves off it is not left to
+walk into the car's side, the car may turn into it (the restart rule checks it)."""
 WARY_WINDOW_S = 10.0
 """A pedestrian that triggered two activations within this time [s] is treated warily by the
 restart rule until this long after the last one (a walker who stops and goes at the kerb)."""
@@ -174,6 +177,10 @@ class PluginOptions:
     The last three are handed back after each stop by the :class:`RestartRule`."""
     per_pedestrian: bool = False
     """Keep each pedestrian's minimum distance and first contact in the outcomes."""
+    log_steps: bool = True
+    """Keep every step's row of each vehicle's log (``RunLog.steps``); off: only the last one
+    (a fleet's default: a car's rows grow with the time it drives, about 0.4 kB per step, so
+    a retired vehicle, freed only by the cyclic garbage collector, held them: docs/fleet.md)."""
     adaptive_range: bool = False
     """Observe, each step, only the persons that can matter: within the controller's
     ``observe_range_m`` (IWB: the sound Information region's extent at the current speed, for
@@ -748,16 +755,19 @@ class RestartRule:
     :data:`GO_HORIZON_S`, every :data:`GO_SAMPLE_S`, with the pedestrians moved on at their
     constant velocities, :meth:`Controller.brake_needed
     <iwb.core.decision.Controller.brake_needed>` (the same prediction that triggers braking)
-    is False, for the pedestrians that reach past the front bumper line of that state (those
-    beside or behind it a forward-moving car cannot run into: walking into its side is not a
-    braking matter; in SUMO they walk through a car that stands on their crossing). Not clear
+    is False, for the pedestrians that reach past the front bumper line of that state and those
+    that stand (:data:`STANDING_MPS`) anywhere: a walking pedestrian beside or behind it walks
+    into the car's side if anything (not a braking matter; in SUMO walkers walk through a car
+    that stands on their crossing), a standing one is what a turning car runs into with its
+    side (a right turn creeping along a kerb where a walker waits). Not clear
     at full acceleration but clear creeping at ``creep_mps``: handed back
     with that speed cap, lifted once moving off is clear. Hysteresis: the pedestrians a go
     decision accepted stay hidden from the controller (:meth:`visible`) while their state is
     unchanged (within :data:`UNCHANGED_M` of their predicted place and :data:`UNCHANGED_MPS`
     of their velocity), the car moves within the checked trajectories and the horizon lasts,
     so a decision to go is not reversed for the same pedestrian unless it changes while it
-    reaches past the front bumper line (beside the car it cannot be run into). A pedestrian
+    reaches past the front bumper line or stands (a walking one beside the car can only walk
+    into its side). A pedestrian
     that triggered two activations within :data:`WARY_WINDOW_S` is, until that long after the
     last, also checked as if walking off at :data:`WARY_MPS` in four directions: a third
     activation for it within the window would be a brake loop."""
@@ -963,7 +973,8 @@ class RestartRule:
                 )  # fmt: skip
                 c, sn = math.cos(state.psi), math.sin(state.psi)
                 front = (moved[:, 0] - state.x) * c + (moved[:, 1] - state.y) * sn
-                rows = np.flatnonzero(front >= self.front_reach_m)
+                standing = peds[:, PED_V] < STANDING_MPS
+                rows = np.flatnonzero((front >= self.front_reach_m) | standing)
                 if not rows.size:
                     continue
                 if rows.size < moved.shape[0]:
@@ -997,8 +1008,9 @@ class RestartRule:
             if was is None:
                 continue
             px, py = float(peds[i, 0]), float(peds[i, 1])
-            if (px - ego.x) * c + (py - ego.y) * sn < self.front_reach_m:
-                keep[i] = False  # beside or behind the car: it cannot be run into
+            beside = (px - ego.x) * c + (py - ego.y) * sn < self.front_reach_m
+            if beside and peds[i, PED_V] >= STANDING_MPS:
+                keep[i] = False  # walking beside or behind the car: it cannot be run into
                 continue
             x0, y0, vx0, vy0 = was
             vx, vy = peds[i, PED_V] * math.cos(peds[i, 2]), peds[i, PED_V] * math.sin(peds[i, 2])
@@ -1103,7 +1115,10 @@ class EquippedVehicle:
         self.finished = False
         self.seen = False
         self.recorder = Recorder(
-            options.profile.geometry, options.log_pedestrians, options.per_pedestrian
+            options.profile.geometry,
+            options.log_pedestrians,
+            options.per_pedestrian,
+            options.log_steps,
         )
         # the stages, set by build_vehicle
         self.observe: Observe
