@@ -67,6 +67,9 @@ def test_pedestrians_beside_or_behind_the_front_bumper_do_not_hold_the_car() -> 
     rule = _rule()
     beside = _percept((0.0, 0.6, math.pi / 2, 1.3))
     assert rule._clear(API, STANDING, beside, None)
+    stopped_in_it = _percept((0.0, 0.6, math.pi / 2, 0.0))  # walked in, then stood there
+    assert rule._clear(API, STANDING, stopped_in_it, None)
+    assert rule.touching(STANDING, stopped_in_it).tolist() == [True]
     front_corner = _percept((G.front_m + 0.2, 0.6, math.pi / 2, 1.3))
     assert not rule._clear(API, STANDING, front_corner, None)
 
