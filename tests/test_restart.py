@@ -6,7 +6,6 @@ pedestrians; the attentive driver's eyes-off-road lapses."""
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable
 from types import ModuleType
 from typing import Any
 
@@ -67,35 +66,8 @@ def test_pedestrians_beside_or_behind_the_front_bumper_do_not_hold_the_car() -> 
     rule = _rule()
     beside = _percept((0.0, 0.6, math.pi / 2, 1.3))
     assert rule._clear(API, STANDING, beside, None)
-    stopped_in_it = _percept((0.0, 0.6, math.pi / 2, 0.0))  # walked in, then stood there
-    assert rule._clear(API, STANDING, stopped_in_it, None)
-    assert rule.touching(STANDING, stopped_in_it).tolist() == [True]
     front_corner = _percept((G.front_m + 0.2, 0.6, math.pi / 2, 1.3))
     assert not rule._clear(API, STANDING, front_corner, None)
-
-
-def _right_turn(api: ModuleType, length_m: float) -> PathAhead:
-    """A right turn of radius 6 m from the CoM (east, then south), then straight on."""
-    r, th = 6.0, np.linspace(0.0, math.pi / 2, 46)
-    pts = [(r * math.sin(t), -r * (1.0 - math.cos(t))) for t in th.tolist()]
-    pts.append((r, -r - max(length_m, 1.0)))
-    return PathAhead.from_points(pts)
-
-
-def test_a_standing_walker_beside_the_car_holds_it_when_it_would_turn_into_it() -> None:
-    """A walker standing at the kerb beside the car (behind its front bumper line all along,
-    0.05 m clear of its side) while the car turns right with a 6 m radius, whose inner side
-    sweeps it: moving off and creeping are not clear. Walking along the kerb away from the car
-    it is left out (it could only walk into the car's side); a car going straight on passes."""
-    ctrl = make_controller("iwb", PROFILE, CONFIG)
-    reach = G.front_m - CONFIG.r_p_m
-    rule = RestartRule(ctrl, _right_turn, 1.0, CONFIG.ts_s, reach)
-    beside = (reach - 0.3, -(G.half_width_m + 0.5 + 0.05))  # the disc's radius: 0.5 m
-    standing = _percept((*beside, 0.0, 0.0))
-    assert not rule._clear(API, STANDING, standing, None)
-    assert not rule._clear(API, STANDING, standing, 1.0)
-    assert rule._clear(API, STANDING, _percept((*beside, math.pi, 1.3)), None)
-    assert _rule()._clear(API, STANDING, standing, None)  # straight on: it passes beside
 
 
 def test_hysteresis_hides_accepted_unchanged_pedestrians_only() -> None:
@@ -117,23 +89,6 @@ def test_hysteresis_hides_accepted_unchanged_pedestrians_only() -> None:
     rule.go = GoDecision(10.0, (0.0, 0.0), 0.0, (0.5 * a, a), None, {"p0": walker})
     assert rule.visible(10.0 + GO_HORIZON_S + 0.1, moved, on_track) is None
     assert rule.go is None  # beyond the checked horizon
-
-
-def test_hysteresis_hides_a_walker_beside_the_car_but_not_one_that_stopped_there() -> None:
-    """Beside the car (behind its front bumper line) an accepted walker stays hidden whatever
-    it does while it walks (it can only walk into the car's side); one that stopped there is
-    changed and standing, so the controller sees it (a turning car can run into it)."""
-    rule = _rule()
-    a = rule.accel_mps2
-    accepted: dict[Hashable, tuple[float, float, float, float]] = {"p0": (1.0, -1.5, 1.0, 0.0)}
-    rule.go = GoDecision(10.0, (0.0, 0.0), 0.0, (0.5 * a, a), None, accepted)
-    dt = 0.5
-    moved = EgoState(0.5 * a * dt * dt, 0.0, 0.0, a * dt)
-    turned_away = _percept((1.2, -1.5, -math.pi / 2, 1.0))  # changed, still walking beside
-    keep = rule.visible(10.0 + dt, moved, turned_away)
-    assert keep is not None and keep.tolist() == [False]
-    stopped = _percept((1.0, -1.5, 0.0, 0.0))  # changed: stopped beside the car
-    assert rule.visible(10.0 + dt, moved, stopped) is None
 
 
 def test_eyes_off_road_episodes_follow_the_stated_distribution() -> None:

@@ -33,8 +33,7 @@ import numpy as np
 import numpy.typing as npt
 
 from iwb.core.decision import BoolArray, Controller, Decision
-from iwb.core.geometry import distcarped
-from iwb.core.params import ConfigError, Geometry, IWBConfig, VehicleProfile, load_profile
+from iwb.core.params import ConfigError, IWBConfig, VehicleProfile, load_profile
 from iwb.core.path import PathAhead, poses_along
 from iwb.core.pedestrians import PedestrianScript
 from iwb.core.perception import (
@@ -102,10 +101,6 @@ UNCHANGED_M = 0.5
 within this distance [m] of where it was predicted to be (constant velocity from the go
 decision) and its velocity within :data:`UNCHANGED_MPS` of the one it had."""
 UNCHANGED_MPS = 0.5
-STANDING_MPS = 0.2
-"""A pedestrian slower than this [m/s] stands: beside a car that moves off it is not left to
-walk into the car's side, the car may turn into it (the restart rule checks it), unless it
-already touches the car (a SUMO walker that walked into the standing car)."""
 WARY_WINDOW_S = 10.0
 """A pedestrian that triggered two activations within this time [s] is treated warily by the
 restart rule until this long after the last one (a walker who stops and goes at the kerb)."""
@@ -757,20 +752,16 @@ class RestartRule:
     :data:`GO_HORIZON_S`, every :data:`GO_SAMPLE_S`, with the pedestrians moved on at their
     constant velocities, :meth:`Controller.brake_needed
     <iwb.core.decision.Controller.brake_needed>` (the same prediction that triggers braking)
-    is False, for the pedestrians that reach past the front bumper line of that state and those
-    that stand (:data:`STANDING_MPS`) clear of the car: a walking pedestrian beside or behind
-    it walks into the car's side if anything (not a braking matter; in SUMO walkers walk
-    through a car that stands on their crossing, and may stop there touching it), a standing
-    one is what a turning car runs into with its side (a right turn creeping along a kerb
-    where a walker waits). Not clear
+    is False, for the pedestrians that reach past the front bumper line of that state (those
+    beside or behind it a forward-moving car cannot run into: walking into its side is not a
+    braking matter; in SUMO they walk through a car that stands on their crossing). Not clear
     at full acceleration but clear creeping at ``creep_mps``: handed back
     with that speed cap, lifted once moving off is clear. Hysteresis: the pedestrians a go
     decision accepted stay hidden from the controller (:meth:`visible`) while their state is
     unchanged (within :data:`UNCHANGED_M` of their predicted place and :data:`UNCHANGED_MPS`
     of their velocity), the car moves within the checked trajectories and the horizon lasts,
     so a decision to go is not reversed for the same pedestrian unless it changes while it
-    reaches past the front bumper line or stands clear of the car (a walking one beside the
-    car can only walk into its side). A pedestrian
+    reaches past the front bumper line (beside the car it cannot be run into). A pedestrian
     that triggered two activations within :data:`WARY_WINDOW_S` is, until that long after the
     last, also checked as if walking off at :data:`WARY_MPS` in four directions: a third
     activation for it within the window would be a brake loop."""
@@ -789,10 +780,6 @@ class RestartRule:
         bumper line (front overhang minus the disc radius)."""
         self.accel_mps2 = 2.6
         """The driver's acceleration [m/s^2] (the vType's, set when the vehicle appears)."""
-        profile = getattr(controller, "profile", None)
-        self.footprint: Geometry | None = getattr(profile, "geometry", None)
-        """The car's footprint for :meth:`touching` (the vType's, set when the vehicle
-        appears; None: no pedestrian counts as touching)."""
         self.go: GoDecision | None = None
         self.onsets: dict[Hashable, list[float]] = {}
         """Brake onset times [s] by trigger (:meth:`onset`)."""
@@ -826,14 +813,6 @@ class RestartRule:
             ):
                 out.add(pid)
         return out
-
-    def touching(self, ego: EgoState, percept: Percept) -> BoolArray:
-        """Which pedestrians' discs touch or overlap the car at ``ego`` now."""
-        peds, g = percept.peds, self.footprint
-        if g is None or not peds.shape[0]:
-            return np.zeros(peds.shape[0], dtype=np.bool_)
-        d = distcarped(ego.x, ego.y, ego.psi, peds[:, 0], peds[:, 1], g, 0.0)
-        return np.asarray(d - percept.ped_radius_m <= 0.0)
 
     def reach(self) -> tuple[float, float]:
         """(distance m, speed m/s) the moving-off car reaches from standstill by the horizon."""
@@ -946,10 +925,8 @@ class RestartRule:
         if path is None:
             c, sn = math.cos(ego.psi), math.sin(ego.psi)
             path = PathAhead.from_points([(ego.x, ego.y), (ego.x + reach * c, ego.y + reach * sn)])
-        standing = (percept.peds[:, PED_V] < STANDING_MPS) & ~self.touching(ego, percept)
         return all(
-            self._clear_for(path, profiles, variant, standing)
-            for variant in self._variants(ego, percept)
+            self._clear_for(path, profiles, variant) for variant in self._variants(ego, percept)
         )
 
     def _variants(self, ego: EgoState, percept: Percept) -> list[Percept]:
@@ -970,11 +947,8 @@ class RestartRule:
         path: PathAhead,
         profiles: list[tuple[FloatArray, FloatArray, FloatArray]],
         percept: Percept,
-        standing: BoolArray,
     ) -> bool:
-        """No braking needed along ``path`` for any of the speed ``profiles`` (``standing``:
-        the pedestrians checked wherever they are, the others only past the front bumper
-        line)."""
+        """No braking needed along ``path`` for any of the speed ``profiles``."""
         ctrl, peds = self.controller, percept.peds
         for s, v, ax in profiles:
             x, y, psi = poses_along(path, s)
@@ -993,7 +967,7 @@ class RestartRule:
                 )  # fmt: skip
                 c, sn = math.cos(state.psi), math.sin(state.psi)
                 front = (moved[:, 0] - state.x) * c + (moved[:, 1] - state.y) * sn
-                rows = np.flatnonzero((front >= self.front_reach_m) | standing)
+                rows = np.flatnonzero(front >= self.front_reach_m)
                 if not rows.size:
                     continue
                 if rows.size < moved.shape[0]:
@@ -1021,16 +995,14 @@ class RestartRule:
             return None
         peds = percept.peds
         keep = np.ones(peds.shape[0], dtype=np.bool_)
-        walk_through = (peds[:, PED_V] >= STANDING_MPS) | self.touching(ego, percept)
         c, sn = math.cos(ego.psi), math.sin(ego.psi)
         for i, pid in enumerate(percept.ped_ids):
             was = go.accepted.get(pid)
             if was is None:
                 continue
             px, py = float(peds[i, 0]), float(peds[i, 1])
-            beside = (px - ego.x) * c + (py - ego.y) * sn < self.front_reach_m
-            if beside and walk_through[i]:
-                keep[i] = False  # walking beside or behind the car, or in it: not run into
+            if (px - ego.x) * c + (py - ego.y) * sn < self.front_reach_m:
+                keep[i] = False  # beside or behind the car: it cannot be run into
                 continue
             x0, y0, vx0, vy0 = was
             vx, vy = peds[i, PED_V] * math.cos(peds[i, 2]), peds[i, PED_V] * math.sin(peds[i, 2])
@@ -1192,7 +1164,6 @@ class EquippedVehicle:
                 self.notice(mismatch)
             if self.act.restart is not None:
                 self.act.restart.accel_mps2 = float(api.vehicle.getAccel(self.vehicle_id))
-                self.act.restart.footprint = footprint
 
     def step(self, api: ModuleType, t_s: float, collisions: Sequence[Collision]) -> None:
         """One step after SUMO's, the vehicle being in the simulation: the five stages (only
