@@ -24,12 +24,10 @@ Scenes:
   IWB run, :class:`_BlindDrivers`). A target below a scene's floor cannot be met by the
   plug-in's own code.
 
-The bare side is always SUMO alone (no plug-in, no blind drivers). The fleet's blind drivers
-change SUMO's traffic and its cost: the busy intersection with them and nothing else ran at
-0.57 ms per step beside 1.1-1.2 ms without them (they do not wait for walkers, fewer cars
-queue), Braunschweig at about the same cost. The IWB side's traffic differs from both (its
-cars brake and wait), so no bare run isolates the plug-in's own cost exactly; the floor row
-bounds what the plug-in's code can save.
+The bare side is always SUMO alone (no plug-in, no blind drivers). The IWB side's traffic
+differs from it (its cars brake and wait, the fleet's blind drivers do not wait for walkers),
+so no bare run isolates the plug-in's own cost exactly; the floor row bounds what the
+plug-in's code can save.
 
 Writes ``results/bench/scaling.csv``. Not a test: figures vary by machine.
 """
@@ -500,8 +498,10 @@ def readme_block(results_dir: Path) -> str:
 
     b = "scaling"
     df = md.read_results(results_dir, "bench/scaling.csv", b, SCALING_TABLE)
-    head = ["scene", "in range", "equipped", "bare SUMO", "with IWB", "ratio", "floor", "target"]
-    head.append("met")
+    head = [
+        *("scene", "in range", "equipped", "bare SUMO", "with IWB"),
+        *("ratio", "floor", "target", "met"),
+    ]
     floors = {str(r.label)[len("floor: ") :]: r for r in df.itertuples() if r.scene == "floor"}
     rows = []
     for r in df.itertuples():
