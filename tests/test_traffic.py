@@ -316,3 +316,50 @@ def test_the_lane_fallback_removes_a_phantom_stop_on_braunschweig() -> None:
         pipeline.Decide._implausible = original  # type: ignore[method-assign]
     assert [(a["t_onset_s"], a["manoeuvre"]) for a in off["activations"]] == [(54200.8, "straight")]
     assert off["activations"][0]["speed_kmh"] > 30.0
+
+
+def test_an_activation_whose_twin_left_before_the_car_stopped_is_not_compared() -> None:
+    """The twin is a yardstick only while it drives: an ego whose route ends just before the
+    crossing it braked for is removed by SUMO there, its twin too, so the twin never came near
+    the walker (``twin_gone``, not comparable); a twin that came within WARRANTED_M before it
+    left, or drove on past the car's stop, is compared."""
+    left = "ego left the simulation"
+    ctrl = traffic_report.DEFAULT_CONTROLLER
+    key = dict(network="grid", ped_model="striping", driver="attentive", seed=1)
+    cases = {  # ego: (twin's last sample [s], twin's near_peds, car's stop [s])
+        "a": (20.3, "", math.inf),  # twin gone 0.3 s after the onset, never near: not compared
+        "b": (20.3, "p:0.200", math.inf),  # twin came within 0.2 m first: compared
+        "c": (30.0, "", 22.0),  # twin drove on past the stop, never near: compared, >2m
+        "d": (21.4, "", 22.0),  # twin's last sample 0.6 s before the stop: not compared
+        "e": (21.7, "", 22.0),  # within a sample period (0.5 s) of it: may still drive
+    }
+    egos, acts, track = [], [], []
+    for ego, (t_last, near, t_stop) in cases.items():
+        egos += [{**_ego_row("none", ego, left, 0), **key, "near_peds": near},
+                 {**_ego_row(ctrl, ego, left, 0), **key}]  # fmt: skip
+        acts.append(
+            {**key, "knowledge": "truth", "controller": ctrl, "ego": ego, "index": 0,
+             "t_onset_s": 20.0, "trigger": "p", "speed_kmh": 36.0, "manoeuvre": "straight",
+             "x_m": 200.0, "y_m": 0.0, "t_stop_s": t_stop, "t_restart_s": math.nan,
+             "held_clear_s": math.nan}
+        )  # fmt: skip
+        for t in (10.0, 20.0, t_last):  # the twin drives where the ego drove, at 10 m/s
+            track.append(
+                {**key, "knowledge": "truth", "controller": "none", "ego": ego, "t_s": t,
+                 "x_m": 200.0 + 10.0 * (t - 20.0), "y_m": 0.0, "v_mps": 10.0}
+            )  # fmt: skip
+    cols = {n: list(traffic.TABLES[n].columns) for n in ("egos", "activations", "track")}
+    got = compare(
+        pd.DataFrame(acts, columns=cols["activations"]),
+        pd.DataFrame(track, columns=cols["track"]),
+        pd.DataFrame(egos, columns=cols["egos"]),
+    ).set_index("ego")
+    assert list(got.twin_gone) == [True, False, False, True, False]
+    assert list(got.comparable) == [False, True, True, False, True]
+    assert list(got.approach) == ["", "0-0.5m", ">2m", "", ">2m"]
+    assert math.isnan(got.twin_min_m["a"]) and got.twin_min_m["c"] == math.inf
+    empty = _frames([{name: [] for name in traffic.TABLES}])
+    summary = summarise(traffic_report._with_twin(pd.DataFrame(egos)), got.reset_index(),
+                        empty["contacts"])  # fmt: skip
+    row = summary[summary.controller == ctrl].iloc[0]
+    assert (row.activations, row.comparable, row.twin_gone, row.unwarranted) == (5, 3, 2, 2)

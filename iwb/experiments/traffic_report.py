@@ -32,6 +32,7 @@ from iwb.experiments.traffic import (
     LOOP_WINDOW_S,
     ONBOARD_SENSING,
     PROFILE,
+    TRACK_EVERY_S,
     TRACK_TABLE,
     SuiteSize,
 )
@@ -46,7 +47,11 @@ MATCH_M, MATCH_MPS = 1.0, 1.0
 """An activation is compared with the twin only while the ego's path still matches the
 twin's: at the activation the twin's same ego is within MATCH_M [m] of the ego's front
 bumper and MATCH_MPS [m/s] of its speed (the same place at the same time: nothing has made
-them diverge yet, e.g. an earlier stop or another ego's)."""
+them diverge yet, e.g. an earlier stop or another ego's), and only if the twin still drove
+when the car came to a stop from it, or came within WARRANTED_M of the trigger before its
+drive ended: a twin that left the network first (an ego whose route ends just before the
+crossing its activation was for, where SUMO removes it) cannot tell whether braking was
+needed (``twin_gone``)."""
 
 SUITE_EGOS_TABLE = Table(
     "egos.csv",
@@ -55,7 +60,7 @@ SUITE_EGOS_TABLE = Table(
 )
 SUITE_ACTIVATIONS_TABLE = Table(
     "activations.csv",
-    schema(ACTIVATIONS_SPEC + " comparable:bool twin_min_m:float approach:text"),
+    schema(ACTIVATIONS_SPEC + " comparable:bool twin_gone:bool twin_min_m:float approach:text"),
     missing="empty",
 )
 SUMMARY_TABLE = Table(
@@ -64,7 +69,7 @@ SUMMARY_TABLE = Table(
         "network:str ped_model:str driver:str knowledge:str controller:str egos:int "
         "not_left:int twin_not_left:int stuck_clean_twin:int stuck_twin_touched:int "
         "hours:float activations:int first:int re:int "
-        "comparable:int warranted:int unwarranted:int unwarranted_per_h:float "
+        "comparable:int twin_gone:int warranted:int unwarranted:int unwarranted_per_h:float "
         "approach_contact:int approach_0_0.5m:int approach_0.5_2m:int approach_over_2m:int "
         "unwarranted_straight:int unwarranted_left:int unwarranted_right:int "
         "unwarranted_moving_off:int unwarranted_first:int unwarranted_re:int "
@@ -156,7 +161,7 @@ def compare(acts: pd.DataFrame, track: pd.DataFrame, egos: pd.DataFrame) -> pd.D
         if len(track)
         else {}
     )
-    comparable, dmin, bins = [], [], []
+    comparable, gone, dmin, bins = [], [], [], []
     for _, r in acts.iterrows():
         k = tuple(r[c] for c in TWIN_KEY)
         g = tracks.get(k)
@@ -176,10 +181,15 @@ def compare(acts: pd.DataFrame, track: pd.DataFrame, egos: pd.DataFrame) -> pd.D
             if ok
             else math.nan
         )
+        t_stop = float(r.t_stop_s) if r.t_stop_s == r.t_stop_s else math.inf
+        left_first = ok and g is not None and float(g.t_s.iloc[-1]) + TRACK_EVERY_S < t_stop
+        twin_gone = bool(left_first and d > WARRANTED_M)
+        ok = ok and not twin_gone
         comparable.append(ok)
-        dmin.append(d)
+        gone.append(twin_gone)
+        dmin.append(d if ok else math.nan)
         bins.append(approach_bin(d) if ok else "")
-    return acts.assign(comparable=comparable, twin_min_m=dmin, approach=bins)
+    return acts.assign(comparable=comparable, twin_gone=gone, twin_min_m=dmin, approach=bins)
 
 
 VERDICTS = ("avoidable", "avoidable_before_change", "unavoidable_front", "unavoidable_side")
@@ -211,6 +221,7 @@ def summarise(egos: pd.DataFrame, acts: pd.DataFrame, contacts: pd.DataFrame) ->
             first=int((a["index"] == 0).sum()),
             re=int((a["index"] > 0).sum()),
             comparable=len(comp),
+            twin_gone=int(a.twin_gone.astype(bool).sum()) if len(a) else 0,
             warranted=int(comp.approach.isin(["contact", "0-0.5m"]).sum()),
             unwarranted=len(unw),
             unwarranted_per_h=round(len(unw) / hours, 1) if hours else math.nan,
@@ -293,7 +304,10 @@ NOTES = (
     f"car's {load_profile(PROFILE).brake_model.dead_time_s:g} s brake dead time). Every "
     f"equipped car is `{PROFILE}`. "
     f"Comparable: an activation while the ego still drove where its twin "
-    f"drove (within {MATCH_M:g} m and {MATCH_MPS:g} m/s at that time); warranted: the twin "
+    f"drove (within {MATCH_M:g} m and {MATCH_MPS:g} m/s at that time) and the twin still "
+    f"drove when the car stopped from it or had come within {WARRANTED_M} m of the trigger "
+    f"(twin_gone in summary.csv: activations whose twin had left the network by then, an "
+    f"ego whose route ends just before the crossing it braked for); warranted: the twin "
     f"came within {WARRANTED_M} m of the trigger; unwarranted: comparable, the twin stayed "
     f"more than {WARRANTED_M} m away (approach_over_2m: more than 2 m). Loop egos: more than "
     f"{LOOP_MAX} activations for one pedestrian within {LOOP_WINDOW_S:g} s. Held clear: the "
