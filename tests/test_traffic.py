@@ -288,7 +288,7 @@ def test_stuck_egos_count_against_twins_that_left_touching_nobody() -> None:
     egos = traffic_report._with_twin(pd.DataFrame(rows))
     assert list(egos[egos.controller == ctrl].twin_contacts) == [0, 3, 0, 0]
     empty = _frames([{name: [] for name in traffic.TABLES}])
-    acts = empty["activations"].assign(comparable=[], twin_min_m=[], approach=[])
+    acts = empty["activations"].assign(comparable=[], twin_gone=[], twin_min_m=[], approach=[])
     summary = summarise(egos, acts, empty["contacts"])
     row = summary[summary.controller == ctrl].iloc[0]
     assert (row.not_left, row.twin_not_left) == (3, 1)

@@ -181,7 +181,7 @@ def compare(acts: pd.DataFrame, track: pd.DataFrame, egos: pd.DataFrame) -> pd.D
             if ok
             else math.nan
         )
-        t_stop = float(r.t_stop_s) if r.t_stop_s == r.t_stop_s else math.inf
+        t_stop = math.inf if math.isnan(r.t_stop_s) else float(r.t_stop_s)
         left_first = ok and g is not None and float(g.t_s.iloc[-1]) + TRACK_EVERY_S < t_stop
         twin_gone = bool(left_first and d > WARRANTED_M)
         ok = ok and not twin_gone
@@ -221,7 +221,7 @@ def summarise(egos: pd.DataFrame, acts: pd.DataFrame, contacts: pd.DataFrame) ->
             first=int((a["index"] == 0).sum()),
             re=int((a["index"] > 0).sum()),
             comparable=len(comp),
-            twin_gone=int(a.twin_gone.astype(bool).sum()) if len(a) else 0,
+            twin_gone=int(a.twin_gone.astype(bool).sum()),
             warranted=int(comp.approach.isin(["contact", "0-0.5m"]).sum()),
             unwarranted=len(unw),
             unwarranted_per_h=round(len(unw) / hours, 1) if hours else math.nan,
